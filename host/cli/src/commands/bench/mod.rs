@@ -1,0 +1,46 @@
+//! `adaptask bench <suite>`: one module per suite, all printing through [`report`].
+
+pub mod plugins;
+pub mod report;
+pub mod sim;
+pub mod synthesis;
+
+use std::process::ExitCode;
+
+/// Arguments of `adaptask bench`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Which suite to run.
+    #[command(subcommand)]
+    suite: Suite,
+}
+
+/// Options every suite takes.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Common {
+    /// Print one JSON object per line (`name`, `value`, `unit`, and `baseline`,
+    /// `ratio` where a baseline is measured in the same run) instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, clap::Subcommand)]
+enum Suite {
+    /// Coalition formation and local-plan synthesis on generated missions.
+    Synthesis(synthesis::Args),
+    /// Plugin compile, load, instantiate, call and hot-swap costs.
+    Plugins(plugins::Args),
+    /// Simulation step rate, IPC latency and real-time factor.
+    Sim(sim::Args),
+}
+
+/// Runs the chosen suite and prints its figures.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let (common, figures) = match args.suite {
+        Suite::Synthesis(a) => (a.common.clone(), synthesis::run(a)?),
+        Suite::Plugins(a) => (a.common.clone(), plugins::run(a)?),
+        Suite::Sim(a) => (a.common.clone(), sim::run(a)?),
+    };
+    report::print(&figures, common.json)?;
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,17 @@
+//! `adaptask bench plugins`.
+
+use super::Common;
+use super::report::Figure;
+
+/// Arguments of `adaptask bench plugins`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Options shared by every suite.
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// Measures the suite and returns its figures.
+pub fn run(_args: Args) -> anyhow::Result<Vec<Figure>> {
+    anyhow::bail!("`adaptask bench plugins` is not built yet")
+}

@@ -1,0 +1,9 @@
+//! One module per subcommand.
+
+pub mod bench;
+pub mod check;
+pub mod graph;
+pub mod import;
+pub mod plan;
+pub mod plugin;
+pub mod sim;

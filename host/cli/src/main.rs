@@ -1,0 +1,65 @@
+//! `adaptask`: check, plan, draw, simulate and benchmark adaptable multi-robot missions.
+//!
+//! # Layout
+//!
+//! - `main.rs` — argument parsing and dispatch, the tracing subscriber.
+//! - `commands/` — one file per subcommand; `commands/bench/` one file per suite
+//!   plus `report.rs`, the shared table / JSON-lines printer.
+
+mod commands;
+
+use clap::{Parser, Subcommand};
+
+/// Adaptable multi-robot missions: coalition formation, local plans,
+/// sandboxed WebAssembly triggers and skills, a 2D hospital simulation.
+#[derive(Debug, Parser)]
+#[command(name = "adaptask", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Validate a mission folder and the plans synthesized from it.
+    Check(commands::check::Args),
+    /// Form the coalition and print the local plans of every robot.
+    Plan(commands::plan::Args),
+    /// Print Graphviz DOT of a mission's iHTN (or, with --plans, of its local plans).
+    Graph(commands::graph::Args),
+    /// Convert a MissionControl / MutRoSe flat iHTN JSON file into a mission folder.
+    Import(commands::import::Args),
+    /// Work with WebAssembly plugins.
+    Plugin(commands::plugin::Args),
+    /// Run the hospital simulation and draw it.
+    Sim(commands::sim::Args),
+    /// Run a benchmark suite and print its figures.
+    Bench(commands::bench::Args),
+}
+
+fn main() -> std::process::ExitCode {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn")),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Check(args) => commands::check::run(args),
+        Command::Plan(args) => commands::plan::run(args),
+        Command::Graph(args) => commands::graph::run(args),
+        Command::Import(args) => commands::import::run(args),
+        Command::Plugin(args) => commands::plugin::run(args),
+        Command::Sim(args) => commands::sim::run(args),
+        Command::Bench(args) => commands::bench::run(args),
+    };
+    match result {
+        Ok(code) => code,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
