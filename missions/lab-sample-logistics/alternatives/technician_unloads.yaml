@@ -1,0 +1,38 @@
+# A laboratory technician is at the reception desk: the transporter
+# authenticates the technician, who takes the sample from the drawer.
+# The default when no trigger holds (the technician is then called).
+name: technician_unloads
+refines: unload_sample
+priority: 10
+default: true
+trigger:
+  plugin: trigger-technician-present
+  params: { place: laboratory }
+  skills: [perceive_humans, query_lab_status]
+
+roles:
+  transporter:
+    managed: true
+  technician:
+    managed: false
+    description: authorized laboratory personnel
+
+root:
+  task: unload_by_technician
+  method: m_technician
+  order: sequential
+  subtasks:
+    - task: authenticate_technician
+      role: transporter
+      skill: authenticate_person
+      params: { role: technician }
+    - task: open_drawer_for_technician
+      role: transporter
+      skill: operate_drawer
+      params: { object: locked_drawer }
+    - task: technician_takes_sample
+      role: technician
+    - task: close_drawer_after_technician
+      role: transporter
+      skill: operate_drawer
+      params: { object: locked_drawer }

@@ -1,0 +1,37 @@
+# The person needs help and the entrance manager lets the robot leave its
+# post: the robot asks, the manager approves, and the robot guides the person
+# to the ward, reporting the position on the way.
+name: accompany_person
+refines: assist_person
+priority: 20
+trigger:
+  plugin: trigger-needs-help-post-free
+  params: { object: visitor, place: entrance }
+  skills: [perceive_humans, query_admin_db]
+
+roles:
+  reception_robot:
+    managed: true
+  entrance_manager:
+    managed: false
+    description: the professional managing the entrance, who decides whether the robot may leave
+
+root:
+  task: accompany_to_destination
+  method: m_accompany
+  order: sequential
+  subtasks:
+    - task: request_leave
+      role: reception_robot
+      skill: send_notification
+      params: { role: entrance_manager }
+    - task: manager_approves
+      role: entrance_manager
+    - task: guide_to_ward
+      role: reception_robot
+      skill: navigate
+      params: { place: cardiology_ward }
+    - task: report_arrival
+      role: reception_robot
+      skill: send_notification
+      params: { role: healthcare_operator }

@@ -1,0 +1,69 @@
+# RoboMAX exemplar "Welcoming people to the hospital" (Askarpour et al.,
+# SEAMS 2021; Filippone et al., SEAMS 2024, Section 5.2 and Table 2: mission
+# uncertainty yes, runtime selection needed).
+#
+# A reception robot at the entrance identifies a visitor or patient, looks up
+# in the hospital's administrative database where they should go, tells
+# them, and helps them get there; the healthcare operator waiting for the
+# person is told where they are.
+#
+# Mission uncertainty modelled: "the mission changes when the robot has to
+# accompany the person". How the person is helped depends on their
+# assistance level, on whether the entrance manager lets the robot leave its
+# post, and on whether another escort is available: `assist_person` is an
+# adaptable task. The alternative `escort_robot_accompanies` brings a role
+# the main mission does not have.
+#
+# Plugin names (trigger-*, skill-*) in this folder are declarations for
+# future plugins; only the food-delivery plugins are built today.
+name: welcoming-visitors
+description: Welcome a person at the hospital entrance and help them reach their destination.
+
+limits:
+  time_bound_s: 1800
+  min_battery_pct: 30     # the reception robot must stay on duty afterwards
+
+roles:
+  reception_robot:
+    managed: true
+    description: robot posted at the entrance, connected to the administrative database
+  healthcare_operator:
+    managed: false
+    description: the operator in the ward who waits for the person
+
+root:
+  task: welcome_person
+  method: m_welcome
+  order: sequential
+  subtasks:
+    - task: go_to_post
+      role: reception_robot
+      skill: navigate
+      params: { place: entrance }
+    - task: identify_person
+      role: reception_robot
+      skill: recognize_face
+      params: { object: visitor }
+    - task: find_destination
+      role: reception_robot
+      skill: query_admin_db
+      params: { object: visitor }
+    - task: tell_destination
+      role: reception_robot
+      skill: speak
+      params: { message: destination_directions }
+    # Adaptable: how the person is helped to the destination (RoboMAX
+    # "mission specification" uncertainty, Section 5.2 of the paper).
+    - task: assist_person
+      role: reception_robot
+      adaptable: true
+    - task: arrival
+      method: m_arrival
+      order: unordered
+      subtasks:
+        - task: operator_receives_person
+          role: healthcare_operator
+        - task: back_to_post
+          role: reception_robot
+          skill: navigate
+          params: { place: entrance }
