@@ -1,0 +1,47 @@
+//! `fault-capability`: `evaluate` tries to read the file system, to open a
+//! network connection and to read environment variables and arguments.
+//!
+//! It returns `ok(true)` if any of them worked (the sandbox leaked) and
+//! otherwise `err(report)` listing what each attempt saw.
+
+wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
+
+struct Plugin;
+
+impl Guest for Plugin {
+    fn evaluate(_params: Vec<adaptask::mission::types::Param>) -> Result<bool, String> {
+        let mut leaked = false;
+        let fs = match std::fs::read_dir("/") {
+            Ok(entries) => {
+                leaked = true;
+                format!("read / ({} entries)", entries.count())
+            }
+            Err(e) => format!("denied ({e})"),
+        };
+        let file = match std::fs::read("/etc/passwd") {
+            Ok(bytes) => {
+                leaked = true;
+                format!("read /etc/passwd ({} bytes)", bytes.len())
+            }
+            Err(e) => format!("denied ({e})"),
+        };
+        let net = match std::net::TcpStream::connect("127.0.0.1:80") {
+            Ok(_) => {
+                leaked = true;
+                "connected to 127.0.0.1:80".to_string()
+            }
+            Err(e) => format!("denied ({e})"),
+        };
+        let vars = std::env::vars().count();
+        let args = std::env::args().count();
+        leaked |= vars > 0 || args > 0;
+        let report = format!("fs: {fs}; file: {file}; net: {net}; env: {vars} vars; args: {args}");
+        if leaked {
+            Ok(true)
+        } else {
+            Err(format!("sandbox held: {report}"))
+        }
+    }
+}
+
+export!(Plugin);
