@@ -3,8 +3,22 @@
 //!
 //! # Layout
 //!
+//! - [`model`] — the validated mission folder: tasks, roles, alternatives, robots, skills.
+//! - [`load`] — reading a mission folder (`load`), located parsing of each file.
+//! - `raw` — the serde input layer mirroring the YAML files (private).
+//! - `validate` — cross-file checks: names, uniqueness, defaults, reachability (private).
+//! - [`error`] — located errors (`file:line:col`, what to do).
 //! - [`map`] — the environment descriptor (places, routes, walls, rooms).
 //!
 //! This crate depends on no runtime crate (no wasmtime, tokio, iceoryx2, rapier).
 
+pub mod error;
+pub mod load;
 pub mod map;
+pub mod model;
+mod raw;
+mod validate;
+
+pub use error::{ErrorKind, LoadError, LoadErrors};
+pub use load::{load, load_alternative, parse_alternative};
+pub use model::MissionFolder;

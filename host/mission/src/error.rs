@@ -1,0 +1,151 @@
+//! Located mission-folder errors: each names `file:line:col` and says what to do.
+
+use std::fmt;
+
+use crate::model::Loc;
+
+/// One problem found in a mission folder, with where it is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadError {
+    /// Where the problem is.
+    pub loc: Loc,
+    /// What the problem is.
+    pub kind: ErrorKind,
+}
+
+impl fmt::Display for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.loc, self.kind)
+    }
+}
+
+impl std::error::Error for LoadError {}
+
+/// Every problem found in a mission folder (never empty), in file order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadErrors(pub Vec<LoadError>);
+
+impl fmt::Display for LoadErrors {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, error) in self.0.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            write!(f, "{error}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for LoadErrors {}
+
+/// The kinds of mission-folder problems.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ErrorKind {
+    /// A file could not be read.
+    #[error("cannot read the file ({reason}); every mission folder needs mission.yaml, robots.yaml, skills.yaml and map.yaml")]
+    Read {
+        /// The operating system's reason.
+        reason: String,
+    },
+    /// The YAML itself is malformed.
+    #[error("YAML syntax error: {message}; fix the YAML here")]
+    Syntax {
+        /// The parser's message.
+        message: String,
+    },
+    /// A mapping holds a field the format does not know.
+    #[error("unknown field `{field}`; expected one of: {expected}; remove or rename it")]
+    UnknownField {
+        /// The field found.
+        field: String,
+        /// The fields allowed here, comma-separated.
+        expected: String,
+    },
+    /// A value has the wrong type or shape, or a required field is missing.
+    #[error("{message}")]
+    Shape {
+        /// What is wrong and what is expected.
+        message: String,
+    },
+    /// A task or alternative names a role that is not declared.
+    #[error("unknown role `{role}`; declare it under `roles:` (known roles: {known})")]
+    UnknownRole {
+        /// The role named.
+        role: String,
+        /// The declared roles, comma-separated.
+        known: String,
+    },
+    /// A task or trigger names a skill missing from skills.yaml.
+    #[error("unknown skill `{skill}`; describe it in skills.yaml or use one of: {known}")]
+    UnknownSkill {
+        /// The skill named.
+        skill: String,
+        /// The described skills, comma-separated.
+        known: String,
+    },
+    /// A task, robot or route names a place missing from map.yaml.
+    #[error("unknown place `{place}`; add it under `places:` in map.yaml or use one of: {known}")]
+    UnknownPlace {
+        /// The place named.
+        place: String,
+        /// The known places, comma-separated.
+        known: String,
+    },
+    /// Two tasks of one tree share a name.
+    #[error("duplicate task name `{name}` (first declared at {first}); task names must be unique within a tree, rename one")]
+    DuplicateTask {
+        /// The name.
+        name: String,
+        /// Where it was first declared.
+        first: Loc,
+    },
+    /// A method has no subtasks.
+    #[error("method `{method}` of task `{task}` has no subtasks; give it at least one or make `{task}` a concrete task")]
+    EmptyMethod {
+        /// The method.
+        method: String,
+        /// The abstract task.
+        task: String,
+    },
+    /// An adaptable task lacks `role`.
+    #[error("adaptable task `{task}` has no role; add `role: <managed role>` (the robot of that role evaluates the triggers)")]
+    AdaptableWithoutRole {
+        /// The task.
+        task: String,
+    },
+    /// An alternative refines something that is not an adaptable task of the mission.
+    #[error("alternative `{alternative}` refines `{task}`, which is not an adaptable task of the mission (adaptable tasks: {known}); fix `refines:`")]
+    UnknownAdaptable {
+        /// The alternative.
+        alternative: String,
+        /// The task named by `refines`.
+        task: String,
+        /// The mission's adaptable tasks, comma-separated.
+        known: String,
+    },
+    /// Two alternatives of one adaptable task are both `default: true`.
+    #[error("alternatives `{first}` and `{second}` are both the default of `{task}`; keep `default: true` on one of them")]
+    TwoDefaults {
+        /// The adaptable task.
+        task: String,
+        /// The alternative that claimed the default first (by name).
+        first: String,
+        /// This alternative.
+        second: String,
+    },
+    /// A place cannot be reached through the route graph.
+    #[error("place `{place}` cannot be reached from {from}: no route connects them; add routes in map.yaml")]
+    Unreachable {
+        /// The destination.
+        place: String,
+        /// Where the role would come from, in words.
+        from: String,
+    },
+    /// Any other inconsistency, described with what to do.
+    #[error("{message}")]
+    Invalid {
+        /// What is wrong and what to do.
+        message: String,
+    },
+}
