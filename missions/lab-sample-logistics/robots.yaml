@@ -18,7 +18,7 @@ robots:
     state: busy              # on another delivery: not a candidate
   - id: lab_arm1
     model: fixed-arm
-    max_speed: 0.0           # bolted next to the analysis machines
+    max_speed: 0.1           # bolted next to the analyzers: no navigate skill, never used
     skills: [pick_sample, scan_barcode, load_analyzer]
     battery: 100             # mains powered
     pose: { place: arm_station }

@@ -12,7 +12,7 @@ robots:
     state: ready
   - id: pharmacy_arm
     model: fixed-arm
-    max_speed: 0.0           # bolted to the storage-room bench
+    max_speed: 0.1           # bolted to the bench: no navigate skill, so never used
     skills: [pick_medicine, place_in_drawer]
     battery: 100             # mains powered
     pose: { place: pharmacy }

@@ -9,10 +9,14 @@
 //! - `validate` — cross-file checks: names, uniqueness, defaults, reachability (private).
 //! - [`error`] — located errors (`file:line:col`, what to do).
 //! - [`map`] — the environment descriptor (places, routes, walls, rooms).
+//! - [`dot`] — Graphviz drawings of the iHTN and of local plans.
+//! - [`import`] — converting MissionControl / MutRoSe flat iHTN JSON into a mission folder.
 //!
 //! This crate depends on no runtime crate (no wasmtime, tokio, iceoryx2, rapier).
 
+pub mod dot;
 pub mod error;
+pub mod import;
 pub mod load;
 pub mod map;
 pub mod model;

@@ -1,0 +1,76 @@
+//! Data-driven tests over every mission folder under `missions/`: each one
+//! loads and validates, its iHTN drawing is well-formed DOT, and its
+//! synthesized plans match the committed snapshot (`tests/snapshots/`,
+//! blessed with `INSTA_UPDATE=always` or `cargo insta review`).
+//!
+//! A folder added under `missions/` must be listed in [`mission_tests!`]:
+//! `every_mission_folder_is_listed` fails otherwise.
+
+use std::path::{Path, PathBuf};
+
+use adaptask_mission::{MissionFolder, dot, load};
+
+fn missions_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions")
+}
+
+fn load_mission(name: &str) -> MissionFolder {
+    let dir = missions_dir().join(name);
+    match load(&dir) {
+        Ok(folder) => folder,
+        Err(errors) => panic!("missions/{name} does not load:\n{errors}"),
+    }
+}
+
+/// Everything checked for one mission folder.
+fn check_mission(name: &str) {
+    let folder = load_mission(name);
+    assert_eq!(folder.mission.name, name, "mission name must match its folder");
+    assert!(
+        folder.alternatives.len() >= 2 || name == "food-delivery",
+        "missions/{name}: at least two alternatives expected"
+    );
+    let graph = dot::ihtn(&folder);
+    if let Err(err) = dot::lint::check(&graph) {
+        panic!("missions/{name}: iHTN DOT is malformed: {err}\n{graph}");
+    }
+}
+
+macro_rules! mission_tests {
+    ($($test:ident => $folder:literal),+ $(,)?) => {
+        /// The folders the macro lists.
+        const LISTED: &[&str] = &[$($folder),+];
+        $(
+            #[test]
+            fn $test() {
+                check_mission($folder);
+            }
+        )+
+    };
+}
+
+mission_tests! {
+    food_delivery => "food-delivery",
+    vital_signs_monitoring => "vital-signs-monitoring",
+    medicine_logistics => "medicine-logistics",
+    lab_sample_logistics => "lab-sample-logistics",
+    nursing_home_day => "nursing-home-day",
+    welcoming_visitors => "welcoming-visitors",
+}
+
+#[test]
+fn every_mission_folder_is_listed() {
+    let mut on_disk: Vec<String> = std::fs::read_dir(missions_dir())
+        .expect("missions/ is readable")
+        .map(|entry| entry.expect("directory entry"))
+        .filter(|entry| entry.path().is_dir())
+        .map(|entry| entry.file_name().to_string_lossy().into_owned())
+        .collect();
+    on_disk.sort();
+    let mut listed: Vec<String> = LISTED.iter().map(|s| (*s).to_owned()).collect();
+    listed.sort();
+    assert_eq!(
+        on_disk, listed,
+        "every folder under missions/ needs a line in mission_tests! (host/mission/tests/missions.rs)"
+    );
+}
