@@ -32,6 +32,8 @@
 pub mod raw;
 
 mod emit;
+#[cfg(test)]
+mod tests;
 mod tree;
 
 use std::collections::BTreeSet;
@@ -174,7 +176,7 @@ fn key_line(text: &str, id: &str) -> usize {
 }
 
 #[cfg(test)]
-mod tests {
+mod unit_tests {
     use super::*;
 
     #[test]
