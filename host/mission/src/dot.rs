@@ -38,7 +38,13 @@ pub fn ihtn(folder: &MissionFolder) -> String {
         quote(&format!("mission {}", folder.mission.name))
     );
     let roles = &folder.mission.roles;
-    tree(&mut out, "main", &folder.mission.root, &|r| role_managed(roles, None, r), "  ");
+    tree(
+        &mut out,
+        "main",
+        &folder.mission.root,
+        &|r| role_managed(roles, None, r),
+        "  ",
+    );
     for alt in &folder.alternatives {
         alternative(&mut out, folder, alt);
     }
@@ -57,7 +63,13 @@ fn alternative(out: &mut String, folder: &MissionFolder, alt: &Alternative) {
     label.push(')');
     let _ = writeln!(out, "    label={}; style=dashed;", quote(&label));
     let roles = &folder.mission.roles;
-    tree(out, &prefix, &alt.root, &|r| role_managed(roles, Some(&alt.roles), r), "    ");
+    tree(
+        out,
+        &prefix,
+        &alt.root,
+        &|r| role_managed(roles, Some(&alt.roles), r),
+        "    ",
+    );
     out.push_str("  }\n");
     let adaptable = task_id("main", &alt.refines);
     let _ = writeln!(
@@ -91,7 +103,12 @@ fn tree(out: &mut String, prefix: &str, task: &Task, managed: &dyn Fn(&str) -> b
             order,
             subtasks,
         } => {
-            let _ = writeln!(out, "{indent}{} [shape=ellipse, label={}];", quote(&id), quote(&task.name));
+            let _ = writeln!(
+                out,
+                "{indent}{} [shape=ellipse, label={}];",
+                quote(&id),
+                quote(&task.name)
+            );
             let method_id = format!("{id}#method");
             let shape = match order {
                 Order::Sequential => "diamond",
@@ -118,7 +135,8 @@ fn tree(out: &mut String, prefix: &str, task: &Task, managed: &dyn Fn(&str) -> b
                         );
                     }
                     Order::Unordered => {
-                        let _ = writeln!(out, "{indent}{} -> {};", quote(&method_id), quote(&sub_id));
+                        let _ =
+                            writeln!(out, "{indent}{} -> {};", quote(&method_id), quote(&sub_id));
                     }
                 }
             }
@@ -133,7 +151,12 @@ fn tree(out: &mut String, prefix: &str, task: &Task, managed: &dyn Fn(&str) -> b
             } else {
                 ", style=filled, fillcolor=lightgrey".to_owned()
             };
-            let _ = writeln!(out, "{indent}{} [shape=ellipse{style}, label={}];", quote(&id), quote(&label));
+            let _ = writeln!(
+                out,
+                "{indent}{} [shape=ellipse{style}, label={}];",
+                quote(&id),
+                quote(&label)
+            );
         }
         TaskKind::Adaptable { role } => {
             let label = format!("{}\n{role} (adaptable)", task.name);

@@ -43,7 +43,9 @@ impl std::error::Error for LoadErrors {}
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ErrorKind {
     /// A file could not be read.
-    #[error("cannot read the file ({reason}); every mission folder needs mission.yaml, robots.yaml, skills.yaml and map.yaml")]
+    #[error(
+        "cannot read the file ({reason}); every mission folder needs mission.yaml, robots.yaml, skills.yaml and map.yaml"
+    )]
     Read {
         /// The operating system's reason.
         reason: String,
@@ -93,7 +95,9 @@ pub enum ErrorKind {
         known: String,
     },
     /// Two tasks of one tree share a name.
-    #[error("duplicate task name `{name}` (first declared at {first}); task names must be unique within a tree, rename one")]
+    #[error(
+        "duplicate task name `{name}` (first declared at {first}); task names must be unique within a tree, rename one"
+    )]
     DuplicateTask {
         /// The name.
         name: String,
@@ -101,7 +105,9 @@ pub enum ErrorKind {
         first: Loc,
     },
     /// A method has no subtasks.
-    #[error("method `{method}` of task `{task}` has no subtasks; give it at least one or make `{task}` a concrete task")]
+    #[error(
+        "method `{method}` of task `{task}` has no subtasks; give it at least one or make `{task}` a concrete task"
+    )]
     EmptyMethod {
         /// The method.
         method: String,
@@ -109,13 +115,17 @@ pub enum ErrorKind {
         task: String,
     },
     /// An adaptable task lacks `role`.
-    #[error("adaptable task `{task}` has no role; add `role: <managed role>` (the robot of that role evaluates the triggers)")]
+    #[error(
+        "adaptable task `{task}` has no role; add `role: <managed role>` (the robot of that role evaluates the triggers)"
+    )]
     AdaptableWithoutRole {
         /// The task.
         task: String,
     },
     /// An alternative refines something that is not an adaptable task of the mission.
-    #[error("alternative `{alternative}` refines `{task}`, which is not an adaptable task of the mission (adaptable tasks: {known}); fix `refines:`")]
+    #[error(
+        "alternative `{alternative}` refines `{task}`, which is not an adaptable task of the mission (adaptable tasks: {known}); fix `refines:`"
+    )]
     UnknownAdaptable {
         /// The alternative.
         alternative: String,
@@ -125,7 +135,9 @@ pub enum ErrorKind {
         known: String,
     },
     /// Two alternatives of one adaptable task are both `default: true`.
-    #[error("alternatives `{first}` and `{second}` are both the default of `{task}`; keep `default: true` on one of them")]
+    #[error(
+        "alternatives `{first}` and `{second}` are both the default of `{task}`; keep `default: true` on one of them"
+    )]
     TwoDefaults {
         /// The adaptable task.
         task: String,
@@ -135,7 +147,9 @@ pub enum ErrorKind {
         second: String,
     },
     /// A place cannot be reached through the route graph.
-    #[error("place `{place}` cannot be reached from {from}: no route connects them; add routes in map.yaml")]
+    #[error(
+        "place `{place}` cannot be reached from {from}: no route connects them; add routes in map.yaml"
+    )]
     Unreachable {
         /// The destination.
         place: String,

@@ -76,9 +76,8 @@ impl ImportOptions {
 /// `Delivery1`) is taken for a human.
 pub fn is_robot_agent(agent: &str) -> bool {
     let lower = agent.to_ascii_lowercase();
-    let numbered_r = lower.len() > 1
-        && lower.starts_with('r')
-        && lower[1..].chars().all(|c| c.is_ascii_digit());
+    let numbered_r =
+        lower.len() > 1 && lower.starts_with('r') && lower[1..].chars().all(|c| c.is_ascii_digit());
     numbered_r
         || ["robot", "bot", "arm", "drone", "uav", "agv"]
             .iter()
@@ -201,8 +200,12 @@ mod unit_tests {
 
     #[test]
     fn syntax_error_names_file_line_and_column() {
-        let err = import("{\n  \"0\": {\"name\": \"ROOT\",,}\n}", "bad.json", &ImportOptions::named("m"))
-            .expect_err("syntax error");
+        let err = import(
+            "{\n  \"0\": {\"name\": \"ROOT\",,}\n}",
+            "bad.json",
+            &ImportOptions::named("m"),
+        )
+        .expect_err("syntax error");
         let text = err.to_string();
         assert!(text.starts_with("bad.json:2:"), "{text}");
         assert!(!text.contains(" at line "), "{text}");

@@ -8,21 +8,37 @@
 //! - `raw` — the serde input layer mirroring the YAML files (private).
 //! - `validate` — cross-file checks: names, uniqueness, defaults, reachability (private).
 //! - [`error`] — located errors (`file:line:col`, what to do).
+//! - [`coalition`] — coalition formation (one robot per managed role, at most one role per robot).
+//! - [`estimate`] — cost estimates of a robot playing a role (time, battery).
+//! - `routes` — shortest route lengths, one cached Dijkstra per source place (private).
+//! - [`synthesis`] — local-plan synthesis: projection, send/wait, joins, adaptation waits.
+//! - [`plan`] — the local plans (`Plans`, `Step`): the serializable synthesis result.
+//! - [`check`] — plan checks: wait/send matching, acyclic synchronisation.
 //! - [`map`] — the environment descriptor (places, routes, walls, rooms).
 //! - [`dot`] — Graphviz drawings of the iHTN and of local plans.
 //! - [`import`] — converting MissionControl / MutRoSe flat iHTN JSON into a mission folder.
 //!
 //! This crate depends on no runtime crate (no wasmtime, tokio, iceoryx2, rapier).
 
+pub mod check;
+pub mod coalition;
 pub mod dot;
 pub mod error;
+pub mod estimate;
 pub mod import;
 pub mod load;
 pub mod map;
 pub mod model;
+pub mod plan;
 mod raw;
+mod routes;
+pub mod synthesis;
 mod validate;
 
+pub use check::{PlanCheckError, check_plans};
+pub use coalition::{Coalition, CoalitionError, form};
 pub use error::{ErrorKind, LoadError, LoadErrors};
 pub use load::{load, load_alternative, parse_alternative};
 pub use model::MissionFolder;
+pub use plan::{Plans, RobotPlans, Step, StepKind};
+pub use synthesis::synthesize;

@@ -123,7 +123,10 @@ pub fn load(dir: impl AsRef<Path>) -> Result<MissionFolder, LoadErrors> {
 /// Parses one alternative file and validates it against an already loaded
 /// folder (as if it were part of it), for deploying it into a running mission.
 /// Other alternatives of the folder with the same name are ignored (an update).
-pub fn load_alternative(path: impl AsRef<Path>, folder: &MissionFolder) -> Result<Alternative, LoadErrors> {
+pub fn load_alternative(
+    path: impl AsRef<Path>,
+    folder: &MissionFolder,
+) -> Result<Alternative, LoadErrors> {
     let mut errors = Errors { list: Vec::new() };
     let Some(alt) = load_alternative_file(path.as_ref(), &mut errors) else {
         return Err(finish(errors.list));
@@ -138,7 +141,11 @@ pub fn load_alternative(path: impl AsRef<Path>, folder: &MissionFolder) -> Resul
 
 /// Parses an alternative from YAML text (named `name` in locations) and
 /// validates it against `folder`.
-pub fn parse_alternative(name: &str, text: &str, folder: &MissionFolder) -> Result<Alternative, LoadErrors> {
+pub fn parse_alternative(
+    name: &str,
+    text: &str,
+    folder: &MissionFolder,
+) -> Result<Alternative, LoadErrors> {
     let mut errors = Errors { list: Vec::new() };
     let file = SourceFile {
         name: Arc::from(name),
@@ -162,7 +169,8 @@ fn finish(mut list: Vec<LoadError>) -> LoadErrors {
 }
 
 fn load_alternative_file(path: &Path, errors: &mut Errors) -> Option<Alternative> {
-    parse_file::<RawAlternative>(path, errors).map(|(raw, file)| convert_alternative(raw, &file, errors))
+    parse_file::<RawAlternative>(path, errors)
+        .map(|(raw, file)| convert_alternative(raw, &file, errors))
 }
 
 fn alternative_files(dir: &Path, errors: &mut Errors) -> Vec<PathBuf> {
@@ -208,7 +216,11 @@ fn parse_file<T: DeserializeOwned>(path: &Path, errors: &mut Errors) -> Option<(
     parse_text(&file, &text, errors).map(|raw| (raw, file))
 }
 
-fn parse_text<T: DeserializeOwned>(file: &SourceFile, text: &str, errors: &mut Errors) -> Option<T> {
+fn parse_text<T: DeserializeOwned>(
+    file: &SourceFile,
+    text: &str,
+    errors: &mut Errors,
+) -> Option<T> {
     let options = LoaderOptions::default().error_on_duplicate_keys(true);
     match marked_yaml::from_yaml_with_options::<T>(0, text, options) {
         Ok(raw) => Some(raw),
@@ -220,10 +232,12 @@ fn parse_text<T: DeserializeOwned>(file: &SourceFile, text: &str, errors: &mut E
         Err(marked_yaml::FromYamlError::FromNode(err)) => {
             let loc = file.marker(err.start_mark().as_ref());
             let kind = match &*err {
-                marked_yaml::Error::UnknownFieldError(field, expected, _) => ErrorKind::UnknownField {
-                    field: field.clone(),
-                    expected: expected.join(", "),
-                },
+                marked_yaml::Error::UnknownFieldError(field, expected, _) => {
+                    ErrorKind::UnknownField {
+                        field: field.clone(),
+                        expected: expected.join(", "),
+                    }
+                }
                 other => ErrorKind::Shape {
                     message: format!("{other}; see docs/mission-format.md for this file's format"),
                 },
@@ -253,10 +267,7 @@ fn syntax_error(file: &SourceFile, err: &marked_yaml::LoadError) -> (Loc, ErrorK
             .to_string(),
         None => text,
     };
-    (
-        file.marker(marker.as_ref()),
-        ErrorKind::Syntax { message },
-    )
+    (file.marker(marker.as_ref()), ErrorKind::Syntax { message })
 }
 
 fn convert_map(raw: RawMap, file: &SourceFile, errors: &mut Errors) -> Map {
@@ -332,7 +343,11 @@ fn convert_map(raw: RawMap, file: &SourceFile, errors: &mut Errors) -> Map {
     }
 }
 
-fn convert_skills(raw: RawSkills, file: &SourceFile, errors: &mut Errors) -> BTreeMap<String, Skill> {
+fn convert_skills(
+    raw: RawSkills,
+    file: &SourceFile,
+    errors: &mut Errors,
+) -> BTreeMap<String, Skill> {
     let mut skills = BTreeMap::new();
     for (name, skill) in raw.skills {
         let cost = match skill.cost {
@@ -342,7 +357,10 @@ fn convert_skills(raw: RawSkills, file: &SourceFile, errors: &mut Errors) -> BTr
                     errors.push(
                         file.at(&s),
                         ErrorKind::Invalid {
-                            message: format!("`constant_s` of skill `{}` must be a duration ≥ 0 seconds", name.0.as_str()),
+                            message: format!(
+                                "`constant_s` of skill `{}` must be a duration ≥ 0 seconds",
+                                name.0.as_str()
+                            ),
                         },
                     );
                 }
@@ -373,13 +391,17 @@ fn convert_skills(raw: RawSkills, file: &SourceFile, errors: &mut Errors) -> BTr
 }
 
 fn convert_robots(raw: Vec<RawRobot>, file: &SourceFile, errors: &mut Errors) -> Vec<Robot> {
-    raw.into_iter().map(|r| convert_robot(r, file, errors)).collect()
+    raw.into_iter()
+        .map(|r| convert_robot(r, file, errors))
+        .collect()
 }
 
 fn convert_robot(raw: RawRobot, file: &SourceFile, errors: &mut Errors) -> Robot {
     let loc = file.at(&raw.id);
     let mut field_locs = FieldLocs::default();
-    field_locs.0.insert("max_speed".into(), file.at(&raw.max_speed));
+    field_locs
+        .0
+        .insert("max_speed".into(), file.at(&raw.max_speed));
     field_locs.0.insert("battery".into(), file.at(&raw.battery));
     field_locs.0.insert("state".into(), file.at(&raw.state));
     for (i, skill) in raw.skills.iter().enumerate() {
@@ -413,7 +435,9 @@ fn convert_robot(raw: RawRobot, file: &SourceFile, errors: &mut Errors) -> Robot
             errors.push(
                 file.at(&raw.state),
                 ErrorKind::Invalid {
-                    message: format!("unknown robot state `{other}`; use one of: ready, busy, charging, offline"),
+                    message: format!(
+                        "unknown robot state `{other}`; use one of: ready, busy, charging, offline"
+                    ),
                 },
             );
             RobotState::Offline
@@ -528,14 +552,20 @@ fn convert_mission(raw: RawMission, file: &SourceFile, errors: &mut Errors) -> M
 fn convert_alternative(raw: RawAlternative, file: &SourceFile, errors: &mut Errors) -> Alternative {
     let mut field_locs = FieldLocs::default();
     field_locs.0.insert("refines".into(), file.at(&raw.refines));
-    field_locs.0.insert("priority".into(), file.at(&raw.priority));
+    field_locs
+        .0
+        .insert("priority".into(), file.at(&raw.priority));
     if let Some(d) = &raw.default {
         field_locs.0.insert("default".into(), file.at(d));
     }
-    field_locs.0.insert("trigger.plugin".into(), file.at(&raw.trigger.plugin));
+    field_locs
+        .0
+        .insert("trigger.plugin".into(), file.at(&raw.trigger.plugin));
     let skills = raw.trigger.skills.unwrap_or_default();
     for (i, s) in skills.iter().enumerate() {
-        field_locs.0.insert(format!("trigger.skills.{i}"), file.at(s));
+        field_locs
+            .0
+            .insert(format!("trigger.skills.{i}"), file.at(s));
     }
     Alternative {
         name: raw.name.to_string(),
@@ -554,17 +584,30 @@ fn convert_alternative(raw: RawAlternative, file: &SourceFile, errors: &mut Erro
     }
 }
 
-fn convert_params(raw: Option<Params>, file: &SourceFile, field_locs: &mut FieldLocs) -> BTreeMap<String, String> {
+fn convert_params(
+    raw: Option<Params>,
+    file: &SourceFile,
+    field_locs: &mut FieldLocs,
+) -> BTreeMap<String, String> {
     raw.unwrap_or_default()
         .into_iter()
         .map(|(k, v)| {
-            field_locs.0.insert(format!("params.{}", k.0.as_str()), file.at(&v));
+            field_locs
+                .0
+                .insert(format!("params.{}", k.0.as_str()), file.at(&v));
             (k.0.to_string(), v.to_string())
         })
         .collect()
 }
 
-fn forbid(errors: &mut Errors, file: &SourceFile, task: &S, kind: &str, field: &str, present: Option<&Span>) {
+fn forbid(
+    errors: &mut Errors,
+    file: &SourceFile,
+    task: &S,
+    kind: &str,
+    field: &str,
+    present: Option<&Span>,
+) {
     if let Some(span) = present {
         errors.push(
             file.span(span),
@@ -581,7 +624,12 @@ fn forbid(errors: &mut Errors, file: &SourceFile, task: &S, kind: &str, field: &
 fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
     let loc = file.at(&raw.task);
     let mut field_locs = FieldLocs::default();
-    for (field, value) in [("role", &raw.role), ("skill", &raw.skill), ("method", &raw.method), ("order", &raw.order)] {
+    for (field, value) in [
+        ("role", &raw.role),
+        ("skill", &raw.skill),
+        ("method", &raw.method),
+        ("order", &raw.order),
+    ] {
         if let Some(v) = value {
             field_locs.0.insert(field.into(), file.at(v));
         }
@@ -589,17 +637,51 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
     let is_abstract = raw.method.is_some() || raw.order.is_some() || raw.subtasks.is_some();
     let is_adaptable = raw.adaptable.as_ref().is_some_and(|a| **a);
     let kind = if is_abstract {
-        forbid(errors, file, &raw.task, "abstract", "role", raw.role.as_ref().map(|r| r.span()));
-        forbid(errors, file, &raw.task, "abstract", "skill", raw.skill.as_ref().map(|r| r.span()));
-        forbid(errors, file, &raw.task, "abstract", "params", raw.params.as_ref().and_then(|p| p.keys().next()).map(|k| k.0.span()));
-        forbid(errors, file, &raw.task, "abstract", "adaptable", raw.adaptable.as_ref().map(|r| r.span()));
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "abstract",
+            "role",
+            raw.role.as_ref().map(|r| r.span()),
+        );
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "abstract",
+            "skill",
+            raw.skill.as_ref().map(|r| r.span()),
+        );
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "abstract",
+            "params",
+            raw.params
+                .as_ref()
+                .and_then(|p| p.keys().next())
+                .map(|k| k.0.span()),
+        );
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "abstract",
+            "adaptable",
+            raw.adaptable.as_ref().map(|r| r.span()),
+        );
         let method = match &raw.method {
             Some(m) => m.to_string(),
             None => {
                 errors.push(
                     loc.clone(),
                     ErrorKind::Shape {
-                        message: format!("abstract task `{}` needs `method: <name>`", raw.task.as_str()),
+                        message: format!(
+                            "abstract task `{}` needs `method: <name>`",
+                            raw.task.as_str()
+                        ),
                     },
                 );
                 String::new()
@@ -612,7 +694,9 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
                 errors.push(
                     field_locs.get("order", &loc),
                     ErrorKind::Invalid {
-                        message: format!("unknown order `{other}`; use `sequential` or `unordered`"),
+                        message: format!(
+                            "unknown order `{other}`; use `sequential` or `unordered`"
+                        ),
                     },
                 );
                 Order::Sequential
@@ -651,8 +735,25 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
             subtasks,
         }
     } else if is_adaptable {
-        forbid(errors, file, &raw.task, "adaptable", "skill", raw.skill.as_ref().map(|r| r.span()));
-        forbid(errors, file, &raw.task, "adaptable", "params", raw.params.as_ref().and_then(|p| p.keys().next()).map(|k| k.0.span()));
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "adaptable",
+            "skill",
+            raw.skill.as_ref().map(|r| r.span()),
+        );
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "adaptable",
+            "params",
+            raw.params
+                .as_ref()
+                .and_then(|p| p.keys().next())
+                .map(|k| k.0.span()),
+        );
         match &raw.role {
             Some(role) => TaskKind::Adaptable {
                 role: role.to_string(),

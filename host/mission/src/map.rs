@@ -179,7 +179,12 @@ mod tests {
 
     fn map() -> Map {
         let mut m = Map::default();
-        for (n, x, y) in [("h", 0.0, 0.0), ("a", 3.0, 0.0), ("b", 3.0, 4.0), ("c", 9.0, 9.0)] {
+        for (n, x, y) in [
+            ("h", 0.0, 0.0),
+            ("a", 3.0, 0.0),
+            ("b", 3.0, 4.0),
+            ("c", 9.0, 9.0),
+        ] {
             m.places.insert(n.into(), Place { x, y });
         }
         for (a, b) in [("h", "a"), ("a", "b"), ("h", "b")] {

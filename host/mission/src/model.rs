@@ -315,7 +315,11 @@ impl MissionFolder {
                 skill: Some(skill),
                 params,
                 ..
-            } if self.skills.get(skill).is_some_and(|s| s.cost == Cost::Navigation) => {
+            } if self
+                .skills
+                .get(skill)
+                .is_some_and(|s| s.cost == Cost::Navigation) =>
+            {
                 params.get("place").map(String::as_str)
             }
             _ => None,

@@ -14,7 +14,12 @@ pub const ENVIRONMENT: &str = "environment";
 
 /// Validates a whole folder, pushing every problem found.
 pub(crate) fn folder(folder: &MissionFolder, errors: &mut Errors) {
-    let known_roles: BTreeMap<&str, &Role> = folder.mission.roles.iter().map(|(k, v)| (k.as_str(), v)).collect();
+    let known_roles: BTreeMap<&str, &Role> = folder
+        .mission
+        .roles
+        .iter()
+        .map(|(k, v)| (k.as_str(), v))
+        .collect();
     tree(folder, &folder.mission.root, &known_roles, false, errors);
     robots(folder, errors);
     let mut names: HashMap<&str, &Loc> = HashMap::new();
@@ -86,7 +91,12 @@ fn alternative(folder: &MissionFolder, alt: &Alternative, errors: &mut Errors) {
             },
         );
     }
-    let mut known_roles: BTreeMap<&str, &Role> = folder.mission.roles.iter().map(|(k, v)| (k.as_str(), v)).collect();
+    let mut known_roles: BTreeMap<&str, &Role> = folder
+        .mission
+        .roles
+        .iter()
+        .map(|(k, v)| (k.as_str(), v))
+        .collect();
     for (name, role) in &alt.roles {
         if let Some(main) = folder.mission.roles.get(name)
             && main.managed != role.managed
@@ -128,7 +138,13 @@ pub(crate) fn adaptable_tasks(root: &Task) -> Vec<&Task> {
     out
 }
 
-fn tree(folder: &MissionFolder, root: &Task, roles: &BTreeMap<&str, &Role>, in_alternative: bool, errors: &mut Errors) {
+fn tree(
+    folder: &MissionFolder,
+    root: &Task,
+    roles: &BTreeMap<&str, &Role>,
+    in_alternative: bool,
+    errors: &mut Errors,
+) {
     let mut seen: HashMap<&str, &Loc> = HashMap::new();
     root.walk(&mut |task| {
         if let Some(first) = seen.insert(&task.name, &task.loc) {
@@ -262,7 +278,10 @@ fn robots(folder: &MissionFolder, errors: &mut Errors) {
             errors.push(
                 robot.loc.clone(),
                 ErrorKind::Invalid {
-                    message: format!("duplicate robot id `{}` (first at {first}); ids must be unique", robot.id),
+                    message: format!(
+                        "duplicate robot id `{}` (first at {first}); ids must be unique",
+                        robot.id
+                    ),
                 },
             );
         }
@@ -307,7 +326,12 @@ pub(crate) struct Components {
 
 impl Components {
     pub(crate) fn new(map: &Map) -> Self {
-        let index: HashMap<String, usize> = map.places.keys().enumerate().map(|(i, n)| (n.clone(), i)).collect();
+        let index: HashMap<String, usize> = map
+            .places
+            .keys()
+            .enumerate()
+            .map(|(i, n)| (n.clone(), i))
+            .collect();
         let mut c = Components {
             parent: (0..index.len()).collect(),
             index,
@@ -356,7 +380,9 @@ pub(crate) fn start_place<'a>(map: &'a Map, pose: &'a Pose) -> Option<&'a str> {
 
 /// For each adaptable task of the mission: where each role is when it is
 /// reached (its last navigation target before it, in depth-first order).
-pub(crate) fn role_places_at_adaptables(folder: &MissionFolder) -> HashMap<String, HashMap<String, String>> {
+pub(crate) fn role_places_at_adaptables(
+    folder: &MissionFolder,
+) -> HashMap<String, HashMap<String, String>> {
     let mut at: HashMap<String, String> = HashMap::new();
     let mut snapshots = HashMap::new();
     folder.mission.root.walk(&mut |task| {
@@ -376,7 +402,14 @@ fn reachability(folder: &MissionFolder, errors: &mut Errors) {
         .iter()
         .filter_map(|r| start_place(&folder.map, &r.pose))
         .collect();
-    check_tree_routes(folder, &folder.mission.root, &HashMap::new(), &starts, &mut components, errors);
+    check_tree_routes(
+        folder,
+        &folder.mission.root,
+        &HashMap::new(),
+        &starts,
+        &mut components,
+        errors,
+    );
     let snapshots = role_places_at_adaptables(folder);
     for alt in &folder.alternatives {
         alternative_reachability(folder, alt, &snapshots, errors);

@@ -17,14 +17,33 @@ fn food_delivery_loads() {
     assert_eq!(folder.mission.name, "food-delivery");
     assert_eq!(folder.mission.limits.time_bound_s, Some(1800.0));
     assert!(!folder.mission.roles["kitchen_assistant"].managed);
-    let names: Vec<&str> = folder.alternatives.iter().map(|a| a.name.as_str()).collect();
-    assert_eq!(names, ["assistant_places_meal", "bed_table_service", "tray_handover"]);
-    assert!(folder.alternative("tray_handover").expect("present").default);
+    let names: Vec<&str> = folder
+        .alternatives
+        .iter()
+        .map(|a| a.name.as_str())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "assistant_places_meal",
+            "bed_table_service",
+            "tray_handover"
+        ]
+    );
+    assert!(
+        folder
+            .alternative("tray_handover")
+            .expect("present")
+            .default
+    );
     assert_eq!(folder.robots.len(), 4);
     assert_eq!(folder.robots[3].state, RobotState::Charging);
     assert!(matches!(folder.robots[1].pose, Pose::Coordinates { x, .. } if (x - 6.0).abs() < 1e-9));
     assert_eq!(folder.skills["navigate"].cost, Cost::Navigation);
-    assert_eq!(folder.skills["wait_tray_loaded"].cost, Cost::ConstantS(30.0));
+    assert_eq!(
+        folder.skills["wait_tray_loaded"].cost,
+        Cost::ConstantS(30.0)
+    );
     assert_eq!(folder.map.routes.len(), 9);
     let mut adaptable = Vec::new();
     folder.mission.root.walk(&mut |t| {
@@ -32,7 +51,10 @@ fn food_delivery_loads() {
             adaptable.push((t.name.clone(), role.clone()));
         }
     });
-    assert_eq!(adaptable, [("deliver_meal".to_string(), "carrier".to_string())]);
+    assert_eq!(
+        adaptable,
+        [("deliver_meal".to_string(), "carrier".to_string())]
+    );
     let deliver_loc = {
         let mut loc = None;
         folder.mission.root.walk(&mut |t| {

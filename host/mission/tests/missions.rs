@@ -25,7 +25,10 @@ fn load_mission(name: &str) -> MissionFolder {
 /// Everything checked for one mission folder.
 fn check_mission(name: &str) {
     let folder = load_mission(name);
-    assert_eq!(folder.mission.name, name, "mission name must match its folder");
+    assert_eq!(
+        folder.mission.name, name,
+        "mission name must match its folder"
+    );
     assert!(
         folder.alternatives.len() >= 2 || name == "food-delivery",
         "missions/{name}: at least two alternatives expected"

@@ -1,12 +1,59 @@
-//! `adaptask check`.
+//! `adaptask check`: validate a mission folder, form the coalition, synthesize
+//! the plans and run the plan checks.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
+
+use adaptask_mission::{check_plans, form, load, synthesize};
 
 /// Arguments of `adaptask check`.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// The mission folder (mission.yaml, alternatives/, robots.yaml, skills.yaml, map.yaml).
+    pub dir: PathBuf,
+}
 
-/// Runs `adaptask check`.
-pub fn run(_args: Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("`adaptask check` is not built yet")
+/// Runs `adaptask check`: exit 0 with a one-line summary, or the located errors and exit 1.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let folder = match load(&args.dir) {
+        Ok(folder) => folder,
+        Err(errors) => {
+            eprintln!("{errors}");
+            eprintln!("{} error(s) in {}", errors.0.len(), args.dir.display());
+            return Ok(ExitCode::FAILURE);
+        }
+    };
+    let coalition = match form(&folder) {
+        Ok(coalition) => coalition,
+        Err(err) => {
+            eprintln!("{}: {err}", args.dir.display());
+            return Ok(ExitCode::FAILURE);
+        }
+    };
+    let plans = synthesize(&folder, &coalition);
+    if let Err(err) = check_plans(&folder, &plans) {
+        eprintln!("{}: {err}", args.dir.display());
+        return Ok(ExitCode::FAILURE);
+    }
+    let mut tasks = 0;
+    folder.mission.root.walk(&mut |t| {
+        if t.role().is_some() {
+            tasks += 1;
+        }
+    });
+    let steps: usize = plans
+        .robots
+        .iter()
+        .map(|r| r.main.len() + r.alternatives.values().map(Vec::len).sum::<usize>())
+        .sum();
+    println!(
+        "ok: {} — {} leaf tasks, {} alternatives, {} roles filled by {} robots, {} plan steps, plan checks passed",
+        folder.mission.name,
+        tasks,
+        folder.alternatives.len(),
+        coalition.assignments.len(),
+        plans.robots.len(),
+        steps
+    );
+    Ok(ExitCode::SUCCESS)
 }

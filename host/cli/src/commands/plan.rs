@@ -1,12 +1,71 @@
-//! `adaptask plan`.
+//! `adaptask plan`: form the coalition and print every robot's local plans.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
+
+use adaptask_mission::coalition::Coalition;
+use adaptask_mission::{Plans, form, load, synthesize};
 
 /// Arguments of `adaptask plan`.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// The mission folder (mission.yaml, alternatives/, robots.yaml, skills.yaml, map.yaml).
+    pub dir: PathBuf,
+    /// Print one JSON object `{"coalition": {role: robot}, "robots": [...]}` instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
 
 /// Runs `adaptask plan`.
-pub fn run(_args: Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("`adaptask plan` is not built yet")
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let folder = match load(&args.dir) {
+        Ok(folder) => folder,
+        Err(errors) => {
+            eprintln!("{errors}");
+            eprintln!("{} error(s) in {}", errors.0.len(), args.dir.display());
+            return Ok(ExitCode::FAILURE);
+        }
+    };
+    let coalition = match form(&folder) {
+        Ok(coalition) => coalition,
+        Err(err) => {
+            eprintln!("{err}");
+            return Ok(ExitCode::FAILURE);
+        }
+    };
+    let plans = synthesize(&folder, &coalition);
+    if args.json {
+        println!("{}", serde_json::to_string(&plans)?);
+    } else {
+        print!("{}", render(&folder.mission.name, &coalition, &plans));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The readable form: the coalition with the winning bids, then each robot's plans.
+fn render(mission: &str, coalition: &Coalition, plans: &Plans) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    let _ = writeln!(out, "mission {mission}");
+    let _ = writeln!(out, "coalition:");
+    for (role, a) in &coalition.assignments {
+        let _ = writeln!(
+            out,
+            "  {role:<20} {:<14} est. {:.1} s, {:.2} % battery (ends at {:.1} %), {} viable",
+            a.robot, a.estimate.time_s, a.estimate.energy_pct, a.estimate.end_battery_pct, a.viable
+        );
+    }
+    for robot in &plans.robots {
+        let _ = writeln!(out, "\n{} ({}) main:", robot.robot, robot.role);
+        for (i, step) in robot.main.iter().enumerate() {
+            let _ = writeln!(out, "  {:>3}. {step}", i + 1);
+        }
+        for (name, steps) in &robot.alternatives {
+            let _ = writeln!(out, "{} ({}) alternative {name}:", robot.robot, robot.role);
+            for (i, step) in steps.iter().enumerate() {
+                let _ = writeln!(out, "  {:>3}. {step}", i + 1);
+            }
+        }
+    }
+    out
 }

@@ -159,8 +159,14 @@ mod tests {
 
     #[test]
     fn finds_unbalanced_braces_and_open_strings() {
-        assert!(matches!(check("digraph g {\n"), Err(LintError::Unbalanced { .. })));
-        assert!(matches!(check("digraph g {\n}\n}\n"), Err(LintError::Unbalanced { line: 3, .. })));
+        assert!(matches!(
+            check("digraph g {\n"),
+            Err(LintError::Unbalanced { .. })
+        ));
+        assert!(matches!(
+            check("digraph g {\n}\n}\n"),
+            Err(LintError::Unbalanced { line: 3, .. })
+        ));
         assert_eq!(
             check("digraph g {\n \"a [shape=box];\n}\n"),
             Err(LintError::OpenString { line: 2 })

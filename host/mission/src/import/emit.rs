@@ -60,16 +60,27 @@ fn mission_yaml(mission: &Mission, source: &str) -> String {
         );
     }
     let _ = writeln!(out, "name: {}", scalar(&mission.name));
-    let _ = writeln!(out, "description: {}", quoted(&format!("Imported from {source}")));
+    let _ = writeln!(
+        out,
+        "description: {}",
+        quoted(&format!("Imported from {source}"))
+    );
     out.push_str("\nroles:\n");
     for (name, role) in &mission.roles {
-        let guess = if role.managed { "a robot" } else { "a human or equipment" };
+        let guess = if role.managed {
+            "a robot"
+        } else {
+            "a human or equipment"
+        };
         let _ = writeln!(out, "  {}:", scalar(name));
         let _ = writeln!(out, "    managed: {}", role.managed);
         let _ = writeln!(
             out,
             "    description: {}",
-            quoted(&format!("agent {} of the iHTN, taken for {guess}", role.agent))
+            quoted(&format!(
+                "agent {} of the iHTN, taken for {guess}",
+                role.agent
+            ))
         );
     }
     out.push_str("\nroot:\n");
@@ -88,7 +99,11 @@ fn task_yaml(out: &mut String, task: &Task, first: &str, indent: &str) {
         } => {
             let _ = writeln!(out, "{first}task: {}", scalar(name));
             let _ = writeln!(out, "{indent}method: {}", scalar(method));
-            let order = if *unordered { "unordered" } else { "sequential" };
+            let order = if *unordered {
+                "unordered"
+            } else {
+                "sequential"
+            };
             let _ = writeln!(out, "{indent}order: {order}");
             let _ = writeln!(out, "{indent}subtasks:");
             let child_first = format!("{indent}  - ");
@@ -175,7 +190,10 @@ fn map_yaml(mission: &Mission, source: &str) -> String {
          # place (defaults), each with one route to it.",
     );
     out.push_str("places:\n");
-    let _ = writeln!(out, "  {START_PLACE}: {{ x: 0.0, y: 0.0 }}   # default start place");
+    let _ = writeln!(
+        out,
+        "  {START_PLACE}: {{ x: 0.0, y: 0.0 }}   # default start place"
+    );
     let others: Vec<(&String, &String)> = mission
         .places
         .iter()

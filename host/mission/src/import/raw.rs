@@ -116,8 +116,8 @@ mod tests {
 
     #[test]
     fn missing_field_names_line_and_field() {
-        let err = parse("{\n  \"0\": {\"name\": \"ROOT\", \"parent\": \"-1\"}\n}")
-            .expect_err("no type");
+        let err =
+            parse("{\n  \"0\": {\"name\": \"ROOT\", \"parent\": \"-1\"}\n}").expect_err("no type");
         let text = err.to_string();
         assert!(text.contains("missing field `type`"), "{text}");
         assert_eq!(err.line(), 2, "{text}");
@@ -125,8 +125,8 @@ mod tests {
 
     #[test]
     fn unknown_node_type_is_named() {
-        let err = parse(r#"{"0": {"name": "G", "type": "goal", "parent": "-1"}}"#)
-            .expect_err("bad type");
+        let err =
+            parse(r#"{"0": {"name": "G", "type": "goal", "parent": "-1"}}"#).expect_err("bad type");
         assert!(err.to_string().contains("unknown variant `goal`"), "{err}");
     }
 }

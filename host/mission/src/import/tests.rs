@@ -16,7 +16,8 @@ struct TempFolder(PathBuf);
 
 impl TempFolder {
     fn new(tag: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("adaptask-import-{tag}-{}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("adaptask-import-{tag}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).expect("temp dir is writable");
         Self(dir)
@@ -70,7 +71,10 @@ fn food_logistics_delivery_imports_and_loads() {
         .iter()
         .map(|(name, role)| (name.as_str(), role.managed))
         .collect();
-    assert_eq!(roles, [("delivery1", false), ("patient1", false), ("r1", true)]);
+    assert_eq!(
+        roles,
+        [("delivery1", false), ("patient1", false), ("r1", true)]
+    );
     // `r2` is named on tasks only, never on an action: no role.
     let leaves = leaves(&folder);
     let names: Vec<&str> = leaves.iter().map(|(n, _, _)| n.as_str()).collect();
@@ -105,12 +109,22 @@ fn food_logistics_pickup_imports_and_loads() {
     assert_eq!(managed, ["r1", "r2"]);
     let leaves = leaves(&folder);
     // Two `navto` actions to the same room stay distinct tasks.
-    assert!(leaves.iter().any(|(n, r, _)| n == "navto_room_a" && r == "r1"));
-    assert!(leaves.iter().any(|(n, r, _)| n == "navto_room_a_2" && r == "r2"));
+    assert!(
+        leaves
+            .iter()
+            .any(|(n, r, _)| n == "navto_room_a" && r == "r1")
+    );
+    assert!(
+        leaves
+            .iter()
+            .any(|(n, r, _)| n == "navto_room_a_2" && r == "r2")
+    );
     // The patient's part of the joint action has no skill.
-    assert!(leaves
-        .iter()
-        .any(|(n, r, s)| n == "pick_patient_dishes_patient1" && r == "patient1" && s.is_none()));
+    assert!(
+        leaves
+            .iter()
+            .any(|(n, r, s)| n == "pick_patient_dishes_patient1" && r == "patient1" && s.is_none())
+    );
 }
 
 #[test]

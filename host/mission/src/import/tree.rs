@@ -88,7 +88,9 @@ pub(super) fn build(
         problem(
             ROOT_ID,
             "$".into(),
-            format!("no root node: the flat iHTN form has its root task under the key \"{ROOT_ID}\""),
+            format!(
+                "no root node: the flat iHTN form has its root task under the key \"{ROOT_ID}\""
+            ),
         )
     })?;
     if root.node_type != NodeType::Task {
@@ -192,7 +194,9 @@ impl Builder<'_> {
                 return Err(problem(
                     id,
                     path,
-                    format!("node \"{child}\" is reached twice (a cycle or a shared child): an iHTN is a tree"),
+                    format!(
+                        "node \"{child}\" is reached twice (a cycle or a shared child): an iHTN is a tree"
+                    ),
                 ));
             }
             ids.push(child.clone());
@@ -249,7 +253,10 @@ impl Builder<'_> {
             return Err(problem(
                 &method_id,
                 format!("$[\"{method_id}\"].children"),
-                format!("method \"{}\" has no children: give it at least one task or action", method.name),
+                format!(
+                    "method \"{}\" has no children: give it at least one task or action",
+                    method.name
+                ),
             ));
         }
         let subtasks = sub_ids
@@ -279,7 +286,10 @@ impl Builder<'_> {
             return Err(problem(
                 id,
                 format!("$[\"{id}\"].agents"),
-                format!("action \"{}\" has no agents: name who performs it", node.name),
+                format!(
+                    "action \"{}\" has no agents: name who performs it",
+                    node.name
+                ),
             ));
         }
         let skill = sanitize(&node.name);
@@ -415,7 +425,10 @@ mod tests {
         assert_eq!(sanitize("PC Room 2"), "pc_room_2");
         assert_eq!(sanitize("wait-for-food"), "wait_for_food");
         assert_eq!(sanitize("ROOT_M"), "root_m");
-        assert_eq!(sanitize("PickDishesTwoRobotsAtLocation"), "pick_dishes_two_robots_at_location");
+        assert_eq!(
+            sanitize("PickDishesTwoRobotsAtLocation"),
+            "pick_dishes_two_robots_at_location"
+        );
         assert_eq!(sanitize("2nd floor"), "n_2nd_floor");
         assert_eq!(sanitize("--"), "n_");
     }

@@ -1,0 +1,296 @@
+//! Plan checks, for the main plans and for every alternative's plans:
+//!
+//! - every `wait` has exactly one matching `send` (same task name, sent by the
+//!   awaited robot to the waiting robot), and every `send` is awaited; a wait
+//!   with `from: "environment"` matches a task of a not-managed role (a human)
+//!   of the same tree, by name;
+//! - the cross-robot synchronisation graph is acyclic: steps of one plan in
+//!   order, `send` → its `wait`, and (main plans) `adaptable` → every
+//!   `adaptation-wait` of that task. A cycle would deadlock the robots.
+
+use std::collections::{BTreeSet, HashMap};
+use std::fmt;
+
+use crate::model::{MissionFolder, Task};
+use crate::plan::{ENVIRONMENT, Plans, Step, StepKind};
+
+/// A step of a plan, for reports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepRef {
+    /// The robot.
+    pub robot: String,
+    /// 0-based position in the plan.
+    pub index: usize,
+    /// The step, as text.
+    pub step: String,
+}
+
+impl fmt::Display for StepRef {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} #{}: {}", self.robot, self.index + 1, self.step)
+    }
+}
+
+/// A violated plan property.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Violation {
+    /// `main` or the alternative's name.
+    pub scope: String,
+    /// What is wrong.
+    pub message: String,
+    /// The steps involved.
+    pub steps: Vec<StepRef>,
+}
+
+impl fmt::Display for Violation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "[{}] {}", self.scope, self.message)?;
+        for step in &self.steps {
+            write!(f, "\n    {step}")?;
+        }
+        Ok(())
+    }
+}
+
+/// The plans violate at least one property.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{} plan check violation(s):\n{}", .violations.len(), .violations.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"))]
+pub struct PlanCheckError {
+    /// Every violation found.
+    pub violations: Vec<Violation>,
+}
+
+/// Checks the main plans and every alternative's plans.
+pub fn check_plans(folder: &MissionFolder, plans: &Plans) -> Result<(), PlanCheckError> {
+    let mut violations = Vec::new();
+    let main: Vec<(&str, &[Step])> = plans
+        .robots
+        .iter()
+        .map(|r| (r.robot.as_str(), r.main.as_slice()))
+        .collect();
+    let humans = human_tasks(folder, &folder.mission.root, &BTreeSet::new());
+    check_scope("main", &main, &humans, true, &mut violations);
+    for alt in &folder.alternatives {
+        let scope: Vec<(&str, &[Step])> = plans
+            .robots
+            .iter()
+            .filter_map(|r| {
+                r.alternatives
+                    .get(&alt.name)
+                    .map(|s| (r.robot.as_str(), s.as_slice()))
+            })
+            .collect();
+        let not_managed: BTreeSet<&str> = alt
+            .roles
+            .iter()
+            .filter(|(_, r)| !r.managed)
+            .map(|(n, _)| n.as_str())
+            .collect();
+        let humans = human_tasks(folder, &alt.root, &not_managed);
+        check_scope(&alt.name, &scope, &humans, false, &mut violations);
+    }
+    if violations.is_empty() {
+        Ok(())
+    } else {
+        Err(PlanCheckError { violations })
+    }
+}
+
+fn human_tasks<'a>(
+    folder: &MissionFolder,
+    root: &'a Task,
+    extra: &BTreeSet<&str>,
+) -> BTreeSet<&'a str> {
+    let mut out = BTreeSet::new();
+    root.walk(&mut |t| {
+        if let Some(role) = t.role() {
+            let human =
+                extra.contains(role) || folder.mission.roles.get(role).is_some_and(|r| !r.managed);
+            if human {
+                out.insert(t.name.as_str());
+            }
+        }
+    });
+    out
+}
+
+fn step_ref(robot: &str, index: usize, step: &Step) -> StepRef {
+    StepRef {
+        robot: robot.to_string(),
+        index,
+        step: step.to_string(),
+    }
+}
+
+/// Checks one scope: the plans (robot, steps) that run together.
+pub fn check_scope(
+    scope: &str,
+    plans: &[(&str, &[Step])],
+    human_tasks: &BTreeSet<&str>,
+    adaptation: bool,
+    violations: &mut Vec<Violation>,
+) {
+    let mut offsets = Vec::with_capacity(plans.len());
+    let mut total = 0usize;
+    for (_, steps) in plans {
+        offsets.push(total);
+        total += steps.len();
+    }
+    // (sender, name, receiver) → node ids
+    let mut sends: HashMap<(&str, &str, &str), Vec<usize>> = HashMap::new();
+    let mut adaptables: HashMap<&str, usize> = HashMap::new();
+    for (p, (robot, steps)) in plans.iter().enumerate() {
+        for (i, step) in steps.iter().enumerate() {
+            match step.kind {
+                StepKind::Send => {
+                    let to = step.to.as_deref().unwrap_or("");
+                    sends
+                        .entry((robot, step.name.as_str(), to))
+                        .or_default()
+                        .push(offsets[p] + i);
+                }
+                StepKind::Adaptable => {
+                    adaptables.insert(step.name.as_str(), offsets[p] + i);
+                }
+                _ => {}
+            }
+        }
+    }
+    let locate = |node: usize| -> StepRef {
+        let p = offsets.partition_point(|&o| o <= node) - 1;
+        let (robot, steps) = plans[p];
+        step_ref(robot, node - offsets[p], &steps[node - offsets[p]])
+    };
+    let mut edges: Vec<Vec<usize>> = vec![Vec::new(); total];
+    let mut matched_sends: HashMap<(&str, &str, &str), usize> = HashMap::new();
+    for (p, (robot, steps)) in plans.iter().enumerate() {
+        for (i, step) in steps.iter().enumerate() {
+            let node = offsets[p] + i;
+            if i + 1 < steps.len() {
+                edges[node].push(node + 1);
+            }
+            match step.kind {
+                StepKind::Wait => {
+                    let from = step.from.as_deref().unwrap_or("");
+                    if from == ENVIRONMENT {
+                        if !human_tasks.contains(step.name.as_str()) {
+                            violations.push(Violation {
+                                scope: scope.to_string(),
+                                message: format!(
+                                    "wait on the environment for `{}`, which is no task of a not-managed role",
+                                    step.name
+                                ),
+                                steps: vec![step_ref(robot, i, step)],
+                            });
+                        }
+                        continue;
+                    }
+                    let key = (from, step.name.as_str(), *robot);
+                    let found = sends.get(&key).map_or(&[][..], Vec::as_slice);
+                    *matched_sends.entry(key).or_default() += 1;
+                    if found.len() != 1 {
+                        let mut involved = vec![step_ref(robot, i, step)];
+                        involved.extend(found.iter().map(|&n| locate(n)));
+                        violations.push(Violation {
+                            scope: scope.to_string(),
+                            message: format!(
+                                "wait has {} matching sends (needs exactly one)",
+                                found.len()
+                            ),
+                            steps: involved,
+                        });
+                    }
+                    for &s in found {
+                        edges[s].push(node);
+                    }
+                }
+                StepKind::AdaptationWait if adaptation => {
+                    match adaptables.get(step.name.as_str()) {
+                        Some(&a) => edges[a].push(node),
+                        None => violations.push(Violation {
+                            scope: scope.to_string(),
+                            message: format!(
+                                "adaptation-wait for `{}`, which no robot adapts",
+                                step.name
+                            ),
+                            steps: vec![step_ref(robot, i, step)],
+                        }),
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    let mut orphan: Vec<_> = sends
+        .iter()
+        .filter(|(key, _)| !matched_sends.contains_key(*key))
+        .flat_map(|(_, nodes)| nodes.iter().copied())
+        .collect();
+    orphan.sort_unstable();
+    for node in orphan {
+        violations.push(Violation {
+            scope: scope.to_string(),
+            message: "send that no robot waits for".into(),
+            steps: vec![locate(node)],
+        });
+    }
+    if let Some(cycle) = find_cycle(&edges) {
+        violations.push(Violation {
+            scope: scope.to_string(),
+            message: "synchronisation cycle (the robots would deadlock)".into(),
+            steps: cycle.into_iter().map(locate).collect(),
+        });
+    }
+}
+
+/// Kahn's algorithm; on a cycle, one cycle's nodes in order.
+fn find_cycle(edges: &[Vec<usize>]) -> Option<Vec<usize>> {
+    let n = edges.len();
+    let mut indegree = vec![0usize; n];
+    for targets in edges {
+        for &t in targets {
+            indegree[t] += 1;
+        }
+    }
+    let mut ready: Vec<usize> = (0..n).filter(|&v| indegree[v] == 0).collect();
+    let mut done = vec![false; n];
+    while let Some(v) = ready.pop() {
+        done[v] = true;
+        for &t in &edges[v] {
+            indegree[t] -= 1;
+            if indegree[t] == 0 {
+                ready.push(t);
+            }
+        }
+    }
+    let start = (0..n).find(|&v| !done[v])?;
+    // Every remaining node has a remaining predecessor: walk predecessors
+    // until a node repeats, then reverse into successor order.
+    let mut predecessor = vec![usize::MAX; n];
+    for (v, targets) in edges.iter().enumerate() {
+        if done[v] {
+            continue;
+        }
+        for &t in targets {
+            if !done[t] && predecessor[t] == usize::MAX {
+                predecessor[t] = v;
+            }
+        }
+    }
+    let mut position = HashMap::new();
+    let mut path = Vec::new();
+    let mut at = start;
+    loop {
+        if let Some(&p) = position.get(&at) {
+            let mut cycle: Vec<usize> = path[p..].to_vec();
+            cycle.reverse();
+            return Some(cycle);
+        }
+        position.insert(at, path.len());
+        path.push(at);
+        at = predecessor[at];
+        if at == usize::MAX {
+            return None;
+        }
+    }
+}

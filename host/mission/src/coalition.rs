@@ -1,0 +1,422 @@
+//! Coalition formation: one robot per managed role, a robot plays at most
+//! one role per mission, all or nothing.
+//!
+//! Candidates for a role are the robots whose skills cover every task of the
+//! role in the mission and in every alternative (plus, for the role of an
+//! adaptable task, the skills of every trigger refining it). Each candidate is
+//! estimated ([`crate::estimate`]); a bid is viable if the robot is ready,
+//! fits the time bound and ends at or above the minimum battery.
+//!
+//! Assignment: **cheapest-first greedy with augmenting-path fallback**. All
+//! viable bids are taken in order of estimated time (ties: role name, then
+//! robot id) and granted when both the role and the robot are free. A role
+//! left without a robot then looks for an augmenting path (Kuhn's algorithm
+//! over the viable bids, cheapest first): a robot already granted to another
+//! role is moved to that role's next viable robot when that frees one. The
+//! result is a maximum matching, so a coalition is found whenever one exists,
+//! and one robot can never win two roles.
+
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::fmt;
+
+use serde::Serialize;
+
+use crate::estimate::{Demand, Estimate, Estimator, Unfit};
+use crate::model::{Alternative, MissionFolder, Task, TaskKind};
+use crate::validate::role_places_at_adaptables;
+
+/// The robot chosen for a role, and the bid that won.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Assignment {
+    /// The robot id.
+    pub robot: String,
+    /// Its estimate for the role.
+    pub estimate: Estimate,
+    /// How many robots were viable for the role.
+    pub viable: usize,
+}
+
+/// A formed coalition: managed role → robot (not-managed roles get none).
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Coalition {
+    /// By role name.
+    pub assignments: BTreeMap<String, Assignment>,
+}
+
+impl Coalition {
+    /// The robot playing `role`.
+    pub fn robot_of(&self, role: &str) -> Option<&str> {
+        self.assignments.get(role).map(|a| a.robot.as_str())
+    }
+
+    /// The role played by `robot`.
+    pub fn role_of(&self, robot: &str) -> Option<&str> {
+        self.assignments
+            .iter()
+            .find(|(_, a)| a.robot == robot)
+            .map(|(r, _)| r.as_str())
+    }
+
+    /// role → robot id.
+    pub fn roles(&self) -> BTreeMap<String, String> {
+        self.assignments
+            .iter()
+            .map(|(role, a)| (role.clone(), a.robot.clone()))
+            .collect()
+    }
+}
+
+/// Why one role could not be filled.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RoleFailure {
+    /// The role.
+    pub role: String,
+    /// Skills the role needs that no robot of the inventory has.
+    pub skills_nobody_has: Vec<String>,
+    /// Per robot of the inventory, why it does not play the role.
+    pub robots: Vec<(String, Unfit)>,
+}
+
+impl fmt::Display for RoleFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "role `{}` has no robot", self.role)?;
+        if !self.skills_nobody_has.is_empty() {
+            write!(
+                f,
+                "; no robot has skill(s) {}",
+                self.skills_nobody_has.join(", ")
+            )?;
+        }
+        if self.robots.is_empty() {
+            write!(f, "; robots.yaml lists no robot")?;
+        }
+        for (robot, why) in &self.robots {
+            write!(f, "\n  - {robot}: {why}")?;
+        }
+        Ok(())
+    }
+}
+
+/// No coalition exists: one explanation per role that could not be filled.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("no coalition: {}", .failures.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"))]
+pub struct CoalitionError {
+    /// One entry per failing role, by role name.
+    pub failures: Vec<RoleFailure>,
+}
+
+/// The managed roles of a folder (mission and alternatives) with what each needs.
+pub(crate) fn demands(
+    folder: &MissionFolder,
+    estimator: &mut Estimator<'_>,
+) -> BTreeMap<String, Demand> {
+    let mut managed: BTreeSet<&str> = folder
+        .mission
+        .roles
+        .iter()
+        .filter(|(_, r)| r.managed)
+        .map(|(n, _)| n.as_str())
+        .collect();
+    for alt in &folder.alternatives {
+        managed.extend(
+            alt.roles
+                .iter()
+                .filter(|(_, r)| r.managed)
+                .map(|(n, _)| n.as_str()),
+        );
+    }
+    let main_leaves = leaves_by_role(&folder.mission.root);
+    let alt_leaves: Vec<HashMap<&str, Vec<&Task>>> = folder
+        .alternatives
+        .iter()
+        .map(|a| leaves_by_role(&a.root))
+        .collect();
+    let snapshots = role_places_at_adaptables(folder);
+    let adaptable_role: HashMap<&str, &str> = adaptables(&folder.mission.root);
+    let mut out = BTreeMap::new();
+    for role in managed {
+        let mut skills = BTreeSet::new();
+        let empty = Vec::new();
+        let main_tasks = main_leaves.get(role).unwrap_or(&empty);
+        add_skills(&mut skills, main_tasks);
+        let main = estimator.segment(main_tasks, None);
+        let mut alternatives = Vec::new();
+        let mut trigger_skills: Vec<&String> = Vec::new();
+        for (alt, leaves) in folder.alternatives.iter().zip(&alt_leaves) {
+            if let Some(tasks) = leaves.get(role) {
+                add_skills(&mut skills, tasks);
+                let start = snapshots
+                    .get(&alt.refines)
+                    .and_then(|s| s.get(role))
+                    .map(String::as_str);
+                alternatives.push(estimator.segment(tasks, start));
+            }
+            if adaptable_role.get(alt.refines.as_str()) == Some(&role) {
+                skills.extend(alt.trigger.skills.iter().cloned());
+                trigger_skills.extend(alt.trigger.skills.iter());
+            }
+        }
+        let triggers = estimator.trigger_segment(&trigger_skills);
+        out.insert(
+            role.to_string(),
+            estimator.demand(skills, main, alternatives, triggers),
+        );
+    }
+    out
+}
+
+fn add_skills(skills: &mut BTreeSet<String>, tasks: &[&Task]) {
+    for task in tasks {
+        if let TaskKind::Concrete {
+            skill: Some(skill), ..
+        } = &task.kind
+        {
+            skills.insert(skill.clone());
+        }
+    }
+}
+
+/// Leaf tasks grouped by role, depth-first order.
+pub(crate) fn leaves_by_role(root: &Task) -> HashMap<&str, Vec<&Task>> {
+    let mut out: HashMap<&str, Vec<&Task>> = HashMap::new();
+    root.walk(&mut |t| {
+        if let Some(role) = t.role() {
+            out.entry(role).or_default().push(t);
+        }
+    });
+    out
+}
+
+/// Adaptable task name → its role.
+pub(crate) fn adaptables(root: &Task) -> HashMap<&str, &str> {
+    let mut out = HashMap::new();
+    root.walk(&mut |t| {
+        if let TaskKind::Adaptable { role } = &t.kind {
+            out.insert(t.name.as_str(), role.as_str());
+        }
+    });
+    out
+}
+
+/// Forms the coalition for a folder (see the module docs for the rules).
+pub fn form(folder: &MissionFolder) -> Result<Coalition, CoalitionError> {
+    let mut estimator = Estimator::new(folder);
+    let demands = demands(folder, &mut estimator);
+    let roles: Vec<&String> = demands.keys().collect();
+    // Viable bids per role, cheapest first (ties by robot id).
+    let mut bids: Vec<Vec<(f64, usize, Estimate)>> = Vec::with_capacity(roles.len());
+    for role in &roles {
+        let demand = &demands[*role];
+        let bits = estimator.demand_bits(demand);
+        let mut viable: Vec<(f64, usize, Estimate)> = (0..folder.robots.len())
+            .filter_map(|r| {
+                estimator
+                    .bid(r, demand, &bits)
+                    .ok()
+                    .map(|e| (e.time_s, r, e))
+            })
+            .collect();
+        viable.sort_by(|a, b| {
+            a.0.total_cmp(&b.0)
+                .then_with(|| folder.robots[a.1].id.cmp(&folder.robots[b.1].id))
+        });
+        bids.push(viable);
+    }
+    let mut owner: Vec<Option<usize>> = vec![None; folder.robots.len()]; // robot → role
+    let mut granted: Vec<Option<usize>> = vec![None; roles.len()]; // role → index into its bids
+    let mut all: Vec<(f64, usize, usize)> = Vec::new();
+    for (role, list) in bids.iter().enumerate() {
+        for (i, bid) in list.iter().enumerate() {
+            all.push((bid.0, role, i));
+        }
+    }
+    all.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then_with(|| roles[a.1].cmp(roles[b.1]))
+            .then_with(|| {
+                folder.robots[bids[a.1][a.2].1]
+                    .id
+                    .cmp(&folder.robots[bids[b.1][b.2].1].id)
+            })
+    });
+    for (_, role, i) in all {
+        let robot = bids[role][i].1;
+        if granted[role].is_none() && owner[robot].is_none() {
+            granted[role] = Some(i);
+            owner[robot] = Some(role);
+        }
+    }
+    for role in 0..roles.len() {
+        if granted[role].is_none() {
+            let mut visited = vec![false; folder.robots.len()];
+            augment(role, &bids, &mut owner, &mut granted, &mut visited);
+        }
+    }
+    let mut coalition = Coalition::default();
+    let mut failures = Vec::new();
+    for (role, name) in roles.iter().enumerate() {
+        match granted[role] {
+            Some(i) => {
+                let (_, robot, estimate) = bids[role][i];
+                coalition.assignments.insert(
+                    (*name).clone(),
+                    Assignment {
+                        robot: folder.robots[robot].id.clone(),
+                        estimate,
+                        viable: bids[role].len(),
+                    },
+                );
+            }
+            None => failures.push(explain(
+                folder,
+                &mut estimator,
+                name,
+                &demands[*name],
+                &owner,
+                &roles,
+            )),
+        }
+    }
+    if failures.is_empty() {
+        Ok(coalition)
+    } else {
+        Err(CoalitionError { failures })
+    }
+}
+
+/// Kuhn's augmenting path from `role`, trying its cheapest robots first.
+fn augment(
+    role: usize,
+    bids: &[Vec<(f64, usize, Estimate)>],
+    owner: &mut [Option<usize>],
+    granted: &mut [Option<usize>],
+    visited: &mut [bool],
+) -> bool {
+    for (i, &(_, robot, _)) in bids[role].iter().enumerate() {
+        if visited[robot] {
+            continue;
+        }
+        visited[robot] = true;
+        let free = match owner[robot] {
+            None => true,
+            Some(other) => augment(other, bids, owner, granted, visited),
+        };
+        if free {
+            owner[robot] = Some(role);
+            granted[role] = Some(i);
+            return true;
+        }
+    }
+    false
+}
+
+fn explain(
+    folder: &MissionFolder,
+    estimator: &mut Estimator<'_>,
+    role: &str,
+    demand: &Demand,
+    owner: &[Option<usize>],
+    roles: &[&String],
+) -> RoleFailure {
+    let bits = estimator.demand_bits(demand);
+    let skills_nobody_has = demand
+        .skills
+        .iter()
+        .filter(|s| !folder.robots.iter().any(|r| r.skills.contains(s)))
+        .cloned()
+        .collect();
+    let robots = (0..folder.robots.len())
+        .map(|r| {
+            let why = match estimator.bid(r, demand, &bits) {
+                Err(unfit) => unfit,
+                Ok(_) => Unfit::TakenBy {
+                    role: owner[r].map(|o| roles[o].clone()).unwrap_or_default(),
+                },
+            };
+            (folder.robots[r].id.clone(), why)
+        })
+        .collect();
+    RoleFailure {
+        role: role.to_string(),
+        skills_nobody_has,
+        robots,
+    }
+}
+
+/// Recruits a robot for a role that a new alternative brings, among robots
+/// outside the coalition (cheapest viable bid, ties by robot id). `folder`
+/// must already contain the alternative.
+pub fn recruit(
+    folder: &MissionFolder,
+    coalition: &Coalition,
+    role: &str,
+    alternative: &Alternative,
+) -> Result<Assignment, RoleFailure> {
+    let mut estimator = Estimator::new(folder);
+    let leaves = leaves_by_role(&alternative.root);
+    let empty = Vec::new();
+    let tasks = leaves.get(role).unwrap_or(&empty);
+    let mut skills = BTreeSet::new();
+    add_skills(&mut skills, tasks);
+    let segment = estimator.segment(tasks, None);
+    let demand = estimator.demand(
+        skills,
+        Default::default(),
+        vec![segment],
+        Default::default(),
+    );
+    let bits = estimator.demand_bits(&demand);
+    let taken: HashMap<&str, &str> = coalition
+        .assignments
+        .iter()
+        .map(|(r, a)| (a.robot.as_str(), r.as_str()))
+        .collect();
+    let mut best: Option<(usize, Estimate)> = None;
+    let mut viable = 0;
+    let mut reasons = Vec::new();
+    for r in 0..folder.robots.len() {
+        let id = folder.robots[r].id.as_str();
+        match estimator.bid(r, &demand, &bits) {
+            Ok(estimate) => {
+                if let Some(other) = taken.get(id) {
+                    reasons.push((
+                        id.to_string(),
+                        Unfit::TakenBy {
+                            role: (*other).to_string(),
+                        },
+                    ));
+                    continue;
+                }
+                viable += 1;
+                let better = best.as_ref().is_none_or(|(b, e)| {
+                    estimate
+                        .time_s
+                        .total_cmp(&e.time_s)
+                        .then_with(|| id.cmp(&folder.robots[*b].id))
+                        .is_lt()
+                });
+                if better {
+                    best = Some((r, estimate));
+                }
+            }
+            Err(unfit) => reasons.push((id.to_string(), unfit)),
+        }
+    }
+    match best {
+        Some((r, estimate)) => Ok(Assignment {
+            robot: folder.robots[r].id.clone(),
+            estimate,
+            viable,
+        }),
+        None => Err(RoleFailure {
+            role: role.to_string(),
+            skills_nobody_has: demand
+                .skills
+                .iter()
+                .filter(|s| !folder.robots.iter().any(|r| r.skills.contains(s)))
+                .cloned()
+                .collect(),
+            robots: reasons,
+        }),
+    }
+}

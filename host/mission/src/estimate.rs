@@ -1,0 +1,395 @@
+//! Cost estimation of a robot playing a role (MissionControl's bids): task by
+//! task, navigation = shortest route length from where the robot is / its max
+//! speed, other skills their constant duration; energy = time × the skill's
+//! `energy_per_s`.
+//!
+//! A role's work is summarised once as [`Segment`]s (its main-plan tasks, and
+//! its tasks in each alternative); only the first move of a segment that
+//! starts at the robot depends on the robot, so a bid costs O(segments).
+
+use std::collections::{BTreeSet, HashMap};
+
+use serde::Serialize;
+
+use crate::map::Map;
+use crate::model::{Cost, MissionFolder, Pose, Robot, RobotState, Task, TaskKind};
+use crate::routes::RouteLengths;
+use crate::validate::start_place;
+
+/// A robot's estimated share of the mission in a role.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Estimate {
+    /// Estimated time in seconds (main tasks + the longest alternative + trigger evaluations).
+    pub time_s: f64,
+    /// Estimated battery use in percent.
+    pub energy_pct: f64,
+    /// Battery left at the end, in percent.
+    pub end_battery_pct: f64,
+}
+
+/// Why a robot cannot play a role.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "reason")]
+pub enum Unfit {
+    /// The robot is not `ready`.
+    NotReady {
+        /// Its state.
+        state: RobotState,
+    },
+    /// The robot lacks skills the role needs.
+    MissingSkills {
+        /// The skills it lacks.
+        skills: Vec<String>,
+    },
+    /// A place of the role cannot be reached from the robot's position.
+    Unreachable {
+        /// The place.
+        place: String,
+        /// Where the robot is.
+        from: String,
+    },
+    /// The estimate exceeds the mission's time bound.
+    TooSlow {
+        /// Estimated seconds.
+        time_s: f64,
+        /// The bound.
+        bound_s: f64,
+    },
+    /// The robot would end below the minimum battery.
+    LowBattery {
+        /// Estimated battery at the end, percent.
+        end_pct: f64,
+        /// The mission's minimum, percent.
+        min_pct: f64,
+    },
+    /// The robot fits but won another role (a robot plays at most one role).
+    TakenBy {
+        /// The role it plays.
+        role: String,
+    },
+}
+
+impl std::fmt::Display for Unfit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Unfit::NotReady { state } => write!(f, "not ready ({state})"),
+            Unfit::MissingSkills { skills } => write!(f, "lacks skill(s) {}", skills.join(", ")),
+            Unfit::Unreachable { place, from } => {
+                write!(f, "cannot reach `{place}` from `{from}` (no route)")
+            }
+            Unfit::TooSlow { time_s, bound_s } => write!(
+                f,
+                "would need {time_s:.1} s, over the {bound_s:.1} s time bound by {:.1} s",
+                time_s - bound_s
+            ),
+            Unfit::LowBattery { end_pct, min_pct } => write!(
+                f,
+                "would end at {end_pct:.1} % battery, {:.1} % short of the {min_pct:.1} % minimum",
+                min_pct - end_pct
+            ),
+            Unfit::TakenBy { role } => write!(
+                f,
+                "fits, but plays role `{role}` (a robot plays at most one role)"
+            ),
+        }
+    }
+}
+
+/// A role's consecutive tasks in one plan (main, or one alternative).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Segment {
+    /// The first navigation target when the segment starts wherever the robot is, with its energy rate.
+    from_robot: Option<(usize, f64)>,
+    /// Robot-independent navigation length, metres.
+    nav_len: f64,
+    /// Σ length × energy rate over those navigations.
+    nav_energy_len: f64,
+    /// Σ constant durations, seconds.
+    const_time: f64,
+    /// Σ constant duration × energy rate.
+    const_energy: f64,
+    /// A leg with no route: (from, to).
+    unreachable: Option<(String, String)>,
+}
+
+/// Everything a role needs from its robot.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Demand {
+    /// Required skills (tasks of the role in the mission and all alternatives, and trigger skills).
+    pub skills: BTreeSet<String>,
+    /// The role's main-plan tasks.
+    main: Segment,
+    /// The role's tasks per alternative.
+    alternatives: Vec<Segment>,
+    /// Trigger evaluations (for adaptable roles).
+    triggers: Segment,
+}
+
+/// Builds demands and estimates bids for one folder.
+pub(crate) struct Estimator<'a> {
+    folder: &'a MissionFolder,
+    routes: RouteLengths,
+    skill_index: HashMap<&'a str, usize>,
+    words: usize,
+    /// Per robot: skill bitset, start place index, straight-line offset to it.
+    robots: Vec<RobotFacts>,
+}
+
+struct RobotFacts {
+    skills: Vec<u64>,
+    start: Option<(usize, String, f64)>,
+}
+
+impl<'a> Estimator<'a> {
+    pub(crate) fn new(folder: &'a MissionFolder) -> Self {
+        let routes = RouteLengths::new(&folder.map);
+        let skill_index: HashMap<&str, usize> = folder
+            .skills
+            .keys()
+            .enumerate()
+            .map(|(i, s)| (s.as_str(), i))
+            .collect();
+        let words = skill_index.len().div_ceil(64).max(1);
+        let robots = folder
+            .robots
+            .iter()
+            .map(|r| RobotFacts {
+                skills: bitset(&skill_index, words, r.skills.iter().map(String::as_str)),
+                start: robot_start(&folder.map, &routes, r),
+            })
+            .collect();
+        Estimator {
+            folder,
+            routes,
+            skill_index,
+            words,
+            robots,
+        }
+    }
+
+    /// A segment from a role's tasks in order, starting at `start` (a place) or at the robot.
+    pub(crate) fn segment(&mut self, tasks: &[&Task], start: Option<&str>) -> Segment {
+        let mut segment = Segment::default();
+        let mut at = start.and_then(|s| self.routes.place(s));
+        for task in tasks {
+            let TaskKind::Concrete {
+                skill: Some(skill), ..
+            } = &task.kind
+            else {
+                continue;
+            };
+            let Some(descriptor) = self.folder.skills.get(skill) else {
+                continue;
+            };
+            let rate = descriptor.energy_per_s;
+            match descriptor.cost {
+                Cost::ConstantS(s) => {
+                    segment.const_time += s;
+                    segment.const_energy += s * rate;
+                }
+                Cost::Navigation => {
+                    let Some(target) = self
+                        .folder
+                        .navigation_target(task)
+                        .and_then(|p| self.routes.place(p))
+                    else {
+                        continue;
+                    };
+                    match at {
+                        None => segment.from_robot = Some((target, rate)),
+                        Some(from) => match self.routes.length(from, target) {
+                            Some(len) => {
+                                segment.nav_len += len;
+                                segment.nav_energy_len += len * rate;
+                            }
+                            None => {
+                                if segment.unreachable.is_none() {
+                                    segment.unreachable =
+                                        Some((self.place_name(from), self.place_name(target)));
+                                }
+                            }
+                        },
+                    }
+                    at = Some(target);
+                }
+            }
+        }
+        segment
+    }
+
+    fn place_name(&self, index: usize) -> String {
+        self.folder
+            .map
+            .places
+            .keys()
+            .nth(index)
+            .cloned()
+            .unwrap_or_default()
+    }
+
+    /// The constant cost of evaluating triggers needing `skills`, once each.
+    pub(crate) fn trigger_segment(&self, skills: &[&String]) -> Segment {
+        let mut segment = Segment::default();
+        for skill in skills {
+            if let Some(d) = self.folder.skills.get(skill.as_str())
+                && let Cost::ConstantS(s) = d.cost
+            {
+                segment.const_time += s;
+                segment.const_energy += s * d.energy_per_s;
+            }
+        }
+        segment
+    }
+
+    /// Builds a demand.
+    pub(crate) fn demand(
+        &self,
+        skills: BTreeSet<String>,
+        main: Segment,
+        alternatives: Vec<Segment>,
+        triggers: Segment,
+    ) -> Demand {
+        Demand {
+            skills,
+            main,
+            alternatives,
+            triggers,
+        }
+    }
+
+    /// The skill bitset of a demand.
+    pub(crate) fn demand_bits(&self, demand: &Demand) -> Vec<u64> {
+        bitset(
+            &self.skill_index,
+            self.words,
+            demand.skills.iter().map(String::as_str),
+        )
+    }
+
+    /// Estimates robot `robot` (index into the folder's robots) playing a role.
+    pub(crate) fn bid(
+        &mut self,
+        robot: usize,
+        demand: &Demand,
+        demand_bits: &[u64],
+    ) -> Result<Estimate, Unfit> {
+        let spec = &self.folder.robots[robot];
+        if spec.state != RobotState::Ready {
+            return Err(Unfit::NotReady { state: spec.state });
+        }
+        let facts = &self.robots[robot];
+        if demand_bits
+            .iter()
+            .zip(&facts.skills)
+            .any(|(need, has)| need & !has != 0)
+        {
+            let skills = demand
+                .skills
+                .iter()
+                .filter(|s| !spec.skills.contains(s))
+                .cloned()
+                .collect();
+            return Err(Unfit::MissingSkills { skills });
+        }
+        let mut time = 0.0;
+        let mut energy = 0.0;
+        let main = self.cost(robot, &demand.main)?;
+        time += main.0;
+        energy += main.1;
+        let mut worst = (0.0, 0.0);
+        for alt in &demand.alternatives {
+            let cost = self.cost(robot, alt)?;
+            if cost.0 > worst.0 {
+                worst = cost;
+            }
+        }
+        time += worst.0 + demand.triggers.const_time;
+        energy += worst.1 + demand.triggers.const_energy;
+        let end = spec.battery - energy;
+        let limits = self.folder.mission.limits;
+        if let Some(bound) = limits.time_bound_s
+            && time > bound
+        {
+            return Err(Unfit::TooSlow {
+                time_s: time,
+                bound_s: bound,
+            });
+        }
+        if let Some(min) = limits.min_battery_pct
+            && end < min
+        {
+            return Err(Unfit::LowBattery {
+                end_pct: end,
+                min_pct: min,
+            });
+        }
+        Ok(Estimate {
+            time_s: time,
+            energy_pct: energy,
+            end_battery_pct: end,
+        })
+    }
+
+    fn cost(&mut self, robot: usize, segment: &Segment) -> Result<(f64, f64), Unfit> {
+        if let Some((from, to)) = &segment.unreachable {
+            return Err(Unfit::Unreachable {
+                place: to.clone(),
+                from: from.clone(),
+            });
+        }
+        let speed = self.folder.robots[robot].max_speed;
+        let mut len = segment.nav_len;
+        let mut energy_len = segment.nav_energy_len;
+        if let Some((target, rate)) = segment.from_robot {
+            let Some((start, start_name, offset)) = &self.robots[robot].start else {
+                return Err(Unfit::Unreachable {
+                    place: self.place_name(target),
+                    from: "an unknown position".into(),
+                });
+            };
+            let (start, start_name, offset) = (*start, start_name.clone(), *offset);
+            // Undirected graph: one Dijkstra from the target serves every robot.
+            let Some(d) = self.routes.length(target, start) else {
+                return Err(Unfit::Unreachable {
+                    place: self.place_name(target),
+                    from: start_name,
+                });
+            };
+            len += d + offset;
+            energy_len += (d + offset) * rate;
+        }
+        Ok((
+            len / speed + segment.const_time,
+            energy_len / speed + segment.const_energy,
+        ))
+    }
+}
+
+fn bitset<'s>(
+    index: &HashMap<&str, usize>,
+    words: usize,
+    names: impl Iterator<Item = &'s str>,
+) -> Vec<u64> {
+    let mut bits = vec![0u64; words];
+    for name in names {
+        if let Some(&i) = index.get(name) {
+            bits[i / 64] |= 1 << (i % 64);
+        }
+    }
+    bits
+}
+
+/// Where a robot starts: the place it is at, or the nearest place plus the
+/// straight-line distance to it.
+fn robot_start(map: &Map, routes: &RouteLengths, robot: &Robot) -> Option<(usize, String, f64)> {
+    let place = start_place(map, &robot.pose)?;
+    let index = routes.place(place)?;
+    let offset = match &robot.pose {
+        Pose::Place { .. } => 0.0,
+        Pose::Coordinates { x, y, .. } => {
+            let p = map.places.get(place)?;
+            ((p.x - x).powi(2) + (p.y - y).powi(2)).sqrt()
+        }
+    };
+    Some((index, place.to_string(), offset))
+}
