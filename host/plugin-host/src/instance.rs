@@ -1,0 +1,212 @@
+//! Plugin instances and their calls. Every call gets a full tank of fuel (its
+//! deadline) under the plugin's memory cap; after a failed call the instance
+//! is dropped and the next call instantiates a fresh one from the plugin's
+//! `InstancePre`, so a fault only ever fails its own call.
+
+use std::sync::Arc;
+
+use wasmtime::Store;
+
+use crate::bindings::{skill, trigger, wit};
+use crate::error::PluginError;
+use crate::plugin::{Plugin, Pre};
+use crate::services::{NodeStatus, Param, Services};
+use crate::state::StoreState;
+use crate::world::World;
+
+struct Live<B> {
+    store: Store<StoreState>,
+    bindings: B,
+}
+
+fn wit_params(params: &[Param]) -> Vec<wit::Param> {
+    params
+        .iter()
+        .map(|(name, value)| wit::Param {
+            name: name.clone(),
+            value: value.clone(),
+        })
+        .collect()
+}
+
+/// A trigger plugin instance bound to one robot's services.
+pub struct TriggerInstance {
+    plugin: Arc<Plugin>,
+    services: Services,
+    live: Option<Live<trigger::Trigger>>,
+}
+
+impl std::fmt::Debug for TriggerInstance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TriggerInstance")
+            .field("plugin", &self.plugin)
+            .field("ready", &self.live.is_some())
+            .finish()
+    }
+}
+
+impl TriggerInstance {
+    pub(crate) fn new(plugin: Arc<Plugin>, services: Services) -> Result<Self, PluginError> {
+        if plugin.world != World::Trigger {
+            return Err(plugin.wrong_kind(World::Trigger));
+        }
+        let mut instance = Self {
+            plugin,
+            services,
+            live: None,
+        };
+        instance.ready()?;
+        Ok(instance)
+    }
+
+    /// The plugin version this instance runs.
+    pub fn plugin(&self) -> &Arc<Plugin> {
+        &self.plugin
+    }
+
+    fn ready(&mut self) -> Result<&mut Live<trigger::Trigger>, PluginError> {
+        if self.live.is_none() {
+            let Pre::Trigger(pre) = &self.plugin.pre else {
+                return Err(self.plugin.wrong_kind(World::Trigger));
+            };
+            let mut store = self.plugin.new_store(self.services.clone());
+            let bindings = pre
+                .instantiate(&mut store)
+                .map_err(|e| self.plugin.classify(&mut store, "instantiate", e))?;
+            self.live = Some(Live { store, bindings });
+        }
+        self.live
+            .as_mut()
+            .ok_or_else(|| PluginError::Runtime("instance vanished".into()))
+    }
+
+    /// Evaluates the trigger. `Ok(true)`: the alternative applies.
+    /// [`PluginError::TriggerFailed`]: the trigger could not decide.
+    pub fn evaluate(&mut self, params: &[Param]) -> Result<bool, PluginError> {
+        let plugin = self.plugin.clone();
+        let live = self.ready()?;
+        plugin.refuel(&mut live.store);
+        let outcome = live
+            .bindings
+            .call_evaluate(&mut live.store, &wit_params(params));
+        match outcome {
+            Ok(Ok(verdict)) => Ok(verdict),
+            Ok(Err(reason)) if reason.len() > plugin.limits.output_bytes => {
+                Err(PluginError::OutputTooLarge {
+                    plugin: plugin.name.to_string(),
+                    function: "evaluate".into(),
+                    bytes: reason.len(),
+                    limit_bytes: plugin.limits.output_bytes,
+                })
+            }
+            Ok(Err(reason)) => Err(PluginError::TriggerFailed {
+                plugin: plugin.name.to_string(),
+                reason,
+            }),
+            Err(e) => {
+                let mut dead = self
+                    .live
+                    .take()
+                    .ok_or_else(|| PluginError::Runtime("instance vanished".into()))?;
+                Err(plugin.classify(&mut dead.store, "evaluate", e))
+            }
+        }
+    }
+}
+
+/// A skill plugin instance bound to one robot's services.
+pub struct SkillInstance {
+    plugin: Arc<Plugin>,
+    services: Services,
+    live: Option<Live<skill::Skill>>,
+}
+
+impl std::fmt::Debug for SkillInstance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SkillInstance")
+            .field("plugin", &self.plugin)
+            .field("ready", &self.live.is_some())
+            .finish()
+    }
+}
+
+fn status(s: wit::NodeStatus) -> NodeStatus {
+    match s {
+        wit::NodeStatus::Running => NodeStatus::Running,
+        wit::NodeStatus::Success => NodeStatus::Success,
+        wit::NodeStatus::Failure => NodeStatus::Failure,
+    }
+}
+
+impl SkillInstance {
+    pub(crate) fn new(plugin: Arc<Plugin>, services: Services) -> Result<Self, PluginError> {
+        if plugin.world != World::Skill {
+            return Err(plugin.wrong_kind(World::Skill));
+        }
+        let mut instance = Self {
+            plugin,
+            services,
+            live: None,
+        };
+        instance.ready()?;
+        Ok(instance)
+    }
+
+    /// The plugin version this instance runs.
+    pub fn plugin(&self) -> &Arc<Plugin> {
+        &self.plugin
+    }
+
+    fn ready(&mut self) -> Result<&mut Live<skill::Skill>, PluginError> {
+        if self.live.is_none() {
+            let Pre::Skill(pre) = &self.plugin.pre else {
+                return Err(self.plugin.wrong_kind(World::Skill));
+            };
+            let mut store = self.plugin.new_store(self.services.clone());
+            let bindings = pre
+                .instantiate(&mut store)
+                .map_err(|e| self.plugin.classify(&mut store, "instantiate", e))?;
+            self.live = Some(Live { store, bindings });
+        }
+        self.live
+            .as_mut()
+            .ok_or_else(|| PluginError::Runtime("instance vanished".into()))
+    }
+
+    fn call<R>(
+        &mut self,
+        function: &str,
+        f: impl FnOnce(&skill::Skill, &mut Store<StoreState>) -> wasmtime::Result<R>,
+    ) -> Result<R, PluginError> {
+        let plugin = self.plugin.clone();
+        let live = self.ready()?;
+        plugin.refuel(&mut live.store);
+        match f(&live.bindings, &mut live.store) {
+            Ok(r) => Ok(r),
+            Err(e) => {
+                let mut dead = self
+                    .live
+                    .take()
+                    .ok_or_else(|| PluginError::Runtime("instance vanished".into()))?;
+                Err(plugin.classify(&mut dead.store, function, e))
+            }
+        }
+    }
+
+    /// Starts the skill with the task's parameters.
+    pub fn start(&mut self, params: &[Param]) -> Result<NodeStatus, PluginError> {
+        let params = wit_params(params);
+        self.call("start", |b, s| b.call_start(s, &params))
+            .map(status)
+    }
+
+    /// Ticks the started skill.
+    pub fn tick(&mut self) -> Result<NodeStatus, PluginError> {
+        self.call("tick", |b, s| b.call_tick(s)).map(status)
+    }
+
+    /// Halts the skill.
+    pub fn halt(&mut self) -> Result<(), PluginError> {
+        self.call("halt", |b, s| b.call_halt(s))
+    }
+}

@@ -1,0 +1,360 @@
+//! [`Registry`]: named, versioned plugins with atomic hot swap and rollback.
+//!
+//! `deploy` compiles (or loads from the cache) and checks the new version
+//! before it touches the registry, so a failed deploy changes nothing. The
+//! swap replaces an `Arc` under a write lock held only for the pointer swap:
+//! calls in flight keep their `Arc` of the old version and finish on it; the
+//! next call through a [`RegistryTrigger`] / [`RegistrySkill`] sees the new one.
+
+use std::collections::BTreeMap;
+use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::{Arc, Mutex, PoisonError, RwLock};
+
+use crate::error::PluginError;
+use crate::host::{LoadSource, PluginHost};
+use crate::instance::{SkillInstance, TriggerInstance};
+use crate::plugin::Plugin;
+use crate::services::{NodeStatus, Param, Services};
+use crate::world::World;
+
+/// How many versions of a plugin stay resident (the current one included).
+pub const RESIDENT_VERSIONS: usize = 4;
+
+/// One resident version.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct VersionInfo {
+    /// Version number, counting from 1 per plugin name.
+    pub version: u32,
+    /// SHA-256 of the component, hex.
+    pub hash: String,
+    /// The plugin's world.
+    pub world: World,
+    /// Whether this is the version calls run on.
+    pub current: bool,
+}
+
+/// A plugin name and its resident versions, oldest first.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PluginInfo {
+    /// Plugin name.
+    pub name: String,
+    /// Resident versions, oldest first.
+    pub versions: Vec<VersionInfo>,
+}
+
+/// What a successful deploy did.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Deployed {
+    /// Plugin name.
+    pub name: String,
+    /// The version now current.
+    pub version: u32,
+    /// Its SHA-256, hex.
+    pub hash: String,
+    /// Where its code came from.
+    pub source: LoadSource,
+    /// False when the bytes equal the current version's (nothing changed).
+    pub changed: bool,
+}
+
+/// What happened in the registry, for subscribers (e.g. a watcher's caller).
+#[derive(Debug, Clone, PartialEq)]
+pub enum RegistryEvent {
+    /// A version was deployed.
+    Deployed(Deployed),
+    /// A deploy failed; the registry is unchanged.
+    Rejected {
+        /// Plugin name.
+        name: String,
+        /// Why.
+        error: PluginError,
+    },
+    /// A plugin was rolled back to an earlier version.
+    RolledBack {
+        /// Plugin name.
+        name: String,
+        /// The version now current.
+        version: u32,
+    },
+}
+
+struct Entry {
+    /// Resident versions, oldest first; the last one is current.
+    versions: Vec<(u32, Arc<Plugin>)>,
+    next_version: u32,
+}
+
+impl Entry {
+    fn current(&self) -> Option<&(u32, Arc<Plugin>)> {
+        self.versions.last()
+    }
+}
+
+/// Named, versioned plugins.
+pub struct Registry {
+    host: Arc<PluginHost>,
+    entries: RwLock<BTreeMap<String, Entry>>,
+    subscribers: Mutex<Vec<Sender<RegistryEvent>>>,
+}
+
+impl std::fmt::Debug for Registry {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Registry")
+            .field("plugins", &self.list())
+            .finish()
+    }
+}
+
+impl Registry {
+    /// An empty registry loading plugins through `host`.
+    pub fn new(host: Arc<PluginHost>) -> Self {
+        Self {
+            host,
+            entries: RwLock::default(),
+            subscribers: Mutex::default(),
+        }
+    }
+
+    /// The host plugins are loaded through.
+    pub fn host(&self) -> &Arc<PluginHost> {
+        &self.host
+    }
+
+    /// Events of every later deploy, rejection and rollback.
+    pub fn subscribe(&self) -> Receiver<RegistryEvent> {
+        let (tx, rx) = channel();
+        self.subscribers
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .push(tx);
+        rx
+    }
+
+    fn publish(&self, event: RegistryEvent) {
+        self.subscribers
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .retain(|s| s.send(event.clone()).is_ok());
+    }
+
+    /// Compiles (or loads from cache) and checks `bytes` against its world —
+    /// the world of the current version when the name is known, else the
+    /// world its exports match — then makes it the current version of `name`.
+    /// On error nothing changes.
+    pub fn deploy(&self, name: &str, bytes: &[u8]) -> Result<Deployed, PluginError> {
+        let result = self.try_deploy(name, bytes);
+        match &result {
+            Ok(d) => {
+                tracing::info!(plugin = name, version = d.version, hash = %d.hash, changed = d.changed, "deployed");
+                self.publish(RegistryEvent::Deployed(d.clone()));
+            }
+            Err(error) => {
+                tracing::warn!(plugin = name, "deploy rejected: {error}");
+                self.publish(RegistryEvent::Rejected {
+                    name: name.to_string(),
+                    error: error.clone(),
+                });
+            }
+        }
+        result
+    }
+
+    fn try_deploy(&self, name: &str, bytes: &[u8]) -> Result<Deployed, PluginError> {
+        let world = self.current(name).map(|p| p.world());
+        let plugin = self.host.load(name, bytes, world)?;
+        let mut entries = self.entries.write().unwrap_or_else(PoisonError::into_inner);
+        let entry = entries.entry(name.to_string()).or_insert(Entry {
+            versions: Vec::new(),
+            next_version: 1,
+        });
+        if let Some((version, current)) = entry.current() {
+            if current.hash() == plugin.hash() {
+                return Ok(Deployed {
+                    name: name.to_string(),
+                    version: *version,
+                    hash: plugin.hash().to_string(),
+                    source: plugin.source(),
+                    changed: false,
+                });
+            }
+        }
+        let version = entry.next_version;
+        entry.next_version += 1;
+        let deployed = Deployed {
+            name: name.to_string(),
+            version,
+            hash: plugin.hash().to_string(),
+            source: plugin.source(),
+            changed: true,
+        };
+        entry.versions.push((version, plugin));
+        if entry.versions.len() > RESIDENT_VERSIONS {
+            entry.versions.remove(0);
+        }
+        Ok(deployed)
+    }
+
+    /// Makes the previous resident version current again (the current one is
+    /// unloaded once no call uses it). Returns the version now current.
+    pub fn rollback(&self, name: &str) -> Result<u32, PluginError> {
+        let version = {
+            let mut entries = self.entries.write().unwrap_or_else(PoisonError::into_inner);
+            let entry = entries
+                .get_mut(name)
+                .ok_or_else(|| PluginError::UnknownPlugin(name.to_string()))?;
+            if entry.versions.len() < 2 {
+                return Err(PluginError::NothingToRollBack(name.to_string()));
+            }
+            entry.versions.pop();
+            entry.current().map(|(v, _)| *v).unwrap_or_default()
+        };
+        tracing::info!(plugin = name, version, "rolled back");
+        self.publish(RegistryEvent::RolledBack {
+            name: name.to_string(),
+            version,
+        });
+        Ok(version)
+    }
+
+    /// The current version of `name`.
+    pub fn current(&self, name: &str) -> Option<Arc<Plugin>> {
+        let entries = self.entries.read().unwrap_or_else(PoisonError::into_inner);
+        entries
+            .get(name)
+            .and_then(|e| e.current())
+            .map(|(_, p)| p.clone())
+    }
+
+    /// The current version number of `name`.
+    pub fn current_version(&self, name: &str) -> Option<u32> {
+        let entries = self.entries.read().unwrap_or_else(PoisonError::into_inner);
+        entries.get(name).and_then(|e| e.current()).map(|(v, _)| *v)
+    }
+
+    /// Every plugin with its resident versions, sorted by name.
+    pub fn list(&self) -> Vec<PluginInfo> {
+        let entries = self.entries.read().unwrap_or_else(PoisonError::into_inner);
+        entries
+            .iter()
+            .map(|(name, entry)| PluginInfo {
+                name: name.clone(),
+                versions: entry
+                    .versions
+                    .iter()
+                    .enumerate()
+                    .map(|(i, (version, p))| VersionInfo {
+                        version: *version,
+                        hash: p.hash().to_string(),
+                        world: p.world(),
+                        current: i + 1 == entry.versions.len(),
+                    })
+                    .collect(),
+            })
+            .collect()
+    }
+
+    /// A trigger handle that always calls the current version of `name`.
+    pub fn trigger(self: &Arc<Self>, name: &str, services: Services) -> RegistryTrigger {
+        RegistryTrigger {
+            registry: self.clone(),
+            name: name.to_string(),
+            services,
+            instance: None,
+        }
+    }
+
+    /// A skill handle that starts the current version of `name`.
+    pub fn skill(self: &Arc<Self>, name: &str, services: Services) -> RegistrySkill {
+        RegistrySkill {
+            registry: self.clone(),
+            name: name.to_string(),
+            services,
+            instance: None,
+        }
+    }
+
+    fn require(&self, name: &str) -> Result<Arc<Plugin>, PluginError> {
+        self.current(name)
+            .ok_or_else(|| PluginError::UnknownPlugin(name.to_string()))
+    }
+}
+
+/// Calls the current version of a registered trigger, re-instantiating when
+/// the version changed since the last call.
+#[derive(Debug)]
+pub struct RegistryTrigger {
+    registry: Arc<Registry>,
+    name: String,
+    services: Services,
+    instance: Option<TriggerInstance>,
+}
+
+impl RegistryTrigger {
+    /// Evaluates the current version.
+    pub fn evaluate(&mut self, params: &[Param]) -> Result<bool, PluginError> {
+        let current = self.registry.require(&self.name)?;
+        let stale = self
+            .instance
+            .as_ref()
+            .is_none_or(|i| !Arc::ptr_eq(i.plugin(), &current));
+        if stale {
+            self.instance = Some(current.instantiate_trigger(self.services.clone())?);
+        }
+        match &mut self.instance {
+            Some(instance) => instance.evaluate(params),
+            None => Err(PluginError::UnknownPlugin(self.name.clone())),
+        }
+    }
+
+    /// The version the last call ran on.
+    pub fn plugin(&self) -> Option<&Arc<Plugin>> {
+        self.instance.as_ref().map(TriggerInstance::plugin)
+    }
+}
+
+/// Runs a registered skill: `start` takes the current version, which the
+/// following ticks and halt keep using (a skill never changes version mid-run).
+#[derive(Debug)]
+pub struct RegistrySkill {
+    registry: Arc<Registry>,
+    name: String,
+    services: Services,
+    instance: Option<SkillInstance>,
+}
+
+impl RegistrySkill {
+    /// Starts the current version.
+    pub fn start(&mut self, params: &[Param]) -> Result<NodeStatus, PluginError> {
+        let current = self.registry.require(&self.name)?;
+        let stale = self
+            .instance
+            .as_ref()
+            .is_none_or(|i| !Arc::ptr_eq(i.plugin(), &current));
+        if stale {
+            self.instance = Some(current.instantiate_skill(self.services.clone())?);
+        }
+        match &mut self.instance {
+            Some(instance) => instance.start(params),
+            None => Err(PluginError::UnknownPlugin(self.name.clone())),
+        }
+    }
+
+    /// Ticks the started skill.
+    pub fn tick(&mut self) -> Result<NodeStatus, PluginError> {
+        match &mut self.instance {
+            Some(instance) => instance.tick(),
+            None => Err(PluginError::Runtime(format!(
+                "skill `{}` ticked before start",
+                self.name
+            ))),
+        }
+    }
+
+    /// Halts the started skill (nothing to do if it never started).
+    pub fn halt(&mut self) -> Result<(), PluginError> {
+        match &mut self.instance {
+            Some(instance) => instance.halt(),
+            None => Ok(()),
+        }
+    }
+}

@@ -1,0 +1,261 @@
+//! The data of one plugin store: an empty WASI context, the memory cap, the
+//! services; and the host side of every WIT interface, forwarding to [`Services`].
+
+use std::sync::Arc;
+
+use wasmtime::ResourceLimiter;
+use wasmtime::component::ResourceTable;
+use wasmtime_wasi::{WasiCtx, WasiCtxBuilder, WasiCtxView, WasiView};
+
+use crate::bindings::skill::adaptask::mission::{fleet, knowledge_write, motion};
+use crate::bindings::trigger::adaptask::mission::{clock, knowledge, logging, perception, types};
+use crate::bindings::wit;
+use crate::services::{self, Services};
+use crate::stdio::{Stream, TracingPipe};
+
+/// Longest log message or knowledge value a plugin may pass; longer ones are cut.
+const MAX_TEXT: usize = 4096;
+
+/// Caps linear memory growth and records the first refused growth.
+#[derive(Debug)]
+pub(crate) struct MemoryCap {
+    pub(crate) limit_bytes: usize,
+    pub(crate) refused: Option<usize>,
+}
+
+impl ResourceLimiter for MemoryCap {
+    fn memory_growing(
+        &mut self,
+        _current: usize,
+        desired: usize,
+        _max: Option<usize>,
+    ) -> wasmtime::Result<bool> {
+        if desired > self.limit_bytes {
+            self.refused.get_or_insert(desired);
+            wasmtime::bail!(
+                "memory limit of {} bytes reached (asked for {desired})",
+                self.limit_bytes
+            );
+        }
+        Ok(true)
+    }
+    fn table_growing(
+        &mut self,
+        _current: usize,
+        desired: usize,
+        _max: Option<usize>,
+    ) -> wasmtime::Result<bool> {
+        Ok(desired <= 100_000)
+    }
+}
+
+/// Everything a plugin store holds.
+pub(crate) struct StoreState {
+    wasi: WasiCtx,
+    table: ResourceTable,
+    pub(crate) cap: MemoryCap,
+    services: Services,
+    plugin: Arc<str>,
+    pub(crate) stderr: TracingPipe,
+}
+
+impl StoreState {
+    /// A store for `plugin` with no ambient authority: no preopened
+    /// directories, no environment, no arguments, no network; stdio goes to tracing.
+    pub(crate) fn new(plugin: Arc<str>, services: Services, memory_bytes: usize) -> Self {
+        let stderr = TracingPipe::new(plugin.clone(), Stream::Stderr);
+        let wasi = WasiCtxBuilder::new()
+            .stdout(TracingPipe::new(plugin.clone(), Stream::Stdout))
+            .stderr(stderr.clone())
+            .allow_tcp(false)
+            .allow_udp(false)
+            .allow_ip_name_lookup(false)
+            .build();
+        Self {
+            wasi,
+            table: ResourceTable::new(),
+            cap: MemoryCap {
+                limit_bytes: memory_bytes,
+                refused: None,
+            },
+            services,
+            plugin,
+            stderr,
+        }
+    }
+}
+
+impl WasiView for StoreState {
+    fn ctx(&mut self) -> WasiCtxView<'_> {
+        WasiCtxView {
+            ctx: &mut self.wasi,
+            table: &mut self.table,
+        }
+    }
+}
+
+fn cut(mut s: String) -> String {
+    if s.len() > MAX_TEXT {
+        let mut end = MAX_TEXT;
+        while !s.is_char_boundary(end) {
+            end -= 1;
+        }
+        s.truncate(end);
+    }
+    s
+}
+
+fn position(p: services::Position) -> wit::Position {
+    wit::Position { x: p.x, y: p.y }
+}
+
+fn human(h: services::Human) -> wit::Human {
+    wit::Human {
+        id: h.id,
+        kind: h.kind,
+        state: h.state,
+        position: position(h.position),
+    }
+}
+
+fn outcome(o: services::CommandOutcome) -> wit::CommandOutcome {
+    match o {
+        services::CommandOutcome::Accepted => wit::CommandOutcome::Accepted,
+        services::CommandOutcome::Refused(r) => wit::CommandOutcome::Refused(r),
+    }
+}
+
+impl types::Host for StoreState {}
+
+impl knowledge::Host for StoreState {
+    fn get(&mut self, key: String) -> Option<String> {
+        self.services.knowledge.get(&key)
+    }
+}
+
+impl knowledge_write::Host for StoreState {
+    fn set(&mut self, key: String, value: String) {
+        if value.len() > MAX_TEXT || key.len() > MAX_TEXT {
+            tracing::warn!(plugin = %self.plugin, "knowledge value for `{}` cut to {MAX_TEXT} bytes", cut(key.clone()));
+        }
+        self.services.knowledge.set(&cut(key), &cut(value));
+    }
+}
+
+impl perception::Host for StoreState {
+    fn robot_id(&mut self) -> String {
+        self.services.perception.robot_id()
+    }
+    fn own_pose(&mut self) -> wit::Pose {
+        let p = self.services.perception.own_pose();
+        wit::Pose {
+            x: p.x,
+            y: p.y,
+            theta: p.theta,
+        }
+    }
+    fn humans_in_room(&mut self, room: String) -> Result<Vec<wit::Human>, String> {
+        Ok(self
+            .services
+            .perception
+            .humans_in_room(&room)?
+            .into_iter()
+            .map(human)
+            .collect())
+    }
+    fn humans_within(&mut self, center: wit::Position, radius: f64) -> Vec<wit::Human> {
+        let c = services::Position {
+            x: center.x,
+            y: center.y,
+        };
+        self.services
+            .perception
+            .humans_within(c, radius)
+            .into_iter()
+            .map(human)
+            .collect()
+    }
+    fn object_state(&mut self, name: String) -> Option<wit::ObjectInfo> {
+        self.services
+            .perception
+            .object_state(&name)
+            .map(|o| wit::ObjectInfo {
+                name: o.name,
+                state: o.state,
+                holder: o.holder,
+                position: position(o.position),
+            })
+    }
+    fn navigation(&mut self) -> wit::NavigationStatus {
+        match self.services.perception.navigation() {
+            services::NavigationStatus::Idle => wit::NavigationStatus::Idle,
+            services::NavigationStatus::Moving => wit::NavigationStatus::Moving,
+            services::NavigationStatus::Arrived => wit::NavigationStatus::Arrived,
+            services::NavigationStatus::Failed(r) => wit::NavigationStatus::Failed(r),
+        }
+    }
+    fn action(&mut self) -> wit::ActionStatus {
+        match self.services.perception.action() {
+            services::ActionStatus::Idle => wit::ActionStatus::Idle,
+            services::ActionStatus::InProgress => wit::ActionStatus::InProgress,
+            services::ActionStatus::Done => wit::ActionStatus::Done,
+            services::ActionStatus::Failed(r) => wit::ActionStatus::Failed(r),
+        }
+    }
+}
+
+impl motion::Host for StoreState {
+    fn go_to_place(&mut self, place: String) -> wit::CommandOutcome {
+        outcome(self.services.motion.go_to_place(&place))
+    }
+    fn go_to_point(&mut self, target: wit::Position) -> wit::CommandOutcome {
+        outcome(self.services.motion.go_to_point(services::Position {
+            x: target.x,
+            y: target.y,
+        }))
+    }
+    fn set_velocity(&mut self, linear: f64, angular: f64) -> wit::CommandOutcome {
+        outcome(self.services.motion.set_velocity(linear, angular))
+    }
+    fn stop(&mut self) {
+        self.services.motion.stop()
+    }
+    fn pick(&mut self, object: String) -> wit::CommandOutcome {
+        outcome(self.services.motion.pick(&object))
+    }
+    fn place(&mut self, object: String, place: String) -> wit::CommandOutcome {
+        outcome(self.services.motion.place(&object, &place))
+    }
+    fn unfold(&mut self, object: String, place: String) -> wit::CommandOutcome {
+        outcome(self.services.motion.unfold(&object, &place))
+    }
+}
+
+impl fleet::Host for StoreState {
+    fn call_robot(&mut self, role: String, reason: String) -> wit::CommandOutcome {
+        outcome(self.services.fleet.call_robot(&role, &cut(reason)))
+    }
+}
+
+impl clock::Host for StoreState {
+    fn now(&mut self) -> f64 {
+        self.services.clock.now()
+    }
+    fn step(&mut self) -> u64 {
+        self.services.clock.step()
+    }
+}
+
+impl logging::Host for StoreState {
+    fn log(&mut self, level: wit::Level, message: String) {
+        let plugin = &*self.plugin;
+        let message = cut(message);
+        match level {
+            wit::Level::Trace => tracing::trace!(plugin, "{message}"),
+            wit::Level::Debug => tracing::debug!(plugin, "{message}"),
+            wit::Level::Info => tracing::info!(plugin, "{message}"),
+            wit::Level::Warn => tracing::warn!(plugin, "{message}"),
+            wit::Level::Error => tracing::error!(plugin, "{message}"),
+        }
+    }
+}
