@@ -1,5 +1,6 @@
 //! `adaptask bench <suite>`: one module per suite, all printing through [`report`].
 
+pub mod generate;
 pub mod plugins;
 pub mod report;
 pub mod sim;
