@@ -1,5 +1,37 @@
 //! iceoryx2 service names and zero-copy payloads shared by the simulator and robot hosts.
 //!
+//! The simulator publishes a fixed-size [`WorldState`] every tick and wakes
+//! waiting robot hosts through an event service; robot hosts send
+//! [`RobotCommand`]s back and receive [`SimEvent`]s (arrived, failed, action
+//! results). [`SimLink`] is the simulator's end, [`RobotLink`] a robot
+//! host's; both run over iceoryx2 shared memory ([`SimLink::ipc`],
+//! [`RobotLink::ipc`]) or in one process without shared memory
+//! ([`in_process_pair`]) behind the same methods.
+//!
 //! # Layout
 //!
-//! (filled in by the crate's owner)
+//! - `name` — [`Name`], a fixed-size UTF-8 identifier usable in shared memory.
+//! - `payload` — the `#[repr(C)]` payloads: [`WorldState`], [`RobotCommand`], [`SimEvent`] and their codes.
+//! - `services` — [`ServiceNames`], the iceoryx2 service names derived from one prefix.
+//! - `ipc` — the iceoryx2 endpoints (publish/subscribe plus event wake-ups).
+//! - `in_process` — the same endpoints over a mutex and a condition variable.
+//! - `link` — [`SimLink`] / [`RobotLink`], choosing one of the two backends.
+//! - `error` — [`LinkError`].
+
+mod error;
+mod in_process;
+mod ipc;
+mod link;
+mod name;
+mod payload;
+mod services;
+
+pub use error::LinkError;
+pub use link::{RobotLink, SimLink, in_process_pair};
+pub use name::Name;
+pub use payload::{
+    CommandKind, EventKind, HumanKind, HumanPosture, HumanState, HumanStatus, MAX_HUMANS,
+    MAX_OBJECTS, MAX_ROBOTS, NavStatus, ObjectKind, ObjectState, ObjectStatus, RobotCommand,
+    RobotState, SimEvent, WorldState,
+};
+pub use services::ServiceNames;

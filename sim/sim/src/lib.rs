@@ -1,5 +1,59 @@
 //! Deterministic rapier2d simulation of the hospital world.
 //!
+//! A [`World`] is built from a mission folder (loaded by `adaptask-mission`:
+//! its map and robots) plus a scenario file ([`load_world`]). It steps with a fixed `dt`, uses the
+//! step counter as its clock and a seeded ChaCha generator for every random
+//! choice, so the same scenario and seed give a byte-identical trace
+//! ([`World::trace_text`]) and a recorded run replays identically
+//! ([`replay`]). [`Server`] runs it behind an `adaptask-sim-ipc` link;
+//! [`perception`] answers the plugins' questions from the world state.
+//!
 //! # Layout
 //!
-//! (filled in by the crate's owner)
+//! - `error` — [`SimError`].
+//! - `files` — YAML parsing with located errors, start poses.
+//! - `scenario` — the scenario file format (see `docs/scenario-format.md`).
+//! - `setup` — mission folder + scenario → [`WorldSpec`] → [`World`].
+//! - `model` — TurtleBot3 burger / waffle limits.
+//! - `world` — rapier bodies, robots, people, objects, the fixed step, the world state.
+//! - `grid` — occupancy grid from the walls (inflated by the footprint) and A*.
+//! - `nav` — local control along a path: arrival, yielding, stall detection.
+//! - `commands` — navigation / velocity / stop / pick / place / unfold commands.
+//! - `behaviour` — scripted people: the kitchen assistant, the patient or companion.
+//! - `trace` — the JSON-lines trace and reading commands back from it.
+//! - `replay` — re-running the commands of a trace.
+//! - `goals` — a per-robot goal script (used by `adaptask sim --goal`).
+//! - `serve` — [`Server`]: a world behind a [`adaptask_sim_ipc::SimLink`].
+//! - `perception` — own pose, humans in a room / radius, object states, navigation status.
+//! - `svg` — drawing a run.
+
+mod behaviour;
+mod commands;
+mod error;
+mod files;
+mod goals;
+mod grid;
+mod model;
+mod nav;
+pub mod perception;
+mod replay;
+mod scenario;
+mod serve;
+mod setup;
+pub mod svg;
+mod trace;
+mod world;
+
+pub use commands::{ACTION_RANGE, BED_PLACE, KITCHEN_PLACE, TABLE_PLACE};
+pub use error::SimError;
+pub use files::PoseSpec;
+pub use goals::{GoalOutcome, GoalScript};
+pub use grid::{Grid, map_bounds};
+pub use model::{BURGER, RobotModel, WAFFLE};
+pub use nav::{ARRIVAL_TOLERANCE, BLOCKED_STEPS};
+pub use replay::replay;
+pub use scenario::{Scenario, ScenarioFile, load_scenario, parse_scenario};
+pub use serve::Server;
+pub use setup::{load_world, world_spec};
+pub use trace::{RecordedCommand, read_commands};
+pub use world::{DEFAULT_DT, HUMAN_RADIUS, HumanSpec, Meal, RobotSpec, World, WorldSpec};

@@ -1,0 +1,423 @@
+//! The fixed-size `#[repr(C)]` payloads exchanged over iceoryx2.
+//!
+//! Enumerations travel as `u8` codes; each has a Rust enum with `code()` /
+//! `from_code()` so that no invalid value can be read back silently.
+
+use iceoryx2::prelude::ZeroCopySend;
+
+use crate::name::Name;
+
+/// Most robots a world state can carry.
+pub const MAX_ROBOTS: usize = 128;
+/// Most people a world state can carry.
+pub const MAX_HUMANS: usize = 16;
+/// Most objects a world state can carry.
+pub const MAX_OBJECTS: usize = 8;
+
+macro_rules! codes {
+    ($(#[$meta:meta])* $name:ident { $($(#[$vmeta:meta])* $variant:ident = $code:expr, $text:expr;)+ }) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum $name {
+            $($(#[$vmeta])* $variant,)+
+        }
+
+        impl $name {
+            /// The wire code.
+            pub fn code(self) -> u8 {
+                match self { $(Self::$variant => $code,)+ }
+            }
+
+            /// The value of a wire code, if valid.
+            pub fn from_code(code: u8) -> Option<Self> {
+                match code { $($code => Some(Self::$variant),)+ _ => None }
+            }
+
+            /// The lower-case name used in traces, scenarios and perception.
+            pub fn as_str(self) -> &'static str {
+                match self { $(Self::$variant => $text,)+ }
+            }
+
+            /// The value named `text` (see [`Self::as_str`]).
+            pub fn parse(text: &str) -> Option<Self> {
+                match text { $($text => Some(Self::$variant),)+ _ => None }
+            }
+
+            /// Every value, in code order.
+            pub const ALL: &'static [Self] = &[$(Self::$variant,)+];
+        }
+
+        impl std::fmt::Display for $name {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(self.as_str())
+            }
+        }
+    };
+}
+
+codes! {
+    /// Navigation status of a robot.
+    NavStatus {
+        /// No goal.
+        Idle = 0, "idle";
+        /// Driving towards a goal.
+        Moving = 1, "moving";
+        /// The last goal was reached within tolerance.
+        Arrived = 2, "arrived";
+        /// No path from the robot to the goal.
+        NoPath = 3, "failed-no-path";
+        /// Blocked beyond the timeout.
+        Blocked = 4, "failed-blocked";
+        /// The goal place is not on the map.
+        UnknownPlace = 5, "failed-unknown-place";
+        /// Driven by velocity commands.
+        Teleoperated = 6, "velocity";
+    }
+}
+
+impl NavStatus {
+    /// Whether this status is a failure.
+    pub fn is_failure(self) -> bool {
+        matches!(self, Self::NoPath | Self::Blocked | Self::UnknownPlace)
+    }
+}
+
+codes! {
+    /// What kind of person.
+    HumanKind {
+        /// The patient the meal is for.
+        Inpatient = 0, "inpatient";
+        /// A visitor in the patient room.
+        Visitor = 1, "visitor";
+        /// A nurse.
+        Nurse = 2, "nurse";
+        /// The kitchen staff member who loads trays.
+        KitchenAssistant = 3, "kitchen_assistant";
+    }
+}
+
+codes! {
+    /// Clinical state of a person (only meaningful for the inpatient).
+    HumanStatus {
+        /// Not an inpatient.
+        NotApplicable = 0, "n/a";
+        /// Eats without help.
+        SelfSufficient = 1, "self-sufficient";
+        /// Needs help, can sit at the table.
+        NeedsHelp = 2, "needs-help";
+        /// Cannot leave the bed.
+        Bedridden = 3, "bedridden";
+    }
+}
+
+codes! {
+    /// Where a person is.
+    HumanPosture {
+        /// Standing or walking.
+        Standing = 0, "standing";
+        /// Lying in bed.
+        InBed = 1, "in-bed";
+        /// Sitting by the table.
+        ByTable = 2, "by-table";
+    }
+}
+
+codes! {
+    /// Which object.
+    ObjectKind {
+        /// The meal.
+        Meal = 0, "meal";
+        /// The bed table.
+        BedTable = 1, "bed_table";
+    }
+}
+
+codes! {
+    /// State of an object; `holder` in [`ObjectState`] names the robot or person where relevant.
+    ObjectStatus {
+        /// Meal in the kitchen.
+        InKitchen = 0, "in-kitchen";
+        /// Meal on a robot's tray (holder = robot).
+        OnTray = 1, "on-tray";
+        /// Meal held by a robot's gripper (holder = robot).
+        Held = 2, "held";
+        /// Meal on the patient table.
+        OnTable = 3, "on-table";
+        /// Meal on the bed table.
+        OnBedTable = 4, "on-bed-table";
+        /// Meal taken by a person (holder = person).
+        Taken = 5, "taken";
+        /// Bed table folded away.
+        Folded = 6, "folded";
+        /// Bed table unfolded over the bed.
+        Unfolded = 7, "unfolded";
+    }
+}
+
+codes! {
+    /// What a command asks for.
+    CommandKind {
+        /// Navigate to the place named `target`.
+        GoToPlace = 0, "go-to-place";
+        /// Navigate to (`x`, `y`).
+        GoToPoint = 1, "go-to-point";
+        /// Drive with linear `x` m/s and angular `y` rad/s (clamped to the robot's limits).
+        Velocity = 2, "velocity";
+        /// Stop and drop the goal.
+        Stop = 3, "stop";
+        /// Pick the meal from the tray of the robot named `target`.
+        Pick = 4, "pick";
+        /// Place the held meal on `target`: `table` or `bed_table`.
+        Place = 5, "place";
+        /// Unfold the bed table.
+        Unfold = 6, "unfold";
+        /// No-op that only proves the link works (answered with [`EventKind::Hello`]).
+        Hello = 7, "hello";
+    }
+}
+
+codes! {
+    /// What an event reports.
+    EventKind {
+        /// Navigation goal reached.
+        Arrived = 0, "arrived";
+        /// Navigation failed (`status` says why).
+        NavFailed = 1, "nav-failed";
+        /// An object action succeeded.
+        ActionDone = 2, "action-done";
+        /// An object action failed (`detail` says why).
+        ActionFailed = 3, "action-failed";
+        /// A person put the meal on a robot's tray.
+        MealLoaded = 4, "meal-loaded";
+        /// A person took the meal from a robot's tray.
+        MealTaken = 5, "meal-taken";
+        /// Answer to [`CommandKind::Hello`].
+        Hello = 6, "hello";
+        /// A command was rejected (unknown robot, bad kind).
+        Rejected = 7, "rejected";
+    }
+}
+
+/// One robot in the world state.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
+pub struct RobotState {
+    /// Robot id (from robots.yaml).
+    pub id: Name,
+    /// Position x, metres.
+    pub x: f64,
+    /// Position y, metres.
+    pub y: f64,
+    /// Heading, radians.
+    pub theta: f64,
+    /// Linear velocity, m/s.
+    pub v: f64,
+    /// Angular velocity, rad/s.
+    pub w: f64,
+    /// Current goal x (valid while moving / arrived).
+    pub goal_x: f64,
+    /// Current goal y.
+    pub goal_y: f64,
+    /// [`NavStatus`] code.
+    pub nav: u8,
+    /// 1 when the meal is on this robot's tray.
+    pub tray_loaded: u8,
+    /// 1 when this robot holds the meal in its gripper.
+    pub holding: u8,
+    /// Padding.
+    pub reserved: [u8; 5],
+}
+
+impl RobotState {
+    /// The navigation status (Idle if the code is invalid).
+    pub fn nav_status(&self) -> NavStatus {
+        NavStatus::from_code(self.nav).unwrap_or(NavStatus::Idle)
+    }
+}
+
+/// One person in the world state.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
+pub struct HumanState {
+    /// Person id, e.g. `inpatient`.
+    pub id: Name,
+    /// Position x, metres.
+    pub x: f64,
+    /// Position y, metres.
+    pub y: f64,
+    /// [`HumanKind`] code.
+    pub kind: u8,
+    /// [`HumanStatus`] code.
+    pub status: u8,
+    /// [`HumanPosture`] code.
+    pub posture: u8,
+    /// Padding.
+    pub reserved: [u8; 5],
+}
+
+/// One object in the world state.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
+pub struct ObjectState {
+    /// Object name, e.g. `meal`.
+    pub name: Name,
+    /// Robot or person holding it, if any.
+    pub holder: Name,
+    /// [`ObjectKind`] code.
+    pub kind: u8,
+    /// [`ObjectStatus`] code.
+    pub status: u8,
+    /// Padding.
+    pub reserved: [u8; 6],
+}
+
+/// The whole world, published every tick.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
+pub struct WorldState {
+    /// Simulation step (the clock).
+    pub step: u64,
+    /// Step length, seconds.
+    pub dt: f64,
+    /// Valid entries in `robots`.
+    pub robot_count: u32,
+    /// Valid entries in `humans`.
+    pub human_count: u32,
+    /// Valid entries in `objects`.
+    pub object_count: u32,
+    /// Padding.
+    pub reserved: u32,
+    /// Robots; only the first `robot_count` are valid.
+    pub robots: [RobotState; MAX_ROBOTS],
+    /// People; only the first `human_count` are valid.
+    pub humans: [HumanState; MAX_HUMANS],
+    /// Objects; only the first `object_count` are valid.
+    pub objects: [ObjectState; MAX_OBJECTS],
+}
+
+impl Default for WorldState {
+    fn default() -> Self {
+        Self {
+            step: 0,
+            dt: 0.0,
+            robot_count: 0,
+            human_count: 0,
+            object_count: 0,
+            reserved: 0,
+            robots: [RobotState::default(); MAX_ROBOTS],
+            humans: [HumanState::default(); MAX_HUMANS],
+            objects: [ObjectState::default(); MAX_OBJECTS],
+        }
+    }
+}
+
+impl WorldState {
+    /// The valid robots.
+    pub fn robots(&self) -> &[RobotState] {
+        &self.robots[..(self.robot_count as usize).min(MAX_ROBOTS)]
+    }
+
+    /// The valid people.
+    pub fn humans(&self) -> &[HumanState] {
+        &self.humans[..(self.human_count as usize).min(MAX_HUMANS)]
+    }
+
+    /// The valid objects.
+    pub fn objects(&self) -> &[ObjectState] {
+        &self.objects[..(self.object_count as usize).min(MAX_OBJECTS)]
+    }
+
+    /// The robot with this id.
+    pub fn robot(&self, id: &str) -> Option<&RobotState> {
+        self.robots().iter().find(|r| r.id.as_str() == id)
+    }
+}
+
+/// A command from a robot host to the simulator.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
+pub struct RobotCommand {
+    /// Sender-chosen sequence number, echoed in the resulting events.
+    pub seq: u64,
+    /// The robot to command.
+    pub robot: Name,
+    /// Place name, robot id or object target (see [`CommandKind`]).
+    pub target: Name,
+    /// x, or linear velocity.
+    pub x: f64,
+    /// y, or angular velocity.
+    pub y: f64,
+    /// [`CommandKind`] code.
+    pub kind: u8,
+    /// Padding.
+    pub reserved: [u8; 7],
+}
+
+impl RobotCommand {
+    /// A command of `kind` for `robot` with `target` (truncated names are rejected by the simulator as unknown).
+    pub fn new(seq: u64, robot: &str, kind: CommandKind, target: &str, x: f64, y: f64) -> Self {
+        Self {
+            seq,
+            robot: Name::new(robot).unwrap_or_default(),
+            target: Name::new(target).unwrap_or_default(),
+            x,
+            y,
+            kind: kind.code(),
+            reserved: [0; 7],
+        }
+    }
+
+    /// The kind, if the code is valid.
+    pub fn command_kind(&self) -> Option<CommandKind> {
+        CommandKind::from_code(self.kind)
+    }
+}
+
+/// A result or happening reported by the simulator.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
+pub struct SimEvent {
+    /// Step at which it happened.
+    pub step: u64,
+    /// Sequence number of the command it answers (0 for spontaneous events).
+    pub seq: u64,
+    /// The robot concerned.
+    pub robot: Name,
+    /// A short reason or the other party (e.g. `no path`, `kitchen_assistant`).
+    pub detail: Name,
+    /// [`EventKind`] code.
+    pub kind: u8,
+    /// [`NavStatus`] code for navigation events.
+    pub status: u8,
+    /// Padding.
+    pub reserved: [u8; 6],
+}
+
+impl SimEvent {
+    /// The kind, if the code is valid.
+    pub fn event_kind(&self) -> Option<EventKind> {
+        EventKind::from_code(self.kind)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn codes_round_trip() {
+        for s in NavStatus::ALL {
+            assert_eq!(NavStatus::from_code(s.code()), Some(*s));
+            assert_eq!(NavStatus::parse(s.as_str()), Some(*s));
+        }
+        for s in ObjectStatus::ALL {
+            assert_eq!(ObjectStatus::from_code(s.code()), Some(*s));
+        }
+        assert_eq!(CommandKind::from_code(200), None);
+    }
+
+    #[test]
+    fn world_state_is_fixed_size() {
+        assert!(std::mem::size_of::<WorldState>() < 16 * 1024);
+    }
+}

@@ -1,0 +1,96 @@
+//! Scripted people: the kitchen assistant loads the meal onto a carrier's
+//! tray; a self-sufficient inpatient or a companion takes it from a tray at
+//! the patient table. Delays are drawn from the world's seeded generator.
+
+use adaptask_sim_ipc::{EventKind, HumanKind, HumanPosture, HumanStatus, NavStatus};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::commands::{KITCHEN_PLACE, TABLE_PLACE};
+use crate::nav::dist;
+use crate::world::{Meal, World};
+
+/// How close to the kitchen / table place a robot must stand, metres.
+pub const SERVE_RANGE: f64 = 0.6;
+/// Name of the room whose people count as companions of the inpatient.
+pub const PATIENT_ROOM: &str = "patient_room";
+
+/// Timers of the scripted people.
+#[derive(Debug, Clone)]
+pub(crate) struct Behaviour {
+    load_delay: u32,
+    take_delay: u32,
+    waited: Vec<u32>,
+}
+
+impl Behaviour {
+    pub(crate) fn new(rng: &mut ChaCha8Rng) -> Self {
+        Self {
+            load_delay: rng.random_range(40..=100),
+            take_delay: rng.random_range(40..=100),
+            waited: Vec::new(),
+        }
+    }
+}
+
+fn standing_at(world: &World, index: usize, place: &str) -> bool {
+    let r = &world.robots[index];
+    let Some(p) = world.map.places.get(place) else {
+        return false;
+    };
+    r.status != NavStatus::Moving && r.v.abs() < 1e-3 && dist([r.x, r.y], [p.x, p.y]) <= SERVE_RANGE
+}
+
+/// Who would take the meal at the table: a self-sufficient inpatient out of bed, else a companion in the patient room.
+fn taker(world: &World) -> Option<usize> {
+    let patient = world.humans.iter().position(|h| {
+        h.kind == HumanKind::Inpatient
+            && h.status == HumanStatus::SelfSufficient
+            && h.posture != HumanPosture::InBed
+    });
+    patient.or_else(|| {
+        let room = world.map.rooms.get(PATIENT_ROOM)?;
+        world.humans.iter().position(|h| {
+            matches!(h.kind, HumanKind::Visitor | HumanKind::Nurse) && room.contains(h.x, h.y)
+        })
+    })
+}
+
+pub(crate) fn run(world: &mut World) {
+    let count = world.robots.len();
+    if world.behaviour.waited.len() != count {
+        world.behaviour.waited = vec![0; count];
+    }
+    let has_assistant = world.humans.iter().any(|h| h.kind == HumanKind::KitchenAssistant);
+    for index in 0..count {
+        let waiting = match world.meal {
+            Meal::InKitchen if has_assistant && world.robots[index].model.has_tray => {
+                standing_at(world, index, KITCHEN_PLACE)
+            }
+            Meal::OnTray(r) if r == index => standing_at(world, index, TABLE_PLACE) && taker(world).is_some(),
+            _ => false,
+        };
+        if !waiting {
+            world.behaviour.waited[index] = 0;
+            continue;
+        }
+        world.behaviour.waited[index] += 1;
+        let waited = world.behaviour.waited[index];
+        match world.meal {
+            Meal::InKitchen if waited >= world.behaviour.load_delay => {
+                world.meal = Meal::OnTray(index);
+                world.behaviour.waited[index] = 0;
+                world.event(EventKind::MealLoaded, index, 0, world.robots[index].status, "kitchen_assistant");
+            }
+            Meal::OnTray(_) if waited >= world.behaviour.take_delay => {
+                if let Some(person) = taker(world) {
+                    world.meal = Meal::Taken(person);
+                    world.behaviour.waited[index] = 0;
+                    let id = world.humans[person].id.clone();
+                    world.event(EventKind::MealTaken, index, 0, world.robots[index].status, &id);
+                }
+            }
+            _ => {}
+        }
+    }
+}

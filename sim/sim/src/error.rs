@@ -1,0 +1,70 @@
+//! Errors of the simulation crate.
+
+use std::path::PathBuf;
+
+/// What went wrong while loading or running a simulation.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    /// A file could not be read.
+    #[error("cannot read {path}: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A YAML file is malformed or has unknown fields; the message starts with line:column.
+    #[error("{path}:{message}")]
+    Yaml {
+        /// The file.
+        path: PathBuf,
+        /// serde-saphyr's message, with line:column.
+        message: String,
+    },
+    /// The mission folder did not load (every problem, located).
+    #[error("mission folder {dir}: {message}")]
+    Mission {
+        /// The folder.
+        dir: PathBuf,
+        /// The loader's report.
+        message: String,
+    },
+    /// A file parsed but its content is inconsistent (unknown robot, place, ...).
+    #[error("{path}: {message}")]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong and where.
+        message: String,
+    },
+    /// A recorded trace could not be replayed.
+    #[error("trace line {line}: {message}")]
+    Trace {
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// More robots, people or objects than the fixed-size world state carries.
+    #[error("too many {what}: {count} (at most {max})")]
+    Capacity {
+        /// robots / people.
+        what: &'static str,
+        /// How many were asked for.
+        count: usize,
+        /// The limit.
+        max: usize,
+    },
+    /// The IPC link failed.
+    #[error(transparent)]
+    Link(#[from] adaptask_sim_ipc::LinkError),
+}
+
+impl SimError {
+    pub(crate) fn invalid(path: &std::path::Path, message: impl Into<String>) -> Self {
+        Self::Invalid {
+            path: path.to_path_buf(),
+            message: message.into(),
+        }
+    }
+}

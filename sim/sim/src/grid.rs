@@ -1,0 +1,344 @@
+//! Occupancy grid built from the walls (and static people), inflated by a
+//! robot's footprint, and A* over it.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use adaptask_mission::map::Map;
+
+/// Cell size, metres.
+pub const RESOLUTION: f64 = 0.1;
+/// Extra clearance added to the footprint when inflating obstacles, metres.
+pub const CLEARANCE: f64 = 0.05;
+
+/// A disc obstacle (a person).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Disc {
+    /// Centre x.
+    pub x: f64,
+    /// Centre y.
+    pub y: f64,
+    /// Radius.
+    pub r: f64,
+}
+
+/// An occupancy grid for one footprint radius.
+#[derive(Debug, Clone)]
+pub struct Grid {
+    origin: [f64; 2],
+    width: usize,
+    height: usize,
+    blocked: Vec<bool>,
+}
+
+fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let (cx, cy) = (a[0] + t * dx, a[1] + t * dy);
+    ((p[0] - cx).powi(2) + (p[1] - cy).powi(2)).sqrt()
+}
+
+/// The bounding box of walls, rooms and places, with a margin.
+pub fn map_bounds(map: &Map) -> ([f64; 2], [f64; 2]) {
+    let mut min = [f64::INFINITY; 2];
+    let mut max = [f64::NEG_INFINITY; 2];
+    let mut add = |p: [f64; 2]| {
+        for i in 0..2 {
+            min[i] = min[i].min(p[i]);
+            max[i] = max[i].max(p[i]);
+        }
+    };
+    for w in &map.walls {
+        add(w.from);
+        add(w.to);
+    }
+    for r in map.rooms.values() {
+        add(r.min);
+        add(r.max);
+    }
+    for p in map.places.values() {
+        add([p.x, p.y]);
+    }
+    if !min[0].is_finite() {
+        return ([-1.0, -1.0], [1.0, 1.0]);
+    }
+    ([min[0] - 0.5, min[1] - 0.5], [max[0] + 0.5, max[1] + 0.5])
+}
+
+impl Grid {
+    /// Builds the grid for a robot of footprint `radius`; `discs` are extra
+    /// obstacles. Cells outside every room are blocked when the map has rooms.
+    pub fn build(map: &Map, radius: f64, discs: &[Disc]) -> Self {
+        let (min, max) = map_bounds(map);
+        let width = ((max[0] - min[0]) / RESOLUTION).ceil() as usize + 1;
+        let height = ((max[1] - min[1]) / RESOLUTION).ceil() as usize + 1;
+        let inflate = radius + CLEARANCE;
+        let mut grid = Self {
+            origin: min,
+            width,
+            height,
+            blocked: vec![false; width * height],
+        };
+        for cy in 0..height {
+            for cx in 0..width {
+                let p = grid.center(cx, cy);
+                let outside = !map.rooms.is_empty()
+                    && !map.rooms.values().any(|r| r.contains(p[0], p[1]));
+                let near_wall = map
+                    .walls
+                    .iter()
+                    .any(|w| segment_distance(p, w.from, w.to) < inflate);
+                let near_disc = discs
+                    .iter()
+                    .any(|d| ((p[0] - d.x).powi(2) + (p[1] - d.y).powi(2)).sqrt() < d.r + inflate);
+                grid.blocked[cy * width + cx] = outside || near_wall || near_disc;
+            }
+        }
+        grid
+    }
+
+    /// Blocks the cells within `r` + the footprint inflation of a point (a temporary obstacle).
+    pub fn block_disc(&mut self, disc: Disc, radius: f64) {
+        let reach = disc.r + radius + CLEARANCE;
+        let (lo, hi) = (
+            self.cell_of(disc.x - reach, disc.y - reach),
+            self.cell_of(disc.x + reach, disc.y + reach),
+        );
+        let (Some(lo), Some(hi)) = (lo, hi) else {
+            return;
+        };
+        for cy in lo.1..=hi.1 {
+            for cx in lo.0..=hi.0 {
+                let p = self.center(cx, cy);
+                if ((p[0] - disc.x).powi(2) + (p[1] - disc.y).powi(2)).sqrt() < reach {
+                    self.blocked[cy * self.width + cx] = true;
+                }
+            }
+        }
+    }
+
+    fn center(&self, cx: usize, cy: usize) -> [f64; 2] {
+        [
+            self.origin[0] + cx as f64 * RESOLUTION,
+            self.origin[1] + cy as f64 * RESOLUTION,
+        ]
+    }
+
+    fn cell_of(&self, x: f64, y: f64) -> Option<(usize, usize)> {
+        let cx = ((x - self.origin[0]) / RESOLUTION).round();
+        let cy = ((y - self.origin[1]) / RESOLUTION).round();
+        let cx = cx.clamp(0.0, (self.width - 1) as f64) as usize;
+        let cy = cy.clamp(0.0, (self.height - 1) as f64) as usize;
+        if x.is_finite() && y.is_finite() {
+            Some((cx, cy))
+        } else {
+            None
+        }
+    }
+
+    /// Whether the point's cell is free (false outside the grid).
+    pub fn is_free(&self, x: f64, y: f64) -> bool {
+        let cx = ((x - self.origin[0]) / RESOLUTION).round();
+        let cy = ((y - self.origin[1]) / RESOLUTION).round();
+        if cx < 0.0 || cy < 0.0 || cx >= self.width as f64 || cy >= self.height as f64 {
+            return false;
+        }
+        !self.blocked[cy as usize * self.width + cx as usize]
+    }
+
+    /// The free cell nearest to a point within `reach` metres, by breadth-first search.
+    fn nearest_free(&self, x: f64, y: f64, reach: f64) -> Option<usize> {
+        let (cx, cy) = self.cell_of(x, y)?;
+        let start = cy * self.width + cx;
+        if !self.blocked[start] {
+            return Some(start);
+        }
+        let cells = (reach / RESOLUTION).ceil() as i64;
+        let mut best: Option<(i64, usize)> = None;
+        for dy in -cells..=cells {
+            for dx in -cells..=cells {
+                let (nx, ny) = (cx as i64 + dx, cy as i64 + dy);
+                if nx < 0 || ny < 0 || nx >= self.width as i64 || ny >= self.height as i64 {
+                    continue;
+                }
+                let d2 = dx * dx + dy * dy;
+                if d2 > cells * cells {
+                    continue;
+                }
+                let index = ny as usize * self.width + nx as usize;
+                if !self.blocked[index] && best.is_none_or(|(b, i)| (d2, index) < (b, i)) {
+                    best = Some((d2, index));
+                }
+            }
+        }
+        best.map(|(_, index)| index)
+    }
+
+    /// A* from `start` to `goal` (points); the start may sit up to 0.3 m
+    /// inside an inflated obstacle, the goal up to `goal_tolerance`.
+    /// Returns smoothed waypoints ending at the goal cell, or `None` when no path exists.
+    pub fn plan(&self, start: [f64; 2], goal: [f64; 2], goal_tolerance: f64) -> Option<Vec<[f64; 2]>> {
+        let s = self.nearest_free(start[0], start[1], 0.3)?;
+        let g = self.nearest_free(goal[0], goal[1], goal_tolerance)?;
+        let cells = self.astar(s, g)?;
+        let mut points: Vec<[f64; 2]> = self.smooth(&cells);
+        if let Some(last) = points.last_mut() {
+            let goal_free = self.is_free(goal[0], goal[1]);
+            if goal_free {
+                *last = goal;
+            }
+        }
+        Some(points)
+    }
+
+    fn astar(&self, start: usize, goal: usize) -> Option<Vec<usize>> {
+        #[derive(PartialEq)]
+        struct Open {
+            f: f64,
+            cell: usize,
+        }
+        impl Eq for Open {}
+        impl Ord for Open {
+            fn cmp(&self, other: &Self) -> Ordering {
+                other.f.total_cmp(&self.f).then_with(|| other.cell.cmp(&self.cell))
+            }
+        }
+        impl PartialOrd for Open {
+            fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+                Some(self.cmp(other))
+            }
+        }
+        let w = self.width as i64;
+        let (gx, gy) = ((goal % self.width) as f64, (goal / self.width) as f64);
+        let heuristic = |cell: usize| {
+            let dx = ((cell % self.width) as f64 - gx).abs();
+            let dy = ((cell / self.width) as f64 - gy).abs();
+            dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
+        };
+        let mut cost = vec![f64::INFINITY; self.blocked.len()];
+        let mut parent = vec![usize::MAX; self.blocked.len()];
+        let mut open = BinaryHeap::new();
+        cost[start] = 0.0;
+        open.push(Open {
+            f: heuristic(start),
+            cell: start,
+        });
+        while let Some(Open { cell, .. }) = open.pop() {
+            if cell == goal {
+                let mut path = vec![goal];
+                let mut at = goal;
+                while at != start {
+                    at = parent[at];
+                    path.push(at);
+                }
+                path.reverse();
+                return Some(path);
+            }
+            let (x, y) = ((cell % self.width) as i64, (cell / self.width) as i64);
+            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+                let (nx, ny) = (x + dx, y + dy);
+                if nx < 0 || ny < 0 || nx >= w || ny >= self.height as i64 {
+                    continue;
+                }
+                let next = (ny * w + nx) as usize;
+                if self.blocked[next] {
+                    continue;
+                }
+                // No corner cutting between two blocked orthogonal cells.
+                if dx != 0 && dy != 0 {
+                    let a = (y * w + nx) as usize;
+                    let b = (ny * w + x) as usize;
+                    if self.blocked[a] || self.blocked[b] {
+                        continue;
+                    }
+                }
+                let step = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
+                let candidate = cost[cell] + step;
+                if candidate < cost[next] {
+                    cost[next] = candidate;
+                    parent[next] = cell;
+                    open.push(Open {
+                        f: candidate + heuristic(next),
+                        cell: next,
+                    });
+                }
+            }
+        }
+        None
+    }
+
+    fn line_free(&self, a: [f64; 2], b: [f64; 2]) -> bool {
+        let length = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+        let samples = (length / (RESOLUTION * 0.5)).ceil().max(1.0) as usize;
+        (0..=samples).all(|i| {
+            let t = i as f64 / samples as f64;
+            self.is_free(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]))
+        })
+    }
+
+    /// Drops intermediate cells while the straight line stays free.
+    fn smooth(&self, cells: &[usize]) -> Vec<[f64; 2]> {
+        let points: Vec<[f64; 2]> = cells
+            .iter()
+            .map(|&c| self.center(c % self.width, c / self.width))
+            .collect();
+        let mut out = Vec::new();
+        let mut anchor = 0;
+        while anchor + 1 < points.len() {
+            let mut next = anchor + 1;
+            while next + 1 < points.len() && self.line_free(points[anchor], points[next + 1]) {
+                next += 1;
+            }
+            out.push(points[next]);
+            anchor = next;
+        }
+        if out.is_empty()
+            && let Some(first) = points.first()
+        {
+            out.push(*first);
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use adaptask_mission::map::Wall;
+
+    fn boxed() -> Map {
+        let mut map = Map::default();
+        for (from, to) in [
+            ([0.0, 0.0], [6.0, 0.0]),
+            ([6.0, 0.0], [6.0, 4.0]),
+            ([6.0, 4.0], [0.0, 4.0]),
+            ([0.0, 4.0], [0.0, 0.0]),
+            // a wall across the middle with a gap at the top
+            ([3.0, 0.0], [3.0, 3.0]),
+        ] {
+            map.walls.push(Wall { from, to });
+        }
+        map
+    }
+
+    #[test]
+    fn plans_around_a_wall() {
+        let grid = Grid::build(&boxed(), 0.1, &[]);
+        let path = grid.plan([1.0, 1.0], [5.0, 1.0], 0.2).expect("path through the gap");
+        assert!(path.iter().any(|p| p[1] > 3.0), "goes through the gap: {path:?}");
+        assert_eq!(path.last().copied(), Some([5.0, 1.0]));
+    }
+
+    #[test]
+    fn no_path_into_a_closed_box() {
+        let mut map = boxed();
+        map.walls.push(Wall { from: [3.0, 3.0], to: [3.0, 4.0] });
+        let grid = Grid::build(&map, 0.1, &[]);
+        assert_eq!(grid.plan([1.0, 1.0], [5.0, 1.0], 0.2), None);
+    }
+}

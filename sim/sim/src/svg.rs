@@ -1,0 +1,181 @@
+//! Drawing a world as SVG: rooms, walls, routes, places, people, objects,
+//! and each robot's trajectory with its start and final pose.
+
+use std::fmt::Write;
+
+use adaptask_sim_ipc::{HumanKind, ObjectStatus};
+
+use crate::commands::{BED_PLACE, TABLE_PLACE};
+use crate::grid::map_bounds;
+use crate::world::{HUMAN_RADIUS, World};
+
+/// Pixels per metre.
+const SCALE: f64 = 60.0;
+const ROBOT_COLOURS: [&str; 6] = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"];
+const ROOM_COLOURS: [&str; 5] = ["#fdf6e3", "#eef5fb", "#f1f8ee", "#fbeef3", "#f3f0fa"];
+
+struct Frame {
+    min: [f64; 2],
+    max: [f64; 2],
+}
+
+impl Frame {
+    fn x(&self, x: f64) -> f64 {
+        (x - self.min[0]) * SCALE
+    }
+    fn y(&self, y: f64) -> f64 {
+        (self.max[1] - y) * SCALE
+    }
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// Renders the world's map, people, objects and robot trajectories.
+pub fn render(world: &World, title: &str) -> String {
+    let map = world.map();
+    let (min, max) = map_bounds(map);
+    let f = Frame { min, max };
+    let (width, height) = ((max[0] - min[0]) * SCALE, (max[1] - min[1]) * SCALE + 30.0);
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    for (i, (name, room)) in map.rooms.iter().enumerate() {
+        let (x, y) = (f.x(room.min[0]), f.y(room.max[1]));
+        let (w, h) = ((room.max[0] - room.min[0]) * SCALE, (room.max[1] - room.min[1]) * SCALE);
+        let _ = writeln!(
+            s,
+            r##"<rect x="{x:.1}" y="{y:.1}" width="{w:.1}" height="{h:.1}" fill="{}"/><text x="{:.1}" y="{:.1}" font-size="14" fill="#777">{}</text>"##,
+            ROOM_COLOURS[i % ROOM_COLOURS.len()],
+            x + 6.0,
+            y + 18.0,
+            escape(name)
+        );
+    }
+    for route in &map.routes {
+        if let (Some(a), Some(b)) = (map.places.get(&route.from), map.places.get(&route.to)) {
+            let _ = writeln!(
+                s,
+                r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#bbb" stroke-width="1.5" stroke-dasharray="6 4"/>"##,
+                f.x(a.x), f.y(a.y), f.x(b.x), f.y(b.y)
+            );
+        }
+    }
+    for wall in &map.walls {
+        let _ = writeln!(
+            s,
+            r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#333" stroke-width="5" stroke-linecap="square"/>"##,
+            f.x(wall.from[0]), f.y(wall.from[1]), f.x(wall.to[0]), f.y(wall.to[1])
+        );
+    }
+    for (name, place) in &map.places {
+        let _ = writeln!(
+            s,
+            r##"<circle cx="{:.1}" cy="{:.1}" r="4" fill="#555"/><text x="{:.1}" y="{:.1}" font-size="11" fill="#555">{}</text>"##,
+            f.x(place.x), f.y(place.y), f.x(place.x) + 6.0, f.y(place.y) - 6.0, escape(name)
+        );
+    }
+    draw_objects(world, &f, &mut s);
+    for h in &world.humans {
+        let colour = match h.kind {
+            HumanKind::Inpatient => "#e377c2",
+            HumanKind::Visitor => "#17becf",
+            HumanKind::Nurse => "#bcbd22",
+            HumanKind::KitchenAssistant => "#ff9896",
+        };
+        let label = if h.kind == HumanKind::Inpatient {
+            format!("{} ({}, {})", h.id, h.status, h.posture)
+        } else {
+            h.id.clone()
+        };
+        let _ = writeln!(
+            s,
+            r##"<circle cx="{:.1}" cy="{:.1}" r="{:.1}" fill="{colour}" fill-opacity="0.8" stroke="#333"/><text x="{:.1}" y="{:.1}" font-size="12">{}</text>"##,
+            f.x(h.x), f.y(h.y), HUMAN_RADIUS * SCALE, f.x(h.x) + 16.0, f.y(h.y) + 4.0, escape(&label)
+        );
+    }
+    for (i, (id, points)) in world.trajectories().into_iter().enumerate() {
+        let colour = ROBOT_COLOURS[i % ROBOT_COLOURS.len()];
+        let path: Vec<String> = points.iter().map(|p| format!("{:.1},{:.1}", f.x(p[0]), f.y(p[1]))).collect();
+        let _ = writeln!(
+            s,
+            r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2.5" stroke-opacity="0.8"/>"#,
+            path.join(" ")
+        );
+        if let Some(first) = points.first() {
+            let _ = writeln!(
+                s,
+                r#"<circle cx="{:.1}" cy="{:.1}" r="5" fill="none" stroke="{colour}" stroke-width="2"/>"#,
+                f.x(first[0]), f.y(first[1])
+            );
+        }
+        let index = world.robot_index(id).unwrap_or(0);
+        if let Some((x, y, theta)) = world.pose(index) {
+            let r = world.robots[index].model.radius * SCALE;
+            let _ = writeln!(
+                s,
+                r##"<circle cx="{:.1}" cy="{:.1}" r="{r:.1}" fill="{colour}" stroke="#111"/><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#111" stroke-width="2"/><text x="{:.1}" y="{:.1}" font-size="12" font-weight="bold" fill="{colour}">{} ({})</text>"##,
+                f.x(x), f.y(y), f.x(x), f.y(y),
+                f.x(x) + (r + 6.0) / SCALE * SCALE * theta.cos(), f.y(y) - (r + 6.0) * theta.sin(),
+                f.x(x) + r + 4.0, f.y(y) - r - 4.0, escape(id), world.robots[index].status
+            );
+        }
+    }
+    let (meal, holder) = world.meal_status();
+    let _ = writeln!(
+        s,
+        r##"<text x="8" y="{:.1}" font-size="13" fill="#222">{} — step {} ({:.1} s) — meal: {}{}</text>"##,
+        height - 10.0,
+        escape(title),
+        world.step_count(),
+        world.time(),
+        meal,
+        if holder.is_empty() { String::new() } else { format!(" ({})", escape(holder)) }
+    );
+    s.push_str("</svg>\n");
+    s
+}
+
+fn draw_objects(world: &World, f: &Frame, s: &mut String) {
+    let map = world.map();
+    let (status, holder) = world.meal_status();
+    let at = match status {
+        ObjectStatus::InKitchen => map.places.get("kitchen").map(|p| (p.x - 0.4, p.y - 0.4)),
+        ObjectStatus::OnTray | ObjectStatus::Held => world
+            .robot_index(holder)
+            .and_then(|i| world.pose(i))
+            .map(|(x, y, _)| (x, y)),
+        ObjectStatus::OnTable => map.places.get(TABLE_PLACE).map(|p| (p.x - 1.0, p.y)),
+        ObjectStatus::OnBedTable => map.places.get(BED_PLACE).map(|p| (p.x - 0.8, p.y)),
+        ObjectStatus::Taken => world
+            .humans
+            .iter()
+            .find(|h| h.id == holder)
+            .map(|h| (h.x + 0.2, h.y + 0.2)),
+        ObjectStatus::Folded | ObjectStatus::Unfolded => None,
+    };
+    if let Some(bed) = map.places.get(BED_PLACE) {
+        let (x, y, w, h) = if world.bed_table_unfolded {
+            (bed.x - 1.0, bed.y + 0.35, 0.9, 0.3)
+        } else {
+            (bed.x - 0.2, bed.y + 0.8, 0.3, 0.15)
+        };
+        let _ = writeln!(
+            s,
+            r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#c49c6b" stroke="#6b4f2a"/><text x="{:.1}" y="{:.1}" font-size="10" fill="#6b4f2a">bed table ({})</text>"##,
+            f.x(x), f.y(y + h), w * SCALE, h * SCALE, f.x(x), f.y(y + h) - 3.0,
+            if world.bed_table_unfolded { "unfolded" } else { "folded" }
+        );
+    }
+    if let Some((x, y)) = at {
+        let _ = writeln!(
+            s,
+            r##"<rect x="{:.1}" y="{:.1}" width="12" height="12" fill="#ffbf00" stroke="#7a5c00"/><text x="{:.1}" y="{:.1}" font-size="10" fill="#7a5c00">meal</text>"##,
+            f.x(x) - 6.0, f.y(y) - 6.0, f.x(x) + 8.0, f.y(y) + 14.0
+        );
+    }
+}

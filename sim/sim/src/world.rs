@@ -1,0 +1,590 @@
+//! The world: rapier2d bodies for walls, robots and people, the robots'
+//! navigation, the objects, and the fixed-step loop.
+
+use std::collections::BTreeMap;
+
+use adaptask_mission::map::Map;
+use adaptask_sim_ipc::{
+    EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS, NavStatus, Name,
+    ObjectKind, ObjectStatus, RobotCommand, SimEvent, WorldState,
+};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rapier2d::prelude::*;
+
+use crate::behaviour::Behaviour;
+use crate::error::SimError;
+use crate::grid::{Disc, Grid};
+use crate::model::RobotModel;
+use crate::nav::{self, Control, Neighbour, Plan};
+use crate::trace::Trace;
+
+/// Default step length, seconds (20 Hz).
+pub const DEFAULT_DT: f64 = 0.05;
+/// Radius of a person's body, metres.
+pub const HUMAN_RADIUS: f64 = 0.25;
+/// Trajectory samples are kept every this many steps.
+const TRAJECTORY_EVERY: u64 = 10;
+
+/// A robot to put into the world.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RobotSpec {
+    /// Robot id.
+    pub id: String,
+    /// Limits and equipment.
+    pub model: RobotModel,
+    /// Start x.
+    pub x: f64,
+    /// Start y.
+    pub y: f64,
+    /// Start heading.
+    pub theta: f64,
+}
+
+/// A person to put into the world.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HumanSpec {
+    /// Person id.
+    pub id: String,
+    /// Kind.
+    pub kind: HumanKind,
+    /// Clinical state.
+    pub status: HumanStatus,
+    /// Posture.
+    pub posture: HumanPosture,
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+}
+
+/// Where the meal is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Meal {
+    /// In the kitchen.
+    InKitchen,
+    /// On the tray of robot `n` (index).
+    OnTray(usize),
+    /// Held by robot `n`.
+    Held(usize),
+    /// On the patient table.
+    OnTable,
+    /// On the bed table.
+    OnBedTable,
+    /// Taken by person `n`.
+    Taken(usize),
+}
+
+/// Everything a world is made from.
+#[derive(Debug, Clone)]
+pub struct WorldSpec {
+    /// The map.
+    pub map: Map,
+    /// Robots.
+    pub robots: Vec<RobotSpec>,
+    /// People.
+    pub humans: Vec<HumanSpec>,
+    /// Initial meal state.
+    pub meal: Meal,
+    /// Whether the bed table starts unfolded.
+    pub bed_table_unfolded: bool,
+    /// Seed of the world's random choices.
+    pub seed: u64,
+    /// Step length, seconds.
+    pub dt: f64,
+}
+
+pub(crate) struct Robot {
+    pub(crate) id: String,
+    pub(crate) model: RobotModel,
+    body: RigidBodyHandle,
+    pub(crate) x: f64,
+    pub(crate) y: f64,
+    pub(crate) theta: f64,
+    pub(crate) v: f64,
+    pub(crate) w: f64,
+    pub(crate) status: NavStatus,
+    pub(crate) plan: Option<Plan>,
+    pub(crate) goal: [f64; 2],
+    velocity: Option<(f64, f64)>,
+    pub(crate) trajectory: Vec<[f64; 2]>,
+}
+
+/// The simulated world.
+pub struct World {
+    pub(crate) map: Map,
+    dt: f64,
+    pub(crate) step: u64,
+    physics: PhysicsWorld,
+    pub(crate) robots: Vec<Robot>,
+    pub(crate) humans: Vec<HumanSpec>,
+    pub(crate) meal: Meal,
+    pub(crate) bed_table_unfolded: bool,
+    grids: BTreeMap<u64, Grid>,
+    pub(crate) behaviour: Behaviour,
+    pub(crate) events: Vec<SimEvent>,
+    pub(crate) trace: Option<Trace>,
+}
+
+impl std::fmt::Debug for World {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("World")
+            .field("step", &self.step)
+            .field("robots", &self.robots.iter().map(|r| r.id.as_str()).collect::<Vec<_>>())
+            .field("meal", &self.meal)
+            .finish_non_exhaustive()
+    }
+}
+
+fn name(text: &str) -> Name {
+    Name::new(text).unwrap_or_default()
+}
+
+impl World {
+    /// Builds the world. Fails when there are more robots or people than a world state carries.
+    pub fn new(spec: WorldSpec) -> Result<Self, SimError> {
+        if spec.robots.len() > MAX_ROBOTS {
+            return Err(SimError::Capacity {
+                what: "robots",
+                count: spec.robots.len(),
+                max: MAX_ROBOTS,
+            });
+        }
+        if spec.humans.len() > MAX_HUMANS {
+            return Err(SimError::Capacity {
+                what: "people",
+                count: spec.humans.len(),
+                max: MAX_HUMANS,
+            });
+        }
+        let mut physics = PhysicsWorld {
+            gravity: Vector::ZERO,
+            ..PhysicsWorld::default()
+        };
+        physics.integration_parameters.dt = spec.dt as f32;
+        for wall in &spec.map.walls {
+            let (a, b) = (wall.from, wall.to);
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let half = ((dx * dx + dy * dy).sqrt() / 2.0) as f32;
+            let collider = ColliderBuilder::cuboid(half + 0.02, 0.03)
+                .translation(Vector::new(
+                    ((a[0] + b[0]) / 2.0) as f32,
+                    ((a[1] + b[1]) / 2.0) as f32,
+                ))
+                .rotation(dy.atan2(dx) as f32)
+                .friction(0.0);
+            physics.insert_collider(collider, None);
+        }
+        for human in &spec.humans {
+            if human.posture == HumanPosture::InBed {
+                continue; // lies inside the bed's walls
+            }
+            physics.insert(
+                RigidBodyBuilder::fixed().translation(Vector::new(human.x as f32, human.y as f32)),
+                ColliderBuilder::ball(HUMAN_RADIUS as f32).friction(0.0),
+            );
+        }
+        let mut robots = Vec::with_capacity(spec.robots.len());
+        for r in &spec.robots {
+            let (body, _) = physics.insert(
+                RigidBodyBuilder::dynamic()
+                    .translation(Vector::new(r.x as f32, r.y as f32))
+                    .lock_rotations(),
+                ColliderBuilder::ball(r.model.radius as f32).friction(0.0),
+            );
+            robots.push(Robot {
+                id: r.id.clone(),
+                model: r.model,
+                body,
+                x: r.x,
+                y: r.y,
+                theta: r.theta,
+                v: 0.0,
+                w: 0.0,
+                status: NavStatus::Idle,
+                plan: None,
+                goal: [r.x, r.y],
+                velocity: None,
+                trajectory: vec![[r.x, r.y]],
+            });
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
+        let behaviour = Behaviour::new(&mut rng);
+        Ok(Self {
+            map: spec.map,
+            dt: spec.dt,
+            step: 0,
+            physics,
+            robots,
+            humans: spec.humans,
+            meal: spec.meal,
+            bed_table_unfolded: spec.bed_table_unfolded,
+            grids: BTreeMap::new(),
+            behaviour,
+            events: Vec::new(),
+            trace: None,
+        })
+    }
+
+    /// Starts recording a JSON-lines trace (header line first).
+    pub fn record_trace(&mut self, scenario: &str, seed: u64) {
+        let mut trace = Trace::default();
+        trace.header(scenario, seed, self.dt, &self.robots);
+        self.trace = Some(trace);
+    }
+
+    /// The trace recorded so far (empty when not recording).
+    pub fn trace_text(&self) -> &str {
+        self.trace.as_ref().map(Trace::text).unwrap_or("")
+    }
+
+    /// The map.
+    pub fn map(&self) -> &Map {
+        &self.map
+    }
+
+    /// The step counter (the clock).
+    pub fn step_count(&self) -> u64 {
+        self.step
+    }
+
+    /// Step length, seconds.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Simulated time, seconds.
+    pub fn time(&self) -> f64 {
+        self.step as f64 * self.dt
+    }
+
+    /// Robot ids in order.
+    pub fn robot_ids(&self) -> impl Iterator<Item = &str> {
+        self.robots.iter().map(|r| r.id.as_str())
+    }
+
+    /// Index of a robot by id.
+    pub fn robot_index(&self, id: &str) -> Option<usize> {
+        self.robots.iter().position(|r| r.id == id)
+    }
+
+    /// The sampled trajectory of each robot (id, points), every 10 steps plus the current pose.
+    pub fn trajectories(&self) -> Vec<(&str, Vec<[f64; 2]>)> {
+        self.robots
+            .iter()
+            .map(|r| {
+                let mut points = r.trajectory.clone();
+                points.push([r.x, r.y]);
+                (r.id.as_str(), points)
+            })
+            .collect()
+    }
+
+    /// Whether a robot of footprint `radius` fits at (x, y) according to the
+    /// occupancy grid (walls, rooms and people, inflated).
+    pub fn is_free_for(&mut self, radius: f64, x: f64, y: f64) -> bool {
+        self.grid(radius).is_free(x, y)
+    }
+
+    /// Plans a path for a robot of footprint `radius` (None = no path).
+    pub fn plan_path(&mut self, radius: f64, from: [f64; 2], to: [f64; 2]) -> Option<Vec<[f64; 2]>> {
+        self.grid(radius).plan(from, to, nav::GOAL_TOLERANCE)
+    }
+
+    fn grid(&mut self, radius: f64) -> &Grid {
+        let discs: Vec<Disc> = self
+            .humans
+            .iter()
+            .filter(|h| h.posture != HumanPosture::InBed)
+            .map(|h| Disc {
+                x: h.x,
+                y: h.y,
+                r: HUMAN_RADIUS,
+            })
+            .collect();
+        let map = &self.map;
+        self.grids
+            .entry(radius.to_bits())
+            .or_insert_with(|| Grid::build(map, radius, &discs))
+    }
+
+    pub(crate) fn event(&mut self, kind: EventKind, robot: usize, seq: u64, status: NavStatus, detail: &str) {
+        let event = SimEvent {
+            step: self.step,
+            seq,
+            robot: name(self.robots.get(robot).map(|r| r.id.as_str()).unwrap_or("")),
+            detail: name(detail),
+            kind: kind.code(),
+            status: status.code(),
+            reserved: [0; 6],
+        };
+        if let Some(trace) = self.trace.as_mut() {
+            trace.event(&event);
+        }
+        self.events.push(event);
+    }
+
+    /// Takes the events produced since the last call.
+    pub fn drain_events(&mut self) -> Vec<SimEvent> {
+        std::mem::take(&mut self.events)
+    }
+
+    /// Applies a command now (it is recorded in the trace at the current step).
+    pub fn apply(&mut self, command: &RobotCommand) {
+        if let Some(trace) = self.trace.as_mut() {
+            trace.command(self.step, command);
+        }
+        crate::commands::apply(self, command);
+    }
+
+    /// Starts navigation of robot `index` to (x, y): plans at once and reports `NoPath` as an event.
+    pub(crate) fn navigate(&mut self, index: usize, x: f64, y: f64, seq: u64) {
+        let (radius, from) = {
+            let r = &self.robots[index];
+            (r.model.radius, [r.x, r.y])
+        };
+        self.robots[index].velocity = None;
+        self.robots[index].goal = [x, y];
+        match self.plan_path(radius, from, [x, y]) {
+            Some(path) => {
+                let robot = &mut self.robots[index];
+                robot.plan = Some(Plan::new(nav::Goal { x, y, seq }, path));
+                robot.status = NavStatus::Moving;
+            }
+            None => {
+                let robot = &mut self.robots[index];
+                robot.plan = None;
+                robot.status = NavStatus::NoPath;
+                robot.v = 0.0;
+                robot.w = 0.0;
+                self.event(EventKind::NavFailed, index, seq, NavStatus::NoPath, "no path");
+            }
+        }
+    }
+
+    pub(crate) fn set_velocity(&mut self, index: usize, v: f64, w: f64) {
+        let robot = &mut self.robots[index];
+        robot.plan = None;
+        let v = v.clamp(-robot.model.max_speed, robot.model.max_speed);
+        let w = w.clamp(-robot.model.max_turn, robot.model.max_turn);
+        robot.velocity = Some((v, w));
+        robot.status = NavStatus::Teleoperated;
+    }
+
+    pub(crate) fn stop(&mut self, index: usize) {
+        let robot = &mut self.robots[index];
+        robot.plan = None;
+        robot.velocity = None;
+        robot.v = 0.0;
+        robot.w = 0.0;
+        robot.status = NavStatus::Idle;
+    }
+
+    /// Advances the world by one fixed step.
+    pub fn step(&mut self) {
+        self.control_robots();
+        for robot in &self.robots {
+            if let Some(body) = self.physics.bodies.get_mut(robot.body) {
+                let (s, c) = robot.theta.sin_cos();
+                body.set_linvel(Vector::new((robot.v * c) as f32, (robot.v * s) as f32), true);
+            }
+        }
+        self.physics.step();
+        self.step += 1;
+        for robot in &mut self.robots {
+            if let Some(body) = self.physics.bodies.get(robot.body) {
+                let t = body.translation();
+                robot.x = f64::from(t.x);
+                robot.y = f64::from(t.y);
+            }
+            robot.theta = nav::wrap(robot.theta + robot.w * self.dt);
+            if self.step % TRAJECTORY_EVERY == 0 {
+                robot.trajectory.push([robot.x, robot.y]);
+            }
+        }
+        crate::behaviour::run(self);
+        if let Some(trace) = self.trace.as_mut() {
+            trace.poses(self.step, &self.robots);
+        }
+    }
+
+    fn control_robots(&mut self) {
+        for index in 0..self.robots.len() {
+            if let Some((v, w)) = self.robots[index].velocity {
+                self.robots[index].v = v;
+                self.robots[index].w = w;
+                continue;
+            }
+            if self.robots[index].plan.is_none() {
+                self.robots[index].v = 0.0;
+                self.robots[index].w = 0.0;
+                continue;
+            }
+            let neighbours: Vec<Neighbour> = self
+                .robots
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| *j != index)
+                .map(|(_, r)| Neighbour {
+                    at: [r.x, r.y],
+                    radius: r.model.radius,
+                })
+                .chain(
+                    self.humans
+                        .iter()
+                        .filter(|h| h.posture != HumanPosture::InBed)
+                        .map(|h| Neighbour {
+                            at: [h.x, h.y],
+                            radius: HUMAN_RADIUS,
+                        }),
+                )
+                .filter(|n| nav::dist(n.at, [self.robots[index].x, self.robots[index].y]) < 1.5)
+                .collect();
+            let robot = &mut self.robots[index];
+            let Some(plan) = robot.plan.as_mut() else {
+                continue;
+            };
+            let decision = nav::control(
+                plan,
+                (robot.x, robot.y, robot.theta),
+                robot.model.radius,
+                (robot.model.max_speed, robot.model.max_turn),
+                &neighbours,
+            );
+            let stalled = plan.stalled;
+            let seq = plan.goal.seq;
+            match decision {
+                Control::Arrived => {
+                    robot.plan = None;
+                    robot.v = 0.0;
+                    robot.w = 0.0;
+                    robot.status = NavStatus::Arrived;
+                    self.event(EventKind::Arrived, index, seq, NavStatus::Arrived, "");
+                }
+                Control::Drive(v, w) => {
+                    robot.v = v;
+                    robot.w = w;
+                    if stalled >= nav::BLOCKED_STEPS {
+                        robot.plan = None;
+                        robot.v = 0.0;
+                        robot.w = 0.0;
+                        robot.status = NavStatus::Blocked;
+                        self.event(EventKind::NavFailed, index, seq, NavStatus::Blocked, "blocked");
+                    } else if stalled > 0 && stalled % nav::REPLAN_STEPS == 0 {
+                        self.replan_around_neighbours(index, &neighbours);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Replans with nearby robots and people as temporary obstacles; keeps the old path if that fails.
+    fn replan_around_neighbours(&mut self, index: usize, neighbours: &[Neighbour]) {
+        let (radius, from) = {
+            let r = &self.robots[index];
+            (r.model.radius, [r.x, r.y])
+        };
+        let Some(plan) = self.robots[index].plan.as_ref() else {
+            return;
+        };
+        let goal = [plan.goal.x, plan.goal.y];
+        let mut grid = self.grid(radius).clone();
+        for n in neighbours {
+            grid.block_disc(
+                Disc {
+                    x: n.at[0],
+                    y: n.at[1],
+                    r: n.radius,
+                },
+                radius,
+            );
+        }
+        if let Some(path) = grid.plan(from, goal, nav::GOAL_TOLERANCE)
+            && let Some(plan) = self.robots[index].plan.as_mut()
+        {
+            plan.path = path;
+            plan.index = 0;
+        }
+    }
+
+    /// Writes the world state (the IPC payload) in place.
+    pub fn write_state(&self, out: &mut WorldState) {
+        out.step = self.step;
+        out.dt = self.dt;
+        out.robot_count = self.robots.len() as u32;
+        for (slot, r) in out.robots.iter_mut().zip(&self.robots) {
+            slot.id = name(&r.id);
+            slot.x = r.x;
+            slot.y = r.y;
+            slot.theta = r.theta;
+            slot.v = r.v;
+            slot.w = r.w;
+            slot.goal_x = r.goal[0];
+            slot.goal_y = r.goal[1];
+            slot.nav = r.status.code();
+            slot.tray_loaded = 0;
+            slot.holding = 0;
+        }
+        match self.meal {
+            Meal::OnTray(i) if i < self.robots.len() => out.robots[i].tray_loaded = 1,
+            Meal::Held(i) if i < self.robots.len() => out.robots[i].holding = 1,
+            _ => {}
+        }
+        out.human_count = self.humans.len() as u32;
+        for (slot, h) in out.humans.iter_mut().zip(&self.humans) {
+            slot.id = name(&h.id);
+            slot.x = h.x;
+            slot.y = h.y;
+            slot.kind = h.kind.code();
+            slot.status = h.status.code();
+            slot.posture = h.posture.code();
+        }
+        let (status, holder) = self.meal_status();
+        out.object_count = 2;
+        out.objects[0].name = name("meal");
+        out.objects[0].kind = ObjectKind::Meal.code();
+        out.objects[0].status = status.code();
+        out.objects[0].holder = name(holder);
+        out.objects[1].name = name("bed_table");
+        out.objects[1].kind = ObjectKind::BedTable.code();
+        out.objects[1].status = if self.bed_table_unfolded {
+            ObjectStatus::Unfolded.code()
+        } else {
+            ObjectStatus::Folded.code()
+        };
+        out.objects[1].holder = Name::EMPTY;
+    }
+
+    /// The world state as a fresh value.
+    pub fn state(&self) -> Box<WorldState> {
+        let mut state = Box::<WorldState>::default();
+        self.write_state(&mut state);
+        state
+    }
+
+    /// The meal's status and holder (robot or person id, or empty).
+    pub fn meal_status(&self) -> (ObjectStatus, &str) {
+        let robot = |i: usize| self.robots.get(i).map(|r| r.id.as_str()).unwrap_or("");
+        match self.meal {
+            Meal::InKitchen => (ObjectStatus::InKitchen, ""),
+            Meal::OnTray(i) => (ObjectStatus::OnTray, robot(i)),
+            Meal::Held(i) => (ObjectStatus::Held, robot(i)),
+            Meal::OnTable => (ObjectStatus::OnTable, ""),
+            Meal::OnBedTable => (ObjectStatus::OnBedTable, ""),
+            Meal::Taken(p) => (
+                ObjectStatus::Taken,
+                self.humans.get(p).map(|h| h.id.as_str()).unwrap_or(""),
+            ),
+        }
+    }
+
+    /// Navigation status of a robot.
+    pub fn nav_status(&self, index: usize) -> Option<NavStatus> {
+        self.robots.get(index).map(|r| r.status)
+    }
+
+    /// Pose (x, y, theta) of a robot.
+    pub fn pose(&self, index: usize) -> Option<(f64, f64, f64)> {
+        self.robots.get(index).map(|r| (r.x, r.y, r.theta))
+    }
+}
