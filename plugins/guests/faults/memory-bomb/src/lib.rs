@@ -1,4 +1,5 @@
-//! `fault-memory-bomb`: `evaluate` allocates 1 MiB blocks until memory runs out.
+//! `fault-memory-bomb`: `evaluate` allocates 1 MiB blocks (touching one byte
+//! of each, so the loop is cheap and memory, not fuel, runs out first) forever.
 
 wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
 
@@ -8,7 +9,9 @@ impl Guest for Plugin {
     fn evaluate(_params: Vec<adaptask::mission::types::Param>) -> Result<bool, String> {
         let mut blocks: Vec<Vec<u8>> = Vec::new();
         loop {
-            blocks.push(std::hint::black_box(vec![1u8; 1 << 20]));
+            let mut block: Vec<u8> = Vec::with_capacity(1 << 20);
+            block.push(1);
+            blocks.push(std::hint::black_box(block));
         }
     }
 }
