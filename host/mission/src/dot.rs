@@ -20,6 +20,7 @@
 //! - [`lint`] — structural checks of DOT text.
 
 pub mod lint;
+pub mod plans;
 
 use std::fmt::Write as _;
 

@@ -8,7 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
-use adaptask_mission::{MissionFolder, dot, load};
+use adaptask_mission::{MissionFolder, check_plans, dot, form, load, synthesize};
 
 fn missions_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions")
@@ -37,6 +37,19 @@ fn check_mission(name: &str) {
     if let Err(err) = dot::lint::check(&graph) {
         panic!("missions/{name}: iHTN DOT is malformed: {err}\n{graph}");
     }
+    let coalition = match form(&folder) {
+        Ok(coalition) => coalition,
+        Err(err) => panic!("missions/{name}: {err}"),
+    };
+    let plans = synthesize(&folder, &coalition);
+    if let Err(err) = check_plans(&folder, &plans) {
+        panic!("missions/{name}: synthesized plans fail the checks: {err}");
+    }
+    let drawing = dot::plans::plans(&folder, &plans);
+    if let Err(err) = dot::lint::check(&drawing) {
+        panic!("missions/{name}: plans DOT is malformed: {err}\n{drawing}");
+    }
+    insta::assert_json_snapshot!(format!("plans-{name}"), plans);
 }
 
 macro_rules! mission_tests {

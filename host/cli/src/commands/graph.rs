@@ -1,5 +1,6 @@
 //! `adaptask graph`: Graphviz DOT of a mission's iHTN, drawn like the paper's
-//! figures (render with `adaptask graph missions/food-delivery | dot -Tpng -o ihtn.png`).
+//! figures (render with `adaptask graph missions/food-delivery | dot -Tpng -o ihtn.png`),
+//! or with `--plans` of the robots' local plans.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -11,6 +12,9 @@ use anyhow::Context as _;
 pub struct Args {
     /// The mission folder.
     pub dir: PathBuf,
+    /// Draw the local plans (one cluster per robot) instead of the iHTN.
+    #[arg(long)]
+    pub plans: bool,
     /// Write the DOT text to this file instead of stdout.
     #[arg(long, short)]
     pub out: Option<PathBuf>,
@@ -21,7 +25,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let folder = adaptask_mission::load(&args.dir)
         .map_err(|errors| anyhow::anyhow!("{errors}"))
         .with_context(|| format!("cannot load mission folder {}", args.dir.display()))?;
-    let text = adaptask_mission::dot::ihtn(&folder);
+    let text = if args.plans {
+        let coalition = adaptask_mission::form(&folder).context("cannot form a coalition to draw plans for")?;
+        let plans = adaptask_mission::synthesize(&folder, &coalition);
+        adaptask_mission::dot::plans::plans(&folder, &plans)
+    } else {
+        adaptask_mission::dot::ihtn(&folder)
+    };
     match &args.out {
         Some(path) => std::fs::write(path, &text)
             .with_context(|| format!("cannot write {}", path.display()))?,
