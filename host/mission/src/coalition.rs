@@ -344,8 +344,8 @@ fn explain(
 }
 
 /// Recruits a robot for a role that a new alternative brings, among robots
-/// outside the coalition (cheapest viable bid, ties by robot id). `folder`
-/// must already contain the alternative.
+/// outside the coalition (cheapest viable bid, ties by robot id), costing
+/// only the role's tasks in `alternative` from the robot's position.
 pub fn recruit(
     folder: &MissionFolder,
     coalition: &Coalition,

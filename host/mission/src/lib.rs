@@ -13,6 +13,7 @@
 //! - `routes` — shortest route lengths, one cached Dijkstra per source place (private).
 //! - [`synthesis`] — local-plan synthesis: projection, send/wait, joins, adaptation waits.
 //! - [`plan`] — the local plans (`Plans`, `Step`): the serializable synthesis result.
+//! - [`incremental`] — a running mission: add / update / remove alternatives, only changed plans returned.
 //! - [`check`] — plan checks: wait/send matching, acyclic synchronisation.
 //! - [`map`] — the environment descriptor (places, routes, walls, rooms).
 //! - [`dot`] — Graphviz drawings of the iHTN and of local plans.
@@ -26,6 +27,7 @@ pub mod dot;
 pub mod error;
 pub mod estimate;
 pub mod import;
+pub mod incremental;
 pub mod load;
 pub mod map;
 pub mod model;
@@ -38,6 +40,7 @@ mod validate;
 pub use check::{PlanCheckError, check_plans};
 pub use coalition::{Coalition, CoalitionError, form};
 pub use error::{ErrorKind, LoadError, LoadErrors};
+pub use incremental::{IncrementalError, PlanUpdate, RunningMission};
 pub use load::{load, load_alternative, parse_alternative};
 pub use model::MissionFolder;
 pub use plan::{Plans, RobotPlans, Step, StepKind};

@@ -6,7 +6,9 @@ use std::path::PathBuf;
 use adaptask_mission::incremental::IncrementalError;
 use adaptask_mission::load::parse_alternative;
 use adaptask_mission::model::RobotState;
-use adaptask_mission::{MissionFolder, RunningMission, StepKind, check_plans, form, load, synthesize};
+use adaptask_mission::{
+    MissionFolder, RunningMission, StepKind, check_plans, form, load, synthesize,
+};
 
 fn food_delivery() -> MissionFolder {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
@@ -70,8 +72,13 @@ root:
 #[test]
 fn adding_a_carrier_only_alternative_changes_only_the_carrier_plan() {
     let mut mission = running(food_delivery());
-    let alt = parse_alternative("leave_at_door.yaml", CARRIER_ONLY, mission.folder()).expect("valid");
-    let assistant_before = mission.plans().robot("turtlebot2").expect("present").clone();
+    let alt =
+        parse_alternative("leave_at_door.yaml", CARRIER_ONLY, mission.folder()).expect("valid");
+    let assistant_before = mission
+        .plans()
+        .robot("turtlebot2")
+        .expect("present")
+        .clone();
     let update = mission.add_alternative(alt).expect("added");
     assert!(update.recruited.is_empty());
     assert_eq!(update.changes.len(), 1, "{:?}", update.changes);
@@ -84,7 +91,12 @@ fn adding_a_carrier_only_alternative_changes_only_the_carrier_plan() {
     assert_eq!(update.selections.len(), 1);
     assert_eq!(
         update.selections[0].alternatives,
-        ["bed_table_service", "assistant_places_meal", "tray_handover", "leave_at_door"]
+        [
+            "bed_table_service",
+            "assistant_places_meal",
+            "tray_handover",
+            "leave_at_door"
+        ]
     );
     assert_eq!(mission.plans().robot("turtlebot2"), Some(&assistant_before));
     // The incremental result equals a full synthesis of the new folder.
@@ -118,7 +130,10 @@ fn a_new_role_recruits_a_free_robot_and_existing_robots_keep_their_roles() {
         ]
     );
     assert_eq!(mission.coalition().robot_of("carrier"), Some("turtlebot1"));
-    assert_eq!(mission.coalition().robot_of("assistant_robot"), Some("turtlebot2"));
+    assert_eq!(
+        mission.coalition().robot_of("assistant_robot"),
+        Some("turtlebot2")
+    );
     let porter = mission.plans().robot("turtlebot4").expect("recruited");
     assert_eq!(porter.main.len(), 1);
     assert_eq!(porter.main[0].kind, StepKind::AdaptationWait);
@@ -133,7 +148,14 @@ fn a_new_role_without_a_free_robot_is_refused_and_explained() {
     let err = mission.add_alternative(alt).expect_err("no free robot");
     let text = err.to_string();
     assert!(text.contains("turtlebot4: not ready (charging)"), "{text}");
-    assert!(text.contains("turtlebot3: would end at"), "{text}");
+    assert!(
+        text.contains("turtlebot2: fits, but plays role `assistant_robot`"),
+        "{text}"
+    );
+    assert!(
+        text.contains("turtlebot3: lacks skill(s) pick_from_tray"),
+        "{text}"
+    );
     assert_eq!(mission.plans(), &before);
 }
 
@@ -142,9 +164,13 @@ fn a_decided_adaptable_task_refuses_changes_and_nothing_changes() {
     let mut mission = running(food_delivery());
     mission.mark_decided("deliver_meal").expect("adaptable");
     let before = mission.plans().clone();
-    let alt = parse_alternative("leave_at_door.yaml", CARRIER_ONLY, mission.folder()).expect("valid");
+    let alt =
+        parse_alternative("leave_at_door.yaml", CARRIER_ONLY, mission.folder()).expect("valid");
     let err = mission.add_alternative(alt).expect_err("decided");
-    assert!(matches!(err, IncrementalError::AlreadyDecided { .. }), "{err}");
+    assert!(
+        matches!(err, IncrementalError::AlreadyDecided { .. }),
+        "{err}"
+    );
     assert!(err.to_string().contains("already been decided"));
     assert!(matches!(
         mission.remove_alternative("tray_handover"),
@@ -152,13 +178,20 @@ fn a_decided_adaptable_task_refuses_changes_and_nothing_changes() {
     ));
     assert_eq!(mission.plans(), &before);
     assert_eq!(mission.folder().alternatives.len(), 3);
-    assert!(mission.mark_decided("return_home").is_err(), "not adaptable");
+    assert!(
+        mission.mark_decided("return_home").is_err(),
+        "not adaptable"
+    );
 }
 
 #[test]
 fn updating_only_the_priority_changes_no_plan_but_the_selection() {
     let mut mission = running(food_delivery());
-    let mut alt = mission.folder().alternative("tray_handover").expect("present").clone();
+    let mut alt = mission
+        .folder()
+        .alternative("tray_handover")
+        .expect("present")
+        .clone();
     alt.priority = 99;
     let update = mission.update_alternative(alt).expect("updated");
     assert!(update.changes.is_empty(), "{:?}", update.changes);
@@ -171,12 +204,27 @@ fn updating_only_the_priority_changes_no_plan_but_the_selection() {
 #[test]
 fn removing_an_alternative_removes_exactly_its_plans() {
     let mut mission = running(food_delivery());
-    let update = mission.remove_alternative("assistant_places_meal").expect("removed");
+    let update = mission
+        .remove_alternative("assistant_places_meal")
+        .expect("removed");
     let mut changed: Vec<&str> = update.changes.iter().map(|c| c.robot.as_str()).collect();
     changed.sort();
     assert_eq!(changed, ["turtlebot1", "turtlebot2"]);
     assert!(update.changes.iter().all(|c| c.steps.is_none()));
-    assert!(!mission.plans().robot("turtlebot2").expect("stays").alternatives.contains_key("assistant_places_meal"));
-    assert_eq!(&synthesize(mission.folder(), mission.coalition()), mission.plans());
-    assert!(matches!(mission.remove_alternative("nope"), Err(IncrementalError::Unknown(_))));
+    assert!(
+        !mission
+            .plans()
+            .robot("turtlebot2")
+            .expect("stays")
+            .alternatives
+            .contains_key("assistant_places_meal")
+    );
+    assert_eq!(
+        &synthesize(mission.folder(), mission.coalition()),
+        mission.plans()
+    );
+    assert!(matches!(
+        mission.remove_alternative("nope"),
+        Err(IncrementalError::Unknown(_))
+    ));
 }
