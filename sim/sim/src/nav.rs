@@ -142,12 +142,14 @@ pub fn control(
     let heading = [theta.cos(), theta.sin()];
     for n in neighbours {
         // Stop only for what lies on the robot's course: ahead, within a short
-        // braking distance, and laterally closer than the two footprints.
+        // braking distance (no farther than the waypoint), and laterally
+        // closer than the two footprints.
         let rel = [n.at[0] - x, n.at[1] - y];
         let ahead = rel[0] * heading[0] + rel[1] * heading[1];
         let lateral = (rel[1] * heading[0] - rel[0] * heading[1]).abs();
         let reach = radius + n.radius;
-        if ahead > 0.0 && ahead < reach + 0.3 && lateral < reach {
+        let braking = (reach + 0.3).min(dist(here, target) + reach);
+        if ahead > 0.0 && ahead < braking && lateral < reach {
             v = 0.0;
         }
     }
