@@ -34,7 +34,13 @@ impl TriggerEnv for Native<'_> {
             .0
             .humans_in_room(room)?
             .into_iter()
-            .map(|h| Human { id: h.id, kind: h.kind, state: h.state, x: h.position.x, y: h.position.y })
+            .map(|h| Human {
+                id: h.id,
+                kind: h.kind,
+                state: h.state,
+                x: h.position.x,
+                y: h.position.y,
+            })
             .collect())
     }
 }
@@ -56,7 +62,10 @@ fn check_trigger(name: &str, logic: Logic, expected: [bool; 6]) {
     for ((mobility, company), want) in situations.into_iter().zip(expected) {
         let (world, knowledge) = memory::food_delivery(mobility);
         if company {
-            world.update(|s| s.humans.push(memory::human("visitor-1", "visitor", 10.0, 5.0)));
+            world.update(|s| {
+                s.humans
+                    .push(memory::human("visitor-1", "visitor", 10.0, 5.0))
+            });
         }
         let mut instance = plugin
             .instantiate_trigger(world.services(knowledge.clone()))
@@ -64,19 +73,30 @@ fn check_trigger(name: &str, logic: Logic, expected: [bool; 6]) {
         let got = instance.evaluate(&trigger_params()).expect("evaluates");
         assert_eq!(got, want, "{name}: {mobility}, company {company}");
         let native = logic(&Native(&world, &knowledge), &trigger_params());
-        assert_eq!(native, Ok(got), "{name}: component and native logic disagree");
+        assert_eq!(
+            native,
+            Ok(got),
+            "{name}: component and native logic disagree"
+        );
     }
     // Without the clinical record the trigger cannot decide, and says why.
     let (world, _) = memory::food_delivery("bedridden");
     let empty = Arc::new(MemoryKnowledge::default());
-    let mut instance = plugin.instantiate_trigger(world.services(empty)).expect("instantiates");
+    let mut instance = plugin
+        .instantiate_trigger(world.services(empty))
+        .expect("instantiates");
     match instance.evaluate(&trigger_params()) {
-        Err(PluginError::TriggerFailed { reason, .. }) => assert!(reason.contains("inpatient.mobility"), "{reason}"),
+        Err(PluginError::TriggerFailed { reason, .. }) => {
+            assert!(reason.contains("inpatient.mobility"), "{reason}")
+        }
         other => panic!("{name}: expected TriggerFailed, got {other:?}"),
     }
     // An unknown room is reported, and the instance keeps working.
     let bad = params(&[("patient", "inpatient"), ("room", "attic")]);
-    assert!(matches!(instance.evaluate(&bad), Err(PluginError::TriggerFailed { .. })));
+    assert!(matches!(
+        instance.evaluate(&bad),
+        Err(PluginError::TriggerFailed { .. })
+    ));
 }
 
 #[test]
@@ -106,23 +126,42 @@ fn trigger_bedridden_alone() {
     );
 }
 
-fn skill(name: &str) -> (adaptask_plugin_host::SkillInstance, Arc<MemoryWorld>, Arc<MemoryKnowledge>) {
+fn skill(
+    name: &str,
+) -> (
+    adaptask_plugin_host::SkillInstance,
+    Arc<MemoryWorld>,
+    Arc<MemoryKnowledge>,
+) {
     let plugin = load(name, World::Skill);
     let (world, knowledge) = memory::food_delivery("bedridden");
-    let instance = plugin.instantiate_skill(world.services(knowledge.clone())).expect("instantiates");
+    let instance = plugin
+        .instantiate_skill(world.services(knowledge.clone()))
+        .expect("instantiates");
     (instance, world, knowledge)
 }
 
 #[test]
 fn skill_navigate() {
     let (mut s, world, _) = skill("skill-navigate");
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Failure, "tick before start");
-    assert_eq!(s.start(&params(&[("place", "patient_room_door")])).expect("start"), NodeStatus::Running);
+    assert_eq!(
+        s.tick().expect("tick"),
+        NodeStatus::Failure,
+        "tick before start"
+    );
+    assert_eq!(
+        s.start(&params(&[("place", "patient_room_door")]))
+            .expect("start"),
+        NodeStatus::Running
+    );
     assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
     world.settle(0.1);
     assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
     assert_eq!(world.snapshot().pose.x, 10.0);
-    assert_eq!(s.start(&params(&[("place", "mars")])).expect("start"), NodeStatus::Failure);
+    assert_eq!(
+        s.start(&params(&[("place", "mars")])).expect("start"),
+        NodeStatus::Failure
+    );
     s.start(&params(&[("place", "kitchen")])).expect("start");
     s.halt().expect("halt");
     assert_eq!(world.snapshot().goal, None, "halt stops the robot");
@@ -132,7 +171,11 @@ fn skill_navigate() {
 fn skill_wait_tray() {
     let (mut s, world, _) = skill("skill-wait-tray");
     let loaded = params(&[("object", "meal"), ("skill", "wait_tray_loaded")]);
-    assert_eq!(s.start(&loaded).expect("start"), NodeStatus::Success, "the meal is on the tray");
+    assert_eq!(
+        s.start(&loaded).expect("start"),
+        NodeStatus::Success,
+        "the meal is on the tray"
+    );
     let empty = params(&[("object", "meal"), ("skill", "wait_tray_empty")]);
     assert_eq!(s.start(&empty).expect("start"), NodeStatus::Running);
     assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
@@ -149,10 +192,20 @@ fn skill_wait_tray() {
 #[test]
 fn skill_call_robot() {
     let (mut s, world, knowledge) = skill("skill-call-robot");
-    assert_eq!(s.start(&params(&[("role", "assistant_robot")])).expect("start"), NodeStatus::Success);
+    assert_eq!(
+        s.start(&params(&[("role", "assistant_robot")]))
+            .expect("start"),
+        NodeStatus::Success
+    );
     assert_eq!(world.snapshot().calls.len(), 1);
-    assert_eq!(knowledge.get("call.assistant_robot").as_deref(), Some("carrier-1"));
-    assert_eq!(s.start(&params(&[("role", "pilot")])).expect("start"), NodeStatus::Failure);
+    assert_eq!(
+        knowledge.get("call.assistant_robot").as_deref(),
+        Some("carrier-1")
+    );
+    assert_eq!(
+        s.start(&params(&[("role", "pilot")])).expect("start"),
+        NodeStatus::Failure
+    );
 }
 
 #[test]
@@ -163,12 +216,19 @@ fn skill_pick_place() {
     assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
     world.settle(0.1);
     assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
-    let place = params(&[("object", "meal"), ("skill", "place_on_table"), ("place", "patient_table")]);
+    let place = params(&[
+        ("object", "meal"),
+        ("skill", "place_on_table"),
+        ("place", "patient_table"),
+    ]);
     assert_eq!(s.start(&place).expect("start"), NodeStatus::Running);
     world.settle(0.1);
     assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
     let meal = world.snapshot().objects["meal"].clone();
-    assert_eq!((meal.state.as_str(), meal.holder.as_deref()), ("on-table", Some("patient_table")));
+    assert_eq!(
+        (meal.state.as_str(), meal.holder.as_deref()),
+        ("on-table", Some("patient_table"))
+    );
 }
 
 #[test]
@@ -179,13 +239,20 @@ fn skill_unfold_bed_table() {
     world.settle(0.1);
     assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
     assert_eq!(world.snapshot().objects["bed_table"].state, "unfolded");
-    assert_eq!(s.start(&params(&[("object", "bed_table")])).expect("start"), NodeStatus::Failure);
+    assert_eq!(
+        s.start(&params(&[("object", "bed_table")])).expect("start"),
+        NodeStatus::Failure
+    );
 }
 
 #[test]
 fn a_skill_is_not_a_trigger_and_a_trigger_is_not_a_skill() {
     let host = common::host();
-    match host.load("skill-navigate", &common::bytes("skill-navigate"), Some(World::Trigger)) {
+    match host.load(
+        "skill-navigate",
+        &common::bytes("skill-navigate"),
+        Some(World::Trigger),
+    ) {
         Err(PluginError::WorldMismatch { item, .. }) => assert_eq!(item, "export `evaluate`"),
         other => panic!("expected WorldMismatch, got {other:?}"),
     }

@@ -23,7 +23,9 @@ pub fn bytes(name: &str) -> Vec<u8> {
 
 /// A built plugin, loaded and checked against `world`.
 pub fn load(name: &str, world: World) -> Arc<Plugin> {
-    host().load(name, &bytes(name), Some(world)).unwrap_or_else(|e| panic!("{e}"))
+    host()
+        .load(name, &bytes(name), Some(world))
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The standard trigger parameters of the food-delivery alternatives.
@@ -36,5 +38,8 @@ pub fn trigger_params() -> Vec<(String, String)> {
 
 /// Parameters from pairs.
 pub fn params(pairs: &[(&str, &str)]) -> Vec<(String, String)> {
-    pairs.iter().map(|(n, v)| (n.to_string(), v.to_string())).collect()
+    pairs
+        .iter()
+        .map(|(n, v)| (n.to_string(), v.to_string()))
+        .collect()
 }
