@@ -388,7 +388,9 @@ pub(crate) fn role_places_at_adaptables(
     folder.mission.root.walk(&mut |task| {
         if matches!(task.kind, TaskKind::Adaptable { .. }) {
             snapshots.insert(task.name.clone(), at.clone());
-        } else if let (Some(role), Some(place)) = (task.role(), folder.navigation_target(task)) {
+        } else if let (Some(role), Some(place)) = (task.role(), folder.navigation_target(task))
+            && folder.map.places.contains_key(place)
+        {
             at.insert(role.to_string(), place.to_string());
         }
     });

@@ -1,0 +1,21 @@
+# Alternative 3: the inpatient cannot leave the bed and is alone; the
+# assistant robot unfolds the bed table and places the meal on it.
+description: Bedridden inpatient in bed, alone.
+seed: 13
+robots:
+  turtlebot1: { place: home }
+  turtlebot2: { place: assistant_dock, theta: 3.14 }
+  turtlebot3: { x: 1.8, y: -5.8, theta: 0.0 }
+  turtlebot4: { x: -1.0, y: -2.3, theta: 0.0 }
+people:
+  - id: kitchen_assistant
+    kind: kitchen_assistant
+    position: { x: -1.45, y: -7.72 }
+  - id: inpatient
+    kind: inpatient
+    state: bedridden
+    posture: in-bed
+    position: { x: -0.21, y: 3.42 }
+objects:
+  meal: in-kitchen
+  bed_table: folded
