@@ -248,10 +248,8 @@ impl PluginHost {
             plugin: name.to_string(),
             reason: format!("{e:#}"),
         })?;
-        if let Some(cache) = &self.cache {
-            if let Err(e) = cache.store(hash, &component) {
-                tracing::warn!(plugin = name, "{e}");
-            }
+        if let Some(Err(e)) = self.cache.as_ref().map(|c| c.store(hash, &component)) {
+            tracing::warn!(plugin = name, "{e}");
         }
         Ok((component, LoadSource::Compiled))
     }

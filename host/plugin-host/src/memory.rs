@@ -235,10 +235,10 @@ impl MemoryWorld {
             if !s.objects.contains_key(object) {
                 return CommandOutcome::Refused(format!("no object `{object}` in the world"));
             }
-            if let PendingAction::Place(_, p) | PendingAction::Unfold(_, p) = &action {
-                if !s.places.contains_key(p) {
-                    return CommandOutcome::Refused(format!("no place `{p}` on the map"));
-                }
+            if let PendingAction::Place(_, p) | PendingAction::Unfold(_, p) = &action
+                && !s.places.contains_key(p)
+            {
+                return CommandOutcome::Refused(format!("no place `{p}` on the map"));
             }
             s.pending = Some(action);
             s.action = ActionStatus::InProgress;

@@ -167,16 +167,16 @@ impl Registry {
             versions: Vec::new(),
             next_version: 1,
         });
-        if let Some((version, current)) = entry.current() {
-            if current.hash() == plugin.hash() {
-                return Ok(Deployed {
-                    name: name.to_string(),
-                    version: *version,
-                    hash: plugin.hash().to_string(),
-                    source: plugin.source(),
-                    changed: false,
-                });
-            }
+        if let Some((version, current)) = entry.current()
+            && current.hash() == plugin.hash()
+        {
+            return Ok(Deployed {
+                name: name.to_string(),
+                version: *version,
+                hash: plugin.hash().to_string(),
+                source: plugin.source(),
+                changed: false,
+            });
         }
         let version = entry.next_version;
         entry.next_version += 1;
