@@ -26,7 +26,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .map_err(|errors| anyhow::anyhow!("{errors}"))
         .with_context(|| format!("cannot load mission folder {}", args.dir.display()))?;
     let text = if args.plans {
-        let coalition = adaptask_mission::form(&folder).context("cannot form a coalition to draw plans for")?;
+        let coalition =
+            adaptask_mission::form(&folder).context("cannot form a coalition to draw plans for")?;
         let plans = adaptask_mission::synthesize(&folder, &coalition);
         adaptask_mission::dot::plans::plans(&folder, &plans)
     } else {

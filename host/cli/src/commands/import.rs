@@ -63,10 +63,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 
 /// `ihtn_fld.json` → `ihtn-fld`.
 fn default_name(json: &Path) -> anyhow::Result<String> {
-    let stem = json
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .with_context(|| format!("cannot derive a mission name from {}; pass --name", json.display()))?;
+    let stem = json.file_stem().and_then(|s| s.to_str()).with_context(|| {
+        format!(
+            "cannot derive a mission name from {}; pass --name",
+            json.display()
+        )
+    })?;
     Ok(stem.replace('_', "-"))
 }
 

@@ -17,7 +17,11 @@ type Scope<'a> = Option<&'a str>;
 /// Draws every robot's local plans.
 pub fn plans(folder: &MissionFolder, plans: &Plans) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "digraph {} {{", quote(&format!("{} plans", folder.mission.name)));
+    let _ = writeln!(
+        out,
+        "digraph {} {{",
+        quote(&format!("{} plans", folder.mission.name))
+    );
     out.push_str("  compound=true;\n  rankdir=TB;\n  newrank=true;\n");
     out.push_str("  node [fontname=\"Helvetica\", fontsize=10, shape=box, style=rounded];\n");
     out.push_str("  edge [fontname=\"Helvetica\", fontsize=9];\n");
@@ -37,8 +41,17 @@ pub fn plans(folder: &MissionFolder, plans: &Plans) -> String {
     for robot in &plans.robots {
         let cluster = format!("cluster_robot_{}", robot.robot);
         let _ = writeln!(out, "  subgraph {} {{", quote(&cluster));
-        let _ = writeln!(out, "    label={};", quote(&format!("{} ({})", robot.robot, robot.role)));
-        let main_ids = chain(&mut out, &format!("{}/main", robot.robot), &robot.main, "    ");
+        let _ = writeln!(
+            out,
+            "    label={};",
+            quote(&format!("{} ({})", robot.robot, robot.role))
+        );
+        let main_ids = chain(
+            &mut out,
+            &format!("{}/main", robot.robot),
+            &robot.main,
+            "    ",
+        );
         for (step, id) in robot.main.iter().zip(&main_ids) {
             collect(step, id, None, &robot.robot, &mut sends, &mut waits);
         }
@@ -48,8 +61,17 @@ pub fn plans(folder: &MissionFolder, plans: &Plans) -> String {
             }
             let sub = format!("cluster_robot_{}_alt_{alt}", robot.robot);
             let _ = writeln!(out, "    subgraph {} {{", quote(&sub));
-            let _ = writeln!(out, "      label={}; style=dashed;", quote(&format!("alternative {alt}")));
-            let ids = chain(&mut out, &format!("{}/alt/{alt}", robot.robot), steps, "      ");
+            let _ = writeln!(
+                out,
+                "      label={}; style=dashed;",
+                quote(&format!("alternative {alt}"))
+            );
+            let ids = chain(
+                &mut out,
+                &format!("{}/alt/{alt}", robot.robot),
+                steps,
+                "      ",
+            );
             out.push_str("    }\n");
             for (step, id) in steps.iter().zip(&ids) {
                 collect(step, id, Some(alt), &robot.robot, &mut sends, &mut waits);
@@ -57,7 +79,8 @@ pub fn plans(folder: &MissionFolder, plans: &Plans) -> String {
             // Hang the adaptation plan off the step where the choice is made or awaited.
             let anchor = refines.get(alt.as_str()).and_then(|task| {
                 robot.main.iter().zip(&main_ids).find(|(s, _)| {
-                    s.name == *task && matches!(s.kind, StepKind::Adaptable | StepKind::AdaptationWait)
+                    s.name == *task
+                        && matches!(s.kind, StepKind::Adaptable | StepKind::AdaptationWait)
                 })
             });
             if let (Some((_, anchor)), Some(first)) = (anchor, ids.first()) {
@@ -73,7 +96,10 @@ pub fn plans(folder: &MissionFolder, plans: &Plans) -> String {
         }
         out.push_str("  }\n");
     }
-    if waits.iter().any(|(_, _, step, _)| step.from.as_deref() == Some(ENVIRONMENT)) {
+    if waits
+        .iter()
+        .any(|(_, _, step, _)| step.from.as_deref() == Some(ENVIRONMENT))
+    {
         let _ = writeln!(
             out,
             "  {} [shape=house, style=filled, fillcolor=lightgrey, label={}];",
@@ -94,7 +120,10 @@ pub fn plans(folder: &MissionFolder, plans: &Plans) -> String {
             continue;
         }
         let matching = sends.iter().find(|(s_scope, s_robot, send, _)| {
-            s_scope == scope && *s_robot == from && send.name == wait.name && send.to.as_deref() == Some(robot)
+            s_scope == scope
+                && *s_robot == from
+                && send.name == wait.name
+                && send.to.as_deref() == Some(robot)
         });
         if let Some((_, _, _, send_id)) = matching {
             let _ = writeln!(
@@ -113,7 +142,11 @@ pub fn plans(folder: &MissionFolder, plans: &Plans) -> String {
 fn chain(out: &mut String, prefix: &str, steps: &[Step], indent: &str) -> Vec<String> {
     if steps.is_empty() {
         let id = format!("{prefix}/idle");
-        let _ = writeln!(out, "{indent}{} [shape=plaintext, label=\"(no steps)\"];", quote(&id));
+        let _ = writeln!(
+            out,
+            "{indent}{} [shape=plaintext, label=\"(no steps)\"];",
+            quote(&id)
+        );
         return Vec::new();
     }
     let ids: Vec<String> = (0..steps.len()).map(|i| format!("{prefix}/{i}")).collect();
@@ -124,7 +157,12 @@ fn chain(out: &mut String, prefix: &str, steps: &[Step], indent: &str) -> Vec<St
             StepKind::Adaptable => ", style=\"rounded,dashed,bold\"",
             StepKind::AdaptationWait => ", style=\"rounded,dashed\"",
         };
-        let _ = writeln!(out, "{indent}{} [label={}{style}];", quote(id), quote(&step.to_string()));
+        let _ = writeln!(
+            out,
+            "{indent}{} [label={}{style}];",
+            quote(id),
+            quote(&step.to_string())
+        );
     }
     for pair in ids.windows(2) {
         let _ = writeln!(out, "{indent}{} -> {};", quote(&pair[0]), quote(&pair[1]));

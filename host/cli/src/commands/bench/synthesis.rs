@@ -56,8 +56,16 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     let mut figures = Vec::new();
     let mut coalition_points = Vec::new();
     let mut synthesis_points = Vec::new();
-    let tasks_grid: Vec<usize> = TASKS.iter().copied().filter(|&t| t <= args.max_tasks).collect();
-    anyhow::ensure!(!tasks_grid.is_empty(), "--max-tasks {} is below the smallest size (10)", args.max_tasks);
+    let tasks_grid: Vec<usize> = TASKS
+        .iter()
+        .copied()
+        .filter(|&t| t <= args.max_tasks)
+        .collect();
+    anyhow::ensure!(
+        !tasks_grid.is_empty(),
+        "--max-tasks {} is below the smallest size (10)",
+        args.max_tasks
+    );
     let largest_robots = ROBOTS[ROBOTS.len() - 1];
     for &tasks in &tasks_grid {
         for &robots in &ROBOTS {
@@ -117,11 +125,19 @@ fn load_generated(spec: Spec) -> anyhow::Result<adaptask_mission::MissionFolder>
     let _ = std::fs::remove_dir_all(&dir);
     loaded
         .map_err(|errors| anyhow::anyhow!("{errors}"))
-        .with_context(|| format!("generated mission {} tasks / {} robots does not load", spec.tasks, spec.robots))
+        .with_context(|| {
+            format!(
+                "generated mission {} tasks / {} robots does not load",
+                spec.tasks, spec.robots
+            )
+        })
 }
 
 /// Median wall time of `n` runs of `f`, in milliseconds.
-fn median_ms<E: std::fmt::Display>(n: usize, mut f: impl FnMut() -> Result<(), E>) -> anyhow::Result<f64> {
+fn median_ms<E: std::fmt::Display>(
+    n: usize,
+    mut f: impl FnMut() -> Result<(), E>,
+) -> anyhow::Result<f64> {
     let mut times = Vec::with_capacity(n);
     for _ in 0..n.max(1) {
         let start = Instant::now();
@@ -165,7 +181,10 @@ mod tests {
 
     #[test]
     fn slope_of_a_power_law_is_its_exponent() {
-        let points: Vec<(f64, f64)> = [10.0, 100.0, 1000.0].iter().map(|&x: &f64| (x, 3.0 * x.powf(1.5))).collect();
+        let points: Vec<(f64, f64)> = [10.0, 100.0, 1000.0]
+            .iter()
+            .map(|&x: &f64| (x, 3.0 * x.powf(1.5)))
+            .collect();
         let slope = log_log_slope(&points).expect("three points");
         assert!((slope - 1.5).abs() < 1e-9, "{slope}");
         assert_eq!(log_log_slope(&points[..1]), None);
