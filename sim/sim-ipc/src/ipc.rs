@@ -27,6 +27,9 @@ fn service_name(name: &str) -> Result<ServiceName, LinkError> {
 }
 
 fn node() -> Result<Node<Svc>, LinkError> {
+    // iceoryx2 warns on every start that it runs without a config file; keep
+    // its log to errors unless IOX2_LOG_LEVEL says otherwise.
+    set_log_level_from_env_or(LogLevel::Error);
     NodeBuilder::new()
         .signal_handling_mode(SignalHandlingMode::Disabled)
         .create::<Svc>()

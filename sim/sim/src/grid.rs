@@ -9,7 +9,7 @@ use adaptask_mission::map::Map;
 /// Cell size, metres.
 pub const RESOLUTION: f64 = 0.1;
 /// Extra clearance added to the footprint when inflating obstacles, metres.
-pub const CLEARANCE: f64 = 0.05;
+pub const CLEARANCE: f64 = 0.12;
 
 /// A disc obstacle (a person).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -121,7 +121,7 @@ pub fn render(world: &World, title: &str) -> String {
                 r##"<circle cx="{:.1}" cy="{:.1}" r="{r:.1}" fill="{colour}" stroke="#111"/><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#111" stroke-width="2"/><text x="{:.1}" y="{:.1}" font-size="12" font-weight="bold" fill="{colour}">{} ({})</text>"##,
                 f.x(x), f.y(y), f.x(x), f.y(y),
                 f.x(x) + (r + 6.0) / SCALE * SCALE * theta.cos(), f.y(y) - (r + 6.0) * theta.sin(),
-                f.x(x) + r + 4.0, f.y(y) - r - 4.0, escape(id), world.robots[index].status
+                f.x(x) + r + 4.0, f.y(y) + r + 14.0, escape(id), world.robots[index].status
             );
         }
     }
