@@ -90,3 +90,45 @@ fn every_mission_folder_is_listed() {
         "every folder under missions/ needs a line in mission_tests! (host/mission/tests/missions.rs)"
     );
 }
+
+/// The drawing conventions of the paper's figures, on the paper's mission.
+#[test]
+fn food_delivery_drawing_follows_the_paper() {
+    let folder = load_mission("food-delivery");
+    let graph = dot::ihtn(&folder);
+    let line = |needle: &str| {
+        graph
+            .lines()
+            .find(|l| l.contains(needle))
+            .unwrap_or_else(|| panic!("no line with {needle} in\n{graph}"))
+            .to_owned()
+    };
+    assert!(line("\"main/deliver_meal\" [").contains("style=dashed"));
+    assert!(line("\"main/meal_delivery#method\" [").contains("shape=diamond"));
+    assert!(line("\"main/load_meal#method\" [").contains("shape=parallelogram"));
+    assert!(line("\"main/place_on_tray\" [").contains("kitchen_assistant (not managed)"));
+    let attach = line("\"main/deliver_meal\" -> \"alt.tray_handover/deliver_meal_alt_1\"");
+    assert!(
+        attach.contains("style=dashed") && attach.contains("trigger trigger-self-care-or-company")
+    );
+    assert_eq!(graph.matches("subgraph \"cluster_alt_").count(), 3);
+
+    let coalition = form(&folder).expect("coalition");
+    let plans = synthesize(&folder, &coalition);
+    let drawing = dot::plans::plans(&folder, &plans);
+    for robot in &plans.robots {
+        assert!(drawing.contains(&format!("subgraph \"cluster_robot_{}\"", robot.robot)));
+    }
+    // Every send (main plans and adaptation plans) is drawn as one edge to its wait.
+    let sends = plans
+        .robots
+        .iter()
+        .flat_map(|r| r.main.iter().chain(r.alternatives.values().flatten()))
+        .filter(|s| s.kind == adaptask_mission::StepKind::Send)
+        .count();
+    assert!(
+        sends > 0,
+        "food-delivery's alternatives synchronise two robots"
+    );
+    assert_eq!(drawing.matches("style=dotted, color=blue").count(), sends);
+}

@@ -91,3 +91,31 @@ fn write_folder(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_name_is_the_stem_with_dashes() {
+        assert_eq!(
+            default_name(Path::new("ref/ihtn_fld.json")).expect("has a stem"),
+            "ihtn-fld"
+        );
+    }
+
+    #[test]
+    fn existing_files_are_not_replaced_without_force() {
+        let dir = std::env::temp_dir().join(format!("adaptask-cli-import-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let files = [adaptask_mission::import::ImportedFile {
+            path: "mission.yaml".into(),
+            contents: "name: x\n".into(),
+        }];
+        write_folder(&dir, &files, false).expect("first write");
+        let err = write_folder(&dir, &files, false).expect_err("exists");
+        assert!(err.to_string().contains("--force"), "{err}");
+        write_folder(&dir, &files, true).expect("forced");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -41,7 +41,16 @@ fn import_reference(file: &str) -> (TempFolder, crate::MissionFolder) {
         std::fs::write(dir.0.join(&f.path), &f.contents).expect("writes");
     }
     match crate::load(&dir.0) {
-        Ok(folder) => (dir, folder),
+        Ok(folder) => {
+            // `adaptask check` accepts it: a coalition exists and the plans pass the checks.
+            let coalition = crate::form(&folder)
+                .unwrap_or_else(|err| panic!("imported {file} has no coalition: {err}"));
+            let plans = crate::synthesize(&folder, &coalition);
+            if let Err(err) = crate::check_plans(&folder, &plans) {
+                panic!("imported {file}: plans fail the checks: {err}");
+            }
+            (dir, folder)
+        }
         Err(errors) => {
             let dump: String = files
                 .iter()
