@@ -238,10 +238,10 @@ fn parse_text<T: DeserializeOwned>(
                     marked_yaml::Error::UnknownFieldError(field, _, _) => Some(field.clone()),
                     other => backticked(&other.to_string()),
                 };
-                if let (Some(name), Ok(node)) = (name, marked_yaml::parse_yaml(0, text)) {
-                    if let Some(marker) = find_name(&node, &name) {
-                        loc = file.marker(Some(&marker));
-                    }
+                if let (Some(name), Ok(node)) = (name, marked_yaml::parse_yaml(0, text))
+                    && let Some(marker) = find_name(&node, &name)
+                {
+                    loc = file.marker(Some(&marker));
                 }
             }
             let kind = match &*err {
@@ -555,7 +555,7 @@ fn convert_mission(raw: RawMission, file: &SourceFile, errors: &mut Errors) -> M
     let mut limits = Limits::default();
     if let Some(l) = raw.limits {
         if let Some(t) = &l.time_bound_s
-            && !(**t > 0.0)
+            && (**t <= 0.0 || t.is_nan())
         {
             errors.push(
                 file.at(t),

@@ -75,8 +75,44 @@ pub(crate) fn alternative_in(folder: &MissionFolder, alt: &Alternative, errors: 
             },
         );
     }
-    let snapshots = role_places_at_adaptables(folder);
+    let mut roles = std::collections::HashSet::new();
+    alt.root.walk(&mut |t| {
+        if let Some(role) = t.role() {
+            roles.insert(role);
+        }
+    });
+    let mut snapshots = HashMap::new();
+    snapshots.insert(
+        alt.refines.clone(),
+        role_places_before(folder, &alt.refines, &roles),
+    );
     alternative_reachability(folder, alt, &snapshots, errors);
+}
+
+/// Where each of `roles` is when adaptable task `adaptable` is reached (its
+/// last navigation target before it, depth-first); one walk, no copies.
+fn role_places_before(
+    folder: &MissionFolder,
+    adaptable: &str,
+    roles: &std::collections::HashSet<&str>,
+) -> HashMap<String, String> {
+    let mut at: HashMap<String, String> = HashMap::new();
+    let mut reached = false;
+    folder.mission.root.walk(&mut |task| {
+        if reached {
+            return;
+        }
+        if task.name == adaptable && matches!(task.kind, TaskKind::Adaptable { .. }) {
+            reached = true;
+        } else if let Some(role) = task.role()
+            && roles.contains(role)
+            && let Some(place) = folder.navigation_target(task)
+            && folder.map.places.contains_key(place)
+        {
+            at.insert(role.to_string(), place.to_string());
+        }
+    });
+    at
 }
 
 fn alternative(folder: &MissionFolder, alt: &Alternative, errors: &mut Errors) {
