@@ -9,8 +9,12 @@
 //!   plan and local adaptation plans), given the coalition;
 //! - `synthesis_growth_exponent`, `coalition_growth_exponent` — least-squares
 //!   slope of log(time) against log(tasks) at the largest robot count;
-//! - `incremental_add_<T>_tasks_<R>_robots_ms` — adding one alternative to
-//!   the largest mission, which yields only the changed plans.
+//! - `incremental_add_<T>_tasks_<R>_robots_ms` — incremental synthesis of one
+//!   new alternative in the running largest mission (`RunningMission::add_alternative`
+//!   on the parsed alternative: only the changed plans are synthesized);
+//!   `incremental_deploy_..._ms` the whole hot deployment of its YAML text
+//!   (parse, validate against the running folder, add), and
+//!   `incremental_changed_plans_...` how many plans the addition changed.
 //!
 //! Parsing the generated YAML is not timed. Run it in release:
 //! `cargo run --release -- bench synthesis`.
@@ -67,6 +71,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
         args.max_tasks
     );
     let largest_robots = ROBOTS[ROBOTS.len() - 1];
+    let largest_tasks = tasks_grid[tasks_grid.len() - 1];
     for &tasks in &tasks_grid {
         for &robots in &ROBOTS {
             let spec = Spec {
@@ -99,6 +104,9 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
                 coalition_points.push((tasks as f64, coalition_ms));
                 synthesis_points.push((tasks as f64, synthesis_ms));
             }
+            if tasks == largest_tasks && robots == largest_robots {
+                figures.extend(incremental(spec, &folder, &coalition)?);
+            }
             tracing::info!(tasks, robots, coalition_ms, synthesis_ms, "measured");
         }
     }
@@ -109,6 +117,64 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
         figures.push(Figure::new("coalition_growth_exponent", slope, "x"));
     }
     Ok(figures)
+}
+
+/// One new alternative added to the running mission of `spec`:
+/// `incremental_add_*` times the addition of the parsed alternative (only the
+/// changed plans are synthesized); `incremental_deploy_*` also parses and
+/// validates its YAML against the running folder. Each run starts from a
+/// fresh copy of the running mission (copying is not timed).
+fn incremental(
+    spec: Spec,
+    folder: &adaptask_mission::MissionFolder,
+    coalition: &adaptask_mission::Coalition,
+) -> anyhow::Result<Vec<Figure>> {
+    use adaptask_mission::incremental::RunningMission;
+    let (name, text) = generate(spec).extra_alternative;
+    let running = RunningMission::new(folder.clone(), coalition.clone());
+    let n = 2 * reps(spec.tasks) + 1;
+    let mut deploy = Vec::with_capacity(n);
+    let mut add_only = Vec::with_capacity(n);
+    let mut changed = 0;
+    for _ in 0..n {
+        let mut fresh = running.clone();
+        let start = Instant::now();
+        let alt = adaptask_mission::parse_alternative(&name, &text, fresh.folder())
+            .map_err(|errors| anyhow::anyhow!("{errors}"))?;
+        let update = fresh
+            .add_alternative(alt)
+            .map_err(|err| anyhow::anyhow!("{err}"))?;
+        deploy.push(start.elapsed().as_secs_f64() * 1e3);
+        changed = update.changes.len();
+
+        let mut fresh = running.clone();
+        let alt = adaptask_mission::parse_alternative(&name, &text, fresh.folder())
+            .map_err(|errors| anyhow::anyhow!("{errors}"))?;
+        let start = Instant::now();
+        let update = fresh
+            .add_alternative(alt)
+            .map_err(|err| anyhow::anyhow!("{err}"))?;
+        add_only.push(start.elapsed().as_secs_f64() * 1e3);
+        std::hint::black_box(update);
+    }
+    let (tasks, robots) = (spec.tasks, spec.robots);
+    Ok(vec![
+        Figure::new(
+            format!("incremental_add_{tasks}_tasks_{robots}_robots_ms"),
+            median(&mut add_only),
+            "ms",
+        ),
+        Figure::new(
+            format!("incremental_deploy_{tasks}_tasks_{robots}_robots_ms"),
+            median(&mut deploy),
+            "ms",
+        ),
+        Figure::new(
+            format!("incremental_changed_plans_{tasks}_tasks_{robots}_robots"),
+            changed as f64,
+            "plans",
+        ),
+    ])
 }
 
 /// Generates `spec` into a temporary folder, loads it and removes the folder.
