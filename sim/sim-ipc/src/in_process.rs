@@ -27,7 +27,9 @@ struct Channel {
 impl Channel {
     fn lock(&self) -> MutexGuard<'_, Shared> {
         // A panic while holding the lock leaves plain data behind: keep going.
-        self.shared.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+        self.shared
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 }
 

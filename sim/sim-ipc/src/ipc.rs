@@ -39,8 +39,10 @@ fn node() -> Result<Node<Svc>, LinkError> {
 fn world_service(
     node: &Node<Svc>,
     name: &str,
-) -> Result<iceoryx2::service::port_factory::publish_subscribe::PortFactory<Svc, WorldState, ()>, LinkError>
-{
+) -> Result<
+    iceoryx2::service::port_factory::publish_subscribe::PortFactory<Svc, WorldState, ()>,
+    LinkError,
+> {
     node.service_builder(&service_name(name)?)
         .publish_subscribe::<WorldState>()
         .history_size(1)
@@ -56,7 +58,8 @@ fn world_service(
 fn queue_service<T: std::fmt::Debug + ZeroCopySend + 'static>(
     node: &Node<Svc>,
     name: &str,
-) -> Result<iceoryx2::service::port_factory::publish_subscribe::PortFactory<Svc, T, ()>, LinkError> {
+) -> Result<iceoryx2::service::port_factory::publish_subscribe::PortFactory<Svc, T, ()>, LinkError>
+{
     node.service_builder(&service_name(name)?)
         .publish_subscribe::<T>()
         .history_size(0)
@@ -124,7 +127,10 @@ impl IpcSim {
         })
     }
 
-    pub(crate) fn publish_world(&self, fill: impl FnOnce(&mut WorldState)) -> Result<usize, LinkError> {
+    pub(crate) fn publish_world(
+        &self,
+        fill: impl FnOnce(&mut WorldState),
+    ) -> Result<usize, LinkError> {
         let mut sample = self
             .world
             .loan()
@@ -210,7 +216,10 @@ impl IpcRobot {
         })
     }
 
-    pub(crate) fn receive_world(&self, mut visit: impl FnMut(&WorldState)) -> Result<usize, LinkError> {
+    pub(crate) fn receive_world(
+        &self,
+        mut visit: impl FnMut(&WorldState),
+    ) -> Result<usize, LinkError> {
         let mut count = 0;
         while let Some(sample) = self
             .world

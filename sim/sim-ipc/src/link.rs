@@ -167,8 +167,7 @@ impl RobotLink {
         let started = Instant::now();
         let mut events = Vec::new();
         while started.elapsed() < timeout {
-            let command =
-                RobotCommand::new(seq, robot, crate::CommandKind::Hello, "", 0.0, 0.0);
+            let command = RobotCommand::new(seq, robot, crate::CommandKind::Hello, "", 0.0, 0.0);
             self.send_command(command)?;
             self.wait_world(Duration::from_millis(20))?;
             self.receive_events(&mut events)?;

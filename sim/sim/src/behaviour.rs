@@ -61,13 +61,18 @@ pub(crate) fn run(world: &mut World) {
     if world.behaviour.waited.len() != count {
         world.behaviour.waited = vec![0; count];
     }
-    let has_assistant = world.humans.iter().any(|h| h.kind == HumanKind::KitchenAssistant);
+    let has_assistant = world
+        .humans
+        .iter()
+        .any(|h| h.kind == HumanKind::KitchenAssistant);
     for index in 0..count {
         let waiting = match world.meal {
             Meal::InKitchen if has_assistant && world.robots[index].model.has_tray => {
                 standing_at(world, index, KITCHEN_PLACE)
             }
-            Meal::OnTray(r) if r == index => standing_at(world, index, TABLE_PLACE) && taker(world).is_some(),
+            Meal::OnTray(r) if r == index => {
+                standing_at(world, index, TABLE_PLACE) && taker(world).is_some()
+            }
             _ => false,
         };
         if !waiting {
@@ -80,14 +85,26 @@ pub(crate) fn run(world: &mut World) {
             Meal::InKitchen if waited >= world.behaviour.load_delay => {
                 world.meal = Meal::OnTray(index);
                 world.behaviour.waited[index] = 0;
-                world.event(EventKind::MealLoaded, index, 0, world.robots[index].status, "kitchen_assistant");
+                world.event(
+                    EventKind::MealLoaded,
+                    index,
+                    0,
+                    world.robots[index].status,
+                    "kitchen_assistant",
+                );
             }
             Meal::OnTray(_) if waited >= world.behaviour.take_delay => {
                 if let Some(person) = taker(world) {
                     world.meal = Meal::Taken(person);
                     world.behaviour.waited[index] = 0;
                     let id = world.humans[person].id.clone();
-                    world.event(EventKind::MealTaken, index, 0, world.robots[index].status, &id);
+                    world.event(
+                        EventKind::MealTaken,
+                        index,
+                        0,
+                        world.robots[index].status,
+                        &id,
+                    );
                 }
             }
             _ => {}

@@ -18,11 +18,23 @@ pub const ACTION_RANGE: f64 = 1.2;
 pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
     let robot = command.robot.as_str();
     let Some(index) = world.robot_index(robot) else {
-        world.event(EventKind::Rejected, usize::MAX, command.seq, NavStatus::Idle, "unknown robot");
+        world.event(
+            EventKind::Rejected,
+            usize::MAX,
+            command.seq,
+            NavStatus::Idle,
+            "unknown robot",
+        );
         return;
     };
     let Some(kind) = command.command_kind() else {
-        world.event(EventKind::Rejected, index, command.seq, NavStatus::Idle, "unknown command");
+        world.event(
+            EventKind::Rejected,
+            index,
+            command.seq,
+            NavStatus::Idle,
+            "unknown command",
+        );
         return;
     };
     let seq = command.seq;
@@ -36,7 +48,13 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
                 Some(p) => world.navigate(index, p.x, p.y, seq),
                 None => {
                     world.robots[index].status = NavStatus::UnknownPlace;
-                    world.event(EventKind::NavFailed, index, seq, NavStatus::UnknownPlace, "unknown place");
+                    world.event(
+                        EventKind::NavFailed,
+                        index,
+                        seq,
+                        NavStatus::UnknownPlace,
+                        "unknown place",
+                    );
                 }
             }
         }
@@ -45,8 +63,20 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
         CommandKind::Stop => world.stop(index),
         CommandKind::Pick | CommandKind::Place | CommandKind::Unfold => {
             match action(world, index, kind, command.target.as_str()) {
-                Ok(()) => world.event(EventKind::ActionDone, index, seq, world.robots[index].status, kind.as_str()),
-                Err(reason) => world.event(EventKind::ActionFailed, index, seq, world.robots[index].status, reason),
+                Ok(()) => world.event(
+                    EventKind::ActionDone,
+                    index,
+                    seq,
+                    world.robots[index].status,
+                    kind.as_str(),
+                ),
+                Err(reason) => world.event(
+                    EventKind::ActionFailed,
+                    index,
+                    seq,
+                    world.robots[index].status,
+                    reason,
+                ),
             }
         }
     }
@@ -63,7 +93,12 @@ fn near_place(world: &World, index: usize, place: &str) -> Result<(), &'static s
     Ok(())
 }
 
-fn action(world: &mut World, index: usize, kind: CommandKind, target: &str) -> Result<(), &'static str> {
+fn action(
+    world: &mut World,
+    index: usize,
+    kind: CommandKind,
+    target: &str,
+) -> Result<(), &'static str> {
     if !world.robots[index].model.has_arm {
         return Err("robot has no arm");
     }

@@ -18,7 +18,10 @@ pub(crate) fn read(path: &Path) -> Result<String, SimError> {
 
 /// Parses YAML text (marked-yaml, the mission loader's YAML crate); errors
 /// carry `line:column`, unknown fields included.
-pub(crate) fn parse_yaml<T: serde::de::DeserializeOwned>(path: &Path, text: &str) -> Result<T, SimError> {
+pub(crate) fn parse_yaml<T: serde::de::DeserializeOwned>(
+    path: &Path,
+    text: &str,
+) -> Result<T, SimError> {
     let options = marked_yaml::LoaderOptions::default().error_on_duplicate_keys(true);
     marked_yaml::from_yaml_with_options::<T>(0, text, options).map_err(|err| {
         let message = match &err {
@@ -68,4 +71,3 @@ impl PoseSpec {
         }
     }
 }
-

@@ -65,7 +65,9 @@ impl GoalScript {
 
     /// Whether every robot is done or failed.
     pub fn finished(&self) -> bool {
-        self.queues.values().all(|q| q.outcome != GoalOutcome::Running)
+        self.queues
+            .values()
+            .all(|q| q.outcome != GoalOutcome::Running)
     }
 
     /// Outcome per robot.
@@ -107,7 +109,14 @@ impl GoalScript {
             match queue.pending.pop_front() {
                 Some(place) => {
                     self.seq += 1;
-                    let command = RobotCommand::new(self.seq, robot, CommandKind::GoToPlace, &place, 0.0, 0.0);
+                    let command = RobotCommand::new(
+                        self.seq,
+                        robot,
+                        CommandKind::GoToPlace,
+                        &place,
+                        0.0,
+                        0.0,
+                    );
                     world.apply(&command);
                     queue.current = Some(place);
                     queue.dwell_left = self.dwell_steps;

@@ -87,8 +87,8 @@ impl Grid {
         for cy in 0..height {
             for cx in 0..width {
                 let p = grid.center(cx, cy);
-                let outside = !map.rooms.is_empty()
-                    && !map.rooms.values().any(|r| r.contains(p[0], p[1]));
+                let outside =
+                    !map.rooms.is_empty() && !map.rooms.values().any(|r| r.contains(p[0], p[1]));
                 let near_wall = map
                     .walls
                     .iter()
@@ -182,7 +182,12 @@ impl Grid {
     /// A* from `start` to `goal` (points); the start may sit up to 0.3 m
     /// inside an inflated obstacle, the goal up to `goal_tolerance`.
     /// Returns smoothed waypoints ending at the goal cell, or `None` when no path exists.
-    pub fn plan(&self, start: [f64; 2], goal: [f64; 2], goal_tolerance: f64) -> Option<Vec<[f64; 2]>> {
+    pub fn plan(
+        &self,
+        start: [f64; 2],
+        goal: [f64; 2],
+        goal_tolerance: f64,
+    ) -> Option<Vec<[f64; 2]>> {
         let s = self.nearest_free(start[0], start[1], 0.3)?;
         let g = self.nearest_free(goal[0], goal[1], goal_tolerance)?;
         let cells = self.astar(s, g)?;
@@ -205,7 +210,10 @@ impl Grid {
         impl Eq for Open {}
         impl Ord for Open {
             fn cmp(&self, other: &Self) -> Ordering {
-                other.f.total_cmp(&self.f).then_with(|| other.cell.cmp(&self.cell))
+                other
+                    .f
+                    .total_cmp(&self.f)
+                    .then_with(|| other.cell.cmp(&self.cell))
             }
         }
         impl PartialOrd for Open {
@@ -240,7 +248,16 @@ impl Grid {
                 return Some(path);
             }
             let (x, y) = ((cell % self.width) as i64, (cell / self.width) as i64);
-            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+            for (dx, dy) in [
+                (1, 0),
+                (-1, 0),
+                (0, 1),
+                (0, -1),
+                (1, 1),
+                (1, -1),
+                (-1, 1),
+                (-1, -1),
+            ] {
                 let (nx, ny) = (x + dx, y + dy);
                 if nx < 0 || ny < 0 || nx >= w || ny >= self.height as i64 {
                     continue;
@@ -257,7 +274,11 @@ impl Grid {
                         continue;
                     }
                 }
-                let step = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
+                let step = if dx != 0 && dy != 0 {
+                    std::f64::consts::SQRT_2
+                } else {
+                    1.0
+                };
                 let candidate = cost[cell] + step;
                 if candidate < cost[next] {
                     cost[next] = candidate;
@@ -329,15 +350,23 @@ mod tests {
     #[test]
     fn plans_around_a_wall() {
         let grid = Grid::build(&boxed(), 0.1, &[]);
-        let path = grid.plan([1.0, 1.0], [5.0, 1.0], 0.2).expect("path through the gap");
-        assert!(path.iter().any(|p| p[1] > 3.0), "goes through the gap: {path:?}");
+        let path = grid
+            .plan([1.0, 1.0], [5.0, 1.0], 0.2)
+            .expect("path through the gap");
+        assert!(
+            path.iter().any(|p| p[1] > 3.0),
+            "goes through the gap: {path:?}"
+        );
         assert_eq!(path.last().copied(), Some([5.0, 1.0]));
     }
 
     #[test]
     fn no_path_into_a_closed_box() {
         let mut map = boxed();
-        map.walls.push(Wall { from: [3.0, 3.0], to: [3.0, 4.0] });
+        map.walls.push(Wall {
+            from: [3.0, 3.0],
+            to: [3.0, 4.0],
+        });
         let grid = Grid::build(&map, 0.1, &[]);
         assert_eq!(grid.plan([1.0, 1.0], [5.0, 1.0], 0.2), None);
     }

@@ -168,14 +168,27 @@ mod tests {
 
     #[test]
     fn stops_for_a_robot_ahead_and_turns_towards_the_goal() {
-        let goal = Goal { x: 5.0, y: 0.0, seq: 1 };
+        let goal = Goal {
+            x: 5.0,
+            y: 0.0,
+            seq: 1,
+        };
         let mut plan = Plan::new(goal, vec![[5.0, 0.0]]);
         let free = control(&mut plan, (0.0, 0.0, 0.0), 0.1, (0.2, 2.0), &[]);
         assert!(matches!(free, Control::Drive(v, _) if v > 0.1));
-        let blocker = Neighbour { at: [0.4, 0.0], radius: 0.1 };
+        let blocker = Neighbour {
+            at: [0.4, 0.0],
+            radius: 0.1,
+        };
         let held = control(&mut plan, (0.0, 0.0, 0.0), 0.1, (0.2, 2.0), &[blocker]);
         assert_eq!(held, Control::Drive(0.0, 0.0));
-        let turning = control(&mut plan, (0.0, 0.0, std::f64::consts::PI), 0.1, (0.2, 2.0), &[]);
+        let turning = control(
+            &mut plan,
+            (0.0, 0.0, std::f64::consts::PI),
+            0.1,
+            (0.2, 2.0),
+            &[],
+        );
         assert!(matches!(turning, Control::Drive(v, w) if v == 0.0 && w.abs() > 1.0));
     }
 }

@@ -4,7 +4,8 @@
 
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::{
-    HumanKind, HumanPosture, HumanState, HumanStatus, NavStatus, ObjectKind, ObjectStatus, WorldState,
+    HumanKind, HumanPosture, HumanState, HumanStatus, NavStatus, ObjectKind, ObjectStatus,
+    WorldState,
 };
 
 /// A robot's pose.
@@ -86,7 +87,11 @@ pub fn own_pose(world: &WorldState, robot: &str) -> Result<Pose, PerceptionError
 }
 
 /// The people inside room `room`.
-pub fn humans_in_room(world: &WorldState, map: &Map, room: &str) -> Result<Vec<PerceivedHuman>, PerceptionError> {
+pub fn humans_in_room(
+    world: &WorldState,
+    map: &Map,
+    room: &str,
+) -> Result<Vec<PerceivedHuman>, PerceptionError> {
     let area = map
         .rooms
         .get(room)

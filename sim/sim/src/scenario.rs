@@ -202,7 +202,10 @@ fn check(path: &Path, scenario: &Scenario) -> Result<(), SimError> {
     let mut seen = std::collections::BTreeSet::new();
     for person in &scenario.people {
         if !seen.insert(person.id.as_str()) {
-            return Err(SimError::invalid(path, format!("person `{}` appears twice", person.id)));
+            return Err(SimError::invalid(
+                path,
+                format!("person `{}` appears twice", person.id),
+            ));
         }
         match (person.kind, person.state) {
             (PersonKind::Inpatient, None) => {
@@ -225,7 +228,10 @@ fn check(path: &Path, scenario: &Scenario) -> Result<(), SimError> {
         if person.position.is_some() == person.place.is_some() {
             return Err(SimError::invalid(
                 path,
-                format!("person `{}`: give exactly one of `position` and `place`", person.id),
+                format!(
+                    "person `{}`: give exactly one of `position` and `place`",
+                    person.id
+                ),
             ));
         }
     }
@@ -238,7 +244,8 @@ mod tests {
 
     #[test]
     fn unknown_field_is_reported_with_its_line() {
-        let text = "seed: 1\npeople:\n  - id: a\n    kind: visitor\n    place: home\n    colour: red\n";
+        let text =
+            "seed: 1\npeople:\n  - id: a\n    kind: visitor\n    place: home\n    colour: red\n";
         let err = parse_scenario(Path::new("s.yaml"), text).expect_err("unknown field");
         let message = err.to_string();
         assert!(message.contains("colour"), "{message}");

@@ -9,12 +9,17 @@ use adaptask_mission::model::Pose;
 
 use crate::files::PoseSpec;
 use crate::model::RobotModel;
-use crate::scenario::{self, BedTableSpec, InpatientState, MealSpec, PersonKind, Posture, Scenario};
+use crate::scenario::{
+    self, BedTableSpec, InpatientState, MealSpec, PersonKind, Posture, Scenario,
+};
 use crate::world::{DEFAULT_DT, HumanSpec, Meal, RobotSpec, World, WorldSpec};
 
 /// Reads `map.yaml` and `robots.yaml` of `mission_dir` and the scenario at
 /// `scenario_path`, and returns the world spec.
-pub fn world_spec(mission_dir: &Path, scenario_path: &Path) -> Result<(WorldSpec, Scenario), SimError> {
+pub fn world_spec(
+    mission_dir: &Path,
+    scenario_path: &Path,
+) -> Result<(WorldSpec, Scenario), SimError> {
     let folder = adaptask_mission::load(mission_dir).map_err(|errors| SimError::Mission {
         dir: mission_dir.to_path_buf(),
         message: errors.to_string(),
@@ -40,7 +45,10 @@ pub fn world_spec(mission_dir: &Path, scenario_path: &Path) -> Result<(WorldSpec
         let mut model = RobotModel::named(&entry.model).ok_or_else(|| {
             SimError::invalid(
                 &robots_file,
-                format!("robot `{id}`: unknown model `{}` (burger or waffle)", entry.model),
+                format!(
+                    "robot `{id}`: unknown model `{}` (burger or waffle)",
+                    entry.model
+                ),
             )
         })?;
         model.max_speed = entry.max_speed.min(model.max_speed).max(0.01);
@@ -58,18 +66,25 @@ pub fn world_spec(mission_dir: &Path, scenario_path: &Path) -> Result<(WorldSpec
                 theta: Some(*theta),
             },
         });
-        let (x, y, theta) = pose.resolve(&map, &format!("robot `{id}`")).map_err(invalid)?;
-        robots.push(RobotSpec { id, model, x, y, theta });
+        let (x, y, theta) = pose
+            .resolve(&map, &format!("robot `{id}`"))
+            .map_err(invalid)?;
+        robots.push(RobotSpec {
+            id,
+            model,
+            x,
+            y,
+            theta,
+        });
     }
     let mut humans = Vec::new();
     for person in &scenario.people {
         let (x, y) = match (&person.position, &person.place) {
             (Some(p), _) => (p.x, p.y),
             (None, Some(place)) => {
-                let p = map
-                    .places
-                    .get(place)
-                    .ok_or_else(|| invalid(format!("person `{}`: unknown place `{place}`", person.id)))?;
+                let p = map.places.get(place).ok_or_else(|| {
+                    invalid(format!("person `{}`: unknown place `{place}`", person.id))
+                })?;
                 (p.x, p.y)
             }
             (None, None) => return Err(invalid(format!("person `{}` has no position", person.id))),
@@ -101,12 +116,13 @@ pub fn world_spec(mission_dir: &Path, scenario_path: &Path) -> Result<(WorldSpec
         MealSpec::InKitchen => Meal::InKitchen,
         MealSpec::OnTable => Meal::OnTable,
         MealSpec::OnBedTable => Meal::OnBedTable,
-        MealSpec::OnTray(robot) => Meal::OnTray(
-            robots
-                .iter()
-                .position(|r| &r.id == robot)
-                .ok_or_else(|| invalid(format!("meal on the tray of `{robot}`, which is not in the scenario")))?,
-        ),
+        MealSpec::OnTray(robot) => {
+            Meal::OnTray(robots.iter().position(|r| &r.id == robot).ok_or_else(|| {
+                invalid(format!(
+                    "meal on the tray of `{robot}`, which is not in the scenario"
+                ))
+            })?)
+        }
     };
     let spec = WorldSpec {
         map,

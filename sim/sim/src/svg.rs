@@ -11,7 +11,9 @@ use crate::world::{HUMAN_RADIUS, World};
 
 /// Pixels per metre.
 const SCALE: f64 = 60.0;
-const ROBOT_COLOURS: [&str; 6] = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"];
+const ROBOT_COLOURS: [&str; 6] = [
+    "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+];
 const ROOM_COLOURS: [&str; 5] = ["#fdf6e3", "#eef5fb", "#f1f8ee", "#fbeef3", "#f3f0fa"];
 
 struct Frame {
@@ -29,7 +31,9 @@ impl Frame {
 }
 
 fn escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// Renders the world's map, people, objects and robot trajectories.
@@ -46,7 +50,10 @@ pub fn render(world: &World, title: &str) -> String {
     let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
     for (i, (name, room)) in map.rooms.iter().enumerate() {
         let (x, y) = (f.x(room.min[0]), f.y(room.max[1]));
-        let (w, h) = ((room.max[0] - room.min[0]) * SCALE, (room.max[1] - room.min[1]) * SCALE);
+        let (w, h) = (
+            (room.max[0] - room.min[0]) * SCALE,
+            (room.max[1] - room.min[1]) * SCALE,
+        );
         let _ = writeln!(
             s,
             r##"<rect x="{x:.1}" y="{y:.1}" width="{w:.1}" height="{h:.1}" fill="{}"/><text x="{:.1}" y="{:.1}" font-size="14" fill="#777">{}</text>"##,
@@ -61,7 +68,10 @@ pub fn render(world: &World, title: &str) -> String {
             let _ = writeln!(
                 s,
                 r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#bbb" stroke-width="1.5" stroke-dasharray="6 4"/>"##,
-                f.x(a.x), f.y(a.y), f.x(b.x), f.y(b.y)
+                f.x(a.x),
+                f.y(a.y),
+                f.x(b.x),
+                f.y(b.y)
             );
         }
     }
@@ -69,14 +79,21 @@ pub fn render(world: &World, title: &str) -> String {
         let _ = writeln!(
             s,
             r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#333" stroke-width="5" stroke-linecap="square"/>"##,
-            f.x(wall.from[0]), f.y(wall.from[1]), f.x(wall.to[0]), f.y(wall.to[1])
+            f.x(wall.from[0]),
+            f.y(wall.from[1]),
+            f.x(wall.to[0]),
+            f.y(wall.to[1])
         );
     }
     for (name, place) in &map.places {
         let _ = writeln!(
             s,
             r##"<circle cx="{:.1}" cy="{:.1}" r="4" fill="#555"/><text x="{:.1}" y="{:.1}" font-size="11" fill="#555">{}</text>"##,
-            f.x(place.x), f.y(place.y), f.x(place.x) + 6.0, f.y(place.y) - 6.0, escape(name)
+            f.x(place.x),
+            f.y(place.y),
+            f.x(place.x) + 6.0,
+            f.y(place.y) - 6.0,
+            escape(name)
         );
     }
     draw_objects(world, &f, &mut s);
@@ -95,12 +112,20 @@ pub fn render(world: &World, title: &str) -> String {
         let _ = writeln!(
             s,
             r##"<circle cx="{:.1}" cy="{:.1}" r="{:.1}" fill="{colour}" fill-opacity="0.8" stroke="#333"/><text x="{:.1}" y="{:.1}" font-size="12">{}</text>"##,
-            f.x(h.x), f.y(h.y), HUMAN_RADIUS * SCALE, f.x(h.x) + 16.0, f.y(h.y) + 4.0, escape(&label)
+            f.x(h.x),
+            f.y(h.y),
+            HUMAN_RADIUS * SCALE,
+            f.x(h.x) + 16.0,
+            f.y(h.y) + 4.0,
+            escape(&label)
         );
     }
     for (i, (id, points)) in world.trajectories().into_iter().enumerate() {
         let colour = ROBOT_COLOURS[i % ROBOT_COLOURS.len()];
-        let path: Vec<String> = points.iter().map(|p| format!("{:.1},{:.1}", f.x(p[0]), f.y(p[1]))).collect();
+        let path: Vec<String> = points
+            .iter()
+            .map(|p| format!("{:.1},{:.1}", f.x(p[0]), f.y(p[1])))
+            .collect();
         let _ = writeln!(
             s,
             r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2.5" stroke-opacity="0.8"/>"#,
@@ -110,7 +135,8 @@ pub fn render(world: &World, title: &str) -> String {
             let _ = writeln!(
                 s,
                 r#"<circle cx="{:.1}" cy="{:.1}" r="5" fill="none" stroke="{colour}" stroke-width="2"/>"#,
-                f.x(first[0]), f.y(first[1])
+                f.x(first[0]),
+                f.y(first[1])
             );
         }
         let index = world.robot_index(id).unwrap_or(0);
@@ -119,9 +145,16 @@ pub fn render(world: &World, title: &str) -> String {
             let _ = writeln!(
                 s,
                 r##"<circle cx="{:.1}" cy="{:.1}" r="{r:.1}" fill="{colour}" stroke="#111"/><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#111" stroke-width="2"/><text x="{:.1}" y="{:.1}" font-size="12" font-weight="bold" fill="{colour}">{} ({})</text>"##,
-                f.x(x), f.y(y), f.x(x), f.y(y),
-                f.x(x) + (r + 6.0) / SCALE * SCALE * theta.cos(), f.y(y) - (r + 6.0) * theta.sin(),
-                f.x(x) + r + 4.0, f.y(y) + r + 14.0, escape(id), world.robots[index].status
+                f.x(x),
+                f.y(y),
+                f.x(x),
+                f.y(y),
+                f.x(x) + (r + 6.0) / SCALE * SCALE * theta.cos(),
+                f.y(y) - (r + 6.0) * theta.sin(),
+                f.x(x) + r + 4.0,
+                f.y(y) + r + 14.0,
+                escape(id),
+                world.robots[index].status
             );
         }
     }
@@ -134,7 +167,11 @@ pub fn render(world: &World, title: &str) -> String {
         world.step_count(),
         world.time(),
         meal,
-        if holder.is_empty() { String::new() } else { format!(" ({})", escape(holder)) }
+        if holder.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", escape(holder))
+        }
     );
     s.push_str("</svg>\n");
     s
@@ -167,15 +204,27 @@ fn draw_objects(world: &World, f: &Frame, s: &mut String) {
         let _ = writeln!(
             s,
             r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#c49c6b" stroke="#6b4f2a"/><text x="{:.1}" y="{:.1}" font-size="10" fill="#6b4f2a">bed table ({})</text>"##,
-            f.x(x), f.y(y + h), w * SCALE, h * SCALE, f.x(x), f.y(y + h) - 3.0,
-            if world.bed_table_unfolded { "unfolded" } else { "folded" }
+            f.x(x),
+            f.y(y + h),
+            w * SCALE,
+            h * SCALE,
+            f.x(x),
+            f.y(y + h) - 3.0,
+            if world.bed_table_unfolded {
+                "unfolded"
+            } else {
+                "folded"
+            }
         );
     }
     if let Some((x, y)) = at {
         let _ = writeln!(
             s,
             r##"<rect x="{:.1}" y="{:.1}" width="12" height="12" fill="#ffbf00" stroke="#7a5c00"/><text x="{:.1}" y="{:.1}" font-size="10" fill="#7a5c00">meal</text>"##,
-            f.x(x) - 6.0, f.y(y) - 6.0, f.x(x) + 8.0, f.y(y) + 14.0
+            f.x(x) - 6.0,
+            f.y(y) - 6.0,
+            f.x(x) + 8.0,
+            f.y(y) + 14.0
         );
     }
 }

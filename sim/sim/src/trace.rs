@@ -30,11 +30,16 @@ impl Trace {
 
     pub(crate) fn header(&mut self, scenario: &str, seed: u64, dt: f64, robots: &[Robot]) {
         let ids: Vec<&str> = robots.iter().map(|r| r.id.as_str()).collect();
-        self.line(json!({"type": "header", "scenario": scenario, "seed": seed, "dt": dt, "robots": ids}));
+        self.line(
+            json!({"type": "header", "scenario": scenario, "seed": seed, "dt": dt, "robots": ids}),
+        );
     }
 
     pub(crate) fn command(&mut self, step: u64, c: &RobotCommand) {
-        let kind = c.command_kind().map(CommandKind::as_str).unwrap_or("invalid");
+        let kind = c
+            .command_kind()
+            .map(CommandKind::as_str)
+            .unwrap_or("invalid");
         self.line(json!({
             "type": "command", "step": step, "seq": c.seq, "robot": c.robot.as_str(),
             "kind": kind, "target": c.target.as_str(), "x": c.x, "y": c.y,
@@ -53,7 +58,7 @@ impl Trace {
     }
 
     pub(crate) fn poses(&mut self, step: u64, robots: &[Robot]) {
-        if step % POSE_EVERY != 0 {
+        if !step.is_multiple_of(POSE_EVERY) {
             return;
         }
         for r in robots {
@@ -88,14 +93,34 @@ pub fn read_commands(trace: &str) -> Result<Vec<RecordedCommand>, SimError> {
         if value["type"] != "command" {
             continue;
         }
-        let text = |key: &str| value[key].as_str().ok_or_else(|| err(format!("`{key}` missing")));
-        let number = |key: &str| value[key].as_f64().ok_or_else(|| err(format!("`{key}` missing")));
-        let kind = CommandKind::parse(text("kind")?).ok_or_else(|| err("unknown command kind".into()))?;
-        let step = value["step"].as_u64().ok_or_else(|| err("`step` missing".into()))?;
-        let seq = value["seq"].as_u64().ok_or_else(|| err("`seq` missing".into()))?;
+        let text = |key: &str| {
+            value[key]
+                .as_str()
+                .ok_or_else(|| err(format!("`{key}` missing")))
+        };
+        let number = |key: &str| {
+            value[key]
+                .as_f64()
+                .ok_or_else(|| err(format!("`{key}` missing")))
+        };
+        let kind =
+            CommandKind::parse(text("kind")?).ok_or_else(|| err("unknown command kind".into()))?;
+        let step = value["step"]
+            .as_u64()
+            .ok_or_else(|| err("`step` missing".into()))?;
+        let seq = value["seq"]
+            .as_u64()
+            .ok_or_else(|| err("`seq` missing".into()))?;
         out.push(RecordedCommand {
             step,
-            command: RobotCommand::new(seq, text("robot")?, kind, text("target")?, number("x")?, number("y")?),
+            command: RobotCommand::new(
+                seq,
+                text("robot")?,
+                kind,
+                text("target")?,
+                number("x")?,
+                number("y")?,
+            ),
         });
     }
     Ok(out)

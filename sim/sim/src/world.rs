@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::{
-    EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS, NavStatus, Name,
+    EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS, Name, NavStatus,
     ObjectKind, ObjectStatus, RobotCommand, SimEvent, WorldState,
 };
 use rand::SeedableRng;
@@ -130,7 +130,14 @@ impl std::fmt::Debug for World {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("World")
             .field("step", &self.step)
-            .field("robots", &self.robots.iter().map(|r| r.id.as_str()).collect::<Vec<_>>())
+            .field(
+                "robots",
+                &self
+                    .robots
+                    .iter()
+                    .map(|r| r.id.as_str())
+                    .collect::<Vec<_>>(),
+            )
             .field("meal", &self.meal)
             .finish_non_exhaustive()
     }
@@ -287,7 +294,12 @@ impl World {
     }
 
     /// Plans a path for a robot of footprint `radius` (None = no path).
-    pub fn plan_path(&mut self, radius: f64, from: [f64; 2], to: [f64; 2]) -> Option<Vec<[f64; 2]>> {
+    pub fn plan_path(
+        &mut self,
+        radius: f64,
+        from: [f64; 2],
+        to: [f64; 2],
+    ) -> Option<Vec<[f64; 2]>> {
         self.grid(radius).plan(from, to, nav::GOAL_TOLERANCE)
     }
 
@@ -308,7 +320,14 @@ impl World {
             .or_insert_with(|| Grid::build(map, radius, &discs))
     }
 
-    pub(crate) fn event(&mut self, kind: EventKind, robot: usize, seq: u64, status: NavStatus, detail: &str) {
+    pub(crate) fn event(
+        &mut self,
+        kind: EventKind,
+        robot: usize,
+        seq: u64,
+        status: NavStatus,
+        detail: &str,
+    ) {
         let event = SimEvent {
             step: self.step,
             seq,
@@ -357,7 +376,13 @@ impl World {
                 robot.status = NavStatus::NoPath;
                 robot.v = 0.0;
                 robot.w = 0.0;
-                self.event(EventKind::NavFailed, index, seq, NavStatus::NoPath, "no path");
+                self.event(
+                    EventKind::NavFailed,
+                    index,
+                    seq,
+                    NavStatus::NoPath,
+                    "no path",
+                );
             }
         }
     }
@@ -386,7 +411,10 @@ impl World {
         for robot in &self.robots {
             if let Some(body) = self.physics.bodies.get_mut(robot.body) {
                 let (s, c) = robot.theta.sin_cos();
-                body.set_linvel(Vector::new((robot.v * c) as f32, (robot.v * s) as f32), true);
+                body.set_linvel(
+                    Vector::new((robot.v * c) as f32, (robot.v * s) as f32),
+                    true,
+                );
             }
         }
         self.physics.step();
@@ -398,7 +426,7 @@ impl World {
                 robot.y = f64::from(t.y);
             }
             robot.theta = nav::wrap(robot.theta + robot.w * self.dt);
-            if self.step % TRAJECTORY_EVERY == 0 {
+            if self.step.is_multiple_of(TRAJECTORY_EVERY) {
                 robot.trajectory.push([robot.x, robot.y]);
             }
         }
@@ -469,8 +497,14 @@ impl World {
                         robot.v = 0.0;
                         robot.w = 0.0;
                         robot.status = NavStatus::Blocked;
-                        self.event(EventKind::NavFailed, index, seq, NavStatus::Blocked, "blocked");
-                    } else if stalled > 0 && stalled % nav::REPLAN_STEPS == 0 {
+                        self.event(
+                            EventKind::NavFailed,
+                            index,
+                            seq,
+                            NavStatus::Blocked,
+                            "blocked",
+                        );
+                    } else if stalled > 0 && stalled.is_multiple_of(nav::REPLAN_STEPS) {
                         self.replan_around_neighbours(index, &neighbours);
                     }
                 }

@@ -26,8 +26,16 @@ fn every_place_is_free_and_reachable_for_both_footprints() {
     let home = places.iter().find(|(n, _)| n == "home").expect("home").1;
     for model in [BURGER, WAFFLE] {
         for (name, at) in &places {
-            assert!(w.is_free_for(model.radius, at[0], at[1]), "{name} is not free for a {}", model.name);
-            assert!(w.plan_path(model.radius, home, *at).is_some(), "{name} unreachable for a {}", model.name);
+            assert!(
+                w.is_free_for(model.radius, at[0], at[1]),
+                "{name} is not free for a {}",
+                model.name
+            );
+            assert!(
+                w.plan_path(model.radius, home, *at).is_some(),
+                "{name} unreachable for a {}",
+                model.name
+            );
         }
     }
 }
@@ -50,7 +58,10 @@ fn rooms_hold_the_demo_places() {
 fn carrier_is_loaded_in_the_kitchen_and_the_self_sufficient_patient_takes_the_meal() {
     let mut w = world("self-sufficient.yaml");
     let script = carrier_run(&mut w, 6000);
-    let outcomes: Vec<_> = script.outcomes().map(|(r, o)| (r.to_string(), o.clone())).collect();
+    let outcomes: Vec<_> = script
+        .outcomes()
+        .map(|(r, o)| (r.to_string(), o.clone()))
+        .collect();
     assert_eq!(outcomes, [("turtlebot1".to_string(), GoalOutcome::Done)]);
     let (status, holder) = w.meal_status();
     assert_eq!((status, holder), (ObjectStatus::Taken, "inpatient"));
@@ -79,33 +90,98 @@ fn assistant_robot_unfolds_the_bed_table_and_places_the_meal() {
     let carrier = w.robot_index("turtlebot1").expect("carrier");
     let (cx, cy, _) = w.pose(carrier).expect("pose");
     // Too far from the carrier: the pick fails with a reason.
-    w.apply(&RobotCommand::new(1, "turtlebot2", CommandKind::Pick, "turtlebot1", 0.0, 0.0));
+    w.apply(&RobotCommand::new(
+        1,
+        "turtlebot2",
+        CommandKind::Pick,
+        "turtlebot1",
+        0.0,
+        0.0,
+    ));
     let events = w.drain_events();
-    assert_eq!(events.last().map(|e| (e.event_kind(), e.detail.as_str())), Some((Some(EventKind::ActionFailed), "too far")));
+    assert_eq!(
+        events.last().map(|e| (e.event_kind(), e.detail.as_str())),
+        Some((Some(EventKind::ActionFailed), "too far"))
+    );
     let drive = |w: &mut adaptask_sim::World, seq: u64, x: f64, y: f64| {
-        w.apply(&RobotCommand::new(seq, "turtlebot2", CommandKind::GoToPoint, "", x, y));
+        w.apply(&RobotCommand::new(
+            seq,
+            "turtlebot2",
+            CommandKind::GoToPoint,
+            "",
+            x,
+            y,
+        ));
         for _ in 0..4000 {
             w.step();
-            if w.nav_status(w.robot_index("turtlebot2").expect("assistant")) != Some(NavStatus::Moving) {
+            if w.nav_status(w.robot_index("turtlebot2").expect("assistant"))
+                != Some(NavStatus::Moving)
+            {
                 break;
             }
         }
-        assert_eq!(w.nav_status(w.robot_index("turtlebot2").expect("assistant")), Some(NavStatus::Arrived));
+        assert_eq!(
+            w.nav_status(w.robot_index("turtlebot2").expect("assistant")),
+            Some(NavStatus::Arrived)
+        );
     };
     drive(&mut w, 2, cx, cy + 0.8);
-    w.apply(&RobotCommand::new(3, "turtlebot2", CommandKind::Pick, "turtlebot1", 0.0, 0.0));
+    w.apply(&RobotCommand::new(
+        3,
+        "turtlebot2",
+        CommandKind::Pick,
+        "turtlebot1",
+        0.0,
+        0.0,
+    ));
     assert_eq!(w.meal_status(), (ObjectStatus::Held, "turtlebot2"));
-    w.apply(&RobotCommand::new(4, "turtlebot2", CommandKind::GoToPlace, "bed_side", 0.0, 0.0));
+    w.apply(&RobotCommand::new(
+        4,
+        "turtlebot2",
+        CommandKind::GoToPlace,
+        "bed_side",
+        0.0,
+        0.0,
+    ));
     for _ in 0..4000 {
         w.step();
     }
     let assistant = w.robot_index("turtlebot2").expect("assistant");
-    assert_eq!(w.nav_status(assistant), Some(NavStatus::Arrived), "at {:?}", w.pose(assistant));
-    w.apply(&RobotCommand::new(5, "turtlebot2", CommandKind::Place, "bed_table", 0.0, 0.0));
+    assert_eq!(
+        w.nav_status(assistant),
+        Some(NavStatus::Arrived),
+        "at {:?}",
+        w.pose(assistant)
+    );
+    w.apply(&RobotCommand::new(
+        5,
+        "turtlebot2",
+        CommandKind::Place,
+        "bed_table",
+        0.0,
+        0.0,
+    ));
     let last = w.drain_events().into_iter().last().expect("event");
-    assert_eq!((last.event_kind(), last.detail.as_str()), (Some(EventKind::ActionFailed), "bed table is folded"));
-    w.apply(&RobotCommand::new(6, "turtlebot2", CommandKind::Unfold, "", 0.0, 0.0));
-    w.apply(&RobotCommand::new(7, "turtlebot2", CommandKind::Place, "bed_table", 0.0, 0.0));
+    assert_eq!(
+        (last.event_kind(), last.detail.as_str()),
+        (Some(EventKind::ActionFailed), "bed table is folded")
+    );
+    w.apply(&RobotCommand::new(
+        6,
+        "turtlebot2",
+        CommandKind::Unfold,
+        "",
+        0.0,
+        0.0,
+    ));
+    w.apply(&RobotCommand::new(
+        7,
+        "turtlebot2",
+        CommandKind::Place,
+        "bed_table",
+        0.0,
+        0.0,
+    ));
     assert_eq!(w.meal_status(), (ObjectStatus::OnBedTable, ""));
     let state = w.state();
     let bed_table = perception::object_state(&state, "bed_table").expect("bed table");
@@ -126,7 +202,10 @@ fn perception_answers_from_the_world_state() {
     assert_eq!(near_kitchen[0].id, "kitchen_assistant");
     let pose = perception::own_pose(&state, "turtlebot2").expect("pose");
     assert!((pose.x - 6.0).abs() < 1e-9 && (pose.y - 7.0).abs() < 1e-9);
-    assert_eq!(perception::nav_status(&state, "turtlebot1"), Ok(NavStatus::Idle));
+    assert_eq!(
+        perception::nav_status(&state, "turtlebot1"),
+        Ok(NavStatus::Idle)
+    );
     let meal = perception::object_state(&state, "meal").expect("meal");
     assert_eq!((meal.status, meal.holder), (ObjectStatus::InKitchen, None));
 }
@@ -138,7 +217,10 @@ fn same_scenario_and_seed_give_a_byte_identical_trace() {
         let mut b = world(name);
         carrier_run(&mut a, 3000);
         carrier_run(&mut b, 3000);
-        assert!(a.trace_text().lines().count() > 300, "{name}: trace too short");
+        assert!(
+            a.trace_text().lines().count() > 300,
+            "{name}: trace too short"
+        );
         assert!(a.trace_text() == b.trace_text(), "{name}: traces differ");
     }
 }
@@ -147,9 +229,13 @@ fn same_scenario_and_seed_give_a_byte_identical_trace() {
 fn a_recorded_run_replays_identically() {
     let mut recorded = world("self-sufficient.yaml");
     carrier_run(&mut recorded, 4000);
-    let replayed = replay(world("self-sufficient.yaml"), recorded.trace_text(), 4000).expect("replays");
+    let replayed =
+        replay(world("self-sufficient.yaml"), recorded.trace_text(), 4000).expect("replays");
     assert!(recorded.trace_text().contains("\"type\":\"command\""));
-    assert!(replayed == recorded.trace_text(), "replay differs from the recording");
+    assert!(
+        replayed == recorded.trace_text(),
+        "replay differs from the recording"
+    );
 }
 
 #[test]
@@ -163,9 +249,17 @@ fn another_seed_changes_the_run() {
     carrier_run(&mut a, 3000);
     carrier_run(&mut b, 3000);
     let events = |w: &adaptask_sim::World| {
-        w.trace_text().lines().filter(|l| l.contains("meal-loaded")).map(|l| l.split("\"step\":").nth(1).unwrap_or("").to_string()).collect::<Vec<_>>()
+        w.trace_text()
+            .lines()
+            .filter(|l| l.contains("meal-loaded"))
+            .map(|l| l.split("\"step\":").nth(1).unwrap_or("").to_string())
+            .collect::<Vec<_>>()
     };
-    assert_ne!(events(&a), events(&b), "the loading delay comes from the seed");
+    assert_ne!(
+        events(&a),
+        events(&b),
+        "the loading delay comes from the seed"
+    );
 }
 
 #[test]
@@ -175,14 +269,21 @@ fn scenario_errors_name_the_file_line_and_field() {
     std::fs::write(&path, "seed: 1\nrobots:\n  turtlebot1: { place: home }\npeople:\n  - id: x\n    kind: visitor\n    place: home\n    mood: happy\n").expect("write");
     let err = adaptask_sim::load_world(&mission_dir(), &path).expect_err("unknown field");
     let text = err.to_string();
-    assert!(text.contains("bad.yaml:8:") && text.contains("mood"), "{text}");
+    assert!(
+        text.contains("bad.yaml:8:") && text.contains("mood"),
+        "{text}"
+    );
     std::fs::write(&path, "seed: 1\nrobots:\n  turtlebot9: {}\n").expect("write");
     let err = adaptask_sim::load_world(&mission_dir(), &path).expect_err("unknown robot");
     assert!(err.to_string().contains("turtlebot9"), "{err}");
 }
 
 fn tempdir() -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("adaptask-sim-test-{}-{:?}", std::process::id(), std::thread::current().id()));
+    let dir = std::env::temp_dir().join(format!(
+        "adaptask-sim-test-{}-{:?}",
+        std::process::id(),
+        std::thread::current().id()
+    ));
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir
 }

@@ -3,15 +3,18 @@
 mod common;
 
 use adaptask_mission::map::{Map, Wall};
-use adaptask_sim::{BURGER, BLOCKED_STEPS, HumanSpec, Meal, RobotSpec, WAFFLE, World, WorldSpec};
+use adaptask_sim::{BLOCKED_STEPS, BURGER, HumanSpec, Meal, RobotSpec, WAFFLE, World, WorldSpec};
 use adaptask_sim_ipc::{CommandKind, EventKind, NavStatus, RobotCommand};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 fn food_delivery_map() -> (Map, Vec<HumanSpec>) {
-    let spec = adaptask_sim::world_spec(&common::mission_dir(), &common::scenario("needs-help-with-visitor.yaml"))
-        .expect("loads")
-        .0;
+    let spec = adaptask_sim::world_spec(
+        &common::mission_dir(),
+        &common::scenario("needs-help-with-visitor.yaml"),
+    )
+    .expect("loads")
+    .0;
     (spec.map, spec.humans)
 }
 
@@ -44,23 +47,48 @@ fn drive(world: &mut World, budget: u64) -> (NavStatus, u64) {
 fn every_reachable_goal_is_reached_from_200_random_start_poses() {
     let (map, humans) = food_delivery_map();
     let (min, max) = adaptask_sim::map_bounds(&map);
-    let places: Vec<(String, [f64; 2])> = map.places.iter().map(|(n, p)| (n.clone(), [p.x, p.y])).collect();
+    let places: Vec<(String, [f64; 2])> = map
+        .places
+        .iter()
+        .map(|(n, p)| (n.clone(), [p.x, p.y]))
+        .collect();
     let mut rng = ChaCha8Rng::seed_from_u64(2024);
     let mut reached = 0;
     let mut unreachable = 0;
     let mut cases = 0;
     while cases < 200 {
         let model = if rng.random_bool(0.5) { BURGER } else { WAFFLE };
-        let (x, y) = (rng.random_range(min[0]..max[0]), rng.random_range(min[1]..max[1]));
-        let theta = rng.random_range(-3.14..3.14);
-        let mut world = one_robot(&map, &humans, RobotSpec { id: "r".into(), model, x, y, theta }, cases);
+        let (x, y) = (
+            rng.random_range(min[0]..max[0]),
+            rng.random_range(min[1]..max[1]),
+        );
+        let theta = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+        let mut world = one_robot(
+            &map,
+            &humans,
+            RobotSpec {
+                id: "r".into(),
+                model,
+                x,
+                y,
+                theta,
+            },
+            cases,
+        );
         if !world.is_free_for(model.radius, x, y) {
             continue; // not a start pose inside the free space
         }
         cases += 1;
         let (name, goal) = &places[rng.random_range(0..places.len())];
         let path = world.plan_path(model.radius, [x, y], *goal);
-        world.apply(&RobotCommand::new(1, "r", CommandKind::GoToPlace, name, 0.0, 0.0));
+        world.apply(&RobotCommand::new(
+            1,
+            "r",
+            CommandKind::GoToPlace,
+            name,
+            0.0,
+            0.0,
+        ));
         let Some(path) = path else {
             assert_eq!(world.nav_status(0), Some(NavStatus::NoPath));
             unreachable += 1;
@@ -87,7 +115,10 @@ fn every_reachable_goal_is_reached_from_200_random_start_poses() {
         reached += 1;
     }
     assert_eq!(reached + unreachable, 200);
-    assert!(reached >= 190, "only {reached} of 200 random start poses had a path");
+    assert!(
+        reached >= 190,
+        "only {reached} of 200 random start poses had a path"
+    );
 }
 
 fn corridor() -> Map {
@@ -109,8 +140,20 @@ fn a_goal_behind_a_parked_robot_fails_as_blocked_after_the_timeout() {
     let mut world = World::new(WorldSpec {
         map,
         robots: vec![
-            RobotSpec { id: "mover".into(), model: BURGER, x: 1.0, y: 0.3, theta: 0.0 },
-            RobotSpec { id: "parked".into(), model: BURGER, x: 5.0, y: 0.3, theta: 0.0 },
+            RobotSpec {
+                id: "mover".into(),
+                model: BURGER,
+                x: 1.0,
+                y: 0.3,
+                theta: 0.0,
+            },
+            RobotSpec {
+                id: "parked".into(),
+                model: BURGER,
+                x: 5.0,
+                y: 0.3,
+                theta: 0.0,
+            },
         ],
         humans: Vec::new(),
         meal: Meal::InKitchen,
@@ -119,10 +162,20 @@ fn a_goal_behind_a_parked_robot_fails_as_blocked_after_the_timeout() {
         dt: adaptask_sim::DEFAULT_DT,
     })
     .expect("world");
-    world.apply(&RobotCommand::new(7, "mover", CommandKind::GoToPoint, "", 9.0, 0.3));
+    world.apply(&RobotCommand::new(
+        7,
+        "mover",
+        CommandKind::GoToPoint,
+        "",
+        9.0,
+        0.3,
+    ));
     let (status, steps) = drive(&mut world, 4000);
     assert_eq!(status, NavStatus::Blocked);
-    assert!(steps >= u64::from(BLOCKED_STEPS), "failed after {steps} steps");
+    assert!(
+        steps >= u64::from(BLOCKED_STEPS),
+        "failed after {steps} steps"
+    );
     let failure = world
         .drain_events()
         .into_iter()
@@ -137,7 +190,13 @@ fn a_goal_behind_a_parked_robot_fails_as_blocked_after_the_timeout() {
 fn a_goal_outside_the_walls_fails_at_once_with_no_path() {
     let mut world = World::new(WorldSpec {
         map: corridor(),
-        robots: vec![RobotSpec { id: "r".into(), model: WAFFLE, x: 1.0, y: 0.3, theta: 0.0 }],
+        robots: vec![RobotSpec {
+            id: "r".into(),
+            model: WAFFLE,
+            x: 1.0,
+            y: 0.3,
+            theta: 0.0,
+        }],
         humans: Vec::new(),
         meal: Meal::InKitchen,
         bed_table_unfolded: false,
@@ -145,12 +204,36 @@ fn a_goal_outside_the_walls_fails_at_once_with_no_path() {
         dt: adaptask_sim::DEFAULT_DT,
     })
     .expect("world");
-    world.apply(&RobotCommand::new(3, "r", CommandKind::GoToPoint, "", 5.0, 5.0));
+    world.apply(&RobotCommand::new(
+        3,
+        "r",
+        CommandKind::GoToPoint,
+        "",
+        5.0,
+        5.0,
+    ));
     assert_eq!(world.nav_status(0), Some(NavStatus::NoPath));
-    world.apply(&RobotCommand::new(4, "r", CommandKind::GoToPlace, "nowhere", 0.0, 0.0));
+    world.apply(&RobotCommand::new(
+        4,
+        "r",
+        CommandKind::GoToPlace,
+        "nowhere",
+        0.0,
+        0.0,
+    ));
     assert_eq!(world.nav_status(0), Some(NavStatus::UnknownPlace));
-    let kinds: Vec<_> = world.drain_events().iter().map(|e| (e.seq, e.event_kind())).collect();
-    assert_eq!(kinds, [(3, Some(EventKind::NavFailed)), (4, Some(EventKind::NavFailed))]);
+    let kinds: Vec<_> = world
+        .drain_events()
+        .iter()
+        .map(|e| (e.seq, e.event_kind()))
+        .collect();
+    assert_eq!(
+        kinds,
+        [
+            (3, Some(EventKind::NavFailed)),
+            (4, Some(EventKind::NavFailed))
+        ]
+    );
 }
 
 #[test]
@@ -159,8 +242,20 @@ fn two_robots_crossing_in_the_corridor_both_arrive() {
     let mut world = World::new(WorldSpec {
         map,
         robots: vec![
-            RobotSpec { id: "north".into(), model: WAFFLE, x: 4.0, y: 1.0, theta: -1.57 },
-            RobotSpec { id: "south".into(), model: BURGER, x: 4.0, y: -6.0, theta: 1.57 },
+            RobotSpec {
+                id: "north".into(),
+                model: WAFFLE,
+                x: 4.0,
+                y: 1.0,
+                theta: -1.57,
+            },
+            RobotSpec {
+                id: "south".into(),
+                model: BURGER,
+                x: 4.0,
+                y: -6.0,
+                theta: 1.57,
+            },
         ],
         humans,
         meal: Meal::InKitchen,
@@ -169,8 +264,22 @@ fn two_robots_crossing_in_the_corridor_both_arrive() {
         dt: adaptask_sim::DEFAULT_DT,
     })
     .expect("world");
-    world.apply(&RobotCommand::new(1, "north", CommandKind::GoToPlace, "waypoint_b", 0.0, 0.0));
-    world.apply(&RobotCommand::new(2, "south", CommandKind::GoToPlace, "patient_room_door", 0.0, 0.0));
+    world.apply(&RobotCommand::new(
+        1,
+        "north",
+        CommandKind::GoToPlace,
+        "waypoint_b",
+        0.0,
+        0.0,
+    ));
+    world.apply(&RobotCommand::new(
+        2,
+        "south",
+        CommandKind::GoToPlace,
+        "patient_room_door",
+        0.0,
+        0.0,
+    ));
     for _ in 0..3000 {
         world.step();
     }

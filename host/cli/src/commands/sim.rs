@@ -62,7 +62,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         };
         if world.robot_index(robot).is_none() {
             let ids: Vec<&str> = world.robot_ids().collect();
-            bail!("--goal `{goal}`: no robot `{robot}` in the scenario (robots: {})", ids.join(", "));
+            bail!(
+                "--goal `{goal}`: no robot `{robot}` in the scenario (robots: {})",
+                ids.join(", ")
+            );
         }
         if !world.map().places.contains_key(place) {
             let places: Vec<&String> = world.map().places.keys().collect();
@@ -89,7 +92,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     for (robot, outcome) in script.outcomes() {
         match outcome {
             GoalOutcome::Done => println!("{robot}: every goal reached"),
-            GoalOutcome::Running => println!("{robot}: goals still pending after {} steps", args.steps),
+            GoalOutcome::Running => {
+                println!("{robot}: goals still pending after {} steps", args.steps)
+            }
             GoalOutcome::Failed { place, status } => {
                 failed = true;
                 println!("{robot}: goal {place} failed ({status})");
@@ -101,9 +106,17 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         "{} steps ({:.1} simulated s); meal {meal}{}; picture {}; trace {}",
         world.step_count(),
         world.time(),
-        if holder.is_empty() { String::new() } else { format!(" ({holder})") },
+        if holder.is_empty() {
+            String::new()
+        } else {
+            format!(" ({holder})")
+        },
         args.out.display(),
         trace.display()
     );
-    Ok(if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS })
+    Ok(if failed {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    })
 }

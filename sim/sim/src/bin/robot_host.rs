@@ -18,7 +18,8 @@ fn main() -> anyhow::Result<()> {
         bail!("usage: adaptask-sim-robot-host <prefix> <robot> (--goal <place> | --idle)");
     };
     let mut link = RobotLink::ipc(&ServiceNames::new(prefix)).context("open the robot link")?;
-    link.hello(robot, 1, Duration::from_secs(20)).context("handshake")?;
+    link.hello(robot, 1, Duration::from_secs(20))
+        .context("handshake")?;
     let mut out = std::io::stdout();
     writeln!(out, "connected")?;
     out.flush()?;
@@ -29,7 +30,14 @@ fn main() -> anyhow::Result<()> {
         },
         ("--goal", [place]) => {
             let seq = 2;
-            link.send_command(RobotCommand::new(seq, robot, CommandKind::GoToPlace, place, 0.0, 0.0))?;
+            link.send_command(RobotCommand::new(
+                seq,
+                robot,
+                CommandKind::GoToPlace,
+                place,
+                0.0,
+                0.0,
+            ))?;
             let started = Instant::now();
             let mut events = Vec::new();
             while started.elapsed() < Duration::from_secs(120) {
@@ -40,12 +48,15 @@ fn main() -> anyhow::Result<()> {
                     match event.event_kind() {
                         Some(EventKind::Arrived) => {
                             let world = link.latest_world()?.context("no world state received")?;
-                            let me = world.robot(robot).context("robot missing from the world state")?;
+                            let me = world
+                                .robot(robot)
+                                .context("robot missing from the world state")?;
                             writeln!(out, "arrived {:.3} {:.3}", me.x, me.y)?;
                             return Ok(());
                         }
                         Some(EventKind::NavFailed) => {
-                            let status = NavStatus::from_code(event.status).unwrap_or(NavStatus::Idle);
+                            let status =
+                                NavStatus::from_code(event.status).unwrap_or(NavStatus::Idle);
                             writeln!(out, "failed {status}")?;
                             std::process::exit(2);
                         }

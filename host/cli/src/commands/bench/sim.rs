@@ -80,7 +80,14 @@ fn step_rate(robots: usize, steps: u64) -> anyhow::Result<f64> {
     })?;
     for i in 0..robots {
         let (x, y) = (rng.random_range(1.0..39.0), rng.random_range(1.0..39.0));
-        world.apply(&RobotCommand::new(i as u64, &format!("r{i}"), CommandKind::GoToPoint, "", x, y));
+        world.apply(&RobotCommand::new(
+            i as u64,
+            &format!("r{i}"),
+            CommandKind::GoToPoint,
+            "",
+            x,
+            y,
+        ));
     }
     let prefix = format!("bench-step-{}", std::process::id());
     let mut server = Server::new(SimLink::ipc(&ServiceNames::new(&prefix))?);
@@ -96,8 +103,12 @@ fn step_rate(robots: usize, steps: u64) -> anyhow::Result<f64> {
 
 fn realtime_factor(mission: &std::path::Path) -> anyhow::Result<f64> {
     let scenario = mission.join("scenarios/self-sufficient.yaml");
-    let mut world = adaptask_sim::load_world(mission, &scenario)
-        .with_context(|| format!("load {} (run from the repository root or pass --mission)", scenario.display()))?;
+    let mut world = adaptask_sim::load_world(mission, &scenario).with_context(|| {
+        format!(
+            "load {} (run from the repository root or pass --mission)",
+            scenario.display()
+        )
+    })?;
     let mut script = GoalScript::new(100);
     script.push("turtlebot1", "kitchen");
     script.push("turtlebot1", "patient_table");
@@ -115,7 +126,10 @@ fn realtime_factor(mission: &std::path::Path) -> anyhow::Result<f64> {
 /// Measures the suite and returns its figures.
 pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     if let Some(kind) = &args.peer {
-        let endpoint = args.endpoint.as_deref().context("--peer needs --endpoint")?;
+        let endpoint = args
+            .endpoint
+            .as_deref()
+            .context("--peer needs --endpoint")?;
         match kind.as_str() {
             "ipc" => sim_latency::ipc_peer(endpoint)?,
             "uds" => sim_latency::uds_peer(endpoint)?,

@@ -35,7 +35,11 @@ pub fn pin_self(core: usize) -> bool {
 pub fn unpin_self() {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let _ = Command::new("taskset")
-        .args(["-cp", &format!("0-{}", cores - 1), &std::process::id().to_string()])
+        .args([
+            "-cp",
+            &format!("0-{}", cores - 1),
+            &std::process::id().to_string(),
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .status();
@@ -53,7 +57,15 @@ pub fn spawn_peer(kind: &str, endpoint: &str, pin: Option<usize>) -> anyhow::Res
         None => Command::new(exe),
     };
     command
-        .args(["bench", "sim", "--json", "--peer", kind, "--endpoint", endpoint])
+        .args([
+            "bench",
+            "sim",
+            "--json",
+            "--peer",
+            kind,
+            "--endpoint",
+            endpoint,
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::inherit())
         .spawn()
