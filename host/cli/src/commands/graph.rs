@@ -40,3 +40,45 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     Ok(ExitCode::SUCCESS)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn draw(plans: bool) -> String {
+        let dir =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
+        let out =
+            std::env::temp_dir().join(format!("adaptask-graph-{plans}-{}.dot", std::process::id()));
+        run(Args {
+            dir,
+            plans,
+            out: Some(out.clone()),
+        })
+        .expect("draws");
+        let text = std::fs::read_to_string(&out).expect("written");
+        let _ = std::fs::remove_file(&out);
+        text
+    }
+
+    #[test]
+    fn writes_well_formed_ihtn_and_plan_drawings() {
+        let ihtn = draw(false);
+        adaptask_mission::dot::lint::check(&ihtn).expect("iHTN DOT is well formed");
+        assert!(ihtn.contains("cluster_alt_tray_handover"));
+        let plans = draw(true);
+        adaptask_mission::dot::lint::check(&plans).expect("plans DOT is well formed");
+        assert!(plans.contains("cluster_robot_turtlebot1"));
+    }
+
+    #[test]
+    fn missing_folder_is_a_clear_error() {
+        let err = run(Args {
+            dir: "no/such/mission".into(),
+            plans: false,
+            out: None,
+        })
+        .expect_err("no folder");
+        assert!(format!("{err:#}").contains("no/such/mission"), "{err:#}");
+    }
+}
