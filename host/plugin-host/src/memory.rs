@@ -7,8 +7,8 @@ use std::collections::BTreeMap;
 use std::sync::{Arc, PoisonError, RwLock};
 
 use crate::services::{
-    ActionStatus, Clock, CommandOutcome, Fleet, Human, Knowledge, Motion, NavigationStatus,
-    ObjectInfo, Perception, Pose, Position, Services,
+    ActionStatus, Clock, CommandOutcome, Fleet, Human, HumanKind, Knowledge, Motion,
+    NavigationStatus, ObjectInfo, Perception, Pose, Position, Posture, Services,
 };
 
 /// A key-value knowledge base.
@@ -407,13 +407,12 @@ pub fn food_delivery(mobility: &str) -> (Arc<MemoryWorld>, Arc<MemoryKnowledge>)
     );
     s.humans.push(Human {
         id: "inpatient".into(),
-        kind: "patient".into(),
-        state: if mobility == "bedridden" {
-            "lying"
+        kind: HumanKind::Patient,
+        posture: if mobility == "bedridden" {
+            Posture::Lying
         } else {
-            "sitting"
-        }
-        .into(),
+            Posture::Sitting
+        },
         position: at(13.0, 7.5),
     });
     s.objects.insert(
@@ -443,11 +442,11 @@ pub fn food_delivery(mobility: &str) -> (Arc<MemoryWorld>, Arc<MemoryKnowledge>)
 }
 
 /// A human standing at a point.
-pub fn human(id: &str, kind: &str, x: f64, y: f64) -> Human {
+pub fn human(id: &str, kind: HumanKind, x: f64, y: f64) -> Human {
     Human {
         id: id.into(),
-        kind: kind.into(),
-        state: "standing".into(),
+        kind,
+        posture: Posture::Standing,
         position: Position { x, y },
     }
 }
@@ -459,7 +458,7 @@ mod tests {
     #[test]
     fn room_membership_and_unknown_room() {
         let (world, _) = food_delivery("bedridden");
-        world.update(|s| s.humans.push(human("nurse-1", "nurse", 2.0, 2.0)));
+        world.update(|s| s.humans.push(human("nurse-1", HumanKind::Nurse, 2.0, 2.0)));
         let in_room = world.humans_in_room("patient_room").expect("room exists");
         assert_eq!(
             in_room.iter().map(|h| h.id.as_str()).collect::<Vec<_>>(),

@@ -112,8 +112,20 @@ fn position(p: services::Position) -> wit::Position {
 fn human(h: services::Human) -> wit::Human {
     wit::Human {
         id: h.id,
-        kind: h.kind,
-        state: h.state,
+        kind: match h.kind {
+            services::HumanKind::Patient => wit::HumanKind::Patient,
+            services::HumanKind::Nurse => wit::HumanKind::Nurse,
+            services::HumanKind::Visitor => wit::HumanKind::Visitor,
+            services::HumanKind::Staff => wit::HumanKind::Staff,
+            services::HumanKind::Other => wit::HumanKind::Other,
+        },
+        posture: match h.posture {
+            services::Posture::Standing => wit::Posture::Standing,
+            services::Posture::Sitting => wit::Posture::Sitting,
+            services::Posture::Lying => wit::Posture::Lying,
+            services::Posture::Walking => wit::Posture::Walking,
+            services::Posture::Unknown => wit::Posture::Unknown,
+        },
         position: position(h.position),
     }
 }

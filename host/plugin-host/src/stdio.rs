@@ -73,6 +73,9 @@ impl TracingPipe {
     }
 
     fn emit(&self, text: String) {
+        if text.trim().is_empty() {
+            return;
+        }
         match self.stream {
             Stream::Stdout => tracing::info!(plugin = %self.plugin, "stdout: {text}"),
             Stream::Stderr => {

@@ -7,9 +7,21 @@ mod common;
 use std::sync::Arc;
 
 use adaptask_plugin_host::memory::{self, MemoryKnowledge, MemoryWorld};
+use adaptask_plugin_host::services::HumanKind;
 use adaptask_plugin_host::services::{Knowledge, Perception};
 use adaptask_plugin_host::{NodeStatus, PluginError, World};
-use adaptask_plugin_logic::env::{Human, Param, TriggerEnv};
+use adaptask_plugin_logic::env::{Human, Param, Posture, TriggerEnv};
+
+fn convert_kind(kind: HumanKind) -> adaptask_plugin_logic::env::HumanKind {
+    use adaptask_plugin_logic::env::HumanKind as K;
+    match kind {
+        HumanKind::Patient => K::Patient,
+        HumanKind::Nurse => K::Nurse,
+        HumanKind::Visitor => K::Visitor,
+        HumanKind::Staff => K::Staff,
+        HumanKind::Other => K::Other,
+    }
+}
 use adaptask_plugin_logic::triggers;
 use common::{load, params, trigger_params};
 
@@ -36,8 +48,8 @@ impl TriggerEnv for Native<'_> {
             .into_iter()
             .map(|h| Human {
                 id: h.id,
-                kind: h.kind,
-                state: h.state,
+                kind: convert_kind(h.kind),
+                posture: Posture::Unknown,
                 x: h.position.x,
                 y: h.position.y,
             })
@@ -64,7 +76,7 @@ fn check_trigger(name: &str, logic: Logic, expected: [bool; 6]) {
         if company {
             world.update(|s| {
                 s.humans
-                    .push(memory::human("visitor-1", "visitor", 10.0, 5.0))
+                    .push(memory::human("visitor-1", HumanKind::Visitor, 10.0, 5.0))
             });
         }
         let mut instance = plugin

@@ -4,15 +4,45 @@
 /// A named parameter: `(name, value)`.
 pub type Param = (String, String);
 
+/// What kind of human.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HumanKind {
+    /// A patient.
+    Patient,
+    /// A nurse.
+    Nurse,
+    /// A visitor.
+    Visitor,
+    /// Other hospital staff.
+    Staff,
+    /// Anyone else.
+    Other,
+}
+
+/// What a human's body is doing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Posture {
+    /// Standing still.
+    Standing,
+    /// Sitting.
+    Sitting,
+    /// Lying.
+    Lying,
+    /// Walking.
+    Walking,
+    /// Not known.
+    Unknown,
+}
+
 /// A perceived human.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Human {
     /// Stable identifier (a trigger's `patient` parameter names one).
     pub id: String,
-    /// `patient`, `nurse`, `visitor`, ...
-    pub kind: String,
-    /// `standing`, `lying`, ...
-    pub state: String,
+    /// What kind of human.
+    pub kind: HumanKind,
+    /// What the human's body is doing.
+    pub posture: Posture,
     /// East coordinate in metres.
     pub x: f64,
     /// North coordinate in metres.

@@ -45,7 +45,7 @@ pub fn bedridden_alone(env: &dyn TriggerEnv, params: &[Param]) -> Result<bool, S
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::env::Human;
+    use crate::env::{Human, HumanKind, Posture};
     use std::collections::BTreeMap;
 
     struct World {
@@ -69,8 +69,8 @@ mod tests {
     fn human(id: &str) -> Human {
         Human {
             id: id.into(),
-            kind: "patient".into(),
-            state: "lying".into(),
+            kind: HumanKind::Patient,
+            posture: Posture::Lying,
             x: 1.0,
             y: 1.0,
         }

@@ -32,8 +32,20 @@ macro_rules! trigger_plugin {
                     .into_iter()
                     .map(|h| logic_env::Human {
                         id: h.id,
-                        kind: h.kind,
-                        state: h.state,
+                        kind: match h.kind {
+                            types::HumanKind::Patient => logic_env::HumanKind::Patient,
+                            types::HumanKind::Nurse => logic_env::HumanKind::Nurse,
+                            types::HumanKind::Visitor => logic_env::HumanKind::Visitor,
+                            types::HumanKind::Staff => logic_env::HumanKind::Staff,
+                            types::HumanKind::Other => logic_env::HumanKind::Other,
+                        },
+                        posture: match h.posture {
+                            types::Posture::Standing => logic_env::Posture::Standing,
+                            types::Posture::Sitting => logic_env::Posture::Sitting,
+                            types::Posture::Lying => logic_env::Posture::Lying,
+                            types::Posture::Walking => logic_env::Posture::Walking,
+                            types::Posture::Unknown => logic_env::Posture::Unknown,
+                        },
                         x: h.position.x,
                         y: h.position.y,
                     })

@@ -1,7 +1,41 @@
-//! `adaptask bench plugins`.
+//! `adaptask bench plugins`: what the plugin runtime costs, measured on the
+//! real components built from plugins/guests (trigger `trigger-bedridden-alone`).
+//!
+//! Figures (medians unless noted):
+//!
+//! - `compile_cold_ms` — load with no cache: compile + world check + link;
+//! - `load_aot_ms` — the same from the on-disk AOT cache;
+//! - `instantiate_pooled_us` / `instantiate_ondemand_us` — a new store and
+//!   instance from the `InstancePre`, pooling allocator vs on demand (p50);
+//! - `trigger_call_us` — one evaluation on a ready instance (p50), with the
+//!   same logic run natively over the same in-memory world as its baseline,
+//!   also printed as `trigger_native_us`;
+//! - `swap_from_cache_us` — deploy a cached version until the next call
+//!   returns that version's verdict (p50);
+//! - `deadline_overhead_pct` — `trigger_call_us` with fuel metering against an
+//!   engine without it (`trigger_call_unmetered_us`).
+//!
+//! Run it in release: `cargo run --release -- bench plugins`.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use adaptask_plugin_host::memory::{self, MemoryKnowledge, MemoryWorld};
+use adaptask_plugin_host::services as host;
+use adaptask_plugin_host::services::{Knowledge, Perception};
+use adaptask_plugin_host::{HostConfig, Plugin, PluginHost, Registry, World};
+use adaptask_plugin_logic::env::{Human, HumanKind, Posture, TriggerEnv};
+use anyhow::Context as _;
 
 use super::Common;
 use super::report::Figure;
+
+/// The trigger measured.
+const TRIGGER: &str = "trigger-bedridden-alone";
+/// The other version swapped in by `swap_from_cache_us`.
+const OTHER: &str = "trigger-needs-help-alone";
+/// Calls per timed sample of the call figures.
+const BATCH: usize = 100;
 
 /// Arguments of `adaptask bench plugins`.
 #[derive(Debug, clap::Args)]
@@ -9,9 +43,236 @@ pub struct Args {
     /// Options shared by every suite.
     #[command(flatten)]
     pub common: Common,
+    /// Samples per figure (the cold compile takes a fifth as many).
+    #[arg(long, default_value_t = 200)]
+    pub samples: usize,
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn micros(start: Instant) -> f64 {
+    start.elapsed().as_secs_f64() * 1e6
+}
+
+fn component(name: &str) -> anyhow::Result<Vec<u8>> {
+    adaptask_plugin_artifacts::by_name(name)
+        .with_context(|| format!("plugin `{name}` was not built"))?
+        .bytes()
+        .with_context(|| format!("cannot read the component of `{name}`"))
+}
+
+fn params() -> Vec<(String, String)> {
+    vec![
+        ("patient".into(), "inpatient".into()),
+        ("room".into(), "patient_room".into()),
+    ]
+}
+
+/// The native logic over the same in-memory world the component reads.
+struct Native<'a>(&'a MemoryWorld, &'a MemoryKnowledge);
+
+impl TriggerEnv for Native<'_> {
+    fn knowledge(&self, key: &str) -> Option<String> {
+        self.1.get(key)
+    }
+    fn humans_in_room(&self, room: &str) -> Result<Vec<Human>, String> {
+        Ok(self
+            .0
+            .humans_in_room(room)?
+            .into_iter()
+            .map(|h| Human {
+                id: h.id,
+                kind: kind(h.kind),
+                posture: posture(h.posture),
+                x: h.position.x,
+                y: h.position.y,
+            })
+            .collect())
+    }
+}
+
+/// The host's human kind as the logic's (what a guest's bindings do).
+fn kind(k: host::HumanKind) -> HumanKind {
+    match k {
+        host::HumanKind::Patient => HumanKind::Patient,
+        host::HumanKind::Nurse => HumanKind::Nurse,
+        host::HumanKind::Visitor => HumanKind::Visitor,
+        host::HumanKind::Staff => HumanKind::Staff,
+        host::HumanKind::Other => HumanKind::Other,
+    }
+}
+
+/// The host's posture as the logic's.
+fn posture(p: host::Posture) -> Posture {
+    match p {
+        host::Posture::Standing => Posture::Standing,
+        host::Posture::Sitting => Posture::Sitting,
+        host::Posture::Lying => Posture::Lying,
+        host::Posture::Walking => Posture::Walking,
+        host::Posture::Unknown => Posture::Unknown,
+    }
+}
+
+/// p50 of one call, timed in batches of [`BATCH`] calls.
+fn per_call(samples: usize, mut call: impl FnMut() -> anyhow::Result<bool>) -> anyhow::Result<f64> {
+    for _ in 0..BATCH {
+        call()?;
+    }
+    let mut times = Vec::with_capacity(samples);
+    for _ in 0..samples {
+        let start = Instant::now();
+        for _ in 0..BATCH {
+            std::hint::black_box(call()?);
+        }
+        times.push(micros(start) / BATCH as f64);
+    }
+    Ok(median(times))
+}
+
+fn host(config: HostConfig) -> anyhow::Result<PluginHost> {
+    Ok(PluginHost::new(config)?)
+}
+
+fn trigger_call(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
+    let (world, knowledge) = memory::food_delivery("bedridden");
+    let mut instance = plugin.instantiate_trigger(world.services(knowledge))?;
+    let p = params();
+    per_call(samples, || Ok(instance.evaluate(&p)?))
+}
+
+fn instantiate(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
+    let (world, knowledge) = memory::food_delivery("bedridden");
+    let services = world.services(knowledge);
+    let mut times = Vec::with_capacity(samples);
+    for _ in 0..samples {
+        let start = Instant::now();
+        let instance = plugin.instantiate_trigger(services.clone())?;
+        times.push(micros(start));
+        drop(instance);
+    }
+    Ok(median(times))
 }
 
 /// Measures the suite and returns its figures.
-pub fn run(_args: Args) -> anyhow::Result<Vec<Figure>> {
-    anyhow::bail!("`adaptask bench plugins` is not built yet")
+pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
+    let samples = args.samples.max(5);
+    let wasm = component(TRIGGER)?;
+    let other = component(OTHER)?;
+    let mut figures = Vec::new();
+
+    let pooled = host(HostConfig::default())?;
+    let mut compile = Vec::new();
+    for _ in 0..(samples / 5).max(3) {
+        let start = Instant::now();
+        pooled.load(TRIGGER, &wasm, Some(World::Trigger))?;
+        compile.push(micros(start) / 1e3);
+    }
+    figures.push(Figure::new("compile_cold_ms", median(compile), "ms"));
+
+    let cache_dir =
+        std::env::temp_dir().join(format!("adaptask-bench-cache-{}", std::process::id()));
+    let measured = measure_cached(&cache_dir, &wasm, &other, samples);
+    let _ = std::fs::remove_dir_all(&cache_dir);
+    let (load_aot_ms, swap_us) = measured?;
+    figures.push(Figure::new("load_aot_ms", load_aot_ms, "ms"));
+
+    let plugin = pooled.load(TRIGGER, &wasm, Some(World::Trigger))?;
+    figures.push(Figure::new(
+        "instantiate_pooled_us",
+        instantiate(&plugin, samples)?,
+        "us",
+    ));
+    let on_demand = host(HostConfig {
+        pooling: false,
+        ..HostConfig::default()
+    })?;
+    let plugin_od = on_demand.load(TRIGGER, &wasm, Some(World::Trigger))?;
+    figures.push(Figure::new(
+        "instantiate_ondemand_us",
+        instantiate(&plugin_od, samples)?,
+        "us",
+    ));
+
+    let call_us = trigger_call(&plugin, samples)?;
+    let (world, knowledge) = memory::food_delivery("bedridden");
+    let native_env = Native(&world, &knowledge);
+    let p = params();
+    let native_us = per_call(samples, || {
+        adaptask_plugin_logic::triggers::bedridden_alone(&native_env, &p)
+            .map_err(anyhow::Error::msg)
+    })?;
+    figures.push(Figure::with_baseline(
+        "trigger_call_us",
+        call_us,
+        "us",
+        native_us,
+    ));
+    figures.push(Figure::new("trigger_native_us", native_us, "us"));
+    figures.push(Figure::new("swap_from_cache_us", swap_us, "us"));
+
+    let unmetered = host(HostConfig {
+        fuel: false,
+        ..HostConfig::default()
+    })?;
+    let plugin_unmetered = unmetered.load(TRIGGER, &wasm, Some(World::Trigger))?;
+    let unmetered_us = trigger_call(&plugin_unmetered, samples)?;
+    figures.push(Figure::new("trigger_call_unmetered_us", unmetered_us, "us"));
+    figures.push(Figure::new(
+        "deadline_overhead_pct",
+        (call_us - unmetered_us) / unmetered_us * 100.0,
+        "pct",
+    ));
+    Ok(figures)
+}
+
+/// `load_aot_ms` and `swap_from_cache_us`, with a cache in `dir`.
+fn measure_cached(
+    dir: &std::path::Path,
+    wasm: &[u8],
+    other: &[u8],
+    samples: usize,
+) -> anyhow::Result<(f64, f64)> {
+    let cached = Arc::new(host(HostConfig {
+        cache_dir: Some(dir.to_path_buf()),
+        ..HostConfig::default()
+    })?);
+    cached.load(TRIGGER, wasm, Some(World::Trigger))?;
+    cached.load(OTHER, other, Some(World::Trigger))?;
+    let mut loads = Vec::with_capacity(samples);
+    for _ in 0..samples {
+        let start = Instant::now();
+        let plugin = cached.load(TRIGGER, wasm, Some(World::Trigger))?;
+        loads.push(micros(start) / 1e3);
+        anyhow::ensure!(
+            plugin.source() == adaptask_plugin_host::LoadSource::Cache,
+            "the AOT cache in {} was not used",
+            dir.display()
+        );
+    }
+
+    // A needs-help patient alone: TRIGGER (bedridden-alone) says false, OTHER says true.
+    let registry = Arc::new(Registry::new(cached));
+    let (world, knowledge) = memory::food_delivery("needs-help");
+    let mut handle = registry.trigger("alt", world.services(knowledge));
+    let p = params();
+    let mut swaps = Vec::with_capacity(samples);
+    for i in 0..samples {
+        let (bytes, expected) = if i % 2 == 0 {
+            (wasm, false)
+        } else {
+            (other, true)
+        };
+        let start = Instant::now();
+        registry.deploy("alt", bytes)?;
+        let verdict = handle.evaluate(&p)?;
+        swaps.push(micros(start));
+        anyhow::ensure!(
+            verdict == expected,
+            "after a swap the call ran the old version"
+        );
+    }
+    Ok((median(loads), median(swaps)))
 }

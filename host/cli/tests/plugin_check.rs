@@ -1,0 +1,78 @@
+//! `adaptask plugin check` accepts every real plugin and rejects every fault
+//! plugin with its own plain reason.
+
+use std::process::Command;
+
+use adaptask_plugin_artifacts::{Kind, PLUGINS};
+
+/// What the check must say about each fault plugin.
+fn expected_reason(fault: &str) -> &'static str {
+    match fault {
+        "fault-infinite-loop" => "exceeded its deadline",
+        "fault-memory-bomb" => "exceeded its memory limit",
+        "fault-trap" => "fault-trap panics on purpose",
+        "fault-capability" => "sandbox held",
+        "fault-wrong-world" => "adaptask:mission/knowledge@0.2.0",
+        "fault-huge-output" => "more than its limit",
+        other => panic!("no expectation for fault plugin `{other}`: add one here"),
+    }
+}
+
+fn check(path: &str, world: Option<&str>) -> (bool, String) {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_adaptask"));
+    cmd.args(["plugin", "check", path]);
+    if let Some(w) = world {
+        cmd.args(["--world", w]);
+    }
+    let out = cmd.output().expect("adaptask runs");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.success(), text)
+}
+
+#[test]
+fn accepts_real_plugins_and_rejects_each_fault_plainly() {
+    for plugin in PLUGINS {
+        let (ok, text) = check(plugin.path, None);
+        match plugin.kind {
+            Kind::Trigger | Kind::Skill => {
+                assert!(ok, "{} should pass:\n{text}", plugin.name);
+                assert!(text.contains("OK: "), "{text}");
+            }
+            Kind::Fault => {
+                assert!(!ok, "{} should fail:\n{text}", plugin.name);
+                assert!(text.contains("FAIL: "), "{text}");
+                let reason = expected_reason(plugin.name);
+                assert!(
+                    text.contains(reason),
+                    "{}: expected `{reason}` in\n{text}",
+                    plugin.name
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn names_the_missing_export_when_checked_against_the_wrong_world() {
+    let skill = adaptask_plugin_artifacts::by_name("skill-navigate").expect("built");
+    let (ok, text) = check(skill.path, Some("trigger"));
+    assert!(!ok);
+    assert!(text.contains("export `evaluate`"), "{text}");
+}
+
+#[test]
+fn rejects_a_file_that_is_not_a_component() {
+    let dir = std::env::temp_dir().join(format!("adaptask-plugin-check-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("notes.wasm");
+    std::fs::write(&file, "just some text").expect("writes");
+    let (ok, text) = check(file.to_str().expect("utf-8 path"), None);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(!ok);
+    assert!(text.contains("not a WebAssembly component"), "{text}");
+    assert!(text.contains("wasm32-wasip2"), "{text}");
+}
