@@ -153,6 +153,10 @@ fn build(guests_dir: &Path, target_dir: &Path) -> Result<(), String> {
         .args(["build", "--release", "--target", TARGET])
         .env("CARGO_TARGET_DIR", target_dir)
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
+        // `cargo clippy` on the host sets these; the guests are built, not linted.
+        .env_remove("RUSTC_WORKSPACE_WRAPPER")
+        .env_remove("CLIPPY_ARGS")
+        .env_remove("CLIPPY_CONF_DIR")
         .env_remove("RUSTFLAGS")
         .env_remove("CARGO_BUILD_TARGET")
         .env_remove("CARGO_PROFILE_RELEASE_INCREMENTAL")
