@@ -287,3 +287,48 @@ fn tempdir() -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir
 }
+
+#[test]
+fn the_picture_shows_rooms_walls_people_meal_and_trajectories() {
+    let mut w = world("self-sufficient.yaml");
+    carrier_run(&mut w, 6000);
+    let svg = adaptask_sim::svg::render(&w, "self-sufficient");
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    for room in ["kitchen", "corridor", "patient_room", "charging_bay"] {
+        assert!(
+            svg.contains(&format!(">{room}</text>")),
+            "room {room} missing"
+        );
+    }
+    let walls = svg.matches(r##"stroke="#333" stroke-width="5""##).count();
+    assert_eq!(walls, w.map().walls.len());
+    assert_eq!(
+        svg.matches("<polyline").count(),
+        4,
+        "one trajectory per robot"
+    );
+    assert!(svg.contains("inpatient (self-sufficient, by-table)"));
+    assert!(svg.contains("meal: taken (inpatient)"));
+}
+
+#[test]
+fn a_goal_script_stops_at_a_failed_goal() {
+    use adaptask_sim::GoalScript;
+    let mut w = world("self-sufficient.yaml");
+    let mut script = GoalScript::new(0);
+    script.push("turtlebot1", "waypoint_a");
+    script.push("turtlebot1", "nowhere");
+    script.push("turtlebot1", "kitchen");
+    for _ in 0..3000 {
+        script.tick(&mut w);
+        w.step();
+    }
+    let outcomes: Vec<GoalOutcome> = script.outcomes().map(|(_, o)| o.clone()).collect();
+    assert_eq!(
+        outcomes,
+        [GoalOutcome::Failed {
+            place: "nowhere".into(),
+            status: NavStatus::UnknownPlace
+        }]
+    );
+}
