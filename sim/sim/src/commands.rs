@@ -59,8 +59,26 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
             }
         }
         CommandKind::GoToPoint => world.navigate(index, command.x, command.y, seq),
-        CommandKind::Velocity => world.set_velocity(index, command.x, command.y),
-        CommandKind::Stop => world.stop(index),
+        CommandKind::Velocity => {
+            world.set_velocity(index, command.x, command.y);
+            world.event(
+                EventKind::ActionDone,
+                index,
+                seq,
+                NavStatus::Teleoperated,
+                kind.as_str(),
+            );
+        }
+        CommandKind::Stop => {
+            world.stop(index);
+            world.event(
+                EventKind::ActionDone,
+                index,
+                seq,
+                NavStatus::Idle,
+                kind.as_str(),
+            );
+        }
         CommandKind::Pick | CommandKind::Place | CommandKind::Unfold => {
             match action(world, index, kind, command.target.as_str()) {
                 Ok(()) => world.event(

@@ -286,3 +286,59 @@ fn two_robots_crossing_in_the_corridor_both_arrive() {
     assert_eq!(world.nav_status(0), Some(NavStatus::Arrived));
     assert_eq!(world.nav_status(1), Some(NavStatus::Arrived));
 }
+
+#[test]
+fn velocity_commands_drive_within_the_model_limits_until_stopped() {
+    let mut world = World::new(WorldSpec {
+        map: corridor(),
+        robots: vec![RobotSpec {
+            id: "r".into(),
+            model: BURGER,
+            x: 1.0,
+            y: 0.3,
+            theta: 0.0,
+        }],
+        humans: Vec::new(),
+        meal: Meal::InKitchen,
+        bed_table_unfolded: false,
+        seed: 1,
+        dt: adaptask_sim::DEFAULT_DT,
+    })
+    .expect("world");
+    // Ask for 1 m/s: the burger is clamped to 0.22 m/s.
+    world.apply(&RobotCommand::new(
+        1,
+        "r",
+        CommandKind::Velocity,
+        "",
+        1.0,
+        0.0,
+    ));
+    assert_eq!(world.nav_status(0), Some(NavStatus::Teleoperated));
+    for _ in 0..100 {
+        world.step(); // 5 s
+    }
+    let (x, _, _) = world.pose(0).expect("pose");
+    assert!((x - (1.0 + 0.22 * 5.0)).abs() < 0.05, "x = {x}");
+    world.apply(&RobotCommand::new(2, "r", CommandKind::Stop, "", 0.0, 0.0));
+    for _ in 0..20 {
+        world.step();
+    }
+    let (after, _, _) = world.pose(0).expect("pose");
+    assert!(
+        (after - x).abs() < 0.02,
+        "kept moving after stop: {x} -> {after}"
+    );
+    let results: Vec<_> = world
+        .drain_events()
+        .iter()
+        .map(|e| (e.seq, e.event_kind(), e.detail.as_str().to_string()))
+        .collect();
+    assert_eq!(
+        results,
+        [
+            (1, Some(EventKind::ActionDone), "velocity".to_string()),
+            (2, Some(EventKind::ActionDone), "stop".to_string())
+        ]
+    );
+}
