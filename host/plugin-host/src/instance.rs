@@ -34,6 +34,18 @@ pub struct TriggerInstance {
     plugin: Arc<Plugin>,
     services: Services,
     live: Option<Live<trigger::Trigger>>,
+    /// The parameters of the last call, converted (a trigger is usually
+    /// evaluated with the same parameters again and again).
+    params: Vec<wit::Param>,
+}
+
+/// Whether the converted parameters are those given.
+fn same_params(converted: &[wit::Param], params: &[Param]) -> bool {
+    converted.len() == params.len()
+        && converted
+            .iter()
+            .zip(params)
+            .all(|(c, (name, value))| c.name == *name && c.value == *value)
 }
 
 impl std::fmt::Debug for TriggerInstance {
@@ -54,6 +66,7 @@ impl TriggerInstance {
             plugin,
             services,
             live: None,
+            params: Vec::new(),
         };
         instance.ready()?;
         Ok(instance)
@@ -84,11 +97,15 @@ impl TriggerInstance {
     /// [`PluginError::TriggerFailed`]: the trigger could not decide.
     pub fn evaluate(&mut self, params: &[Param]) -> Result<bool, PluginError> {
         let plugin = self.plugin.clone();
-        let live = self.ready()?;
+        if !same_params(&self.params, params) {
+            self.params = wit_params(params);
+        }
+        self.ready()?;
+        let (Some(live), converted) = (self.live.as_mut(), &self.params) else {
+            return Err(PluginError::Runtime("instance vanished".into()));
+        };
         plugin.refuel(&mut live.store);
-        let outcome = live
-            .bindings
-            .call_evaluate(&mut live.store, &wit_params(params));
+        let outcome = live.bindings.call_evaluate(&mut live.store, converted);
         match outcome {
             Ok(Ok(verdict)) => Ok(verdict),
             Ok(Err(reason)) if reason.len() > plugin.limits.output_bytes => {
