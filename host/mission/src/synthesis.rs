@@ -15,8 +15,9 @@
 //! Tasks of not-managed roles (humans) appear in no plan. A robot whose task
 //! follows one gets a `wait` with `from: "environment"` and `role: <human
 //! role>`, matched by the task's completion event observed in the
-//! environment. Nothing is sent to humans, and a human task does not relay
-//! order between two robots.
+//! environment. Nothing is sent to humans; a human task relays order: a robot
+//! task after it also waits for the robot tasks (of other roles) and human
+//! tasks before it.
 //!
 //! Adaptable tasks stay in their role's plan as an `adaptable` step carrying
 //! the alternatives in selection order (priority high to low, ties by
@@ -210,11 +211,73 @@ impl<'t, 'r> Projector<'t, 'r> {
     fn boundary(&mut self, last: &[(Key, usize)], first: &[(Key, usize)]) {
         for &(ka, a) in last {
             for &(kb, b) in first {
-                if ka != kb && matches!(kb, Key::Robot(_)) {
+                if ka != kb {
                     self.edges.push((a, b));
                 }
             }
         }
+    }
+
+    fn key_of(&self, leaf: usize, join: Option<Key>) -> Option<Key> {
+        if leaf == END {
+            join
+        } else {
+            Some(self.leaves[leaf].key)
+        }
+    }
+
+    /// Turns the raw leaf-order edges into synchronisation edges: nothing is
+    /// sent to a human task, and a human task relays what precedes it to the
+    /// robot tasks after it. Predecessors have smaller depth-first indices,
+    /// so one pass in target order resolves chains of human tasks.
+    fn resolve(&mut self, join: Option<Key>) -> Vec<(usize, usize)> {
+        let mut raw = std::mem::take(&mut self.edges);
+        raw.sort_unstable_by_key(|&(a, b)| (b, a));
+        let mut relay: HashMap<usize, Vec<(Key, usize)>> = HashMap::new();
+        let mut out = Vec::with_capacity(raw.len());
+        for (a, b) in raw {
+            let Some(kb) = self.key_of(b, join) else {
+                continue;
+            };
+            let ka = self.leaves[a].key;
+            match kb {
+                Key::Robot(_) => {
+                    out.push((a, b));
+                    if let Key::Human(_) = ka
+                        && let Some(before) = relay.get(&a)
+                    {
+                        out.extend(
+                            before
+                                .iter()
+                                .filter(|(k, _)| *k != kb)
+                                .map(|&(_, p)| (p, b)),
+                        );
+                    }
+                }
+                Key::Human(_) => {
+                    let mut before = match ka {
+                        Key::Robot(_) => vec![(ka, a)],
+                        Key::Human(_) => {
+                            let mut chain = relay.get(&a).cloned().unwrap_or_default();
+                            chain.push((ka, a));
+                            chain
+                        }
+                    };
+                    let entry = relay.entry(b).or_default();
+                    entry.append(&mut before);
+                    let merged = reduce(std::mem::take(entry), true);
+                    *entry = merged;
+                }
+            }
+        }
+        // One message per (sender task, receiving robot): the receiver waits
+        // before its earliest dependent task, which orders the later ones.
+        out.sort_unstable();
+        out.dedup();
+        let mut seen: std::collections::HashSet<(usize, Option<Key>)> =
+            std::collections::HashSet::new();
+        out.retain(|&(a, b)| seen.insert((a, self.key_of(b, join))));
+        out
     }
 }
 
@@ -272,6 +335,7 @@ fn project<'a>(
             }
         }
     }
+    let edges = p.resolve(join_key.map(|(k, _)| k));
     let robot = |key: Key, p: &Projector<'_, '_>| match key {
         Key::Robot(i) => robot_of.get(p.roles[i]).copied(),
         Key::Human(_) => None,
@@ -279,7 +343,7 @@ fn project<'a>(
     let n = p.leaves.len();
     let mut before: Vec<Vec<Step>> = vec![Vec::new(); n + 1];
     let mut after: Vec<Vec<Step>> = vec![Vec::new(); n];
-    for &(a, b) in &p.edges {
+    for &(a, b) in &edges {
         let leaf_a = &p.leaves[a];
         let target = if b == END { n } else { b };
         let receiver = if b == END {
