@@ -294,3 +294,104 @@ fn find_cycle(edges: &[Vec<usize>]) -> Option<Vec<usize>> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn step(kind: StepKind, name: &str, peer: Option<&str>) -> Step {
+        let mut s = Step::new(kind, name);
+        match kind {
+            StepKind::Send => s.to = peer.map(str::to_string),
+            StepKind::Wait => s.from = peer.map(str::to_string),
+            _ => {}
+        }
+        s
+    }
+
+    fn run(plans: &[(&str, Vec<Step>)]) -> Vec<Violation> {
+        let scope: Vec<(&str, &[Step])> = plans.iter().map(|(r, s)| (*r, s.as_slice())).collect();
+        let humans = BTreeSet::from(["human_task"]);
+        let mut violations = Vec::new();
+        check_scope("main", &scope, &humans, true, &mut violations);
+        violations
+    }
+
+    #[test]
+    fn matched_acyclic_plans_pass() {
+        use StepKind::*;
+        let plans = [
+            ("a", vec![step(Task, "x", None), step(Send, "x", Some("b"))]),
+            (
+                "b",
+                vec![
+                    step(Wait, "x", Some("a")),
+                    step(Task, "y", None),
+                    step(Wait, "human_task", Some(ENVIRONMENT)),
+                ],
+            ),
+        ];
+        assert_eq!(run(&plans), []);
+    }
+
+    #[test]
+    fn a_wait_without_send_and_a_send_without_wait_are_reported() {
+        use StepKind::*;
+        let plans = [
+            ("a", vec![step(Task, "x", None), step(Send, "x", Some("c"))]),
+            ("b", vec![step(Wait, "x", Some("a")), step(Task, "y", None)]),
+        ];
+        let v = run(&plans);
+        assert_eq!(v.len(), 2, "{v:?}");
+        assert!(v[0].message.contains("0 matching sends"));
+        assert_eq!(v[0].steps[0].to_string(), "b #1: wait x <- a");
+        assert!(v[1].message.contains("no robot waits"));
+        assert_eq!(v[1].steps[0].to_string(), "a #2: send x -> c");
+    }
+
+    #[test]
+    fn a_cycle_is_reported_with_its_steps() {
+        use StepKind::*;
+        let plans = [
+            (
+                "a",
+                vec![
+                    step(Wait, "y", Some("b")),
+                    step(Task, "x", None),
+                    step(Send, "x", Some("b")),
+                ],
+            ),
+            (
+                "b",
+                vec![
+                    step(Wait, "x", Some("a")),
+                    step(Task, "y", None),
+                    step(Send, "y", Some("a")),
+                ],
+            ),
+        ];
+        let v = run(&plans);
+        assert_eq!(v.len(), 1, "{v:?}");
+        assert!(v[0].message.contains("cycle"));
+        let steps: Vec<String> = v[0].steps.iter().map(ToString::to_string).collect();
+        assert_eq!(steps.len(), 6, "{steps:?}");
+        assert!(steps.contains(&"a #1: wait y <- b".to_string()));
+        assert!(steps.contains(&"b #3: send y -> a".to_string()));
+    }
+
+    #[test]
+    fn unknown_environment_events_and_orphan_adaptation_waits_are_reported() {
+        use StepKind::*;
+        let plans = [(
+            "a",
+            vec![
+                step(Wait, "nobody", Some(ENVIRONMENT)),
+                step(AdaptationWait, "adapt", None),
+            ],
+        )];
+        let v = run(&plans);
+        assert_eq!(v.len(), 2, "{v:?}");
+        assert!(v[0].message.contains("no task of a not-managed role"));
+        assert!(v[1].message.contains("which no robot adapts"));
+    }
+}
