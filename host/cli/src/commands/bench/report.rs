@@ -117,12 +117,18 @@ mod tests {
     fn json_lines_omit_missing_baseline() {
         let f = Figure::new("compile_cold_ms", 1.5, "ms");
         let line = serde_json::to_string(&f).expect("serializes");
-        assert_eq!(line, r#"{"name":"compile_cold_ms","value":1.5,"unit":"ms"}"#);
+        assert_eq!(
+            line,
+            r#"{"name":"compile_cold_ms","value":1.5,"unit":"ms"}"#
+        );
     }
 
     #[test]
     fn table_lists_every_figure() {
-        let t = table(&[Figure::new("a_ms", 1.0, "ms"), Figure::new("b_us", 2.0, "us")]);
+        let t = table(&[
+            Figure::new("a_ms", 1.0, "ms"),
+            Figure::new("b_us", 2.0, "us"),
+        ]);
         assert_eq!(t.lines().count(), 3);
         assert!(t.contains("a_ms") && t.contains("b_us"));
     }
