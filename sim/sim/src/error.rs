@@ -55,6 +55,9 @@ pub enum SimError {
         /// The limit.
         max: usize,
     },
+    /// A robot or person id does not fit the 31 bytes of a world-state name.
+    #[error("id `{0}` is longer than 31 bytes")]
+    NameTooLong(String),
     /// The IPC link failed.
     #[error(transparent)]
     Link(#[from] adaptask_sim_ipc::LinkError),

@@ -164,6 +164,14 @@ impl World {
                 max: MAX_HUMANS,
             });
         }
+        let ids = spec
+            .robots
+            .iter()
+            .map(|r| &r.id)
+            .chain(spec.humans.iter().map(|h| &h.id));
+        if let Some(long) = ids.into_iter().find(|id| Name::new(id).is_none()) {
+            return Err(SimError::NameTooLong(long.clone()));
+        }
         let mut physics = PhysicsWorld {
             gravity: Vector::ZERO,
             ..PhysicsWorld::default()

@@ -342,3 +342,25 @@ fn velocity_commands_drive_within_the_model_limits_until_stopped() {
         ]
     );
 }
+
+#[test]
+fn ids_that_do_not_fit_the_world_state_are_rejected() {
+    let long = "a-robot-id-that-is-much-too-long-for-ipc";
+    let err = World::new(WorldSpec {
+        map: corridor(),
+        robots: vec![RobotSpec {
+            id: long.into(),
+            model: BURGER,
+            x: 1.0,
+            y: 0.3,
+            theta: 0.0,
+        }],
+        humans: Vec::new(),
+        meal: Meal::InKitchen,
+        bed_table_unfolded: false,
+        seed: 1,
+        dt: adaptask_sim::DEFAULT_DT,
+    })
+    .expect_err("too long");
+    assert!(err.to_string().contains(long));
+}
