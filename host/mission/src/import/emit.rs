@@ -67,10 +67,10 @@ fn mission_yaml(mission: &Mission, source: &str) -> String {
     );
     out.push_str("\nroles:\n");
     for (name, role) in &mission.roles {
-        let guess = if role.managed {
-            "a robot"
+        let kind = if role.managed {
+            "a managed role (robot)"
         } else {
-            "a human or equipment"
+            "a not-managed role (human or equipment)"
         };
         let _ = writeln!(out, "  {}:", scalar(name));
         let _ = writeln!(out, "    managed: {}", role.managed);
@@ -78,7 +78,7 @@ fn mission_yaml(mission: &Mission, source: &str) -> String {
             out,
             "    description: {}",
             quoted(&format!(
-                "agent {} of the iHTN, taken for {guess}",
+                "agent {} of the iHTN, imported as {kind}",
                 role.agent
             ))
         );
