@@ -11,7 +11,7 @@ use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Mutex, PoisonError, RwLock};
 
 use crate::error::PluginError;
-use crate::host::{LoadSource, PluginHost};
+use crate::host::{Limits, LoadSource, PluginHost};
 use crate::instance::{SkillInstance, TriggerInstance};
 use crate::plugin::Plugin;
 use crate::services::{NodeStatus, Param, Services};
@@ -142,8 +142,25 @@ impl Registry {
     /// world its exports match — then makes it the current version of `name`.
     /// On error nothing changes.
     pub fn deploy(&self, name: &str, bytes: &[u8]) -> Result<Deployed, PluginError> {
-        let result = self.try_deploy(name, bytes);
-        match &result {
+        let result = self.try_deploy(name, bytes, None);
+        self.report(name, &result);
+        result
+    }
+
+    /// Like [`Registry::deploy`], with limits of its own for every call of this version.
+    pub fn deploy_with_limits(
+        &self,
+        name: &str,
+        bytes: &[u8],
+        limits: Limits,
+    ) -> Result<Deployed, PluginError> {
+        let result = self.try_deploy(name, bytes, Some(limits));
+        self.report(name, &result);
+        result
+    }
+
+    fn report(&self, name: &str, result: &Result<Deployed, PluginError>) {
+        match result {
             Ok(d) => {
                 tracing::info!(plugin = name, version = d.version, hash = %d.hash, changed = d.changed, "deployed");
                 self.publish(RegistryEvent::Deployed(d.clone()));
@@ -156,12 +173,16 @@ impl Registry {
                 });
             }
         }
-        result
     }
 
-    fn try_deploy(&self, name: &str, bytes: &[u8]) -> Result<Deployed, PluginError> {
+    fn try_deploy(
+        &self,
+        name: &str,
+        bytes: &[u8],
+        limits: Option<Limits>,
+    ) -> Result<Deployed, PluginError> {
         let world = self.current(name).map(|p| p.world());
-        let plugin = self.host.load(name, bytes, world)?;
+        let plugin = self.host.load_with_limits(name, bytes, world, limits)?;
         let mut entries = self.entries.write().unwrap_or_else(PoisonError::into_inner);
         let entry = entries.entry(name.to_string()).or_insert(Entry {
             versions: Vec::new(),
@@ -169,6 +190,7 @@ impl Registry {
         });
         if let Some((version, current)) = entry.current()
             && current.hash() == plugin.hash()
+            && current.limits() == plugin.limits()
         {
             return Ok(Deployed {
                 name: name.to_string(),

@@ -172,3 +172,42 @@ impl World {
         None
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn import_names_are_checked_against_the_world() {
+        assert_eq!(
+            World::Trigger.import_problem("adaptask:mission/knowledge@0.1.0"),
+            None
+        );
+        assert_eq!(World::Trigger.import_problem("wasi:cli/stderr@0.2.6"), None);
+        let motion = World::Trigger
+            .import_problem("adaptask:mission/motion@0.1.0")
+            .expect("triggers may not move the robot");
+        assert!(motion.contains("skill world"), "{motion}");
+        assert_eq!(
+            World::Skill.import_problem("adaptask:mission/motion@0.1.0"),
+            None
+        );
+        let version = World::Skill
+            .import_problem("adaptask:mission/clock@0.2.0")
+            .expect("another package version");
+        assert!(
+            version.contains("0.2.0") && version.contains(PACKAGE),
+            "{version}"
+        );
+        let foreign = World::Skill
+            .import_problem("acme:robots/arm")
+            .expect("unknown package");
+        assert!(foreign.contains("nor WASI"), "{foreign}");
+    }
+
+    #[test]
+    fn worlds_parse_from_their_names() {
+        assert_eq!("skill".parse::<World>(), Ok(World::Skill));
+        assert!("effect".parse::<World>().is_err());
+    }
+}

@@ -263,3 +263,26 @@ fn a_watched_directory_hot_deploys_and_garbage_keeps_the_old_version() {
         Ok(false)
     );
 }
+
+#[test]
+fn limits_are_per_plugin_version() {
+    let registry = registry();
+    let wasm = bytes("trigger-bedridden-alone");
+    registry.deploy("alt", &wasm).expect("deploys");
+    let tight = adaptask_plugin_host::Limits {
+        fuel: 100,
+        ..adaptask_plugin_host::Limits::TRIGGER
+    };
+    let v2 = registry
+        .deploy_with_limits("alt", &wasm, tight)
+        .expect("deploys");
+    assert!(v2.changed, "same bytes with other limits are a new version");
+    let (world, knowledge) = memory::food_delivery("bedridden");
+    let mut handle = registry.trigger("alt", world.services(knowledge));
+    assert!(matches!(
+        handle.evaluate(&trigger_params()),
+        Err(PluginError::DeadlineExceeded { fuel: 100, .. })
+    ));
+    registry.rollback("alt").expect("rolls back");
+    assert_eq!(handle.evaluate(&trigger_params()), Ok(true));
+}
