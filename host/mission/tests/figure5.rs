@@ -121,3 +121,23 @@ fn json_has_the_public_shape() {
         "turtlebot2"
     );
 }
+
+#[test]
+fn tied_priorities_are_broken_by_name() {
+    let mut folder = food_delivery();
+    for alt in &mut folder.alternatives {
+        if alt.name == "tray_handover" {
+            alt.priority = 30; // ties bed_table_service
+        }
+    }
+    let (order, default) = adaptask_mission::synthesis::selection(&folder, "deliver_meal");
+    assert_eq!(
+        order,
+        [
+            "bed_table_service",
+            "tray_handover",
+            "assistant_places_meal"
+        ]
+    );
+    assert_eq!(default.as_deref(), Some("tray_handover"));
+}
