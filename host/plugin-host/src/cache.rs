@@ -23,6 +23,11 @@ pub(crate) fn content_hash(bytes: &[u8]) -> String {
     hex(&Sha256::digest(bytes))
 }
 
+/// 32 bytes derived from a content hash (the seed of a plugin's WASI randomness).
+pub(crate) fn seed(hash: &str) -> [u8; 32] {
+    Sha256::digest(hash.as_bytes()).into()
+}
+
 /// Feeds `Hash` output into SHA-256 (std's hashers are not stable across builds).
 struct ShaHasher(Sha256);
 

@@ -222,6 +222,7 @@ impl PluginHost {
                 limits.memory_bytes
             )));
         }
+        let seed = cache::seed(&hash);
         Ok(Arc::new(Plugin {
             name: Arc::from(name),
             world,
@@ -232,6 +233,7 @@ impl PluginHost {
             engine: self.engine.clone(),
             fuel: self.config.fuel,
             pre,
+            seed,
         }))
     }
 

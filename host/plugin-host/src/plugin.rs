@@ -30,6 +30,8 @@ pub struct Plugin {
     pub(crate) engine: Engine,
     pub(crate) fuel: bool,
     pub(crate) pre: Pre,
+    /// Seed of the plugin's WASI randomness (from its content hash).
+    pub(crate) seed: [u8; 32],
 }
 
 impl std::fmt::Debug for Plugin {
@@ -98,7 +100,12 @@ impl Plugin {
     pub(crate) fn new_store(&self, services: Services) -> Store<StoreState> {
         let mut store = Store::new(
             &self.engine,
-            StoreState::new(self.name.clone(), services, self.limits.memory_bytes),
+            StoreState::new(
+                self.name.clone(),
+                services,
+                self.limits.memory_bytes,
+                self.seed,
+            ),
         );
         store.limiter(|s| &mut s.cap);
         self.refuel(&mut store);

@@ -3,9 +3,14 @@
 
 use std::sync::Arc;
 
+use std::time::Duration;
 use wasmtime::ResourceLimiter;
 use wasmtime::component::ResourceTable;
-use wasmtime_wasi::{WasiCtx, WasiCtxBuilder, WasiCtxView, WasiView};
+
+use wasmtime_wasi::{
+    Deterministic, HostMonotonicClock, HostWallClock, WasiCtx, WasiCtxBuilder, WasiCtxView,
+    WasiView,
+};
 
 use crate::bindings::skill::adaptask::mission::{fleet, knowledge_write, motion};
 use crate::bindings::trigger::adaptask::mission::{clock, knowledge, logging, perception, types};
@@ -49,6 +54,34 @@ impl ResourceLimiter for MemoryCap {
     }
 }
 
+/// WASI's wall and monotonic clocks, reading the simulation clock: plugins
+/// see no time but simulation time.
+struct SimulationClock(Arc<dyn services::Clock>);
+
+impl SimulationClock {
+    fn elapsed(&self) -> Duration {
+        Duration::try_from_secs_f64(self.0.now()).unwrap_or_default()
+    }
+}
+
+impl HostWallClock for SimulationClock {
+    fn resolution(&self) -> Duration {
+        Duration::from_nanos(1)
+    }
+    fn now(&self) -> Duration {
+        self.elapsed()
+    }
+}
+
+impl HostMonotonicClock for SimulationClock {
+    fn resolution(&self) -> u64 {
+        1
+    }
+    fn now(&self) -> u64 {
+        u64::try_from(self.elapsed().as_nanos()).unwrap_or(u64::MAX)
+    }
+}
+
 /// Everything a plugin store holds.
 pub(crate) struct StoreState {
     wasi: WasiCtx,
@@ -61,8 +94,15 @@ pub(crate) struct StoreState {
 
 impl StoreState {
     /// A store for `plugin` with no ambient authority: no preopened
-    /// directories, no environment, no arguments, no network; stdio goes to tracing.
-    pub(crate) fn new(plugin: Arc<str>, services: Services, memory_bytes: usize) -> Self {
+    /// directories, no environment, no arguments, no network; stdio goes to
+    /// tracing; WASI clocks read simulation time and WASI randomness is a
+    /// fixed sequence derived from `seed`, so runs stay deterministic.
+    pub(crate) fn new(
+        plugin: Arc<str>,
+        services: Services,
+        memory_bytes: usize,
+        seed: [u8; 32],
+    ) -> Self {
         let stderr = TracingPipe::new(plugin.clone(), Stream::Stderr);
         let wasi = WasiCtxBuilder::new()
             .stdout(TracingPipe::new(plugin.clone(), Stream::Stdout))
@@ -70,6 +110,13 @@ impl StoreState {
             .allow_tcp(false)
             .allow_udp(false)
             .allow_ip_name_lookup(false)
+            .wall_clock(SimulationClock(services.clock.clone()))
+            .monotonic_clock(SimulationClock(services.clock.clone()))
+            .secure_random(Deterministic::new(seed.to_vec()))
+            .insecure_random(Deterministic::new(seed.iter().rev().copied().collect()))
+            .insecure_random_seed(u128::from_le_bytes(
+                seed[..16].try_into().unwrap_or_default(),
+            ))
             .build();
         Self {
             wasi,

@@ -93,6 +93,10 @@ fn fault_capability() {
             assert!(reason.contains("env: 0 vars; args: 0"), "{reason}");
             assert!(reason.contains("fs: denied"), "{reason}");
             assert!(reason.contains("net: denied"), "{reason}");
+            assert!(
+                reason.contains("clock: 0 s"),
+                "simulation time, not wall time: {reason}"
+            );
         }
         other => panic!("expected the plugin to see nothing, got {other:?}"),
     }

@@ -1,5 +1,6 @@
 //! `fault-capability`: `evaluate` tries to read the file system, to open a
-//! network connection and to read environment variables and arguments.
+//! network connection, to read environment variables and arguments, and to
+//! read the wall clock (the host only shows simulation time).
 //!
 //! It returns `ok(true)` if any of them worked (the sandbox leaked) and
 //! otherwise `err(report)` listing what each attempt saw.
@@ -34,8 +35,16 @@ impl Guest for Plugin {
         };
         let vars = std::env::vars().count();
         let args = std::env::args().count();
-        leaked |= vars > 0 || args > 0;
-        let report = format!("fs: {fs}; file: {file}; net: {net}; env: {vars} vars; args: {args}");
+        // Seconds since 1970 by the clock the guest sees; a real wall clock
+        // would show more than a million.
+        let clock = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map(|d| d.as_secs())
+            .unwrap_or(0);
+        leaked |= vars > 0 || args > 0 || clock > 1_000_000;
+        let report = format!(
+            "fs: {fs}; file: {file}; net: {net}; env: {vars} vars; args: {args}; clock: {clock} s"
+        );
         if leaked {
             Ok(true)
         } else {
