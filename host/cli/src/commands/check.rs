@@ -46,14 +46,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .iter()
         .map(|r| r.main.len() + r.alternatives.values().map(Vec::len).sum::<usize>())
         .sum();
+    let plural =
+        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
     println!(
-        "ok: {} — {} leaf tasks, {} alternatives, {} roles filled by {} robots, {} plan steps, plan checks passed",
+        "ok: {} — {}, {}, {} filled by {}, {}; plan checks passed",
         folder.mission.name,
-        tasks,
-        folder.alternatives.len(),
-        coalition.assignments.len(),
-        plans.robots.len(),
-        steps
+        plural(tasks, "leaf task", "leaf tasks"),
+        plural(folder.alternatives.len(), "alternative", "alternatives"),
+        plural(coalition.assignments.len(), "managed role", "managed roles"),
+        plural(plans.robots.len(), "robot", "robots"),
+        plural(steps, "plan step", "plan steps"),
     );
     Ok(ExitCode::SUCCESS)
 }
