@@ -116,8 +116,12 @@ fn role_places_before(
 }
 
 fn alternative(folder: &MissionFolder, alt: &Alternative, errors: &mut Errors) {
-    let adaptables = adaptable_tasks(&folder.mission.root);
-    if !adaptables.iter().any(|t| t.name == alt.refines) {
+    let mut refined = false;
+    folder.mission.root.walk(&mut |t| {
+        refined |= t.name == alt.refines && matches!(t.kind, TaskKind::Adaptable { .. });
+    });
+    if !refined {
+        let adaptables = adaptable_tasks(&folder.mission.root);
         errors.push(
             alt.field_locs.get("refines", &alt.loc),
             ErrorKind::UnknownAdaptable {
@@ -435,16 +439,10 @@ pub(crate) fn role_places_at_adaptables(
 
 fn reachability(folder: &MissionFolder, errors: &mut Errors) {
     let mut components = Components::new(&folder.map);
-    let starts: Vec<&str> = folder
-        .robots
-        .iter()
-        .filter_map(|r| start_place(&folder.map, &r.pose))
-        .collect();
     check_tree_routes(
         folder,
         &folder.mission.root,
         &HashMap::new(),
-        &starts,
         &mut components,
         errors,
     );
@@ -461,14 +459,9 @@ fn alternative_reachability(
     errors: &mut Errors,
 ) {
     let mut components = Components::new(&folder.map);
-    let starts: Vec<&str> = folder
-        .robots
-        .iter()
-        .filter_map(|r| start_place(&folder.map, &r.pose))
-        .collect();
     let empty = HashMap::new();
     let from = snapshots.get(&alt.refines).unwrap_or(&empty);
-    check_tree_routes(folder, &alt.root, from, &starts, &mut components, errors);
+    check_tree_routes(folder, &alt.root, from, &mut components, errors);
 }
 
 /// Checks that every navigation target of each role is connected to where
@@ -478,11 +471,12 @@ fn check_tree_routes(
     folder: &MissionFolder,
     root: &Task,
     from: &HashMap<String, String>,
-    starts: &[&str],
     components: &mut Components,
     errors: &mut Errors,
 ) {
     let mut at: HashMap<String, String> = from.clone();
+    // Robot positions, computed at the first move that needs them.
+    let mut robot_starts: Option<Vec<&str>> = None;
     root.walk(&mut |task| {
         let (Some(role), Some(place)) = (task.role(), folder.navigation_target(task)) else {
             return;
@@ -504,6 +498,13 @@ fn check_tree_routes(
                 }
             }
             None => {
+                let starts = robot_starts.get_or_insert_with(|| {
+                    folder
+                        .robots
+                        .iter()
+                        .filter_map(|r| start_place(&folder.map, &r.pose))
+                        .collect()
+                });
                 if !starts.is_empty() && !starts.iter().any(|s| components.connected(s, place)) {
                     errors.push(
                         loc,
