@@ -140,27 +140,22 @@ pub(crate) fn demands(
         let main_tasks = main_leaves.get(role).unwrap_or(&empty);
         add_skills(&mut skills, main_tasks);
         let main = estimator.segment(main_tasks, None);
-        let mut alternatives = Vec::new();
-        let mut trigger_skills: Vec<&String> = Vec::new();
+        let mut demand = Demand::new(skills, main);
         for (alt, leaves) in folder.alternatives.iter().zip(&alt_leaves) {
-            if let Some(tasks) = leaves.get(role) {
-                add_skills(&mut skills, tasks);
-                let start = snapshots
-                    .get(&alt.refines)
-                    .and_then(|s| s.get(role))
-                    .map(String::as_str);
-                alternatives.push(estimator.segment(tasks, start));
+            let evaluates = adaptable_role.get(alt.refines.as_str()) == Some(&role);
+            let tasks = leaves.get(role);
+            if tasks.is_none() && !evaluates {
+                continue;
             }
-            if adaptable_role.get(alt.refines.as_str()) == Some(&role) {
-                skills.extend(alt.trigger.skills.iter().cloned());
-                trigger_skills.extend(alt.trigger.skills.iter());
-            }
+            let start = snapshots
+                .get(&alt.refines)
+                .and_then(|s| s.get(role))
+                .map(String::as_str);
+            let trigger: &[String] = if evaluates { &alt.trigger.skills } else { &[] };
+            let share = estimator.alt_demand(tasks.unwrap_or(&empty), start, trigger);
+            demand.set_alternative(&alt.name, share);
         }
-        let triggers = estimator.trigger_segment(&trigger_skills);
-        out.insert(
-            role.to_string(),
-            estimator.demand(skills, main, alternatives, triggers),
-        );
+        out.insert(role.to_string(), demand);
     }
     out
 }
@@ -356,16 +351,21 @@ pub fn recruit(
     let leaves = leaves_by_role(&alternative.root);
     let empty = Vec::new();
     let tasks = leaves.get(role).unwrap_or(&empty);
-    let mut skills = BTreeSet::new();
-    add_skills(&mut skills, tasks);
-    let segment = estimator.segment(tasks, None);
-    let demand = estimator.demand(
-        skills,
-        Default::default(),
-        vec![segment],
-        Default::default(),
-    );
-    let bits = estimator.demand_bits(&demand);
+    let mut demand = Demand::new(BTreeSet::new(), Default::default());
+    let share = estimator.alt_demand(tasks, None, &[]);
+    demand.set_alternative(&alternative.name, share);
+    recruit_for(folder, &mut estimator, coalition, role, &demand)
+}
+
+/// The cheapest robot outside the coalition for `demand`.
+pub(crate) fn recruit_for(
+    folder: &MissionFolder,
+    estimator: &mut Estimator<'_>,
+    coalition: &Coalition,
+    role: &str,
+    demand: &Demand,
+) -> Result<Assignment, RoleFailure> {
+    let bits = estimator.demand_bits(demand);
     let taken: HashMap<&str, &str> = coalition
         .assignments
         .iter()
@@ -376,7 +376,7 @@ pub fn recruit(
     let mut reasons = Vec::new();
     for r in 0..folder.robots.len() {
         let id = folder.robots[r].id.as_str();
-        match estimator.bid(r, &demand, &bits) {
+        match estimator.bid(r, demand, &bits) {
             Ok(estimate) => {
                 if let Some(other) = taken.get(id) {
                     reasons.push((

@@ -7,7 +7,7 @@
 //! its tasks in each alternative); only the first move of a segment that
 //! starts at the robot depends on the robot, so a bid costs O(segments).
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use serde::Serialize;
 
@@ -112,17 +112,62 @@ pub(crate) struct Segment {
     unreachable: Option<(String, String)>,
 }
 
-/// Everything a role needs from its robot.
+/// Everything a role needs from its robot, kept per alternative so a running
+/// mission can add or drop one alternative's share without recomputing the rest.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Demand {
-    /// Required skills (tasks of the role in the mission and all alternatives, and trigger skills).
-    pub skills: BTreeSet<String>,
+    /// Skills of the role's main-plan tasks.
+    main_skills: BTreeSet<String>,
     /// The role's main-plan tasks.
     main: Segment,
-    /// The role's tasks per alternative.
-    alternatives: Vec<Segment>,
-    /// Trigger evaluations (for adaptable roles).
-    triggers: Segment,
+    /// Per alternative the role takes part in (or evaluates the trigger of).
+    alternatives: BTreeMap<String, AltDemand>,
+    /// All required skills (main, alternatives, triggers).
+    pub skills: BTreeSet<String>,
+}
+
+/// A role's share of one alternative.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct AltDemand {
+    /// Skills of its tasks and, for the adaptable task's role, of the trigger.
+    pub skills: BTreeSet<String>,
+    /// Its tasks.
+    segment: Segment,
+    /// One evaluation of the trigger (adaptable task's role only).
+    trigger: Segment,
+}
+
+impl Demand {
+    /// A demand from the main-plan tasks only.
+    pub(crate) fn new(main_skills: BTreeSet<String>, main: Segment) -> Self {
+        Demand {
+            skills: main_skills.clone(),
+            main_skills,
+            main,
+            alternatives: BTreeMap::new(),
+        }
+    }
+
+    /// Adds (or replaces) an alternative's share.
+    pub(crate) fn set_alternative(&mut self, name: &str, share: AltDemand) {
+        self.alternatives.insert(name.to_string(), share);
+        self.refresh_skills();
+    }
+
+    /// Drops an alternative's share.
+    pub(crate) fn remove_alternative(&mut self, name: &str) {
+        if self.alternatives.remove(name).is_some() {
+            self.refresh_skills();
+        }
+    }
+
+    fn refresh_skills(&mut self) {
+        let mut skills = self.main_skills.clone();
+        for share in self.alternatives.values() {
+            skills.extend(share.skills.iter().cloned());
+        }
+        self.skills = skills;
+    }
 }
 
 /// Builds demands and estimates bids for one folder.
@@ -241,19 +286,29 @@ impl<'a> Estimator<'a> {
         segment
     }
 
-    /// Builds a demand.
-    pub(crate) fn demand(
-        &self,
-        skills: BTreeSet<String>,
-        main: Segment,
-        alternatives: Vec<Segment>,
-        triggers: Segment,
-    ) -> Demand {
-        Demand {
+    /// A role's share of an alternative: its tasks there (starting at `start`,
+    /// or at the robot) and, if it evaluates the trigger, the trigger's skills.
+    pub(crate) fn alt_demand(
+        &mut self,
+        tasks: &[&Task],
+        start: Option<&str>,
+        trigger_skills: &[String],
+    ) -> AltDemand {
+        let mut skills: BTreeSet<String> = tasks
+            .iter()
+            .filter_map(|t| match &t.kind {
+                TaskKind::Concrete {
+                    skill: Some(skill), ..
+                } => Some(skill.clone()),
+                _ => None,
+            })
+            .collect();
+        skills.extend(trigger_skills.iter().cloned());
+        let refs: Vec<&String> = trigger_skills.iter().collect();
+        AltDemand {
             skills,
-            main,
-            alternatives,
-            triggers,
+            segment: self.segment(tasks, start),
+            trigger: self.trigger_segment(&refs),
         }
     }
 
@@ -297,14 +352,16 @@ impl<'a> Estimator<'a> {
         time += main.0;
         energy += main.1;
         let mut worst = (0.0, 0.0);
-        for alt in &demand.alternatives {
-            let cost = self.cost(robot, alt)?;
+        for share in demand.alternatives.values() {
+            let cost = self.cost(robot, &share.segment)?;
             if cost.0 > worst.0 {
                 worst = cost;
             }
+            time += share.trigger.const_time;
+            energy += share.trigger.const_energy;
         }
-        time += worst.0 + demand.triggers.const_time;
-        energy += worst.1 + demand.triggers.const_energy;
+        time += worst.0;
+        energy += worst.1;
         let end = spec.battery - energy;
         let limits = self.folder.mission.limits;
         if let Some(bound) = limits.time_bound_s

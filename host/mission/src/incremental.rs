@@ -16,11 +16,13 @@
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
-use crate::coalition::{Assignment, Coalition, RoleFailure, recruit};
+use crate::coalition::{Assignment, Coalition, RoleFailure, demands, leaves_by_role, recruit_for};
 use crate::error::LoadErrors;
+use crate::estimate::{Demand, Estimator, Unfit};
 use crate::model::{Alternative, MissionFolder, TaskKind};
 use crate::plan::{Plans, RobotPlans, Step, StepKind};
 use crate::synthesis::{alternative_plans, selection, synthesize};
+use crate::validate::role_places_before;
 
 /// Why a change to a running mission's alternatives was refused (nothing changed).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -59,20 +61,20 @@ pub enum IncrementalError {
         /// The adaptable task.
         task: String,
     },
-    /// A robot already in the coalition lacks skills the alternative needs from its role.
+    /// A robot already in the coalition would no longer fit its role with
+    /// the alternative (skills, time bound, battery, route).
     #[error(
-        "robot `{robot}` plays `{role}` but lacks skill(s) {} that alternative `{alternative}` needs from that role; a robot keeps its role, so give the role's tasks skills it has",
-        .skills.join(", ")
+        "robot `{robot}` plays `{role}` and keeps it, but with alternative `{alternative}` it {reason}; change the alternative's tasks for that role"
     )]
-    MissingSkills {
+    RobotUnfit {
         /// The alternative.
         alternative: String,
         /// The role.
         role: String,
         /// Its robot.
         robot: String,
-        /// The skills it lacks.
-        skills: Vec<String>,
+        /// Why it no longer fits.
+        reason: Unfit,
     },
     /// No free robot can play a role the alternative brings.
     #[error("alternative `{alternative}` needs a robot: {failure}")]
@@ -133,6 +135,8 @@ pub struct RunningMission {
     adaptable_order: Vec<String>,
     /// Adaptable task → position of its `adaptable` step in its robot's main plan.
     adaptable_step: HashMap<String, usize>,
+    /// What each managed role needs, per alternative (for re-estimating on change).
+    demands: BTreeMap<String, Demand>,
 }
 
 impl RunningMission {
@@ -155,7 +159,9 @@ impl RunningMission {
                 }
             }
         }
+        let demands = demands(&folder, &mut Estimator::new(&folder));
         RunningMission {
+            demands,
             folder,
             coalition,
             plans,
@@ -244,14 +250,32 @@ impl RunningMission {
             self.refuse_if_decided(alt)?;
         }
         let mut recruits: Vec<(String, Assignment)> = Vec::new();
+        let mut staffed: Vec<(String, Demand, Option<Assignment>)> = Vec::new();
         if let Some(alt) = &new {
             self.check_default(alt)?;
-            recruits = self.staff(alt)?;
+            staffed = self.staff(alt)?;
         }
         // Commit.
         let mut update = PlanUpdate::default();
         if let Some(old) = &old {
             self.folder.alternatives.retain(|a| a.name != old.name);
+            for demand in self.demands.values_mut() {
+                demand.remove_alternative(&old.name);
+            }
+        }
+        for (role, demand, assignment) in staffed {
+            self.demands.insert(role.clone(), demand);
+            match assignment {
+                Some(a) if !self.coalition.assignments.contains_key(&role) => {
+                    recruits.push((role, a))
+                }
+                Some(a) => {
+                    if let Some(current) = self.coalition.assignments.get_mut(&role) {
+                        current.estimate = a.estimate;
+                    }
+                }
+                None => {}
+            }
         }
         if let Some(alt) = &new {
             let at = self
@@ -367,76 +391,86 @@ impl RunningMission {
         }
     }
 
-    /// Checks the roles of `alt`: existing robots must have the skills, new
-    /// managed roles get a robot from outside the coalition.
-    fn staff(&self, alt: &Alternative) -> Result<Vec<(String, Assignment)>, IncrementalError> {
-        let mut needs: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
-        alt.root.walk(&mut |t| {
-            if let TaskKind::Concrete {
-                role,
-                skill: Some(skill),
-                ..
-            } = &t.kind
-            {
-                needs.entry(role).or_default().insert(skill);
-            }
-        });
-        for (role, r) in &alt.roles {
-            if r.managed {
-                needs.entry(role).or_default();
-            }
-        }
-        if let Some(role) = self.adaptable_role.get(&alt.refines) {
-            needs
-                .entry(role)
-                .or_default()
-                .extend(alt.trigger.skills.iter().map(String::as_str));
-        }
+    /// Checks the roles of `alt` without changing anything: each existing
+    /// robot is re-estimated with its share of the alternative (it must still
+    /// fit), and each new managed role gets the cheapest free robot. Returns
+    /// per role its new demand and its new (or re-estimated) assignment.
+    fn staff(
+        &self,
+        alt: &Alternative,
+    ) -> Result<Vec<(String, Demand, Option<Assignment>)>, IncrementalError> {
+        let leaves = leaves_by_role(&alt.root);
+        let evaluator = self.adaptable_role.get(&alt.refines).map(String::as_str);
         let managed = |role: &str| {
             alt.roles
                 .get(role)
                 .or_else(|| self.folder.mission.roles.get(role))
                 .is_some_and(|r| r.managed)
         };
-        let mut recruits: Vec<(String, Assignment)> = Vec::new();
+        let mut roles: BTreeSet<&str> = leaves.keys().copied().filter(|r| managed(r)).collect();
+        roles.extend(
+            alt.roles
+                .iter()
+                .filter(|(_, r)| r.managed)
+                .map(|(n, _)| n.as_str()),
+        );
+        roles.extend(evaluator);
+        let role_set: std::collections::HashSet<&str> = roles.iter().copied().collect();
+        let places = role_places_before(&self.folder, &alt.refines, &role_set);
+        let mut estimator = Estimator::new(&self.folder);
         let mut staffed = self.coalition.clone();
-        for (role, skills) in needs {
-            if !managed(role) {
-                continue;
-            }
-            match staffed.robot_of(role) {
-                Some(robot) => {
-                    let has = self.folder.robot(robot).map(|r| &r.skills);
-                    let lacking: Vec<String> = skills
-                        .iter()
-                        .filter(|s| !has.is_some_and(|h| h.iter().any(|x| x == *s)))
-                        .map(|s| s.to_string())
-                        .collect();
-                    if !lacking.is_empty() {
-                        return Err(IncrementalError::MissingSkills {
-                            alternative: alt.name.clone(),
-                            role: role.to_string(),
-                            robot: robot.to_string(),
-                            skills: lacking,
-                        });
+        let mut out = Vec::new();
+        let empty = Vec::new();
+        for role in roles {
+            let tasks = leaves.get(role).unwrap_or(&empty);
+            let trigger: &[String] = if evaluator == Some(role) {
+                &alt.trigger.skills
+            } else {
+                &[]
+            };
+            let start = places.get(role).map(String::as_str);
+            let share = estimator.alt_demand(tasks, start, trigger);
+            let mut demand = self.demands.get(role).cloned().unwrap_or_default();
+            demand.set_alternative(&alt.name, share);
+            let assignment = match staffed.assignments.get(role) {
+                Some(current) => {
+                    let robot = current.robot.clone();
+                    let index = self.folder.robots.iter().position(|r| r.id == robot);
+                    let bits = estimator.demand_bits(&demand);
+                    let estimate = match index.map(|i| estimator.bid(i, &demand, &bits)) {
+                        Some(Ok(estimate)) => estimate,
+                        Some(Err(reason)) => {
+                            return Err(IncrementalError::RobotUnfit {
+                                alternative: alt.name.clone(),
+                                role: role.to_string(),
+                                robot,
+                                reason,
+                            });
+                        }
+                        None => current.estimate,
+                    };
+                    Assignment {
+                        robot,
+                        estimate,
+                        viable: current.viable,
                     }
                 }
                 None => {
                     let assignment =
-                        recruit(&self.folder, &staffed, role, alt).map_err(|failure| {
-                            IncrementalError::NoRobot {
+                        recruit_for(&self.folder, &mut estimator, &staffed, role, &demand)
+                            .map_err(|failure| IncrementalError::NoRobot {
                                 alternative: alt.name.clone(),
                                 failure,
-                            }
-                        })?;
+                            })?;
                     staffed
                         .assignments
                         .insert(role.to_string(), assignment.clone());
-                    recruits.push((role.to_string(), assignment));
+                    assignment
                 }
-            }
+            };
+            out.push((role.to_string(), demand, Some(assignment)));
         }
-        Ok(recruits)
+        Ok(out)
     }
 
     /// Recomputes an adaptable task's selection order; `Some` if it changed.

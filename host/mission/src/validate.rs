@@ -91,7 +91,7 @@ pub(crate) fn alternative_in(folder: &MissionFolder, alt: &Alternative, errors: 
 
 /// Where each of `roles` is when adaptable task `adaptable` is reached (its
 /// last navigation target before it, depth-first); one walk, no copies.
-fn role_places_before(
+pub(crate) fn role_places_before(
     folder: &MissionFolder,
     adaptable: &str,
     roles: &std::collections::HashSet<&str>,

@@ -228,3 +228,52 @@ fn removing_an_alternative_removes_exactly_its_plans() {
         Err(IncrementalError::Unknown(_))
     ));
 }
+
+const LONG_TRIP: &str = "
+name: fetch_again
+refines: deliver_meal
+priority: 1
+trigger:
+  plugin: trigger-meal-cold
+roles:
+  carrier: { managed: true }
+root:
+  task: fetch_again
+  method: m_fetch
+  order: sequential
+  subtasks:
+    - { task: back_to_kitchen, role: carrier, skill: navigate, params: { place: kitchen } }
+    - { task: back_to_room, role: carrier, skill: navigate, params: { place: patient_room_door } }
+";
+
+#[test]
+fn an_alternative_that_breaks_the_time_bound_of_a_coalition_robot_is_refused() {
+    let mut folder = food_delivery();
+    folder.mission.limits.time_bound_s = Some(300.0); // the carrier needs about 240 s
+    let mut mission = running(folder);
+    let before = mission.plans().clone();
+    let alt = parse_alternative("fetch_again.yaml", LONG_TRIP, mission.folder()).expect("valid");
+    let err = mission
+        .add_alternative(alt)
+        .expect_err("two more kitchen trips exceed 300 s");
+    let text = err.to_string();
+    assert!(matches!(err, IncrementalError::RobotUnfit { .. }), "{text}");
+    assert!(
+        text.contains("robot `turtlebot1` plays `carrier`"),
+        "{text}"
+    );
+    assert!(text.contains("over the 300.0 s time bound"), "{text}");
+    assert_eq!(mission.plans(), &before);
+    assert_eq!(mission.folder().alternatives.len(), 3);
+}
+
+#[test]
+fn accepted_alternatives_update_the_winning_estimate() {
+    let mut mission = running(food_delivery());
+    let before = mission.coalition().assignments["carrier"].estimate.time_s;
+    let alt = parse_alternative("fetch_again.yaml", LONG_TRIP, mission.folder()).expect("valid");
+    mission.add_alternative(alt).expect("fits the 1800 s bound");
+    let after = mission.coalition().assignments["carrier"].estimate.time_s;
+    assert!(after > before + 50.0, "{before} -> {after}");
+    mission.remove_alternative("fetch_again").expect("removed");
+}
