@@ -177,9 +177,10 @@ pub(crate) struct Estimator<'a> {
     skill_index: HashMap<&'a str, usize>,
     words: usize,
     /// Per robot: skill bitset, start place index, straight-line offset to it.
-    robots: Vec<RobotFacts>,
+    robots: Vec<Option<RobotFacts>>,
 }
 
+#[derive(Clone)]
 struct RobotFacts {
     skills: Vec<u64>,
     start: Option<(usize, String, f64)>,
@@ -195,14 +196,8 @@ impl<'a> Estimator<'a> {
             .map(|(i, s)| (s.as_str(), i))
             .collect();
         let words = skill_index.len().div_ceil(64).max(1);
-        let robots = folder
-            .robots
-            .iter()
-            .map(|r| RobotFacts {
-                skills: bitset(&skill_index, words, r.skills.iter().map(String::as_str)),
-                start: robot_start(&folder.map, &routes, r),
-            })
-            .collect();
+        // Robot facts are computed on first use: a running mission re-estimates few robots.
+        let robots = vec![None; folder.robots.len()];
         Estimator {
             folder,
             routes,
@@ -210,6 +205,19 @@ impl<'a> Estimator<'a> {
             words,
             robots,
         }
+    }
+
+    /// A robot's skill bitset and start, computed once.
+    fn facts(&mut self, robot: usize) -> &RobotFacts {
+        let (folder, routes, index, words) =
+            (self.folder, &self.routes, &self.skill_index, self.words);
+        self.robots[robot].get_or_insert_with(|| {
+            let r = &folder.robots[robot];
+            RobotFacts {
+                skills: bitset(index, words, r.skills.iter().map(String::as_str)),
+                start: robot_start(&folder.map, routes, r),
+            }
+        })
     }
 
     /// A segment from a role's tasks in order, starting at `start` (a place) or at the robot.
@@ -332,7 +340,7 @@ impl<'a> Estimator<'a> {
         if spec.state != RobotState::Ready {
             return Err(Unfit::NotReady { state: spec.state });
         }
-        let facts = &self.robots[robot];
+        let facts = self.facts(robot);
         if demand_bits
             .iter()
             .zip(&facts.skills)
@@ -398,7 +406,7 @@ impl<'a> Estimator<'a> {
         let mut len = segment.nav_len;
         let mut energy_len = segment.nav_energy_len;
         if let Some((target, rate)) = segment.from_robot {
-            let Some((start, start_name, offset)) = &self.robots[robot].start else {
+            let Some((start, start_name, offset)) = &self.facts(robot).start else {
                 return Err(Unfit::Unreachable {
                     place: self.place_name(target),
                     from: "an unknown position".into(),

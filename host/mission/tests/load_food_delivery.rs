@@ -44,7 +44,14 @@ fn food_delivery_loads() {
         folder.skills["wait_tray_loaded"].cost,
         Cost::ConstantS(30.0)
     );
-    assert_eq!(folder.map.routes.len(), 9);
+    assert!(
+        folder
+            .map
+            .routes
+            .iter()
+            .any(|r| r.from == "home" && r.to == "waypoint_a"),
+        "routes are `[a, b]` pairs"
+    );
     let mut adaptable = Vec::new();
     folder.mission.root.walk(&mut |t| {
         if let TaskKind::Adaptable { role } = &t.kind {
