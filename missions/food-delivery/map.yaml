@@ -7,6 +7,7 @@ places:
   waypoint_b:        { x: 4.0,  y: -7.0 }
   kitchen:           { x: 0.5,  y: -7.0 }
   patient_room_door: { x: 4.0,  y: 3.0 }
+  handover_point:    { x: 4.6,  y: 3.6 }   # where an assistant meets the carrier at the door
   patient_table:     { x: 2.0,  y: 6.0 }
   bed_side:          { x: 0.6,  y: 3.4 }
   assistant_dock:    { x: 6.0,  y: 7.0 }
@@ -21,6 +22,10 @@ routes:
   - [patient_table, bed_side]
   - [assistant_dock, patient_table]
   - [assistant_dock, patient_room_door]
+  - [patient_room_door, handover_point]
+  - [handover_point, assistant_dock]
+  - [handover_point, patient_table]
+  - [handover_point, bed_side]
 
 # Geometry of the simulated hospital (owned by the simulation; see
 # docs/scenario-format.md). A corridor x 3..5 runs south-north; the kitchen

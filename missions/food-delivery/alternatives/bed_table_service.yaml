@@ -32,7 +32,7 @@ root:
         - task: navigate_to_room
           role: assistant_robot
           skill: navigate
-          params: { place: patient_room_door }
+          params: { place: handover_point }   # beside the carrier waiting at the door
     - task: meal_unload
       method: m_unload
       order: unordered

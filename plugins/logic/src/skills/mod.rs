@@ -2,6 +2,7 @@
 //! parameters, then ticked until it returns success or failure (behaviour-tree
 //! action-node semantics); `halt` stops it early.
 //!
+//! - [`at_place`] — drive to a place, then do an object action there (shared)
 //! - [`navigate`] — `skill-navigate`
 //! - [`wait_tray`] — `skill-wait-tray` (`wait_tray_loaded` / `wait_tray_empty`)
 //! - [`pick_place`] — `skill-pick-place` (`pick_from_tray` / `place_on_table`)
@@ -9,6 +10,7 @@
 //! - [`call_robot`] — `skill-call-robot`
 //! - [`slot`] — holds the started skill between calls, as a guest does.
 
+pub mod at_place;
 pub mod call_robot;
 pub mod navigate;
 pub mod pick_place;

@@ -1,35 +1,36 @@
-//! `skill-pick-place`: pick the object (parameter `object`) from the tray, or
-//! place it on a place (parameter `place`).
+//! `skill-pick-place`: pick the object (parameter `object`) from the tray of
+//! the robot holding it, or drive to a place (parameter `place`) and put the
+//! object down there.
 //!
 //! The action comes from the parameter `action` (`pick` | `place`) or, when
 //! absent, from the reserved `skill` parameter (`pick_from_tray` | `place_on_table`).
 
+use super::at_place::{AtPlace, PlaceAction};
 use super::{ActionProgress, SkillLogic};
 use crate::env::{Param, SkillEnv, Status};
 use crate::params;
 
 /// State of a pick or place.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct PickPlace(pub ActionProgress);
+pub struct PickPlace(pub AtPlace);
 
-fn command(env: &mut dyn SkillEnv, params: &[Param]) -> Result<(ActionProgress, Status), String> {
+fn command(env: &mut dyn SkillEnv, params: &[Param]) -> Result<(AtPlace, Status), String> {
     let object = params::required(params, "object")?;
     match params::optional(params, "action").or(params::optional(params, "skill")) {
         Some("pick") | Some("pick_from_tray") => {
             let outcome = env.pick(object);
-            Ok(ActionProgress::issued(
-                env,
-                &format!("pick `{object}`"),
-                outcome,
-            ))
+            let (progress, status) =
+                ActionProgress::issued(env, &format!("pick `{object}`"), outcome);
+            Ok((AtPlace::Acting(progress), status))
         }
         Some("place") | Some("place_on_table") => {
             let place = params::required(params, "place")?;
-            let outcome = env.place(object, place);
-            Ok(ActionProgress::issued(
+            Ok(AtPlace::start(
                 env,
-                &format!("place `{object}` on `{place}`"),
-                outcome,
+                PlaceAction::Place {
+                    object: object.into(),
+                    place: place.into(),
+                },
             ))
         }
         Some(other) => Err(format!(
@@ -41,9 +42,11 @@ fn command(env: &mut dyn SkillEnv, params: &[Param]) -> Result<(ActionProgress, 
 
 impl SkillLogic for PickPlace {
     fn start(env: &mut dyn SkillEnv, params: &[Param]) -> (Self, Status) {
-        let (progress, status) =
-            command(env, params).unwrap_or_else(|e| ActionProgress::invalid(env, &e));
-        (Self(progress), status)
+        let (state, status) = command(env, params).unwrap_or_else(|e| {
+            let (progress, status) = ActionProgress::invalid(env, &e);
+            (AtPlace::Acting(progress), status)
+        });
+        (Self(state), status)
     }
 
     fn tick(&mut self, env: &mut dyn SkillEnv) -> Status {
@@ -81,8 +84,9 @@ mod tests {
             ("action", "place"),
             ("place", "patient_table"),
         ]);
+        r.navigation = Some(crate::env::Navigation::Arrived);
         let (mut s, _) = PickPlace::start(&mut r, &p);
-        assert_eq!(r.commands, ["place meal patient_table"]);
+        assert_eq!(r.commands, ["go patient_table", "place meal patient_table"]);
         r.action = Some(Action::Failed("dropped".into()));
         assert_eq!(s.tick(&mut r), Status::Failure);
 

@@ -1,26 +1,34 @@
-//! `skill-unfold-bed-table`: unfold the object (parameter `object`, e.g.
-//! `bed_table`) at the place (parameter `place`, e.g. `bed_side`).
+//! `skill-unfold-bed-table`: drive to the place (parameter `place`, e.g.
+//! `bed_side`), then unfold the object there (parameter `object`, e.g. `bed_table`).
 
-use super::{ActionProgress, SkillLogic};
+use super::ActionProgress;
+use super::SkillLogic;
+use super::at_place::{AtPlace, PlaceAction};
 use crate::env::{Param, SkillEnv, Status};
 use crate::params;
 
 /// State of an unfold.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Unfold(pub ActionProgress);
+pub struct Unfold(pub AtPlace);
 
 impl SkillLogic for Unfold {
     fn start(env: &mut dyn SkillEnv, params: &[Param]) -> (Self, Status) {
         let args = params::required(params, "object")
             .and_then(|o| Ok((o, params::required(params, "place")?)));
-        let (progress, status) = match args {
-            Ok((object, place)) => {
-                let outcome = env.unfold(object, place);
-                ActionProgress::issued(env, &format!("unfold `{object}` at `{place}`"), outcome)
+        let (state, status) = match args {
+            Ok((object, place)) => AtPlace::start(
+                env,
+                PlaceAction::Unfold {
+                    object: object.into(),
+                    place: place.into(),
+                },
+            ),
+            Err(e) => {
+                let (progress, status) = ActionProgress::invalid(env, &e);
+                (AtPlace::Acting(progress), status)
             }
-            Err(e) => ActionProgress::invalid(env, &e),
         };
-        (Self(progress), status)
+        (Self(state), status)
     }
 
     fn tick(&mut self, env: &mut dyn SkillEnv) -> Status {
@@ -31,21 +39,19 @@ impl SkillLogic for Unfold {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::env::Action;
+    use crate::env::{Action, Navigation};
     use crate::skills::test_env::{Robot, params};
 
     #[test]
-    fn unfolds_then_succeeds() {
-        let mut r = Robot::default();
+    fn drives_to_the_bed_unfolds_then_succeeds() {
+        let mut r = Robot {
+            navigation: Some(Navigation::Arrived),
+            ..Robot::default()
+        };
         let p = params(&[("object", "bed_table"), ("place", "bed_side")]);
         let (mut s, st) = Unfold::start(&mut r, &p);
-        assert_eq!(
-            (st, r.commands.clone()),
-            (
-                Status::Running,
-                vec!["unfold bed_table bed_side".to_string()]
-            )
-        );
+        assert_eq!(st, Status::Running);
+        assert_eq!(r.commands, ["go bed_side", "unfold bed_table bed_side"]);
         r.action = Some(Action::Done);
         assert_eq!(s.tick(&mut r), Status::Success);
     }
@@ -58,5 +64,13 @@ mod tests {
         };
         let p = params(&[("object", "bed_table"), ("place", "bed_side")]);
         assert_eq!(Unfold::start(&mut r, &p).1, Status::Failure);
+    }
+
+    #[test]
+    fn missing_place_fails() {
+        let mut r = Robot::default();
+        let p = params(&[("object", "bed_table")]);
+        assert_eq!(Unfold::start(&mut r, &p).1, Status::Failure);
+        assert!(r.commands.is_empty());
     }
 }
