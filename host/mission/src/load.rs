@@ -599,6 +599,7 @@ fn convert_alternative(raw: RawAlternative, file: &SourceFile, errors: &mut Erro
         .0
         .insert("trigger.plugin".into(), file.at(&raw.trigger.plugin));
     let skills = raw.trigger.skills.unwrap_or_default();
+    let mut trigger_locs = FieldLocs::default();
     for (i, s) in skills.iter().enumerate() {
         field_locs
             .0
@@ -611,13 +612,18 @@ fn convert_alternative(raw: RawAlternative, file: &SourceFile, errors: &mut Erro
         default: raw.default.is_some_and(|d| *d),
         trigger: Trigger {
             plugin: raw.trigger.plugin.to_string(),
-            params: convert_params(raw.trigger.params, file, &mut FieldLocs::default()),
+            params: convert_params(raw.trigger.params, file, &mut trigger_locs),
             skills: skills.iter().map(|s| s.to_string()).collect(),
         },
         roles: convert_roles(raw.roles, file),
         root: convert_task(raw.root, file, errors),
         loc: file.at(&raw.name),
-        field_locs,
+        field_locs: {
+            for (key, loc) in trigger_locs.0 {
+                field_locs.0.insert(format!("trigger.{key}"), loc);
+            }
+            field_locs
+        },
     }
 }
 

@@ -164,7 +164,30 @@ fn alternative(folder: &MissionFolder, alt: &Alternative, errors: &mut Errors) {
             );
         }
     }
+    if let Some(room) = alt.trigger.params.get("room") {
+        check_room(
+            folder,
+            room,
+            alt.field_locs.get("trigger.params.room", &alt.loc),
+            errors,
+        );
+    }
     tree(folder, &alt.root, &known_roles, true, errors);
+}
+
+/// A `room` parameter must name a room of map.yaml when the map declares rooms.
+fn check_room(folder: &MissionFolder, room: &str, loc: Loc, errors: &mut Errors) {
+    if !folder.map.rooms.is_empty() && !folder.map.rooms.contains_key(room) {
+        errors.push(
+            loc,
+            ErrorKind::Invalid {
+                message: format!(
+                    "unknown room `{room}`; add it under `rooms:` in map.yaml or use one of: {}",
+                    join(folder.map.rooms.keys())
+                ),
+            },
+        );
+    }
 }
 
 /// The adaptable tasks of a tree, in depth-first order.
@@ -297,6 +320,14 @@ fn concrete(
             }
         },
         (false, None) => {}
+    }
+    if let Some(room) = params.get("room") {
+        check_room(
+            folder,
+            room,
+            task.field_locs.get("params.room", &task.loc),
+            errors,
+        );
     }
     if let Some(place) = params.get("place")
         && !folder.map.places.contains_key(place)

@@ -96,6 +96,7 @@ cases!(
     unknown_field,
     unknown_place,
     unknown_role,
+    unknown_room,
     unknown_skill,
     unreachable_place,
     yaml_syntax,
