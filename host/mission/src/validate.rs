@@ -36,7 +36,7 @@ pub(crate) fn folder(folder: &MissionFolder, errors: &mut Errors) {
                 },
             );
         }
-        alternative(folder, alt, errors);
+        alternative(folder, alt, None, errors);
         if alt.default {
             if let Some(first) = defaults.get(alt.refines.as_str()) {
                 errors.push(
@@ -59,7 +59,14 @@ pub(crate) fn folder(folder: &MissionFolder, errors: &mut Errors) {
 /// checks as for the folder's own alternatives, with a default conflict
 /// checked against the folder's other alternatives of the same name-less kind.
 pub(crate) fn alternative_in(folder: &MissionFolder, alt: &Alternative, errors: &mut Errors) {
-    alternative(folder, alt, errors);
+    let mut roles = std::collections::HashSet::new();
+    alt.root.walk(&mut |t| {
+        if let Some(role) = t.role() {
+            roles.insert(role);
+        }
+    });
+    let (places, refined) = role_places_until(folder, &alt.refines, &roles);
+    alternative(folder, alt, Some(refined), errors);
     if alt.default
         && let Some(other) = folder
             .alternatives
@@ -75,50 +82,69 @@ pub(crate) fn alternative_in(folder: &MissionFolder, alt: &Alternative, errors: 
             },
         );
     }
-    let mut roles = std::collections::HashSet::new();
-    alt.root.walk(&mut |t| {
-        if let Some(role) = t.role() {
-            roles.insert(role);
-        }
-    });
     let mut snapshots = HashMap::new();
-    snapshots.insert(
-        alt.refines.clone(),
-        role_places_before(folder, &alt.refines, &roles),
-    );
+    snapshots.insert(alt.refines.clone(), places);
     alternative_reachability(folder, alt, &snapshots, errors);
 }
 
 /// Where each of `roles` is when adaptable task `adaptable` is reached (its
-/// last navigation target before it, depth-first); one walk, no copies.
+/// last navigation target before it, depth-first); one walk that stops at
+/// the adaptable task, no copies.
 pub(crate) fn role_places_before(
     folder: &MissionFolder,
     adaptable: &str,
     roles: &std::collections::HashSet<&str>,
 ) -> HashMap<String, String> {
-    let mut at: HashMap<String, String> = HashMap::new();
-    let mut reached = false;
-    folder.mission.root.walk(&mut |task| {
-        if reached {
-            return;
-        }
-        if task.name == adaptable && matches!(task.kind, TaskKind::Adaptable { .. }) {
-            reached = true;
-        } else if let Some(role) = task.role()
-            && roles.contains(role)
-            && let Some(place) = folder.navigation_target(task)
-            && folder.map.places.contains_key(place)
-        {
-            at.insert(role.to_string(), place.to_string());
-        }
-    });
-    at
+    role_places_until(folder, adaptable, roles).0
 }
 
-fn alternative(folder: &MissionFolder, alt: &Alternative, errors: &mut Errors) {
-    let mut refined = false;
-    folder.mission.root.walk(&mut |t| {
-        refined |= t.name == alt.refines && matches!(t.kind, TaskKind::Adaptable { .. });
+/// [`role_places_before`], and whether the adaptable task was found.
+fn role_places_until(
+    folder: &MissionFolder,
+    adaptable: &str,
+    roles: &std::collections::HashSet<&str>,
+) -> (HashMap<String, String>, bool) {
+    fn visit(
+        folder: &MissionFolder,
+        task: &Task,
+        adaptable: &str,
+        roles: &std::collections::HashSet<&str>,
+        at: &mut HashMap<String, String>,
+    ) -> bool {
+        match &task.kind {
+            TaskKind::Adaptable { .. } => task.name == adaptable,
+            TaskKind::Abstract { subtasks, .. } => subtasks
+                .iter()
+                .any(|sub| visit(folder, sub, adaptable, roles, at)),
+            TaskKind::Concrete { role, .. } => {
+                if roles.contains(role.as_str())
+                    && let Some(place) = folder.navigation_target(task)
+                    && folder.map.places.contains_key(place)
+                {
+                    at.insert(role.clone(), place.to_string());
+                }
+                false
+            }
+        }
+    }
+    let mut at = HashMap::new();
+    let found = visit(folder, &folder.mission.root, adaptable, roles, &mut at);
+    (at, found)
+}
+
+/// Checks one alternative; `refined` = whether its adaptable task exists, when already known.
+fn alternative(
+    folder: &MissionFolder,
+    alt: &Alternative,
+    refined: Option<bool>,
+    errors: &mut Errors,
+) {
+    let refined = refined.unwrap_or_else(|| {
+        let mut found = false;
+        folder.mission.root.walk(&mut |t| {
+            found |= t.name == alt.refines && matches!(t.kind, TaskKind::Adaptable { .. });
+        });
+        found
     });
     if !refined {
         let adaptables = adaptable_tasks(&folder.mission.root);
