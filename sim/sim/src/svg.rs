@@ -21,6 +21,9 @@ struct Frame {
     max: [f64; 2],
 }
 
+/// Extra width, in pixels, so labels right of the map are not cut off.
+const LABEL_ROOM: f64 = 90.0;
+
 impl Frame {
     fn x(&self, x: f64) -> f64 {
         (x - self.min[0]) * SCALE
@@ -41,7 +44,11 @@ pub fn render(world: &World, title: &str) -> String {
     let map = world.map();
     let (min, max) = map_bounds(map);
     let f = Frame { min, max };
-    let (width, height) = ((max[0] - min[0]) * SCALE, (max[1] - min[1]) * SCALE + 30.0);
+    // Room on the right for the labels of robots near the east wall.
+    let (width, height) = (
+        (max[0] - min[0]) * SCALE + LABEL_ROOM,
+        (max[1] - min[1]) * SCALE + 30.0,
+    );
     let mut s = String::new();
     let _ = writeln!(
         s,
