@@ -59,3 +59,33 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     );
     Ok(ExitCode::SUCCESS)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn dir(relative: &str) -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../..")
+            .join(relative)
+    }
+
+    #[test]
+    fn a_good_mission_exits_zero_and_a_bad_one_non_zero() {
+        let ok = run(Args {
+            dir: dir("missions/food-delivery"),
+        })
+        .expect("runs");
+        assert_eq!(ok, ExitCode::SUCCESS);
+        let bad = run(Args {
+            dir: dir("tests/bad-missions/many_errors"),
+        })
+        .expect("runs");
+        assert_eq!(bad, ExitCode::FAILURE);
+        let no_coalition = run(Args {
+            dir: dir("tests/bad-missions/no_robot_for_carrier"),
+        })
+        .expect("runs");
+        assert_eq!(no_coalition, ExitCode::FAILURE);
+    }
+}

@@ -69,3 +69,39 @@ fn render(mission: &str, coalition: &Coalition, plans: &Plans) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_is_one_object_with_the_public_shape_and_text_names_the_bids() {
+        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
+        let folder = load(&dir).expect("loads");
+        let coalition = form(&folder).expect("coalition");
+        let plans = synthesize(&folder, &coalition);
+        let text = serde_json::to_string(&plans).expect("serializes");
+        let value: serde_json::Value = serde_json::from_str(&text).expect("one JSON value");
+        let object = value.as_object().expect("an object");
+        assert_eq!(object.keys().collect::<Vec<_>>(), ["coalition", "robots"]);
+        for robot in value["robots"].as_array().expect("robots") {
+            for key in ["robot", "role", "main", "alternatives"] {
+                assert!(robot.get(key).is_some(), "robot entry lacks {key}");
+            }
+            for step in robot["main"].as_array().expect("main") {
+                assert!(step["kind"].is_string() && step["name"].is_string());
+            }
+        }
+        let readable = render(&folder.mission.name, &coalition, &plans);
+        assert!(
+            readable.contains("carrier              turtlebot1     est. "),
+            "{readable}"
+        );
+        assert!(
+            readable.contains(
+                "turtlebot2 (assistant_robot) main:\n    1. adaptation-wait deliver_meal"
+            ),
+            "{readable}"
+        );
+    }
+}
