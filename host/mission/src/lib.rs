@@ -6,6 +6,7 @@
 //! - [`model`] — the validated mission folder: tasks, roles, alternatives, robots, skills.
 //! - [`load`] — reading a mission folder (`load`), located parsing of each file.
 //! - `raw` — the serde input layer mirroring the YAML files (private).
+//! - `convert` — raw layer → model, with the checks that need one file only (private).
 //! - `validate` — cross-file checks: names, uniqueness, defaults, reachability (private).
 //! - [`error`] — located errors (`file:line:col`, what to do).
 //! - [`coalition`] — coalition formation (one robot per managed role, at most one role per robot).
@@ -23,6 +24,7 @@
 
 pub mod check;
 pub mod coalition;
+mod convert;
 pub mod dot;
 pub mod error;
 pub mod estimate;
