@@ -22,7 +22,7 @@ use std::fmt;
 use serde::Serialize;
 
 use crate::estimate::{Demand, Estimate, Estimator, Unfit};
-use crate::model::{Alternative, MissionFolder, Task, TaskKind};
+use crate::model::{MissionFolder, Task, TaskKind};
 use crate::validate::role_places_at_adaptables;
 
 /// The robot chosen for a role, and the bid that won.
@@ -338,26 +338,8 @@ fn explain(
     }
 }
 
-/// Recruits a robot for a role that a new alternative brings, among robots
-/// outside the coalition (cheapest viable bid, ties by robot id), costing
-/// only the role's tasks in `alternative` from the robot's position.
-pub fn recruit(
-    folder: &MissionFolder,
-    coalition: &Coalition,
-    role: &str,
-    alternative: &Alternative,
-) -> Result<Assignment, RoleFailure> {
-    let mut estimator = Estimator::new(folder);
-    let leaves = leaves_by_role(&alternative.root);
-    let empty = Vec::new();
-    let tasks = leaves.get(role).unwrap_or(&empty);
-    let mut demand = Demand::new(BTreeSet::new(), Default::default());
-    let share = estimator.alt_demand(tasks, None, &[]);
-    demand.set_alternative(&alternative.name, share);
-    recruit_for(folder, &mut estimator, coalition, role, &demand)
-}
-
-/// The cheapest robot outside the coalition for `demand`.
+/// Recruits a robot for a role a new alternative brings: the cheapest viable
+/// bid for `demand` among robots outside the coalition (ties by robot id).
 pub(crate) fn recruit_for(
     folder: &MissionFolder,
     estimator: &mut Estimator<'_>,
