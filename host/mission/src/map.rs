@@ -2,10 +2,10 @@
 //! and the optional wall / room geometry the simulation builds its world from.
 //!
 //! This is the in-memory form of a mission folder's `map.yaml`; parsing and
-//! located validation live with the rest of the mission-folder loader.
+//! located validation live with the rest of the mission-folder loader, route
+//! lengths in [`crate::routes`].
 
-use std::cmp::Ordering;
-use std::collections::{BTreeMap, BinaryHeap};
+use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
@@ -73,38 +73,6 @@ impl Place {
     }
 }
 
-/// A shortest route through the route graph.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Path {
-    /// Places visited, first = start, last = goal.
-    pub places: Vec<String>,
-    /// Total length in metres.
-    pub length: f64,
-}
-
-#[derive(PartialEq)]
-struct Frontier {
-    cost: f64,
-    place: usize,
-}
-
-impl Eq for Frontier {}
-
-impl Ord for Frontier {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .cost
-            .total_cmp(&self.cost)
-            .then_with(|| other.place.cmp(&self.place))
-    }
-}
-
-impl PartialOrd for Frontier {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
 impl Map {
     /// The room a point lies in, if any (first by name when rooms overlap).
     pub fn room_at(&self, x: f64, y: f64) -> Option<&str> {
@@ -113,99 +81,29 @@ impl Map {
             .find(|(_, room)| room.contains(x, y))
             .map(|(name, _)| name.as_str())
     }
-
-    /// Shortest route between two places (Dijkstra over the route graph), or
-    /// `None` when either place is unknown or no route connects them.
-    pub fn shortest_path(&self, from: &str, to: &str) -> Option<Path> {
-        let names: Vec<&String> = self.places.keys().collect();
-        let index = |name: &str| names.iter().position(|n| n.as_str() == name);
-        let (start, goal) = (index(from)?, index(to)?);
-        let mut adjacency: Vec<Vec<(usize, f64)>> = vec![Vec::new(); names.len()];
-        for route in &self.routes {
-            let (Some(a), Some(b)) = (index(&route.from), index(&route.to)) else {
-                continue;
-            };
-            let length = self.places[names[a]].distance(&self.places[names[b]]);
-            adjacency[a].push((b, length));
-            adjacency[b].push((a, length));
-        }
-        let mut best = vec![f64::INFINITY; names.len()];
-        let mut previous = vec![usize::MAX; names.len()];
-        let mut frontier = BinaryHeap::new();
-        best[start] = 0.0;
-        frontier.push(Frontier {
-            cost: 0.0,
-            place: start,
-        });
-        while let Some(Frontier { cost, place }) = frontier.pop() {
-            if place == goal {
-                break;
-            }
-            if cost > best[place] {
-                continue;
-            }
-            for &(next, length) in &adjacency[place] {
-                let candidate = cost + length;
-                if candidate < best[next] {
-                    best[next] = candidate;
-                    previous[next] = place;
-                    frontier.push(Frontier {
-                        cost: candidate,
-                        place: next,
-                    });
-                }
-            }
-        }
-        if !best[goal].is_finite() {
-            return None;
-        }
-        let mut places = vec![names[goal].clone()];
-        let mut at = goal;
-        while at != start {
-            at = previous[at];
-            places.push(names[at].clone());
-        }
-        places.reverse();
-        Some(Path {
-            places,
-            length: best[goal],
-        })
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn map() -> Map {
+    #[test]
+    fn room_at_finds_the_room_holding_a_point() {
         let mut m = Map::default();
-        for (n, x, y) in [
-            ("h", 0.0, 0.0),
-            ("a", 3.0, 0.0),
-            ("b", 3.0, 4.0),
-            ("c", 9.0, 9.0),
-        ] {
-            m.places.insert(n.into(), Place { x, y });
-        }
-        for (a, b) in [("h", "a"), ("a", "b"), ("h", "b")] {
-            m.routes.push(Route {
-                from: a.into(),
-                to: b.into(),
-            });
-        }
-        m
+        m.rooms.insert(
+            "kitchen".into(),
+            Room {
+                min: [0.0, 0.0],
+                max: [2.0, 2.0],
+            },
+        );
+        assert_eq!(m.room_at(1.0, 2.0), Some("kitchen"));
+        assert_eq!(m.room_at(3.0, 1.0), None);
     }
 
     #[test]
-    fn shortest_path_prefers_the_direct_route() {
-        let p = map().shortest_path("h", "b").expect("connected");
-        assert_eq!(p.places, ["h", "b"]);
-        assert!((p.length - 5.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn disconnected_place_has_no_path() {
-        assert_eq!(map().shortest_path("h", "c"), None);
-        assert_eq!(map().shortest_path("h", "nowhere"), None);
+    fn distance_is_euclidean() {
+        let a = Place { x: 0.0, y: 0.0 };
+        assert!((a.distance(&Place { x: 3.0, y: 4.0 }) - 5.0).abs() < 1e-12);
     }
 }
