@@ -31,6 +31,7 @@ pub mod estimate;
 pub mod import;
 pub mod incremental;
 pub mod load;
+mod locate;
 pub mod map;
 pub mod model;
 pub mod plan;

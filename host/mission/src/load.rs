@@ -12,6 +12,7 @@ use crate::convert::{
     convert_alternative, convert_map, convert_mission, convert_robots, convert_skills,
 };
 use crate::error::{ErrorKind, LoadError, LoadErrors};
+use crate::locate;
 use crate::model::{Alternative, Loc, MissionFolder};
 use crate::raw::{RawAlternative, RawMap, RawMission, RawRobots, RawSkills};
 use crate::validate;
@@ -225,20 +226,7 @@ fn parse_text<T: DeserializeOwned>(
             None
         }
         Err(marked_yaml::FromYamlError::FromNode(err)) => {
-            let mut loc = file.marker(err.start_mark().as_ref());
-            if loc.line == 0 {
-                // marked-yaml leaves some errors (unknown field / variant)
-                // without a span: find the offending name in the document.
-                let name = match &*err {
-                    marked_yaml::Error::UnknownFieldError(field, _, _) => Some(field.clone()),
-                    other => backticked(&other.to_string()),
-                };
-                if let (Some(name), Ok(node)) = (name, marked_yaml::parse_yaml(0, text))
-                    && let Some(marker) = find_name(&node, &name)
-                {
-                    loc = file.marker(Some(&marker));
-                }
-            }
+            let loc = file.marker(locate::error_marker(text, &err).as_ref());
             let kind = match &*err {
                 marked_yaml::Error::UnknownFieldError(field, expected, _) => {
                     ErrorKind::UnknownField {
@@ -253,30 +241,6 @@ fn parse_text<T: DeserializeOwned>(
             errors.push(loc, kind);
             None
         }
-    }
-}
-
-/// The first `quoted` name of a message.
-fn backticked(message: &str) -> Option<String> {
-    let start = message.find('`')? + 1;
-    let len = message[start..].find('`')?;
-    Some(message[start..start + len].to_string())
-}
-
-/// The first mapping key or scalar equal to `name`, in document order.
-fn find_name(node: &marked_yaml::Node, name: &str) -> Option<Marker> {
-    match node {
-        marked_yaml::Node::Scalar(s) => (s.as_str() == name)
-            .then(|| s.span().start().copied())
-            .flatten(),
-        marked_yaml::Node::Sequence(items) => items.iter().find_map(|n| find_name(n, name)),
-        marked_yaml::Node::Mapping(map) => map.iter().find_map(|(k, v)| {
-            if k.as_str() == name {
-                k.span().start().copied()
-            } else {
-                find_name(v, name)
-            }
-        }),
     }
 }
 

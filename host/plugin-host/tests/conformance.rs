@@ -233,9 +233,15 @@ fn skill_pick_place() {
         ("skill", "place_on_table"),
         ("place", "patient_table"),
     ]);
+    // Drives to the table first, places on arrival.
     assert_eq!(s.start(&place).expect("start"), NodeStatus::Running);
     world.settle(0.1);
+    assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
+    world.settle(0.1);
     assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
+    let table = world.snapshot().places["patient_table"];
+    let pose = world.snapshot().pose;
+    assert_eq!((pose.x, pose.y), (table.x, table.y));
     let meal = world.snapshot().objects["meal"].clone();
     assert_eq!(
         (meal.state.as_str(), meal.holder.as_deref()),
@@ -247,7 +253,11 @@ fn skill_pick_place() {
 fn skill_unfold_bed_table() {
     let (mut s, world, _) = skill("skill-unfold-bed-table");
     let p = params(&[("object", "bed_table"), ("place", "bed_side")]);
+    // Drives to the bed first, unfolds on arrival.
     assert_eq!(s.start(&p).expect("start"), NodeStatus::Running);
+    world.settle(0.1);
+    assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
+    assert_eq!(world.snapshot().objects["bed_table"].state, "folded");
     world.settle(0.1);
     assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
     assert_eq!(world.snapshot().objects["bed_table"].state, "unfolded");
