@@ -5,8 +5,9 @@
 //! Figures, all medians over several runs (fewer at the large sizes):
 //!
 //! - `coalition_<T>_tasks_<R>_robots_ms` — `form` (candidates, estimates, assignment);
-//! - `synthesis_<T>_tasks_<R>_robots_ms` — `synthesize` (every robot's main
-//!   plan and local adaptation plans), given the coalition;
+//! - `synthesis_<T>_tasks_<R>_robots_ms` — full synthesis from scratch: `form`
+//!   then `synthesize` (every robot's main plan and local adaptation plans);
+//! - `plans_<T>_tasks_<R>_robots_ms` — `synthesize` alone, given the coalition;
 //! - `synthesis_growth_exponent`, `coalition_growth_exponent` — least-squares
 //!   slope of log(time) against log(tasks) at the largest robot count;
 //! - `incremental_add_<T>_tasks_<R>_robots_ms` — incremental synthesis of one
@@ -85,10 +86,16 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
             let coalition = adaptask_mission::form(&folder)
                 .map_err(|err| anyhow::anyhow!("{err}"))
                 .context("generated mission has no coalition")?;
-            let synthesis_ms = median_ms(n, || {
+            let plans_ms = median_ms(n, || {
                 let plans = adaptask_mission::synthesize(&folder, &coalition);
                 std::hint::black_box(&plans);
                 Ok::<(), std::convert::Infallible>(())
+            })?;
+            let synthesis_ms = median_ms(n, || {
+                let coalition = adaptask_mission::form(&folder)?;
+                let plans = adaptask_mission::synthesize(&folder, &coalition);
+                std::hint::black_box(&plans);
+                Ok::<(), adaptask_mission::CoalitionError>(())
             })?;
             figures.push(Figure::new(
                 format!("coalition_{tasks}_tasks_{robots}_robots_ms"),
@@ -98,6 +105,11 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
             figures.push(Figure::new(
                 format!("synthesis_{tasks}_tasks_{robots}_robots_ms"),
                 synthesis_ms,
+                "ms",
+            ));
+            figures.push(Figure::new(
+                format!("plans_{tasks}_tasks_{robots}_robots_ms"),
+                plans_ms,
                 "ms",
             ));
             if robots == largest_robots {
