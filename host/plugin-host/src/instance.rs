@@ -19,6 +19,36 @@ struct Live<B> {
     bindings: B,
 }
 
+/// Runs `f` on the live instance in `slot`, instantiating it first when there
+/// is none, with a full tank of fuel. After a failure the instance is dropped
+/// (a trapped instance cannot be entered again): the next call makes a fresh one.
+fn call<B, R>(
+    slot: &mut Option<Live<B>>,
+    plugin: &Plugin,
+    services: &Services,
+    instantiate: impl FnOnce(&mut Store<StoreState>) -> wasmtime::Result<B>,
+    function: &str,
+    f: impl FnOnce(&B, &mut Store<StoreState>) -> wasmtime::Result<R>,
+) -> Result<R, PluginError> {
+    let mut live = match slot.take() {
+        Some(live) => live,
+        None => {
+            let mut store = plugin.new_store(services.clone());
+            let bindings = instantiate(&mut store)
+                .map_err(|e| plugin.classify(&mut store, "instantiate", e))?;
+            Live { store, bindings }
+        }
+    };
+    plugin.refuel(&mut live.store);
+    match f(&live.bindings, &mut live.store) {
+        Ok(result) => {
+            *slot = Some(live);
+            Ok(result)
+        }
+        Err(e) => Err(plugin.classify(&mut live.store, function, e)),
+    }
+}
+
 fn wit_params(params: &[Param]) -> Vec<wit::Param> {
     params
         .iter()
@@ -77,56 +107,51 @@ impl TriggerInstance {
         &self.plugin
     }
 
-    fn ready(&mut self) -> Result<&mut Live<trigger::Trigger>, PluginError> {
-        if self.live.is_none() {
-            let Pre::Trigger(pre) = &self.plugin.pre else {
-                return Err(self.plugin.wrong_kind(World::Trigger));
-            };
-            let mut store = self.plugin.new_store(self.services.clone());
-            let bindings = pre
-                .instantiate(&mut store)
-                .map_err(|e| self.plugin.classify(&mut store, "instantiate", e))?;
-            self.live = Some(Live { store, bindings });
-        }
-        self.live
-            .as_mut()
-            .ok_or_else(|| PluginError::Runtime("instance vanished".into()))
+    /// Makes the instance live (instantiates it) if it is not.
+    fn ready(&mut self) -> Result<(), PluginError> {
+        self.call("instantiate", |_, _| Ok(()))
+    }
+
+    fn call<R>(
+        &mut self,
+        function: &str,
+        f: impl FnOnce(&trigger::Trigger, &mut Store<StoreState>) -> wasmtime::Result<R>,
+    ) -> Result<R, PluginError> {
+        let Pre::Trigger(pre) = &self.plugin.pre else {
+            return Err(self.plugin.wrong_kind(World::Trigger));
+        };
+        call(
+            &mut self.live,
+            &self.plugin,
+            &self.services,
+            |store| pre.instantiate(store),
+            function,
+            f,
+        )
     }
 
     /// Evaluates the trigger. `Ok(true)`: the alternative applies.
     /// [`PluginError::TriggerFailed`]: the trigger could not decide.
     pub fn evaluate(&mut self, params: &[Param]) -> Result<bool, PluginError> {
-        let plugin = self.plugin.clone();
         if !same_params(&self.params, params) {
             self.params = wit_params(params);
         }
-        self.ready()?;
-        let (Some(live), converted) = (self.live.as_mut(), &self.params) else {
-            return Err(PluginError::Runtime("instance vanished".into()));
-        };
-        plugin.refuel(&mut live.store);
-        let outcome = live.bindings.call_evaluate(&mut live.store, converted);
-        match outcome {
-            Ok(Ok(verdict)) => Ok(verdict),
-            Ok(Err(reason)) if reason.len() > plugin.limits.output_bytes => {
-                Err(PluginError::OutputTooLarge {
-                    plugin: plugin.name.to_string(),
-                    function: "evaluate".into(),
-                    bytes: reason.len(),
-                    limit_bytes: plugin.limits.output_bytes,
-                })
-            }
-            Ok(Err(reason)) => Err(PluginError::TriggerFailed {
-                plugin: plugin.name.to_string(),
+        let converted = std::mem::take(&mut self.params);
+        let outcome = self.call("evaluate", |b, s| b.call_evaluate(s, &converted));
+        self.params = converted;
+        let limits = self.plugin.limits;
+        match outcome? {
+            Ok(verdict) => Ok(verdict),
+            Err(reason) if reason.len() > limits.output_bytes => Err(PluginError::OutputTooLarge {
+                plugin: self.plugin.name.to_string(),
+                function: "evaluate".into(),
+                bytes: reason.len(),
+                limit_bytes: limits.output_bytes,
+            }),
+            Err(reason) => Err(PluginError::TriggerFailed {
+                plugin: self.plugin.name.to_string(),
                 reason,
             }),
-            Err(e) => {
-                let mut dead = self
-                    .live
-                    .take()
-                    .ok_or_else(|| PluginError::Runtime("instance vanished".into()))?;
-                Err(plugin.classify(&mut dead.store, "evaluate", e))
-            }
         }
     }
 }
@@ -174,20 +199,9 @@ impl SkillInstance {
         &self.plugin
     }
 
-    fn ready(&mut self) -> Result<&mut Live<skill::Skill>, PluginError> {
-        if self.live.is_none() {
-            let Pre::Skill(pre) = &self.plugin.pre else {
-                return Err(self.plugin.wrong_kind(World::Skill));
-            };
-            let mut store = self.plugin.new_store(self.services.clone());
-            let bindings = pre
-                .instantiate(&mut store)
-                .map_err(|e| self.plugin.classify(&mut store, "instantiate", e))?;
-            self.live = Some(Live { store, bindings });
-        }
-        self.live
-            .as_mut()
-            .ok_or_else(|| PluginError::Runtime("instance vanished".into()))
+    /// Makes the instance live (instantiates it) if it is not.
+    fn ready(&mut self) -> Result<(), PluginError> {
+        self.call("instantiate", |_, _| Ok(()))
     }
 
     fn call<R>(
@@ -195,19 +209,17 @@ impl SkillInstance {
         function: &str,
         f: impl FnOnce(&skill::Skill, &mut Store<StoreState>) -> wasmtime::Result<R>,
     ) -> Result<R, PluginError> {
-        let plugin = self.plugin.clone();
-        let live = self.ready()?;
-        plugin.refuel(&mut live.store);
-        match f(&live.bindings, &mut live.store) {
-            Ok(r) => Ok(r),
-            Err(e) => {
-                let mut dead = self
-                    .live
-                    .take()
-                    .ok_or_else(|| PluginError::Runtime("instance vanished".into()))?;
-                Err(plugin.classify(&mut dead.store, function, e))
-            }
-        }
+        let Pre::Skill(pre) = &self.plugin.pre else {
+            return Err(self.plugin.wrong_kind(World::Skill));
+        };
+        call(
+            &mut self.live,
+            &self.plugin,
+            &self.services,
+            |store| pre.instantiate(store),
+            function,
+            f,
+        )
     }
 
     /// Starts the skill with the task's parameters.
