@@ -38,8 +38,9 @@ pub(crate) fn parse_yaml<T: serde::de::DeserializeOwned>(
     })
 }
 
-/// A pose in a robots.yaml or scenario file: a place or coordinates.
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+/// A pose in a scenario file: a place or coordinates; empty in a scenario's
+/// robot list means "the robots.yaml pose".
+#[derive(Debug, Clone, Default, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct PoseSpec {
     /// A place of the map.
@@ -57,6 +58,11 @@ pub struct PoseSpec {
 }
 
 impl PoseSpec {
+    /// The pose, or `None` when it names neither a place nor coordinates.
+    pub fn as_pose(&self) -> Option<&PoseSpec> {
+        (self.place.is_some() || self.x.is_some() || self.y.is_some()).then_some(self)
+    }
+
     /// Resolves to (x, y, theta) against the map; `what` names the owner in errors.
     pub(crate) fn resolve(&self, map: &Map, what: &str) -> Result<(f64, f64, f64), String> {
         let theta = self.theta.unwrap_or(0.0);

@@ -21,46 +21,13 @@ pub struct Scenario {
     /// Robots present (ids of robots.yaml) with optional start-pose overrides;
     /// absent = every robot of robots.yaml at its own pose.
     #[serde(default)]
-    pub robots: Option<BTreeMap<String, PoseOverride>>,
+    pub robots: Option<BTreeMap<String, PoseSpec>>,
     /// People in the world.
     #[serde(default)]
     pub people: Vec<PersonSpec>,
     /// Object states.
     #[serde(default)]
     pub objects: ObjectsSpec,
-}
-
-/// A robot's start pose in a scenario; empty = the robots.yaml pose.
-#[derive(Debug, Clone, Default, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct PoseOverride {
-    /// A place of the map.
-    #[serde(default)]
-    pub place: Option<String>,
-    /// x, metres.
-    #[serde(default)]
-    pub x: Option<f64>,
-    /// y, metres.
-    #[serde(default)]
-    pub y: Option<f64>,
-    /// Heading, radians.
-    #[serde(default)]
-    pub theta: Option<f64>,
-}
-
-impl PoseOverride {
-    /// The override as a pose, or `None` when it is empty.
-    pub fn as_pose(&self) -> Option<PoseSpec> {
-        if self.place.is_none() && self.x.is_none() && self.y.is_none() {
-            return None;
-        }
-        Some(PoseSpec {
-            place: self.place.clone(),
-            x: self.x,
-            y: self.y,
-            theta: self.theta,
-        })
-    }
 }
 
 /// What kind of person.

@@ -32,7 +32,7 @@ pub fn world_spec(
     let selected: Vec<(String, Option<PoseSpec>)> = match &scenario.robots {
         Some(robots) => robots
             .iter()
-            .map(|(id, pose)| (id.clone(), pose.as_pose()))
+            .map(|(id, pose)| (id.clone(), pose.as_pose().cloned()))
             .collect(),
         None => entries.iter().map(|e| (e.id.clone(), None)).collect(),
     };
