@@ -315,17 +315,11 @@ impl RegistryTrigger {
     /// Evaluates the current version.
     pub fn evaluate(&mut self, params: &[Param]) -> Result<bool, PluginError> {
         let current = self.registry.require(&self.name)?;
-        let stale = self
-            .instance
-            .as_ref()
-            .is_none_or(|i| !Arc::ptr_eq(i.plugin(), &current));
-        if stale {
-            self.instance = Some(current.instantiate_trigger(self.services.clone())?);
-        }
-        match &mut self.instance {
-            Some(instance) => instance.evaluate(params),
-            None => Err(PluginError::UnknownPlugin(self.name.clone())),
-        }
+        let instance = match self.instance.take() {
+            Some(instance) if Arc::ptr_eq(instance.plugin(), &current) => instance,
+            _ => current.instantiate_trigger(self.services.clone())?,
+        };
+        self.instance.insert(instance).evaluate(params)
     }
 
     /// The version the last call ran on.
@@ -348,17 +342,11 @@ impl RegistrySkill {
     /// Starts the current version.
     pub fn start(&mut self, params: &[Param]) -> Result<NodeStatus, PluginError> {
         let current = self.registry.require(&self.name)?;
-        let stale = self
-            .instance
-            .as_ref()
-            .is_none_or(|i| !Arc::ptr_eq(i.plugin(), &current));
-        if stale {
-            self.instance = Some(current.instantiate_skill(self.services.clone())?);
-        }
-        match &mut self.instance {
-            Some(instance) => instance.start(params),
-            None => Err(PluginError::UnknownPlugin(self.name.clone())),
-        }
+        let instance = match self.instance.take() {
+            Some(instance) if Arc::ptr_eq(instance.plugin(), &current) => instance,
+            _ => current.instantiate_skill(self.services.clone())?,
+        };
+        self.instance.insert(instance).start(params)
     }
 
     /// Ticks the started skill.
