@@ -20,6 +20,7 @@
 //! - [`services`] — the plain traits (`Knowledge`, `Perception`, `Motion`,
 //!   `Fleet`, `Clock`) the host calls for the WIT imports.
 //! - [`memory`] — an in-memory implementation of them (tests, bench, `plugin check`).
+//! - [`native`] — the in-memory services as the native plugin logic's environment.
 //! - `host` — [`PluginHost`], [`HostConfig`], [`Limits`], loading.
 //! - `plugin` — [`Plugin`], one loaded version.
 //! - `instance` — [`TriggerInstance`], [`SkillInstance`]: calls under limits.
@@ -34,6 +35,7 @@ pub mod error;
 mod host;
 mod instance;
 pub mod memory;
+pub mod native;
 mod plugin;
 mod registry;
 pub mod services;

@@ -7,21 +7,12 @@ mod common;
 use std::sync::Arc;
 
 use adaptask_plugin_host::memory::{self, MemoryKnowledge, MemoryWorld};
+use adaptask_plugin_host::native::NativeTrigger;
 use adaptask_plugin_host::services::HumanKind;
-use adaptask_plugin_host::services::{Knowledge, Perception};
+use adaptask_plugin_host::services::Knowledge;
 use adaptask_plugin_host::{NodeStatus, PluginError, World};
-use adaptask_plugin_logic::env::{Human, Param, Posture, TriggerEnv};
+use adaptask_plugin_logic::env::{Param, TriggerEnv};
 
-fn convert_kind(kind: HumanKind) -> adaptask_plugin_logic::env::HumanKind {
-    use adaptask_plugin_logic::env::HumanKind as K;
-    match kind {
-        HumanKind::Patient => K::Patient,
-        HumanKind::Nurse => K::Nurse,
-        HumanKind::Visitor => K::Visitor,
-        HumanKind::Staff => K::Staff,
-        HumanKind::Other => K::Other,
-    }
-}
 use adaptask_plugin_logic::triggers;
 use common::{load, params, trigger_params};
 
@@ -33,29 +24,6 @@ macro_rules! assert_test_exists {
 }
 adaptask_plugin_artifacts::foreach_trigger!(assert_test_exists);
 adaptask_plugin_artifacts::foreach_skill!(assert_test_exists);
-
-/// The native logic reads the same in-memory world the plugin sees.
-struct Native<'a>(&'a MemoryWorld, &'a MemoryKnowledge);
-
-impl TriggerEnv for Native<'_> {
-    fn knowledge(&self, key: &str) -> Option<String> {
-        self.1.get(key)
-    }
-    fn humans_in_room(&self, room: &str) -> Result<Vec<Human>, String> {
-        Ok(self
-            .0
-            .humans_in_room(room)?
-            .into_iter()
-            .map(|h| Human {
-                id: h.id,
-                kind: convert_kind(h.kind),
-                posture: Posture::Unknown,
-                x: h.position.x,
-                y: h.position.y,
-            })
-            .collect())
-    }
-}
 
 type Logic = fn(&dyn TriggerEnv, &[Param]) -> Result<bool, String>;
 
@@ -84,7 +52,13 @@ fn check_trigger(name: &str, logic: Logic, expected: [bool; 6]) {
             .expect("instantiates");
         let got = instance.evaluate(&trigger_params()).expect("evaluates");
         assert_eq!(got, want, "{name}: {mobility}, company {company}");
-        let native = logic(&Native(&world, &knowledge), &trigger_params());
+        let native = logic(
+            &NativeTrigger {
+                world: &world,
+                knowledge: &knowledge,
+            },
+            &trigger_params(),
+        );
         assert_eq!(
             native,
             Ok(got),

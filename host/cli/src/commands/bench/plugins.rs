@@ -20,11 +20,9 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use adaptask_plugin_host::memory::{self, MemoryKnowledge, MemoryWorld};
-use adaptask_plugin_host::services as host;
-use adaptask_plugin_host::services::{Knowledge, Perception};
+use adaptask_plugin_host::memory;
+use adaptask_plugin_host::native::NativeTrigger;
 use adaptask_plugin_host::{HostConfig, Plugin, PluginHost, Registry, World};
-use adaptask_plugin_logic::env::{Human, HumanKind, Posture, TriggerEnv};
 use anyhow::Context as _;
 
 use super::Common;
@@ -69,51 +67,6 @@ fn params() -> Vec<(String, String)> {
         ("patient".into(), "inpatient".into()),
         ("room".into(), "patient_room".into()),
     ]
-}
-
-/// The native logic over the same in-memory world the component reads.
-struct Native<'a>(&'a MemoryWorld, &'a MemoryKnowledge);
-
-impl TriggerEnv for Native<'_> {
-    fn knowledge(&self, key: &str) -> Option<String> {
-        self.1.get(key)
-    }
-    fn humans_in_room(&self, room: &str) -> Result<Vec<Human>, String> {
-        Ok(self
-            .0
-            .humans_in_room(room)?
-            .into_iter()
-            .map(|h| Human {
-                id: h.id,
-                kind: kind(h.kind),
-                posture: posture(h.posture),
-                x: h.position.x,
-                y: h.position.y,
-            })
-            .collect())
-    }
-}
-
-/// The host's human kind as the logic's (what a guest's bindings do).
-fn kind(k: host::HumanKind) -> HumanKind {
-    match k {
-        host::HumanKind::Patient => HumanKind::Patient,
-        host::HumanKind::Nurse => HumanKind::Nurse,
-        host::HumanKind::Visitor => HumanKind::Visitor,
-        host::HumanKind::Staff => HumanKind::Staff,
-        host::HumanKind::Other => HumanKind::Other,
-    }
-}
-
-/// The host's posture as the logic's.
-fn posture(p: host::Posture) -> Posture {
-    match p {
-        host::Posture::Standing => Posture::Standing,
-        host::Posture::Sitting => Posture::Sitting,
-        host::Posture::Lying => Posture::Lying,
-        host::Posture::Walking => Posture::Walking,
-        host::Posture::Unknown => Posture::Unknown,
-    }
 }
 
 /// p50 of one call, timed in batches of [`BATCH`] calls.
@@ -198,7 +151,10 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
 
     let call_us = trigger_call(&plugin, samples)?;
     let (world, knowledge) = memory::food_delivery("bedridden");
-    let native_env = Native(&world, &knowledge);
+    let native_env = NativeTrigger {
+        world: &world,
+        knowledge: &knowledge,
+    };
     let p = params();
     let native_us = per_call(samples, || {
         adaptask_plugin_logic::triggers::bedridden_alone(&native_env, &p)
