@@ -12,12 +12,10 @@
 //! - [`knowledge`] — a robot's knowledge base filled from a scenario's clinical records.
 //! - [`mission_run`] — [`MissionRun`]: every coalition robot runs its synthesized
 //!   local plans with the real skill and trigger plugins, in lock step with the world.
-//! - [`stepping`] — running a skill plugin tick by tick against the stepping world.
 
 pub mod knowledge;
 pub mod mission_run;
 pub mod sim_services;
-pub mod stepping;
 
 pub use mission_run::{Happening, MissionRun, RunReport};
 pub use sim_services::{EventLog, SharedWorld, SimRobot};

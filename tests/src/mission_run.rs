@@ -73,6 +73,8 @@ pub struct RunReport {
     pub choices: BTreeMap<String, String>,
     /// Everything that happened.
     pub happenings: Vec<Happening>,
+    /// Robots called through the fleet interface, as (caller, role called).
+    pub calls: Vec<(String, String)>,
 }
 
 struct Frame {
@@ -124,7 +126,7 @@ impl<'a> MissionRun<'a> {
             .iter()
             .map(|r| RobotRun {
                 id: r.robot.clone(),
-                sim: SimRobot::with_event_log(&r.robot, world.clone(), events.clone()),
+                sim: SimRobot::new(&r.robot, world.clone(), events.clone()),
                 knowledge: Arc::new(knowledge()),
                 frames: vec![Frame {
                     steps: r.main.clone(),
@@ -164,12 +166,23 @@ impl<'a> MissionRun<'a> {
             }
             let completed = self.robots.iter().all(|r| r.frames.is_empty());
             if failure.is_some() || completed || steps == max_steps {
+                let calls = self
+                    .robots
+                    .iter()
+                    .flat_map(|r| {
+                        r.sim
+                            .calls()
+                            .into_iter()
+                            .map(|(role, _)| (r.id.clone(), role))
+                    })
+                    .collect();
                 return RunReport {
                     steps,
                     completed: completed && failure.is_none(),
                     failure,
                     choices: self.choices,
                     happenings: self.happenings,
+                    calls,
                 };
             }
             lock(&self.world).step();

@@ -64,14 +64,9 @@ impl std::fmt::Debug for SimRobot {
 }
 
 impl SimRobot {
-    /// The robot `id` of `world`, keeping other events in a log of its own.
-    pub fn new(id: &str, world: SharedWorld) -> Arc<Self> {
-        Self::with_event_log(id, world, EventLog::default())
-    }
-
     /// The robot `id` of `world`; events it drains that answer no command of
     /// its own go to `events`, shared with whoever watches the world.
-    pub fn with_event_log(id: &str, world: SharedWorld, events: EventLog) -> Arc<Self> {
+    pub fn new(id: &str, world: SharedWorld, events: EventLog) -> Arc<Self> {
         let map = lock(&world).map().clone();
         Arc::new(Self {
             id: id.to_string(),

@@ -122,6 +122,7 @@ fn every_scenario_file_has_an_expectation() {
 fn self_sufficient_patient_takes_the_meal_from_the_tray() {
     let outcome = assert_delivered("self-sufficient.yaml");
     assert_eq!(outcome.meal, (ObjectStatus::Taken, "inpatient".into()));
+    assert_eq!(outcome.report.calls, [], "nobody needs calling");
 }
 
 #[test]
@@ -140,6 +141,10 @@ fn nurse_takes_the_meal_for_a_bedridden_patient() {
 fn assistant_robot_puts_the_meal_on_the_table_for_a_lone_patient_who_needs_help() {
     let outcome = assert_delivered("needs-help-alone.yaml");
     assert_eq!(outcome.meal.0, ObjectStatus::OnTable);
+    assert_eq!(
+        outcome.report.calls,
+        [("turtlebot1".to_string(), "assistant_robot".to_string())]
+    );
 }
 
 #[test]
