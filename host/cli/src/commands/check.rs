@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use adaptask_mission::{check_plans, form, load, synthesize};
+use adaptask_mission::{check_plans, synthesize};
 
 /// Arguments of `adaptask check`.
 #[derive(Debug, clap::Args)]
@@ -15,20 +15,13 @@ pub struct Args {
 
 /// Runs `adaptask check`: exit 0 with a one-line summary, or the located errors and exit 1.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let folder = match load(&args.dir) {
+    let folder = match super::folder::load_or_report(&args.dir) {
         Ok(folder) => folder,
-        Err(errors) => {
-            eprintln!("{errors}");
-            eprintln!("{} error(s) in {}", errors.0.len(), args.dir.display());
-            return Ok(ExitCode::FAILURE);
-        }
+        Err(code) => return Ok(code),
     };
-    let coalition = match form(&folder) {
+    let coalition = match super::folder::form_or_report(&args.dir, &folder) {
         Ok(coalition) => coalition,
-        Err(err) => {
-            eprintln!("{}: {err}", args.dir.display());
-            return Ok(ExitCode::FAILURE);
-        }
+        Err(code) => return Ok(code),
     };
     let plans = synthesize(&folder, &coalition);
     if let Err(err) = check_plans(&folder, &plans) {

@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod check;
+pub mod folder;
 pub mod graph;
 pub mod import;
 pub mod plan;

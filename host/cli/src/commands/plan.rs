@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use adaptask_mission::coalition::Coalition;
-use adaptask_mission::{Plans, form, load, synthesize};
+use adaptask_mission::{Plans, synthesize};
 
 /// Arguments of `adaptask plan`.
 #[derive(Debug, clap::Args)]
@@ -18,20 +18,13 @@ pub struct Args {
 
 /// Runs `adaptask plan`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let folder = match load(&args.dir) {
+    let folder = match super::folder::load_or_report(&args.dir) {
         Ok(folder) => folder,
-        Err(errors) => {
-            eprintln!("{errors}");
-            eprintln!("{} error(s) in {}", errors.0.len(), args.dir.display());
-            return Ok(ExitCode::FAILURE);
-        }
+        Err(code) => return Ok(code),
     };
-    let coalition = match form(&folder) {
+    let coalition = match super::folder::form_or_report(&args.dir, &folder) {
         Ok(coalition) => coalition,
-        Err(err) => {
-            eprintln!("{err}");
-            return Ok(ExitCode::FAILURE);
-        }
+        Err(code) => return Ok(code),
     };
     let plans = synthesize(&folder, &coalition);
     if args.json {
@@ -73,6 +66,7 @@ fn render(mission: &str, coalition: &Coalition, plans: &Plans) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use adaptask_mission::{form, load};
 
     #[test]
     fn json_is_one_object_with_the_public_shape_and_text_names_the_bids() {
