@@ -30,22 +30,23 @@ fn call<B, R>(
     function: &str,
     f: impl FnOnce(&B, &mut Store<StoreState>) -> wasmtime::Result<R>,
 ) -> Result<R, PluginError> {
-    let mut live = match slot.take() {
+    let live = match slot {
         Some(live) => live,
         None => {
             let mut store = plugin.new_store(services.clone());
             let bindings = instantiate(&mut store)
                 .map_err(|e| plugin.classify(&mut store, "instantiate", e))?;
-            Live { store, bindings }
+            slot.insert(Live { store, bindings })
         }
     };
     plugin.refuel(&mut live.store);
     match f(&live.bindings, &mut live.store) {
-        Ok(result) => {
-            *slot = Some(live);
-            Ok(result)
+        Ok(result) => Ok(result),
+        Err(e) => {
+            let error = plugin.classify(&mut live.store, function, e);
+            *slot = None;
+            Err(error)
         }
-        Err(e) => Err(plugin.classify(&mut live.store, function, e)),
     }
 }
 
@@ -136,9 +137,18 @@ impl TriggerInstance {
         if !same_params(&self.params, params) {
             self.params = wit_params(params);
         }
-        let converted = std::mem::take(&mut self.params);
-        let outcome = self.call("evaluate", |b, s| b.call_evaluate(s, &converted));
-        self.params = converted;
+        let Pre::Trigger(pre) = &self.plugin.pre else {
+            return Err(self.plugin.wrong_kind(World::Trigger));
+        };
+        let converted = &self.params;
+        let outcome = call(
+            &mut self.live,
+            &self.plugin,
+            &self.services,
+            |store| pre.instantiate(store),
+            "evaluate",
+            |b, s| b.call_evaluate(s, converted),
+        );
         let limits = self.plugin.limits;
         match outcome? {
             Ok(verdict) => Ok(verdict),
