@@ -9,13 +9,13 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The id used as `from` of a wait on a human task's completion event.
 pub use crate::validate::ENVIRONMENT;
 
 /// Every robot's local plans.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Plans {
     /// Managed role → robot id.
     pub coalition: BTreeMap<String, String>,
@@ -31,7 +31,7 @@ impl Plans {
 }
 
 /// One robot's main local plan and its local adaptation plans.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RobotPlans {
     /// Robot id.
     pub robot: String,
@@ -44,7 +44,7 @@ pub struct RobotPlans {
 }
 
 /// What a step does.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum StepKind {
     /// Run a skill for a concrete task.
@@ -72,34 +72,38 @@ impl fmt::Display for StepKind {
 }
 
 /// One step of a local plan.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Step {
     /// What it does.
     pub kind: StepKind,
     /// The task it is about (the task run, signalled, awaited or adapted).
     pub name: String,
     /// `send`: the robot told.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub to: Option<String>,
     /// `wait`: the robot awaited, or [`ENVIRONMENT`] for a human task.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub from: Option<String>,
     /// `wait` on the environment: the not-managed role doing the task.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub role: Option<String>,
     /// `task`: the skill to run.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub skill: Option<String>,
     /// `task`: the skill's parameters.
-    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub params: BTreeMap<String, String>,
     /// `adaptable`: the alternatives in selection order (priority high to
     /// low, ties by name); their triggers are evaluated in this order.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub alternatives: Vec<String>,
     /// `adaptable`: the alternative to run when no trigger holds.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub default: Option<String>,
+    /// `wait` on the environment: the world event that says the human task
+    /// is done (the task's `done_when`, e.g. `meal-loaded`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub done_when: Option<String>,
 }
 
 impl Step {
@@ -115,6 +119,7 @@ impl Step {
             params: BTreeMap::new(),
             alternatives: Vec::new(),
             default: None,
+            done_when: None,
         }
     }
 }

@@ -1,0 +1,128 @@
+//! Messages from the coordinator to one robot.
+
+use std::collections::BTreeMap;
+
+use adaptask_mission::Step;
+use adaptask_mission::map::Map;
+use serde::{Deserialize, Serialize};
+
+/// A counter the coordinator raises with every assignment or plan update it
+/// sends a robot; the robot's `Ready` names the revision it now holds.
+pub type PlanRevision = u64;
+
+/// Which WIT world a plugin implements.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub enum PluginWorld {
+    /// A trigger function.
+    Trigger,
+    /// A skill.
+    Skill,
+}
+
+/// A plugin a robot needs: fetched by content hash if not cached.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct PluginRef {
+    /// Plugin name (as `skills.yaml` or an alternative's trigger names it).
+    pub name: String,
+    /// The coordinator's version number of that name.
+    pub version: u32,
+    /// SHA-256 of the component, lower-case hex.
+    pub sha256: String,
+    /// Its world.
+    pub world: PluginWorld,
+}
+
+/// How to evaluate one alternative's trigger.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TriggerRef {
+    /// The trigger plugin's name.
+    pub plugin: String,
+    /// Its parameters.
+    pub params: BTreeMap<String, String>,
+}
+
+/// A robot's part of the mission.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Assignment {
+    /// The mission's name.
+    pub mission: String,
+    /// The revision of this robot's plans.
+    pub revision: PlanRevision,
+    /// The role the robot plays.
+    pub role: String,
+    /// Its main local plan.
+    pub main: Vec<Step>,
+    /// Its local adaptation plans, by alternative.
+    pub alternatives: BTreeMap<String, Vec<Step>>,
+    /// Role → robot, every managed role of the coalition.
+    pub coalition: BTreeMap<String, String>,
+    /// Skill name → the plugin implementing it, for the skills of its plans.
+    pub skills: BTreeMap<String, String>,
+    /// Alternative → its trigger, for the adaptable tasks this robot decides.
+    pub triggers: BTreeMap<String, TriggerRef>,
+    /// Every plugin the plans and triggers name.
+    pub plugins: Vec<PluginRef>,
+    /// Facts the robot's knowledge base starts with (e.g. clinical records).
+    pub knowledge: BTreeMap<String, String>,
+    /// The environment: places (navigation targets) and rooms (perception).
+    pub map: Map,
+}
+
+/// The component bytes of a plugin, answering a fetch or offered on deploy.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PluginOffer {
+    /// Which plugin and version.
+    pub plugin: PluginRef,
+    /// The component (its SHA-256 is `plugin.sha256`).
+    pub bytes: Vec<u8>,
+}
+
+/// A message from the coordinator to one robot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum CoordinatorToRobot {
+    /// The hello was refused (another protocol version, unknown robot); the robot stops.
+    Refused {
+        /// Why, naming both versions when they differ.
+        reason: String,
+    },
+    /// The robot's role and plans.
+    Assign(Assignment),
+    /// Some of the robot's plans changed (a deploy or retract).
+    PlanUpdate {
+        /// The revision of the robot's plans after this update.
+        revision: PlanRevision,
+        /// Changed local adaptation plans: `None` removes the alternative's plan.
+        alternatives: BTreeMap<String, Option<Vec<Step>>>,
+        /// A new main plan, if it changed.
+        main: Option<Vec<Step>>,
+        /// New selection orders, by adaptable task: alternatives in order and the default.
+        selections: BTreeMap<String, (Vec<String>, Option<String>)>,
+        /// Changed triggers: `None` removes the alternative's trigger.
+        triggers: BTreeMap<String, Option<TriggerRef>>,
+        /// Skills added (skill → plugin).
+        skills: BTreeMap<String, String>,
+        /// Plugins the robot now needs.
+        plugins: Vec<PluginRef>,
+        /// The coalition after the change.
+        coalition: BTreeMap<String, String>,
+    },
+    /// Plugin bytes.
+    PluginOffer(PluginOffer),
+    /// Answer to `Deciding { task }`: the task is marked decided (no deploy
+    /// can change its alternatives any more, and every update sent before
+    /// this message has arrived): evaluate the triggers now.
+    Decide {
+        /// The adaptable task.
+        task: String,
+    },
+    /// The robot is no longer needed: it stops what it does and idles.
+    Release {
+        /// Why (e.g. the alternative it was recruited for was not chosen).
+        reason: String,
+    },
+    /// The mission ended (failed elsewhere, or cancelled): halt the running skill and stop.
+    Cancel {
+        /// Why.
+        reason: String,
+    },
+}

@@ -1,0 +1,1 @@
+//! A robot host (being written).
