@@ -1,7 +1,7 @@
 # RoboMAX exemplar "Lab Samples Logistics" (Askarpour et al., SEAMS 2021;
 # Filippone et al., SEAMS 2024, Section 5.2 and Table 2: mission uncertainty
 # yes, runtime selection needed). The main mission follows MissionControl's
-# lab-samples iHTN (../shared/reference/missioncontrol/ihtn_lsl.json).
+# lab-samples iHTN (host/mission/tests/data/missioncontrol/ihtn_lsl.json).
 #
 # A nurse on a patient floor puts a barcoded sample into the transporter
 # robot's locked drawer; the robot carries it to the laboratory, where it is

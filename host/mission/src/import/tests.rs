@@ -4,10 +4,10 @@ use std::path::{Path, PathBuf};
 
 use super::*;
 
-/// `../shared/reference/missioncontrol/` beside the repository.
+/// MissionControl's reference missions, copied into `tests/data/missioncontrol/`.
 fn reference(file: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/reference/missioncontrol")
+        .join("tests/data/missioncontrol")
         .join(file)
 }
 
