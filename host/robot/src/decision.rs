@@ -1,0 +1,73 @@
+//! Trigger evaluation at an adaptable task: every alternative's trigger in
+//! the selection order the plan step gives, stopping at the first that holds
+//! (or evaluating all with `explain`), then the default.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use adaptask_plugin_host::{Param, Registry, Services};
+use adaptask_protocol::{TriggerAnswer, TriggerOutcome, TriggerRef};
+
+/// The result of deciding an adaptable task.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Decision {
+    /// Every alternative's answer, in selection order.
+    pub(crate) answers: Vec<TriggerAnswer>,
+    /// The alternative chosen; `None`: no trigger holds and there is no default.
+    pub(crate) chosen: Option<String>,
+}
+
+/// Evaluates the triggers of `order` (then `default`) with `services`.
+/// A trigger that errs, traps or runs out of fuel counts as not holding and
+/// is reported with its error; so is an alternative whose trigger the robot
+/// was not sent.
+pub(crate) fn decide(
+    registry: &Arc<Registry>,
+    services: &Services,
+    triggers: &BTreeMap<String, TriggerRef>,
+    order: &[String],
+    default: Option<&str>,
+    explain: bool,
+) -> Decision {
+    let mut answers = Vec::with_capacity(order.len());
+    let mut chosen: Option<String> = None;
+    for alternative in order {
+        let outcome = if chosen.is_some() && !explain {
+            TriggerOutcome::NotEvaluated
+        } else {
+            evaluate(registry, services, triggers.get(alternative))
+        };
+        if outcome == TriggerOutcome::Holds && chosen.is_none() {
+            chosen = Some(alternative.clone());
+        }
+        answers.push(TriggerAnswer {
+            alternative: alternative.clone(),
+            outcome,
+        });
+    }
+    Decision {
+        answers,
+        chosen: chosen.or_else(|| default.map(str::to_string)),
+    }
+}
+
+fn evaluate(
+    registry: &Arc<Registry>,
+    services: &Services,
+    trigger: Option<&TriggerRef>,
+) -> TriggerOutcome {
+    let Some(trigger) = trigger else {
+        return TriggerOutcome::Error("this robot was not sent the trigger".into());
+    };
+    let params: Vec<Param> = trigger
+        .params
+        .iter()
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect();
+    let mut handle = registry.trigger(&trigger.plugin, services.clone());
+    match handle.evaluate(&params) {
+        Ok(true) => TriggerOutcome::Holds,
+        Ok(false) => TriggerOutcome::DoesNotHold,
+        Err(error) => TriggerOutcome::Error(error.to_string()),
+    }
+}

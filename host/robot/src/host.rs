@@ -1,0 +1,698 @@
+//! [`RobotHost`]: one robot of a run. Each [`RobotHost::tick`] takes the
+//! world state and events from the simulation link and the messages from the
+//! bus, advances the plans by at most one skill tick plus every step that
+//! takes no time (send, a satisfied wait, a decision), and sends the
+//! commands, reports and heartbeats that result.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::sync::Arc;
+
+use adaptask_mission::plan::ENVIRONMENT;
+use adaptask_mission::{Step, StepKind};
+use adaptask_plugin_host::services::{ActionStatus, NavigationStatus, Perception};
+use adaptask_plugin_host::{NodeStatus, Param, PluginHost, RegistrySkill, Services};
+use adaptask_protocol::{
+    Address, Assignment, BusError, CoordinatorToRobot, Endpoint, Hello, Message, PROTOCOL_VERSION,
+    PlanRevision, RobotReport, RobotToCoordinator, RobotToRobot, SyncKey, Tree, TriggerRef,
+};
+use adaptask_sim_ipc::{RobotLink, SimEvent};
+
+use crate::config::RobotConfig;
+use crate::decision::decide;
+use crate::error::RobotError;
+use crate::happening::Happening;
+use crate::knowledge::KnowledgeBase;
+use crate::plugins::PluginStore;
+use crate::sequencer::Sequencer;
+use crate::world_view::WorldView;
+
+/// Where a robot is in its life.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Phase {
+    /// Saying hello until the coordinator answers.
+    Connecting,
+    /// Running its plans.
+    Running,
+    /// Not (or no longer) needed: idle.
+    Released,
+    /// Ran its main plan to the end.
+    Done,
+    /// Failed, with the reason (reported to the coordinator).
+    Failed(String),
+    /// The mission was cancelled, with the reason.
+    Cancelled(String),
+    /// The coordinator refused its hello.
+    Refused(String),
+}
+
+impl Phase {
+    /// Whether the robot has nothing more to do in this mission.
+    pub fn is_final(&self) -> bool {
+        matches!(
+            self,
+            Phase::Done | Phase::Failed(_) | Phase::Cancelled(_) | Phase::Refused(_)
+        )
+    }
+}
+
+/// Where the robot is at an adaptable task.
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum Deciding {
+    /// Told the coordinator, waiting for its go-ahead.
+    Asked(String),
+    /// The coordinator marked it decided: evaluate now.
+    Cleared(String),
+}
+
+/// One robot host.
+pub struct RobotHost {
+    config: RobotConfig,
+    endpoint: Box<dyn Endpoint>,
+    link: RobotLink,
+    view: Arc<WorldView>,
+    knowledge: Arc<KnowledgeBase>,
+    plugins: PluginStore,
+    phase: Phase,
+    mission: String,
+    revision: PlanRevision,
+    ready_sent: Option<PlanRevision>,
+    coalition: BTreeMap<String, String>,
+    skills: BTreeMap<String, String>,
+    triggers: BTreeMap<String, TriggerRef>,
+    sequencer: Sequencer,
+    running: Option<(String, RegistrySkill)>,
+    syncs: BTreeSet<SyncKey>,
+    choices: BTreeMap<String, String>,
+    environment: Vec<String>,
+    deciding: Option<Deciding>,
+    happenings: Vec<Happening>,
+    ticks: u64,
+    events: Vec<SimEvent>,
+}
+
+impl std::fmt::Debug for RobotHost {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RobotHost")
+            .field("robot", &self.config.id)
+            .field("phase", &self.phase)
+            .finish_non_exhaustive()
+    }
+}
+
+impl RobotHost {
+    /// A robot that talks on `endpoint` (its own bus address) and acts in
+    /// the world through `link` (already connected), loading plugins through `host`.
+    pub fn new(
+        config: RobotConfig,
+        endpoint: Box<dyn Endpoint>,
+        link: RobotLink,
+        host: Arc<PluginHost>,
+    ) -> Self {
+        let view = Arc::new(WorldView::new(&config.id));
+        Self {
+            endpoint,
+            link,
+            view,
+            knowledge: Arc::new(KnowledgeBase::default()),
+            plugins: PluginStore::new(host),
+            phase: Phase::Connecting,
+            mission: String::new(),
+            revision: 0,
+            ready_sent: None,
+            coalition: BTreeMap::new(),
+            skills: BTreeMap::new(),
+            triggers: BTreeMap::new(),
+            sequencer: Sequencer::default(),
+            running: None,
+            syncs: BTreeSet::new(),
+            choices: BTreeMap::new(),
+            environment: Vec::new(),
+            deciding: None,
+            happenings: Vec::new(),
+            ticks: 0,
+            events: Vec::new(),
+            config,
+        }
+    }
+
+    /// The robot's id.
+    pub fn id(&self) -> &str {
+        &self.config.id
+    }
+
+    /// Where the robot is in its life.
+    pub fn phase(&self) -> &Phase {
+        &self.phase
+    }
+
+    /// What the robot did so far, in order.
+    pub fn happenings(&self) -> &[Happening] {
+        &self.happenings
+    }
+
+    /// The robots it called through the fleet interface, as `(role, reason)`.
+    pub fn calls(&self) -> Vec<(String, String)> {
+        self.view.calls()
+    }
+
+    /// The simulation step of the latest world state it received.
+    pub fn world_step(&self) -> u64 {
+        self.view.step()
+    }
+
+    /// The simulation link (e.g. to acknowledge a lock-step).
+    pub fn link_mut(&mut self) -> &mut RobotLink {
+        &mut self.link
+    }
+
+    /// One tick: world and messages in, plans advanced, commands and reports out.
+    pub fn tick(&mut self) -> Result<(), RobotError> {
+        let span = tracing::info_span!("robot", id = %self.config.id);
+        let _entered = span.enter();
+        self.receive_world()?;
+        self.receive_messages()?;
+        if self.phase == Phase::Connecting && self.ticks % self.config.hello_every.max(1) == 0 {
+            self.hello()?;
+        }
+        if self.phase == Phase::Running {
+            self.fetch_plugins()?;
+            self.advance()?;
+        }
+        for command in self.view.take_commands() {
+            self.link
+                .send_command(command)
+                .map_err(|source| RobotError::Link {
+                    robot: self.config.id.clone(),
+                    source,
+                })?;
+        }
+        if !matches!(self.phase, Phase::Connecting | Phase::Refused(_))
+            && self.ticks % self.config.heartbeat_every.max(1) == 0
+        {
+            self.heartbeat()?;
+        }
+        self.ticks += 1;
+        Ok(())
+    }
+
+    fn receive_world(&mut self) -> Result<(), RobotError> {
+        let view = self.view.clone();
+        let link_error = |source| RobotError::Link {
+            robot: self.config.id.clone(),
+            source,
+        };
+        self.link
+            .receive_world(|world| view.receive(world))
+            .map_err(link_error)?;
+        self.events.clear();
+        self.link
+            .receive_events(&mut self.events)
+            .map_err(link_error)?;
+        let environment = self.view.absorb(&self.events);
+        for event in &environment {
+            tracing::debug!(event = %event, "world event");
+        }
+        self.environment.extend(environment);
+        Ok(())
+    }
+
+    fn bus_error(&self, source: BusError) -> RobotError {
+        RobotError::Bus {
+            robot: self.config.id.clone(),
+            source,
+        }
+    }
+
+    /// Sends; `false` when nobody listens at `to` (yet).
+    fn send(&mut self, to: &Address, message: Message) -> Result<bool, RobotError> {
+        match self.endpoint.send(to, &message) {
+            Ok(()) => Ok(true),
+            Err(BusError::NoReceiver(_)) => {
+                tracing::debug!(to = %to, "nobody listens yet");
+                Ok(false)
+            }
+            Err(e) => Err(self.bus_error(e)),
+        }
+    }
+
+    fn report(&mut self, message: RobotToCoordinator) -> Result<bool, RobotError> {
+        self.send(
+            &Address::Coordinator,
+            Message::RobotToCoordinator(message),
+        )
+    }
+
+    fn receive_messages(&mut self) -> Result<(), RobotError> {
+        loop {
+            match self.endpoint.try_receive() {
+                Ok(Some(message)) => self.handle(message)?,
+                Ok(None) => return Ok(()),
+                Err(e @ BusError::Decode { .. }) => {
+                    tracing::warn!("dropped a message: {e}");
+                }
+                Err(e) => return Err(self.bus_error(e)),
+            }
+        }
+    }
+
+    fn handle(&mut self, message: Message) -> Result<(), RobotError> {
+        match message {
+            Message::CoordinatorToRobot(m) => self.from_coordinator(m),
+            Message::RobotToRobot(RobotToRobot::Sync(key)) => {
+                if key.receiver == self.config.id {
+                    self.syncs.insert(key);
+                }
+                Ok(())
+            }
+            Message::RobotToRobot(RobotToRobot::Choice {
+                mission,
+                task,
+                alternative,
+                from,
+            }) => {
+                if mission == self.mission || self.mission.is_empty() {
+                    tracing::info!(task = %task, alternative = %alternative, from = %from, "learns the choice");
+                    self.happenings.push(Happening::Learnt {
+                        step: self.view.step(),
+                        task: task.clone(),
+                        alternative: alternative.clone(),
+                    });
+                    self.choices.insert(task, alternative);
+                }
+                Ok(())
+            }
+            Message::RobotToCoordinator(m) => {
+                tracing::warn!("a robot-to-coordinator message reached a robot: {m:?}");
+                Ok(())
+            }
+        }
+    }
+
+    fn from_coordinator(&mut self, message: CoordinatorToRobot) -> Result<(), RobotError> {
+        match message {
+            CoordinatorToRobot::Refused { reason } => {
+                tracing::error!("the coordinator refused this robot: {reason}");
+                self.phase = Phase::Refused(reason);
+            }
+            CoordinatorToRobot::Assign(assignment) => self.assign(assignment),
+            CoordinatorToRobot::PlanUpdate {
+                revision,
+                alternatives,
+                main,
+                selections,
+                triggers,
+                skills,
+                plugins,
+                coalition,
+            } => {
+                tracing::info!(revision, "plan update");
+                for (name, steps) in alternatives {
+                    self.sequencer.set_alternative(&name, steps);
+                }
+                if let Some(main) = main {
+                    self.sequencer.replace_main(main);
+                    if self.phase == Phase::Released || self.phase == Phase::Done {
+                        self.phase = Phase::Running;
+                    }
+                }
+                for (task, (order, default)) in selections {
+                    self.sequencer.set_selection(&task, order, default);
+                }
+                for (name, trigger) in triggers {
+                    match trigger {
+                        Some(t) => self.triggers.insert(name, t),
+                        None => self.triggers.remove(&name),
+                    };
+                }
+                self.skills.extend(skills);
+                self.plugins.need(&plugins);
+                self.coalition = coalition;
+                self.revision = revision;
+            }
+            CoordinatorToRobot::PluginOffer(offer) => {
+                if let Err(reason) = self.plugins.accept(offer) {
+                    self.fail(reason)?;
+                }
+            }
+            CoordinatorToRobot::Decide { task } => {
+                if self.deciding == Some(Deciding::Asked(task.clone())) {
+                    self.deciding = Some(Deciding::Cleared(task));
+                }
+            }
+            CoordinatorToRobot::Release { reason } => {
+                if !self.phase.is_final() {
+                    tracing::info!("released: {reason}");
+                    self.stop_skill();
+                    self.phase = Phase::Released;
+                }
+            }
+            CoordinatorToRobot::Cancel { reason } => {
+                if !self.phase.is_final() {
+                    tracing::warn!("mission cancelled: {reason}");
+                    self.stop_skill();
+                    self.sequencer.clear();
+                    self.phase = Phase::Cancelled(reason);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn assign(&mut self, a: Assignment) {
+        if self.phase == Phase::Running && a.mission == self.mission && a.revision <= self.revision
+        {
+            return; // the answer to a repeated hello
+        }
+        tracing::info!(mission = %a.mission, role = %a.role, revision = a.revision, "assigned");
+        self.mission = a.mission;
+        self.revision = a.revision;
+        self.coalition = a.coalition;
+        self.skills = a.skills;
+        self.triggers = a.triggers;
+        self.knowledge.reset(a.knowledge);
+        self.view.set_map(a.map);
+        self.plugins.need(&a.plugins);
+        self.sequencer.assign(a.main, a.alternatives);
+        self.phase = Phase::Running;
+    }
+
+    fn hello(&mut self) -> Result<(), RobotError> {
+        let hello = Hello {
+            protocol_version: PROTOCOL_VERSION,
+            robot: self.config.id.clone(),
+            skills: self.config.skills.clone(),
+            pose: self.view.pose().unwrap_or_default(),
+            battery: self.config.battery,
+            state: self.config.state.clone(),
+        };
+        self.report(RobotToCoordinator::Hello(hello))?;
+        Ok(())
+    }
+
+    fn heartbeat(&mut self) -> Result<(), RobotError> {
+        let report = RobotReport {
+            step: self.view.step(),
+            pose: self.view.pose().unwrap_or_default(),
+            current: match &self.phase {
+                Phase::Running => self.sequencer.describe(),
+                Phase::Released => "released".into(),
+                Phase::Done => "done".into(),
+                Phase::Failed(reason) => format!("failed: {reason}"),
+                Phase::Cancelled(reason) => format!("cancelled: {reason}"),
+                Phase::Connecting | Phase::Refused(_) => String::new(),
+            },
+        };
+        self.report(RobotToCoordinator::Heartbeat {
+            robot: self.config.id.clone(),
+            report,
+        })?;
+        Ok(())
+    }
+
+    fn fetch_plugins(&mut self) -> Result<(), RobotError> {
+        for sha256 in self.plugins.to_fetch() {
+            self.report(RobotToCoordinator::FetchPlugin {
+                robot: self.config.id.clone(),
+                sha256,
+            })?;
+        }
+        if self.plugins.complete() && self.ready_sent != Some(self.revision) {
+            let revision = self.revision;
+            if self.report(RobotToCoordinator::Ready {
+                robot: self.config.id.clone(),
+                revision,
+            })? {
+                self.ready_sent = Some(revision);
+            }
+        }
+        Ok(())
+    }
+
+    fn services(&self) -> Services {
+        Services {
+            knowledge: self.knowledge.clone(),
+            perception: self.view.clone(),
+            motion: self.view.clone(),
+            fleet: self.view.clone(),
+            clock: self.view.clone(),
+        }
+    }
+
+    fn stop_skill(&mut self) {
+        if let Some((task, mut skill)) = self.running.take() {
+            if let Err(e) = skill.halt() {
+                tracing::warn!(task = %task, "halt failed: {e}");
+            }
+        }
+        self.view.halt();
+    }
+
+    /// Ends the robot's mission with `reason`, reported to the coordinator.
+    fn fail(&mut self, reason: String) -> Result<(), RobotError> {
+        tracing::error!("fails: {reason}");
+        self.stop_skill();
+        self.phase = Phase::Failed(reason.clone());
+        self.report(RobotToCoordinator::Failed {
+            robot: self.config.id.clone(),
+            reason,
+        })?;
+        Ok(())
+    }
+
+    /// Ticks the running skill, then takes steps until one needs time.
+    fn advance(&mut self) -> Result<(), RobotError> {
+        if let Some((task, mut skill)) = self.running.take() {
+            match skill.tick() {
+                Ok(NodeStatus::Running) => {
+                    self.running = Some((task, skill));
+                    return Ok(());
+                }
+                Ok(status) => {
+                    if !self.finished(&task, status)? {
+                        return Ok(());
+                    }
+                }
+                Err(e) => return self.fail(format!("task `{task}`: {e}")),
+            }
+        }
+        if !self.plugins.complete() {
+            return Ok(()); // a new step may need a plugin still on its way
+        }
+        while self.phase == Phase::Running {
+            let Some((tree, step)) = self.sequencer.current() else {
+                tracing::info!("done");
+                self.phase = Phase::Done;
+                self.report(RobotToCoordinator::Done {
+                    robot: self.config.id.clone(),
+                })?;
+                return Ok(());
+            };
+            let (tree, step) = (tree.clone(), step.clone());
+            if !self.take(&tree, &step)? {
+                return Ok(());
+            }
+        }
+        Ok(())
+    }
+
+    /// Takes one step; `false` when the robot must wait (a skill runs, a
+    /// message or event has not come yet).
+    fn take(&mut self, tree: &Tree, step: &Step) -> Result<bool, RobotError> {
+        match step.kind {
+            StepKind::Task => {
+                self.sequencer.advance();
+                self.start(step)
+            }
+            StepKind::Send => {
+                let to = step.to.clone().unwrap_or_default();
+                let key = SyncKey {
+                    mission: self.mission.clone(),
+                    tree: tree.clone(),
+                    task: step.name.clone(),
+                    receiver: to.clone(),
+                };
+                let sent = self.send(
+                    &Address::robot(to),
+                    Message::RobotToRobot(RobotToRobot::Sync(key)),
+                )?;
+                if sent {
+                    self.sequencer.advance();
+                }
+                Ok(sent)
+            }
+            StepKind::Wait if step.from.as_deref() == Some(ENVIRONMENT) => {
+                let Some(event) = step.done_when.as_deref() else {
+                    self.fail(format!(
+                        "human task `{}` declares no `done_when` event, so nothing can tell it is done",
+                        step.name
+                    ))?;
+                    return Ok(false);
+                };
+                match self.environment.iter().position(|e| e == event) {
+                    Some(at) => {
+                        self.environment.remove(at);
+                        tracing::info!(task = %step.name, event, "sees the human task done");
+                        self.sequencer.advance();
+                        Ok(true)
+                    }
+                    None => Ok(false),
+                }
+            }
+            StepKind::Wait => {
+                let key = SyncKey {
+                    mission: self.mission.clone(),
+                    tree: tree.clone(),
+                    task: step.name.clone(),
+                    receiver: self.config.id.clone(),
+                };
+                let done = self.syncs.remove(&key);
+                if done {
+                    self.sequencer.advance();
+                }
+                Ok(done)
+            }
+            StepKind::Adaptable => self.adapt(step),
+            StepKind::AdaptationWait => match self.choices.get(&step.name).cloned() {
+                Some(alternative) => {
+                    self.sequencer.advance();
+                    if self.sequencer.enter(&alternative) {
+                        tracing::info!(task = %step.name, alternative = %alternative, "runs its part of the alternative");
+                    }
+                    Ok(true)
+                }
+                None => Ok(false),
+            },
+        }
+    }
+
+    /// At an adaptable task: ask the coordinator to mark it decided, then
+    /// (once it agrees) evaluate the triggers, tell everyone, run the plan.
+    fn adapt(&mut self, step: &Step) -> Result<bool, RobotError> {
+        let task = step.name.clone();
+        match &self.deciding {
+            Some(Deciding::Cleared(t)) if *t == task => {}
+            Some(Deciding::Asked(t)) if *t == task => return Ok(false),
+            _ => {
+                tracing::info!(task = %task, "reaches the adaptable task; deciding");
+                self.report(RobotToCoordinator::Deciding {
+                    robot: self.config.id.clone(),
+                    task: task.clone(),
+                })?;
+                self.deciding = Some(Deciding::Asked(task));
+                return Ok(false);
+            }
+        }
+        self.deciding = None;
+        let decision = decide(
+            self.plugins.registry(),
+            &self.services(),
+            &self.triggers,
+            &step.alternatives,
+            step.default.as_deref(),
+            self.config.explain,
+        );
+        for answer in &decision.answers {
+            tracing::info!(task = %task, alternative = %answer.alternative, "trigger: {:?}", answer.outcome);
+        }
+        self.happenings.push(Happening::Chose {
+            step: self.view.step(),
+            task: task.clone(),
+            answers: decision.answers.clone(),
+            alternative: decision.chosen.clone(),
+        });
+        self.sequencer.advance();
+        self.report(RobotToCoordinator::Decided {
+            robot: self.config.id.clone(),
+            task: task.clone(),
+            alternative: decision.chosen.clone(),
+            answers: decision.answers,
+        })?;
+        let Some(alternative) = decision.chosen else {
+            self.fail(format!("no applicable alternative for `{task}`"))?;
+            return Ok(false);
+        };
+        tracing::info!(task = %task, alternative = %alternative, "chooses");
+        let peers: Vec<String> = self
+            .coalition
+            .values()
+            .filter(|r| **r != self.config.id)
+            .cloned()
+            .collect();
+        for peer in peers {
+            let choice = RobotToRobot::Choice {
+                mission: self.mission.clone(),
+                task: task.clone(),
+                alternative: alternative.clone(),
+                from: self.config.id.clone(),
+            };
+            if !self.send(&Address::robot(peer.clone()), Message::RobotToRobot(choice))? {
+                tracing::warn!(peer = %peer, "could not tell the choice: nobody listens");
+            }
+        }
+        self.choices.insert(task, alternative.clone());
+        self.sequencer.enter(&alternative);
+        Ok(true)
+    }
+
+    /// Starts a task's skill; `true` when it finished at once with success.
+    fn start(&mut self, step: &Step) -> Result<bool, RobotError> {
+        let skill_name = step.skill.clone().unwrap_or_default();
+        let Some(plugin) = self.skills.get(&skill_name).cloned() else {
+            self.fail(format!(
+                "task `{}`: no plugin was sent for skill `{skill_name}`",
+                step.name
+            ))?;
+            return Ok(false);
+        };
+        let mut skill = self.plugins.registry().skill(&plugin, self.services());
+        let mut params: Vec<Param> = step
+            .params
+            .iter()
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect();
+        params.push(("skill".into(), skill_name.clone()));
+        tracing::info!(task = %step.name, skill = %skill_name, "starts");
+        self.happenings.push(Happening::Started {
+            step: self.view.step(),
+            task: step.name.clone(),
+            skill: skill_name,
+        });
+        match skill.start(&params) {
+            Ok(NodeStatus::Running) => {
+                self.running = Some((step.name.clone(), skill));
+                Ok(false)
+            }
+            Ok(status) => self.finished(&step.name, status),
+            Err(e) => {
+                self.fail(format!("task `{}`: {e}", step.name))?;
+                Ok(false)
+            }
+        }
+    }
+
+    /// Records a finished skill; `true` on success (the plan goes on).
+    fn finished(&mut self, task: &str, status: NodeStatus) -> Result<bool, RobotError> {
+        let success = status == NodeStatus::Success;
+        tracing::info!(task, success, "finishes");
+        self.happenings.push(Happening::Finished {
+            step: self.view.step(),
+            task: task.to_string(),
+            success,
+        });
+        if success {
+            return Ok(true);
+        }
+        let mut why = Vec::new();
+        if let NavigationStatus::Failed(reason) = self.view.navigation() {
+            why.push(format!("navigation: {reason}"));
+        }
+        if let ActionStatus::Failed(reason) = self.view.action() {
+            why.push(format!("action: {reason}"));
+        }
+        if why.is_empty() {
+            why.push("the skill reported failure".into());
+        }
+        self.fail(format!("task `{task}` failed ({})", why.join("; ")))?;
+        Ok(false)
+    }
+}

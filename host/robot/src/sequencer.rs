@@ -1,0 +1,198 @@
+//! The robot's local plans and where it is in them: a stack of frames, the
+//! main plan at the bottom and the local adaptation plan of a chosen
+//! alternative above it while it runs.
+//!
+//! Plan updates (a deploy) replace local adaptation plans and selection
+//! orders in place; a frame that is already running keeps the steps it
+//! started with (an alternative cannot change once decided).
+
+use std::collections::BTreeMap;
+
+use adaptask_mission::{Step, StepKind};
+use adaptask_protocol::Tree;
+
+/// One plan being run.
+#[derive(Debug, Clone)]
+pub(crate) struct Frame {
+    /// Which tree its steps belong to.
+    pub(crate) tree: Tree,
+    /// The steps.
+    pub(crate) steps: Vec<Step>,
+    /// The next step to take.
+    pub(crate) next: usize,
+}
+
+/// The robot's plans and its position in them.
+#[derive(Debug, Default)]
+pub(crate) struct Sequencer {
+    alternatives: BTreeMap<String, Vec<Step>>,
+    frames: Vec<Frame>,
+}
+
+impl Sequencer {
+    /// Starts a main plan with these local adaptation plans.
+    pub(crate) fn assign(&mut self, main: Vec<Step>, alternatives: BTreeMap<String, Vec<Step>>) {
+        self.alternatives = alternatives;
+        self.frames = vec![Frame {
+            tree: Tree::Main,
+            steps: main,
+            next: 0,
+        }];
+    }
+
+    /// Replaces the main plan's steps that are not reached yet: the steps
+    /// already taken must be a prefix of the new plan (a recruited robot's
+    /// plan of adaptation waits only grows or shrinks ahead of it).
+    pub(crate) fn replace_main(&mut self, main: Vec<Step>) {
+        match self.frames.first_mut() {
+            Some(frame) if frame.tree == Tree::Main => {
+                let taken = frame.next.min(frame.steps.len());
+                if main.len() >= taken && main[..taken] == frame.steps[..taken] {
+                    frame.steps = main;
+                } else {
+                    // Keep what was taken, continue with the new steps not taken yet.
+                    let rest: Vec<Step> = main
+                        .into_iter()
+                        .filter(|s| !frame.steps[..taken].contains(s))
+                        .collect();
+                    frame.steps.truncate(taken);
+                    frame.steps.extend(rest);
+                }
+            }
+            _ => {
+                let alternatives = std::mem::take(&mut self.alternatives);
+                self.assign(main, alternatives);
+            }
+        }
+    }
+
+    /// Sets (or with `None` removes) the local adaptation plan of an alternative.
+    pub(crate) fn set_alternative(&mut self, name: &str, steps: Option<Vec<Step>>) {
+        match steps {
+            Some(steps) => {
+                self.alternatives.insert(name.to_string(), steps);
+            }
+            None => {
+                self.alternatives.remove(name);
+            }
+        }
+    }
+
+    /// Sets the selection order of the `adaptable` step of `task` in the main plan.
+    pub(crate) fn set_selection(&mut self, task: &str, order: Vec<String>, default: Option<String>) {
+        for frame in &mut self.frames {
+            for step in &mut frame.steps[frame.next..] {
+                if step.kind == StepKind::Adaptable && step.name == task {
+                    step.alternatives = order.clone();
+                    step.default = default.clone();
+                }
+            }
+        }
+    }
+
+    /// The step to take now, with the tree it belongs to; `None` when every plan is done.
+    pub(crate) fn current(&mut self) -> Option<(&Tree, &Step)> {
+        while let Some(frame) = self.frames.last() {
+            if frame.next < frame.steps.len() {
+                break;
+            }
+            self.frames.pop();
+        }
+        let frame = self.frames.last()?;
+        Some((&frame.tree, &frame.steps[frame.next]))
+    }
+
+    /// Moves past the current step.
+    pub(crate) fn advance(&mut self) {
+        if let Some(frame) = self.frames.last_mut() {
+            frame.next += 1;
+        }
+    }
+
+    /// Starts the local adaptation plan of `alternative`, if this robot takes part in it.
+    pub(crate) fn enter(&mut self, alternative: &str) -> bool {
+        match self.alternatives.get(alternative) {
+            Some(steps) => {
+                self.frames.push(Frame {
+                    tree: Tree::Alternative(alternative.to_string()),
+                    steps: steps.clone(),
+                    next: 0,
+                });
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Whether a main plan was assigned and every plan has been run to its end.
+    pub(crate) fn finished(&mut self) -> bool {
+        self.current().is_none()
+    }
+
+    /// Drops every plan.
+    pub(crate) fn clear(&mut self) {
+        self.frames.clear();
+    }
+
+    /// The current step as text, for reports.
+    pub(crate) fn describe(&mut self) -> String {
+        match self.current() {
+            Some((Tree::Main, step)) => step.to_string(),
+            Some((Tree::Alternative(alt), step)) => format!("{step} (in {alt})"),
+            None => "done".to_string(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn task(name: &str) -> Step {
+        Step::new(StepKind::Task, name)
+    }
+
+    #[test]
+    fn frames_run_the_alternative_then_resume_the_main_plan() {
+        let mut s = Sequencer::default();
+        s.assign(
+            vec![Step::new(StepKind::Adaptable, "adapt"), task("after")],
+            BTreeMap::from([("alt".to_string(), vec![task("inside")])]),
+        );
+        assert_eq!(s.current().map(|(_, st)| st.name.clone()), Some("adapt".into()));
+        s.advance();
+        assert!(s.enter("alt"));
+        assert_eq!(
+            s.current().map(|(t, st)| (t.clone(), st.name.clone())),
+            Some((Tree::Alternative("alt".into()), "inside".into()))
+        );
+        s.advance();
+        assert_eq!(
+            s.current().map(|(t, st)| (t.clone(), st.name.clone())),
+            Some((Tree::Main, "after".into()))
+        );
+        s.advance();
+        assert!(s.finished());
+        assert!(!s.enter("unknown"));
+    }
+
+    #[test]
+    fn a_selection_change_reaches_the_adaptable_step_ahead() {
+        let mut s = Sequencer::default();
+        s.assign(vec![Step::new(StepKind::Adaptable, "adapt")], BTreeMap::new());
+        s.set_selection("adapt", vec!["b".into(), "a".into()], Some("a".into()));
+        let (_, step) = s.current().expect("a step");
+        assert_eq!(step.alternatives, ["b", "a"]);
+        assert_eq!(step.default.as_deref(), Some("a"));
+    }
+
+    #[test]
+    fn a_new_main_plan_keeps_the_steps_taken() {
+        let mut s = Sequencer::default();
+        let wait = |t: &str| Step::new(StepKind::AdaptationWait, t);
+        s.assign(vec![wait("a")], BTreeMap::new());
+        s.advance();
+        s.replace_main(vec![wait("a"), wait("b")]);
+        assert_eq!(s.current().map(|(_, st)| st.name.clone()), Some("b".into()));
+    }
+}

@@ -1,0 +1,333 @@
+//! The robot's view of the simulated world, as the plugins' services.
+//!
+//! Perception reads the latest [`WorldState`] received from the simulation
+//! link (copied once per received sample, read in place by every query).
+//! Motion commands go to an outbox that the host flushes to the link after
+//! each tick; their results come back as simulator events matched by the
+//! command's sequence number, so a navigation or action is `Moving` /
+//! `InProgress` until the simulator has answered that very command — never
+//! a stale answer to an earlier one.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Mutex, PoisonError, RwLock};
+
+use adaptask_mission::map::Map;
+use adaptask_plugin_host::services::{
+    ActionStatus, Clock, CommandOutcome, Fleet, Human, HumanKind as PluginHumanKind, Motion,
+    NavigationStatus, ObjectInfo, Perception, Pose, Position, Posture,
+};
+use adaptask_sim::{BED_PLACE, TABLE_PLACE, perception};
+use adaptask_sim_ipc::{
+    CommandKind, EventKind, HumanKind, HumanPosture, NavStatus, RobotCommand, SimEvent, WorldState,
+};
+
+/// A command whose answer is awaited, or the last answer.
+#[derive(Debug, Clone, PartialEq)]
+enum Track<S> {
+    /// Nothing asked.
+    Idle,
+    /// Command `seq` sent, no answer yet.
+    Pending(u64),
+    /// The answer.
+    Answered(S),
+}
+
+/// The world as one robot sees it, and its commands.
+#[derive(Debug)]
+pub(crate) struct WorldView {
+    id: String,
+    map: RwLock<Map>,
+    state: RwLock<Box<WorldState>>,
+    outbox: Mutex<Vec<RobotCommand>>,
+    seq: AtomicU64,
+    navigation: Mutex<Track<NavigationStatus>>,
+    action: Mutex<Track<ActionStatus>>,
+    calls: Mutex<Vec<(String, String)>>,
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+impl WorldView {
+    /// The view of robot `id`, before any world state arrived.
+    pub(crate) fn new(id: &str) -> Self {
+        Self {
+            id: id.to_string(),
+            map: RwLock::new(Map::default()),
+            state: RwLock::new(Box::default()),
+            outbox: Mutex::new(Vec::new()),
+            // Sequence numbers 1.. are the link's hello; commands start above.
+            seq: AtomicU64::new(1_000),
+            navigation: Mutex::new(Track::Idle),
+            action: Mutex::new(Track::Idle),
+            calls: Mutex::new(Vec::new()),
+        }
+    }
+
+    /// Sets the map (from the assignment).
+    pub(crate) fn set_map(&self, map: Map) {
+        *self.map.write().unwrap_or_else(PoisonError::into_inner) = map;
+    }
+
+    /// Takes a received world state as the latest.
+    pub(crate) fn receive(&self, world: &WorldState) {
+        **self.state.write().unwrap_or_else(PoisonError::into_inner) = *world;
+    }
+
+    /// The step of the latest world state.
+    pub(crate) fn step(&self) -> u64 {
+        self.state.read().unwrap_or_else(PoisonError::into_inner).step
+    }
+
+    /// This robot's pose in the latest world state, if it is in it.
+    pub(crate) fn pose(&self) -> Option<(f64, f64, f64)> {
+        let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        perception::own_pose(&state, &self.id)
+            .ok()
+            .map(|p| (p.x, p.y, p.theta))
+    }
+
+    /// Matches the simulator's answers to this robot's commands; returns the
+    /// names of the other events (people acting: `meal-loaded`, ...).
+    pub(crate) fn absorb(&self, events: &[SimEvent]) -> Vec<String> {
+        let mut environment = Vec::new();
+        for event in events {
+            let Some(kind) = event.event_kind() else {
+                continue;
+            };
+            let mine = event.robot.as_str() == self.id;
+            match kind {
+                EventKind::Arrived | EventKind::NavFailed if mine => {
+                    let mut nav = lock(&self.navigation);
+                    if *nav == Track::Pending(event.seq) {
+                        *nav = Track::Answered(if kind == EventKind::Arrived {
+                            NavigationStatus::Arrived
+                        } else {
+                            let status =
+                                NavStatus::from_code(event.status).unwrap_or(NavStatus::NoPath);
+                            NavigationStatus::Failed(status.as_str().to_string())
+                        });
+                    }
+                }
+                EventKind::ActionDone | EventKind::ActionFailed | EventKind::Rejected if mine => {
+                    let answer = if kind == EventKind::ActionDone {
+                        ActionStatus::Done
+                    } else {
+                        ActionStatus::Failed(event.detail.as_str().to_string())
+                    };
+                    let mut action = lock(&self.action);
+                    if *action == Track::Pending(event.seq) {
+                        *action = Track::Answered(answer);
+                    } else if kind == EventKind::Rejected {
+                        let mut nav = lock(&self.navigation);
+                        if *nav == Track::Pending(event.seq) {
+                            *nav = Track::Answered(NavigationStatus::Failed(
+                                event.detail.as_str().to_string(),
+                            ));
+                        }
+                    }
+                }
+                EventKind::Arrived
+                | EventKind::NavFailed
+                | EventKind::ActionDone
+                | EventKind::ActionFailed
+                | EventKind::Rejected
+                | EventKind::Hello => {}
+                other => environment.push(other.as_str().to_string()),
+            }
+        }
+        environment
+    }
+
+    /// The commands given since the last call, in order.
+    pub(crate) fn take_commands(&self) -> Vec<RobotCommand> {
+        std::mem::take(&mut *lock(&self.outbox))
+    }
+
+    /// The robots called through the fleet interface, as `(role, reason)`.
+    pub(crate) fn calls(&self) -> Vec<(String, String)> {
+        lock(&self.calls).clone()
+    }
+
+    fn command(&self, kind: CommandKind, target: &str, x: f64, y: f64) -> u64 {
+        let seq = self.seq.fetch_add(1, Ordering::Relaxed);
+        lock(&self.outbox).push(RobotCommand::new(seq, &self.id, kind, target, x, y));
+        seq
+    }
+
+    fn navigate(&self, kind: CommandKind, target: &str, x: f64, y: f64) -> CommandOutcome {
+        let seq = self.command(kind, target, x, y);
+        *lock(&self.navigation) = Track::Pending(seq);
+        CommandOutcome::Accepted
+    }
+
+    fn act(&self, kind: CommandKind, target: &str) -> CommandOutcome {
+        let seq = self.command(kind, target, 0.0, 0.0);
+        *lock(&self.action) = Track::Pending(seq);
+        CommandOutcome::Accepted
+    }
+
+    /// Stops the robot (the mission ended for it).
+    pub(crate) fn halt(&self) {
+        Motion::stop(self);
+    }
+}
+
+fn human(h: perception::PerceivedHuman) -> Human {
+    Human {
+        id: h.id,
+        kind: match h.kind {
+            HumanKind::Inpatient => PluginHumanKind::Patient,
+            HumanKind::Visitor => PluginHumanKind::Visitor,
+            HumanKind::Nurse => PluginHumanKind::Nurse,
+            HumanKind::KitchenAssistant => PluginHumanKind::Staff,
+        },
+        posture: match h.posture {
+            HumanPosture::Standing => Posture::Standing,
+            HumanPosture::InBed => Posture::Lying,
+            HumanPosture::ByTable => Posture::Sitting,
+        },
+        position: Position { x: h.x, y: h.y },
+    }
+}
+
+impl Perception for WorldView {
+    fn robot_id(&self) -> String {
+        self.id.clone()
+    }
+
+    fn own_pose(&self) -> Pose {
+        self.pose()
+            .map(|(x, y, theta)| Pose { x, y, theta })
+            .unwrap_or_default()
+    }
+
+    fn humans_in_room(&self, room: &str) -> Result<Vec<Human>, String> {
+        let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        let map = self.map.read().unwrap_or_else(PoisonError::into_inner);
+        perception::humans_in_room(&state, &map, room)
+            .map(|hs| hs.into_iter().map(human).collect())
+            .map_err(|e| e.to_string())
+    }
+
+    fn humans_within(&self, center: Position, radius: f64) -> Vec<Human> {
+        let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        perception::humans_within(&state, center.x, center.y, radius)
+            .into_iter()
+            .map(human)
+            .collect()
+    }
+
+    fn object_state(&self, name: &str) -> Option<ObjectInfo> {
+        let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        let object = perception::object_state(&state, name).ok()?;
+        let position = object
+            .holder
+            .as_deref()
+            .and_then(|holder| perception::own_pose(&state, holder).ok())
+            .map(|p| Position { x: p.x, y: p.y })
+            .unwrap_or_default();
+        Some(ObjectInfo {
+            name: object.name,
+            state: object.status.as_str().to_string(),
+            holder: object.holder,
+            position,
+        })
+    }
+
+    fn navigation(&self) -> NavigationStatus {
+        match &*lock(&self.navigation) {
+            Track::Idle => NavigationStatus::Idle,
+            Track::Pending(_) => NavigationStatus::Moving,
+            Track::Answered(status) => status.clone(),
+        }
+    }
+
+    fn action(&self) -> ActionStatus {
+        match &*lock(&self.action) {
+            Track::Idle => ActionStatus::Idle,
+            Track::Pending(_) => ActionStatus::InProgress,
+            Track::Answered(status) => status.clone(),
+        }
+    }
+}
+
+impl Motion for WorldView {
+    fn go_to_place(&self, place: &str) -> CommandOutcome {
+        let known = self
+            .map
+            .read()
+            .unwrap_or_else(PoisonError::into_inner)
+            .places
+            .contains_key(place);
+        if !known {
+            return CommandOutcome::Refused(format!("no place `{place}` on the map"));
+        }
+        self.navigate(CommandKind::GoToPlace, place, 0.0, 0.0)
+    }
+
+    fn go_to_point(&self, target: Position) -> CommandOutcome {
+        self.navigate(CommandKind::GoToPoint, "", target.x, target.y)
+    }
+
+    fn set_velocity(&self, linear: f64, angular: f64) -> CommandOutcome {
+        self.command(CommandKind::Velocity, "", linear, angular);
+        *lock(&self.navigation) = Track::Idle;
+        CommandOutcome::Accepted
+    }
+
+    fn stop(&self) {
+        self.command(CommandKind::Stop, "", 0.0, 0.0);
+        *lock(&self.navigation) = Track::Idle;
+    }
+
+    fn pick(&self, object: &str) -> CommandOutcome {
+        // The simulator picks from the tray of the robot holding the object.
+        match self.object_state(object).and_then(|o| o.holder) {
+            Some(holder) => self.act(CommandKind::Pick, &holder),
+            None => CommandOutcome::Refused(format!("`{object}` is on no robot's tray")),
+        }
+    }
+
+    fn place(&self, _object: &str, place: &str) -> CommandOutcome {
+        let surface = match place {
+            TABLE_PLACE => "table",
+            BED_PLACE => "bed_table",
+            other => {
+                return CommandOutcome::Refused(format!(
+                    "nothing to place on at `{other}` (surfaces: {TABLE_PLACE}, {BED_PLACE})"
+                ));
+            }
+        };
+        self.act(CommandKind::Place, surface)
+    }
+
+    fn unfold(&self, _object: &str, place: &str) -> CommandOutcome {
+        if place != BED_PLACE {
+            return CommandOutcome::Refused(format!(
+                "the bed table unfolds at `{BED_PLACE}`, not `{place}`"
+            ));
+        }
+        self.act(CommandKind::Unfold, "bed_table")
+    }
+}
+
+impl Fleet for WorldView {
+    fn call_robot(&self, role: &str, reason: &str) -> CommandOutcome {
+        tracing::info!(robot = %self.id, role, reason, "calls the robot playing `{role}`");
+        lock(&self.calls).push((role.to_string(), reason.to_string()));
+        CommandOutcome::Accepted
+    }
+}
+
+impl Clock for WorldView {
+    fn now(&self) -> f64 {
+        let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        state.step as f64 * state.dt
+    }
+
+    fn step(&self) -> u64 {
+        WorldView::step(self)
+    }
+}

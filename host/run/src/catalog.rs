@@ -1,0 +1,22 @@
+//! The plugins a run starts with: every trigger and skill component built
+//! from `plugins/` (the fault plugins of the test suite are left out).
+
+use adaptask_coordinator::PluginCatalog;
+use adaptask_plugin_artifacts::{Kind, PLUGINS};
+
+use crate::error::RunError;
+
+/// A catalog holding every built trigger and skill plugin.
+pub fn builtin_catalog() -> Result<PluginCatalog, RunError> {
+    let mut catalog = PluginCatalog::default();
+    for plugin in PLUGINS.iter().filter(|p| p.kind != Kind::Fault) {
+        let bytes = plugin.bytes().map_err(|e| {
+            RunError::PluginHost(format!(
+                "cannot read the built plugin `{}` at {}: {e}",
+                plugin.name, plugin.path
+            ))
+        })?;
+        catalog.add(plugin.name, bytes);
+    }
+    Ok(catalog)
+}

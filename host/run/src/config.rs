@@ -1,0 +1,82 @@
+//! [`RunConfig`]: what to run and how.
+
+use std::path::{Path, PathBuf};
+
+use crate::error::RunError;
+
+/// How fast simulated time passes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Pace {
+    /// As fast as the machine allows.
+    Fast,
+    /// `x` times real time (1.0 = real time).
+    Speed(f64),
+}
+
+/// A run of one mission in one scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunConfig {
+    /// The mission folder.
+    pub mission_dir: PathBuf,
+    /// The scenario file; `None`: [`default_scenario`].
+    pub scenario: Option<PathBuf>,
+    /// Overrides the scenario's seed.
+    pub seed: Option<u64>,
+    /// Alternatives the mission starts without (deployable later).
+    pub without: Vec<String>,
+    /// How fast simulated time passes.
+    pub pace: Pace,
+    /// Evaluate every trigger at an adaptable task and report each answer.
+    pub explain: bool,
+    /// Where compiled plugins are cached (`None`: no disk cache).
+    pub cache_dir: Option<PathBuf>,
+    /// Simulated seconds without a heartbeat after which a robot counts as lost.
+    pub heartbeat_timeout_s: f64,
+}
+
+impl RunConfig {
+    /// The defaults for `mission_dir`: its default scenario, fast, no cache.
+    pub fn new(mission_dir: impl Into<PathBuf>) -> Self {
+        Self {
+            mission_dir: mission_dir.into(),
+            scenario: None,
+            seed: None,
+            without: Vec::new(),
+            pace: Pace::Fast,
+            explain: false,
+            cache_dir: None,
+            heartbeat_timeout_s: 10.0,
+        }
+    }
+
+    /// The scenario file this run uses.
+    pub fn scenario_path(&self) -> Result<PathBuf, RunError> {
+        match &self.scenario {
+            Some(path) => Ok(path.clone()),
+            None => default_scenario(&self.mission_dir),
+        }
+    }
+}
+
+/// A mission's default scenario: `scenarios/default.yaml` if there is one,
+/// else the first `scenarios/*.yaml` by name.
+pub fn default_scenario(mission_dir: &Path) -> Result<PathBuf, RunError> {
+    let dir = mission_dir.join("scenarios");
+    let preferred = dir.join("default.yaml");
+    if preferred.is_file() {
+        return Ok(preferred);
+    }
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| RunError::NoScenario {
+            dir: dir.clone(),
+            reason: e.to_string(),
+        })?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .collect();
+    files.sort();
+    files.into_iter().next().ok_or(RunError::NoScenario {
+        dir,
+        reason: "it holds no .yaml file; pass --scenario".into(),
+    })
+}

@@ -1,0 +1,263 @@
+//! [`EmbeddedRun`]: coordinator, robot hosts and simulator in one process,
+//! driven in lock step over the in-process bus and simulation link.
+//!
+//! One [`EmbeddedRun::step`] is one simulation step: the simulator applies
+//! the commands it received, steps and publishes; then every robot (by id)
+//! ticks; then the coordinator ticks on simulated time. The order is fixed
+//! and nothing reads the wall clock, so a run is deterministic: the same
+//! mission, scenario and seed give the same trace.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use adaptask_coordinator::{Coordinator, CoordinatorConfig, Outcome};
+use adaptask_mission::MissionFolder;
+use adaptask_plugin_host::{HostConfig, PluginHost};
+use adaptask_protocol::{Address, Bus, InProcessBus};
+use adaptask_robot::{Happening, RobotConfig, RobotHost};
+use adaptask_sim::{Server, World, world_spec};
+use adaptask_sim_ipc::in_process_link;
+
+use crate::catalog::builtin_catalog;
+use crate::config::{Pace, RunConfig};
+use crate::error::RunError;
+use crate::knowledge::clinical_records;
+use crate::report::RunReport;
+
+/// Steps run after the outcome is known, so that cancellations reach every robot.
+const SETTLE_STEPS: u64 = 3;
+
+/// A mission running in this process.
+pub struct EmbeddedRun {
+    world: World,
+    server: Server,
+    robots: Vec<RobotHost>,
+    coordinator: Coordinator,
+    host: Arc<PluginHost>,
+    pace: Pace,
+    started: Instant,
+    steps: u64,
+}
+
+impl std::fmt::Debug for EmbeddedRun {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EmbeddedRun")
+            .field("steps", &self.steps)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Loads the mission folder and drops the alternatives named by `without`.
+pub fn load_mission(config: &RunConfig) -> Result<MissionFolder, RunError> {
+    let mut folder = adaptask_mission::load(&config.mission_dir)
+        .map_err(|errors| RunError::Mission(errors.to_string()))?;
+    for name in &config.without {
+        if folder.alternative(name).is_none() {
+            return Err(RunError::UnknownAlternative {
+                name: name.clone(),
+                known: folder
+                    .alternatives
+                    .iter()
+                    .map(|a| a.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            });
+        }
+        folder.alternatives.retain(|a| a.name != *name);
+    }
+    Ok(folder)
+}
+
+/// Builds the world of the run's scenario (with the seed override), recording its trace.
+pub fn build_world(config: &RunConfig) -> Result<World, RunError> {
+    let scenario = config.scenario_path()?;
+    let (mut spec, file) = world_spec(&config.mission_dir, &scenario)?;
+    let seed = config.seed.unwrap_or(file.seed);
+    spec.seed = seed;
+    let mut world = World::new(spec)?;
+    let label = scenario
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    world.record_trace(&label, seed);
+    Ok(world)
+}
+
+/// The robot hosts' own configuration, from the mission's robot inventory.
+pub fn robot_config(folder: &MissionFolder, id: &str, explain: bool) -> Option<RobotConfig> {
+    let robot = folder.robot(id)?;
+    let mut config = RobotConfig::new(id, robot.skills.clone());
+    config.battery = robot.battery;
+    config.state = robot.state.to_string();
+    config.explain = explain;
+    Some(config)
+}
+
+impl EmbeddedRun {
+    /// Sets up the world, the robots present in the scenario and the coordinator.
+    pub fn new(config: &RunConfig) -> Result<Self, RunError> {
+        Self::with_host(config, None)
+    }
+
+    /// Like [`EmbeddedRun::new`], with a plugin host shared with other runs
+    /// (one engine per process).
+    pub fn with_host(config: &RunConfig, host: Option<Arc<PluginHost>>) -> Result<Self, RunError> {
+        let folder = load_mission(config)?;
+        let world = build_world(config)?;
+        let host = match host {
+            Some(host) => host,
+            None => Arc::new(
+                PluginHost::new(HostConfig {
+                    cache_dir: config.cache_dir.clone(),
+                    ..HostConfig::default()
+                })
+                .map_err(|e| RunError::PluginHost(e.to_string()))?,
+            ),
+        };
+        let bus = InProcessBus::new();
+        let (sim_link, connector) = in_process_link();
+        let ids: Vec<String> = world
+            .robot_ids()
+            .filter(|id| folder.robot(id).is_some())
+            .map(str::to_string)
+            .collect();
+        let coordinator = Coordinator::new(
+            CoordinatorConfig {
+                catalog: builtin_catalog()?,
+                knowledge: clinical_records(&world),
+                expected_robots: ids.clone(),
+                heartbeat_timeout_s: config.heartbeat_timeout_s,
+                dt_s: world.dt(),
+                folder: folder.clone(),
+            },
+            bus.open(&Address::Coordinator)?,
+            host.clone(),
+        )
+        .map_err(|e| RunError::Coordinator(e.to_string()))?;
+        let mut robots = Vec::new();
+        for id in &ids {
+            let Some(robot) = robot_config(&folder, id, config.explain) else {
+                continue;
+            };
+            robots.push(RobotHost::new(
+                robot,
+                bus.open(&Address::robot(id.clone()))?,
+                connector.connect(),
+                host.clone(),
+            ));
+        }
+        tracing::info!(mission = %folder.mission.name, robots = robots.len(), "run set up");
+        Ok(Self {
+            world,
+            server: Server::new(sim_link),
+            robots,
+            coordinator,
+            host,
+            pace: config.pace,
+            started: Instant::now(),
+            steps: 0,
+        })
+    }
+
+    /// One simulation step: simulator, every robot, the coordinator.
+    pub fn step(&mut self) -> Result<(), RunError> {
+        self.server.tick(&mut self.world)?;
+        for robot in &mut self.robots {
+            robot.tick()?;
+        }
+        self.coordinator
+            .tick(self.world.time())
+            .map_err(|e| RunError::Coordinator(e.to_string()))?;
+        self.steps += 1;
+        if let Pace::Speed(speed) = self.pace {
+            let due = Duration::from_secs_f64(self.world.time() / speed.max(1e-6));
+            if let Some(wait) = due.checked_sub(self.started.elapsed()) {
+                std::thread::sleep(wait);
+            }
+        }
+        Ok(())
+    }
+
+    /// Steps until the mission ends or `watchdog_steps` steps have passed.
+    pub fn run(&mut self, watchdog_steps: u64) -> Result<RunReport, RunError> {
+        while self.coordinator.outcome().is_none() && self.steps < watchdog_steps {
+            self.step()?;
+        }
+        if self.coordinator.outcome().is_none() {
+            self.coordinator.cancel(&format!(
+                "the watchdog stopped the run after {watchdog_steps} steps"
+            ));
+        }
+        for _ in 0..SETTLE_STEPS {
+            self.step()?;
+        }
+        Ok(self.report())
+    }
+
+    /// How the run stands: the outcome (if any), choices and happenings so far.
+    pub fn report(&self) -> RunReport {
+        let (completed, failure) = match self.coordinator.outcome() {
+            Some(Outcome::Completed) => (true, None),
+            Some(Outcome::Failed { reason }) => (false, Some(reason.clone())),
+            None => (false, None),
+        };
+        let mut choices = BTreeMap::new();
+        let mut happenings = BTreeMap::new();
+        let mut calls = Vec::new();
+        for robot in &self.robots {
+            for h in robot.happenings() {
+                if let Happening::Chose {
+                    task,
+                    alternative: Some(alternative),
+                    ..
+                } = h
+                {
+                    choices.insert(task.clone(), alternative.clone());
+                }
+            }
+            happenings.insert(robot.id().to_string(), robot.happenings().to_vec());
+            calls.extend(
+                robot
+                    .calls()
+                    .into_iter()
+                    .map(|(role, _)| (robot.id().to_string(), role)),
+            );
+        }
+        RunReport {
+            completed,
+            failure,
+            steps: self.steps,
+            sim_time_s: self.world.time(),
+            wall: self.started.elapsed(),
+            choices,
+            happenings,
+            calls,
+        }
+    }
+
+    /// The coordinator (deploy, retract, status).
+    pub fn coordinator(&mut self) -> &mut Coordinator {
+        &mut self.coordinator
+    }
+
+    /// The robot hosts, by id.
+    pub fn robots(&self) -> &[RobotHost] {
+        &self.robots
+    }
+
+    /// The simulated world.
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// The plugin host (one engine for the whole process).
+    pub fn host(&self) -> &Arc<PluginHost> {
+        &self.host
+    }
+
+    /// Steps taken so far.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+}

@@ -1,0 +1,26 @@
+//! Setting up and driving a run of a mission: the coordinator, one robot host
+//! per robot of the scenario and the simulator, over the in-process bus and
+//! simulation link (one process, lock step, deterministic).
+//!
+//! # Layout
+//!
+//! - [`config`] — [`RunConfig`], [`Pace`], the default scenario.
+//! - `error` — [`RunError`].
+//! - `catalog` — the built-in plugins a run starts with.
+//! - `knowledge` — the clinical records every robot is sent.
+//! - `embedded` — [`EmbeddedRun`]: everything in this process, in lock step.
+//! - `report` — [`RunReport`]: how a run ended, what happened.
+
+pub mod config;
+mod catalog;
+mod embedded;
+mod error;
+mod knowledge;
+mod report;
+
+pub use catalog::builtin_catalog;
+pub use config::{Pace, RunConfig, default_scenario};
+pub use embedded::{EmbeddedRun, build_world, load_mission, robot_config};
+pub use error::RunError;
+pub use knowledge::clinical_records;
+pub use report::RunReport;
