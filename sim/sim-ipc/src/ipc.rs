@@ -7,6 +7,7 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
+use iceoryx2::sample::Sample;
 
 use crate::error::LinkError;
 use crate::payload::{RobotCommand, SimEvent, WorldState};
@@ -15,7 +16,10 @@ use crate::services::ServiceNames;
 /// Most robot hosts (subscribers / command publishers) per simulation.
 const MAX_PEERS: usize = 16;
 /// Buffered commands / events per subscriber before the oldest is overwritten.
-const QUEUE: usize = 256;
+const QUEUE: usize = crate::in_process::QUEUE;
+/// World-state samples a subscriber may hold at once: the newest one it keeps
+/// for in-place reads, plus the one being received.
+const WORLD_BORROWS: usize = 2;
 
 type Svc = ipc::Service;
 
@@ -47,7 +51,7 @@ fn world_service(
         .publish_subscribe::<WorldState>()
         .history_size(1)
         .subscriber_max_buffer_size(2)
-        .subscriber_max_borrowed_samples(2)
+        .subscriber_max_borrowed_samples(WORLD_BORROWS)
         .enable_safe_overflow(true)
         .max_subscribers(MAX_PEERS)
         .max_publishers(2)
@@ -175,6 +179,9 @@ impl IpcSim {
 
 /// A robot host's iceoryx2 ports.
 pub(crate) struct IpcRobot {
+    /// The newest world-state sample, kept borrowed (in shared memory) until a
+    /// newer one arrives. Declared first so it is dropped before its subscriber.
+    latest: Option<Sample<Svc, WorldState, ()>>,
     world: Subscriber<Svc, WorldState, ()>,
     world_ready: Listener<Svc>,
     commands: Publisher<Svc, RobotCommand, ()>,
@@ -207,6 +214,7 @@ impl IpcRobot {
             .create()
             .map_err(|e| LinkError::iceoryx("create event subscriber", e))?;
         Ok(Self {
+            latest: None,
             world,
             world_ready,
             commands,
@@ -217,7 +225,7 @@ impl IpcRobot {
     }
 
     pub(crate) fn receive_world(
-        &self,
+        &mut self,
         mut visit: impl FnMut(&WorldState),
     ) -> Result<usize, LinkError> {
         let mut count = 0;
@@ -227,9 +235,16 @@ impl IpcRobot {
             .map_err(|e| LinkError::iceoryx("receive world sample", e))?
         {
             visit(sample.payload());
+            // Returns the previous sample to the publisher: at most
+            // WORLD_BORROWS are ever held.
+            self.latest = Some(sample);
             count += 1;
         }
         Ok(count)
+    }
+
+    pub(crate) fn newest(&self) -> Option<&WorldState> {
+        self.latest.as_ref().map(|sample| sample.payload())
     }
 
     pub(crate) fn receive_events(&self, out: &mut Vec<SimEvent>) -> Result<(), LinkError> {

@@ -6,7 +6,11 @@
 //! results). [`SimLink`] is the simulator's end, [`RobotLink`] a robot
 //! host's; both run over iceoryx2 shared memory ([`SimLink::ipc`],
 //! [`RobotLink::ipc`]) or in one process without shared memory
-//! ([`in_process_pair`]) behind the same methods.
+//! ([`in_process_link`]: one simulator, any number of robot ends, each
+//! receiving every world state and event) behind the same methods.
+//!
+//! A lock-stepped simulator waits until every robot host acknowledged a step
+//! ([`RobotLink::step_done`], [`CommandKind::StepDone`]) before the next.
 //!
 //! # Layout
 //!
@@ -14,7 +18,7 @@
 //! - `payload` — the `#[repr(C)]` payloads: [`WorldState`], [`RobotCommand`], [`SimEvent`] and their codes.
 //! - `services` — [`ServiceNames`], the iceoryx2 service names derived from one prefix.
 //! - `ipc` — the iceoryx2 endpoints (publish/subscribe plus event wake-ups).
-//! - `in_process` — the same endpoints over a mutex and a condition variable.
+//! - `in_process` — the same endpoints over a mutex and condition variables, one simulator to many robot ends.
 //! - `link` — [`SimLink`] / [`RobotLink`], choosing one of the two backends.
 //! - `error` — [`LinkError`].
 
@@ -27,7 +31,7 @@ mod payload;
 mod services;
 
 pub use error::LinkError;
-pub use link::{RobotLink, SimLink, in_process_pair};
+pub use link::{InProcessConnector, RobotLink, SimLink, in_process_link, in_process_pair};
 pub use name::Name;
 pub use payload::{
     CommandKind, EventKind, HumanKind, HumanPosture, HumanState, HumanStatus, MAX_HUMANS,

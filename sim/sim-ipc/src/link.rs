@@ -3,9 +3,9 @@
 use std::time::{Duration, Instant};
 
 use crate::error::LinkError;
-use crate::in_process::{self, InProcessRobot, InProcessSim};
+use crate::in_process::{self, Connector, InProcessRobot, InProcessSim};
 use crate::ipc::{IpcRobot, IpcSim};
-use crate::payload::{EventKind, RobotCommand, SimEvent, WorldState};
+use crate::payload::{CommandKind, EventKind, RobotCommand, SimEvent, WorldState};
 use crate::services::ServiceNames;
 
 enum SimBackend {
@@ -24,26 +24,64 @@ pub struct SimLink {
 }
 
 /// A robot host's end: receives world state and events, sends commands.
+///
+/// Each end has its own "fresh world" flag and its own event queue: every
+/// end connected to a simulator receives every world state and every event.
 pub struct RobotLink {
     backend: RobotBackend,
-    latest: Option<Box<WorldState>>,
     /// Events received during [`RobotLink::hello`] that belong to the caller.
     pending: Vec<SimEvent>,
 }
 
-/// A connected in-process pair (no shared memory).
-pub fn in_process_pair() -> (SimLink, RobotLink) {
-    let (sim, robot) = in_process::pair();
+/// Hands out robot ends of one in-process link ([`in_process_link`]); clone
+/// it to connect robots from several places.
+#[derive(Clone)]
+pub struct InProcessConnector {
+    inner: Connector,
+}
+
+impl std::fmt::Debug for InProcessConnector {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("InProcessConnector")
+            .field("connected", &self.inner.connected())
+            .finish()
+    }
+}
+
+impl InProcessConnector {
+    /// A new robot end: it receives the newest world state published so far
+    /// (if any), then every later one, and every event published from now on.
+    pub fn connect(&self) -> RobotLink {
+        RobotLink {
+            backend: RobotBackend::InProcess(self.inner.connect()),
+            pending: Vec::new(),
+        }
+    }
+
+    /// How many robot ends are connected (not dropped yet).
+    pub fn connected(&self) -> usize {
+        self.inner.connected()
+    }
+}
+
+/// One simulator end in this process and a connector for any number of robot
+/// ends (no shared memory): the embedded runtime's link, with the semantics
+/// of the iceoryx2 services (see [`RobotLink`]).
+pub fn in_process_link() -> (SimLink, InProcessConnector) {
+    let (sim, connector) = in_process::link();
     (
         SimLink {
             backend: SimBackend::InProcess(sim),
         },
-        RobotLink {
-            backend: RobotBackend::InProcess(robot),
-            latest: None,
-            pending: Vec::new(),
-        },
+        InProcessConnector { inner: connector },
     )
+}
+
+/// A simulator end with one connected robot end, in process (no shared memory).
+pub fn in_process_pair() -> (SimLink, RobotLink) {
+    let (sim, connector) = in_process_link();
+    let robot = connector.connect();
+    (sim, robot)
 }
 
 impl SimLink {
@@ -55,7 +93,8 @@ impl SimLink {
     }
 
     /// Loans a world-state sample, lets `fill` write it in place and sends it.
-    /// Returns how many subscribers received it.
+    /// `fill` starts from a default state (iceoryx2's loan; the in-process
+    /// backend resets a recycled buffer). Returns how many robot ends received it.
     pub fn publish_world(&self, fill: impl FnOnce(&mut WorldState)) -> Result<usize, LinkError> {
         match &self.backend {
             SimBackend::Ipc(ipc) => ipc.publish_world(fill),
@@ -63,7 +102,7 @@ impl SimLink {
         }
     }
 
-    /// Sends an event; returns how many subscribers received it.
+    /// Sends an event to every robot end; returns how many received it.
     pub fn publish_event(&self, event: SimEvent) -> Result<usize, LinkError> {
         match &self.backend {
             SimBackend::Ipc(ipc) => ipc.publish_event(event),
@@ -105,29 +144,38 @@ impl RobotLink {
     pub fn ipc(names: &ServiceNames) -> Result<Self, LinkError> {
         Ok(Self {
             backend: RobotBackend::Ipc(Box::new(IpcRobot::open(names)?)),
-            latest: None,
             pending: Vec::new(),
         })
     }
 
     /// Calls `visit` on every world state received since the last call, in
-    /// place (no copy); returns how many there were.
+    /// place (no copy); returns how many there were. iceoryx2 buffers at most
+    /// the 2 newest; the in-process backend hands over only the newest. The
+    /// newest one stays readable through [`Self::newest_world`].
     pub fn receive_world(&mut self, visit: impl FnMut(&WorldState)) -> Result<usize, LinkError> {
-        match &self.backend {
+        match &mut self.backend {
             RobotBackend::Ipc(ipc) => ipc.receive_world(visit),
             RobotBackend::InProcess(local) => Ok(local.receive_world(visit)),
         }
     }
 
     /// Receives pending world states and returns the newest one seen so far.
+    /// Nothing is copied: see [`Self::newest_world`].
     pub fn latest_world(&mut self) -> Result<Option<&WorldState>, LinkError> {
-        let mut newest = self.latest.take();
-        self.receive_world(|world| match newest.as_mut() {
-            Some(slot) => **slot = *world,
-            None => newest = Some(Box::new(*world)),
-        })?;
-        self.latest = newest;
-        Ok(self.latest.as_deref())
+        self.receive_world(|_| {})?;
+        Ok(self.newest_world())
+    }
+
+    /// The newest world state received so far (by [`Self::receive_world`] or
+    /// [`Self::latest_world`]), read in place without receiving: over
+    /// iceoryx2 it is the sample in shared memory, which the link keeps
+    /// borrowed until a newer one arrives; in process it is the simulator's
+    /// shared state. Neither copies, however often it is called.
+    pub fn newest_world(&self) -> Option<&WorldState> {
+        match &self.backend {
+            RobotBackend::Ipc(ipc) => ipc.newest(),
+            RobotBackend::InProcess(local) => local.newest(),
+        }
     }
 
     /// Appends every event received since the last call to `out`.
@@ -151,6 +199,13 @@ impl RobotLink {
         }
     }
 
+    /// Lock-step acknowledgement: tells the simulator that `robot` has
+    /// processed the world state of `step` ([`CommandKind::StepDone`]; see
+    /// `adaptask_sim::Server::wait_step_done`).
+    pub fn step_done(&self, robot: &str, step: u64) -> Result<usize, LinkError> {
+        self.send_command(RobotCommand::step_done(robot, step))
+    }
+
     /// Blocks until the simulator publishes (or `timeout` passes); returns whether it was woken.
     pub fn wait_world(&self, timeout: Duration) -> Result<bool, LinkError> {
         match &self.backend {
@@ -159,7 +214,7 @@ impl RobotLink {
         }
     }
 
-    /// Handshake: sends [`crate::CommandKind::Hello`] for `robot` until the simulator
+    /// Handshake: sends [`CommandKind::Hello`] for `robot` until the simulator
     /// answers with [`EventKind::Hello`], so that later commands are not lost
     /// to a connection that is not established yet. Waits on world wake-ups
     /// between attempts, never busy-spins.
@@ -167,7 +222,7 @@ impl RobotLink {
         let started = Instant::now();
         let mut events = Vec::new();
         while started.elapsed() < timeout {
-            let command = RobotCommand::new(seq, robot, crate::CommandKind::Hello, "", 0.0, 0.0);
+            let command = RobotCommand::new(seq, robot, CommandKind::Hello, "", 0.0, 0.0);
             self.send_command(command)?;
             self.wait_world(Duration::from_millis(20))?;
             self.receive_events(&mut events)?;

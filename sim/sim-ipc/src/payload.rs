@@ -173,6 +173,10 @@ codes! {
         Unfold = 6, "unfold";
         /// No-op that only proves the link works (answered with [`EventKind::Hello`]).
         Hello = 7, "hello";
+        /// Lock-step acknowledgement: the robot host has processed the world
+        /// state of step `seq` (see [`RobotCommand::step_done`]). Never applied
+        /// to the world and answered with no event.
+        StepDone = 8, "step-done";
     }
 }
 
@@ -370,6 +374,12 @@ impl RobotCommand {
     /// The kind, if the code is valid.
     pub fn command_kind(&self) -> Option<CommandKind> {
         CommandKind::from_code(self.kind)
+    }
+
+    /// A [`CommandKind::StepDone`] acknowledgement: `robot` has processed the
+    /// world state of `step`. The step travels in `seq`.
+    pub fn step_done(robot: &str, step: u64) -> Self {
+        Self::new(step, robot, CommandKind::StepDone, "", 0.0, 0.0)
     }
 }
 

@@ -42,6 +42,8 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
         CommandKind::Hello => {
             world.event(EventKind::Hello, index, seq, world.robots[index].status, "");
         }
+        // A lock-step acknowledgement is the server's business (`Server::wait_step_done`).
+        CommandKind::StepDone => {}
         CommandKind::GoToPlace => {
             let place = command.target.as_str();
             match world.map.places.get(place).copied() {

@@ -5,8 +5,8 @@ use std::collections::BTreeMap;
 
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::{
-    EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS, Name, NavStatus,
-    ObjectKind, ObjectStatus, RobotCommand, SimEvent, WorldState,
+    CommandKind, EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS, Name,
+    NavStatus, ObjectKind, ObjectStatus, RobotCommand, SimEvent, WorldState,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -357,7 +357,12 @@ impl World {
     }
 
     /// Applies a command now (it is recorded in the trace at the current step).
+    /// A [`CommandKind::StepDone`] acknowledgement changes nothing and is not
+    /// recorded, so a lock-stepped run traces like a free one.
     pub fn apply(&mut self, command: &RobotCommand) {
+        if command.command_kind() == Some(CommandKind::StepDone) {
+            return;
+        }
         if let Some(trace) = self.trace.as_mut() {
             trace.command(self.step, command);
         }
