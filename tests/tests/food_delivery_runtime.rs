@@ -247,6 +247,9 @@ fn a_deploy_after_the_decision_is_refused_and_changes_nothing() {
 fn a_trapping_trigger_is_reported_and_the_next_holding_alternative_is_chosen() {
     let config = config(MISSION, "needs-help-alone.yaml");
     let mut run = EmbeddedRun::new(&config).expect("run");
+    step_until(&mut run, "the carrier sets off", |run| {
+        started(run, "turtlebot1", "navigate_to_kitchen")
+    });
     let trap = adaptask_plugin_artifacts::by_name("fault-trap").expect("the trap fault is built");
     let mut request = deploy_request(&data("alternatives/trapping_first.yaml"));
     request.plugins = vec![("fault-trap".into(), trap.bytes().expect("bytes"))];

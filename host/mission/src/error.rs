@@ -156,10 +156,40 @@ pub enum ErrorKind {
         /// Where the role would come from, in words.
         from: String,
     },
+    /// A task tree nested deeper than [`MAX_TASK_DEPTH`](crate::load::MAX_TASK_DEPTH)
+    /// levels; located at the first task beyond the limit.
+    #[error(
+        "{}, beyond the limit of {limit} levels of tasks (the root task is level 1); flatten the tree, e.g. list a sequential method's subtasks in its parent's sequential method",
+        nested(task, *limit + 1)
+    )]
+    TaskTooDeep {
+        /// The first task beyond the limit (empty when it has no `task:` name).
+        task: String,
+        /// The limit.
+        limit: usize,
+    },
+    /// A file nests mappings and sequences deeper than
+    /// [`MAX_YAML_DEPTH`](crate::load::MAX_YAML_DEPTH) levels.
+    #[error(
+        "YAML nested more than {limit} levels deep (mappings and sequences); no mission-folder file needs that many: check the indentation and brackets here"
+    )]
+    YamlTooDeep {
+        /// The limit.
+        limit: usize,
+    },
     /// Any other inconsistency, described with what to do.
     #[error("{message}")]
     Invalid {
         /// What is wrong and what to do.
         message: String,
     },
+}
+
+/// "task `x` is nested N levels deep", or "a task ..." without a name.
+fn nested(task: &str, level: usize) -> String {
+    if task.is_empty() {
+        format!("a task is nested {level} levels deep")
+    } else {
+        format!("task `{task}` is nested {level} levels deep")
+    }
 }

@@ -5,6 +5,7 @@
 //!
 //! - [`model`] — the validated mission folder: tasks, roles, alternatives, robots, skills.
 //! - [`load`] — reading a mission folder (`load`), located parsing of each file.
+//! - `depth` — the nesting limits, checked on the raw text before any recursive step (private).
 //! - `raw` — the serde input layer mirroring the YAML files (private).
 //! - `convert` — raw layer → model, with the checks that need one file only (private).
 //! - `validate` — cross-file checks: names, uniqueness, defaults, reachability (private).
@@ -25,6 +26,7 @@
 pub mod check;
 pub mod coalition;
 mod convert;
+mod depth;
 pub mod dot;
 pub mod error;
 pub mod estimate;
@@ -44,7 +46,7 @@ pub use check::{PlanCheckError, check_plans};
 pub use coalition::{Coalition, CoalitionError, form};
 pub use error::{ErrorKind, LoadError, LoadErrors};
 pub use incremental::{IncrementalError, PlanUpdate, RunningMission};
-pub use load::{load, load_alternative, parse_alternative};
+pub use load::{MAX_TASK_DEPTH, MAX_YAML_DEPTH, load, load_alternative, parse_alternative};
 pub use model::MissionFolder;
 pub use plan::{Plans, RobotPlans, Step, StepKind};
 pub use synthesis::synthesize;

@@ -11,11 +11,14 @@ use serde::de::DeserializeOwned;
 use crate::convert::{
     convert_alternative, convert_map, convert_mission, convert_robots, convert_skills,
 };
+use crate::depth::{self, Depth};
 use crate::error::{ErrorKind, LoadError, LoadErrors};
 use crate::locate;
 use crate::model::{Alternative, Loc, MissionFolder};
 use crate::raw::{RawAlternative, RawMap, RawMission, RawRobots, RawSkills};
 use crate::validate;
+
+pub use crate::depth::{MAX_TASK_DEPTH, MAX_YAML_DEPTH};
 
 /// Collects errors while one file is being converted.
 pub(crate) struct Errors {
@@ -217,6 +220,26 @@ fn parse_text<T: DeserializeOwned>(
     text: &str,
     errors: &mut Errors,
 ) -> Option<T> {
+    // Before anything that recurses per level of nesting (the YAML loader,
+    // serde, the conversion): a file nested too deeply is rejected here.
+    if let Some(too_deep) = depth::check(text) {
+        let kind = match too_deep.what {
+            Depth::Tasks { task } => ErrorKind::TaskTooDeep {
+                task,
+                limit: MAX_TASK_DEPTH,
+            },
+            Depth::Yaml => ErrorKind::YamlTooDeep {
+                limit: MAX_YAML_DEPTH,
+            },
+        };
+        let loc = Loc {
+            file: file.name.clone(),
+            line: too_deep.line,
+            col: too_deep.col,
+        };
+        errors.push(loc, kind);
+        return None;
+    }
     let options = LoaderOptions::default().error_on_duplicate_keys(true);
     match marked_yaml::from_yaml_with_options::<T>(0, text, options) {
         Ok(raw) => Some(raw),

@@ -1,4 +1,7 @@
 //! Messages from the coordinator to one robot.
+//!
+//! Fields holding [`Step`]s travel in the wire form of the private `wire_step`
+//! module (every field always present), not in `Step`'s JSON-oriented serde form.
 
 use std::collections::BTreeMap;
 
@@ -51,8 +54,10 @@ pub struct Assignment {
     /// The role the robot plays.
     pub role: String,
     /// Its main local plan.
+    #[serde(with = "crate::wire_step::plan")]
     pub main: Vec<Step>,
     /// Its local adaptation plans, by alternative.
+    #[serde(with = "crate::wire_step::plans")]
     pub alternatives: BTreeMap<String, Vec<Step>>,
     /// Role → robot, every managed role of the coalition.
     pub coalition: BTreeMap<String, String>,
@@ -92,8 +97,10 @@ pub enum CoordinatorToRobot {
         /// The revision of the robot's plans after this update.
         revision: PlanRevision,
         /// Changed local adaptation plans: `None` removes the alternative's plan.
+        #[serde(with = "crate::wire_step::optional_plans")]
         alternatives: BTreeMap<String, Option<Vec<Step>>>,
         /// A new main plan, if it changed.
+        #[serde(with = "crate::wire_step::optional_plan")]
         main: Option<Vec<Step>>,
         /// New selection orders, by adaptable task: alternatives in order and the default.
         selections: BTreeMap<String, (Vec<String>, Option<String>)>,

@@ -125,6 +125,7 @@ impl Sequencer {
     }
 
     /// Whether a main plan was assigned and every plan has been run to its end.
+    #[cfg(test)]
     pub(crate) fn finished(&mut self) -> bool {
         self.current().is_none()
     }
