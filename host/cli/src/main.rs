@@ -21,6 +21,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Run a mission in the simulated hospital: coordinator, robots, simulator.
+    Run(commands::run::Args),
     /// Validate a mission folder and the plans synthesized from it.
     Check(commands::check::Args),
     /// Form the coalition and print the local plans of every robot.
@@ -37,16 +39,29 @@ enum Command {
     Bench(commands::bench::Args),
 }
 
+/// The runtime's crates, whose info events are the live log of `adaptask run`.
+const RUN_LOG: &str = "warn,adaptask_robot=info,adaptask_coordinator=info,adaptask_run=info";
+
 fn main() -> std::process::ExitCode {
-    tracing_subscriber::fmt()
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn")),
-        )
-        .with_writer(std::io::stderr)
-        .init();
     let cli = Cli::parse();
+    let filter = |default: &str| {
+        tracing_subscriber::EnvFilter::try_from_default_env()
+            .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default))
+    };
+    if matches!(cli.command, Command::Run(_)) {
+        tracing_subscriber::fmt()
+            .event_format(commands::run_log::RunFormat)
+            .with_env_filter(filter(RUN_LOG))
+            .with_writer(std::io::stdout)
+            .init();
+    } else {
+        tracing_subscriber::fmt()
+            .with_env_filter(filter("warn"))
+            .with_writer(std::io::stderr)
+            .init();
+    }
     let result = match cli.command {
+        Command::Run(args) => commands::run::run(args),
         Command::Check(args) => commands::check::run(args),
         Command::Plan(args) => commands::plan::run(args),
         Command::Graph(args) => commands::graph::run(args),

@@ -189,6 +189,16 @@ impl EmbeddedRun {
                 "the watchdog stopped the run after {watchdog_steps} steps"
             ));
         }
+        self.finish()
+    }
+
+    /// How the mission ended, once it has.
+    pub fn outcome(&self) -> Option<&Outcome> {
+        self.coordinator.outcome()
+    }
+
+    /// Runs a few more steps so that the end reaches every robot, then reports.
+    pub fn finish(&mut self) -> Result<RunReport, RunError> {
         for _ in 0..SETTLE_STEPS {
             self.step()?;
         }

@@ -7,4 +7,6 @@ pub mod graph;
 pub mod import;
 pub mod plan;
 pub mod plugin;
+pub mod run;
+pub mod run_log;
 pub mod sim;

@@ -1,0 +1,153 @@
+//! `adaptask run`: run a mission in the simulated hospital — the coordinator,
+//! a robot host per robot and the simulator — and print what happens.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use adaptask_run::{EmbeddedRun, Pace, RunConfig, RunReport};
+use anyhow::Context;
+
+use super::run_log::set_sim_time;
+
+/// Arguments of `adaptask run`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The mission folder.
+    pub mission: PathBuf,
+    /// The scenario file (default: `scenarios/default.yaml`, else the first scenario by name).
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Overrides the scenario's seed.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Start without this alternative (deploy it later with `adaptask deploy`); repeatable.
+    #[arg(long = "without", value_name = "ALTERNATIVE")]
+    pub without: Vec<String>,
+    /// Simulated time runs this many times faster than real time (1 = real time).
+    #[arg(long, conflicts_with = "fast")]
+    pub speed: Option<f64>,
+    /// As fast as the machine allows (the default without --speed).
+    #[arg(long)]
+    pub fast: bool,
+    /// Run the simulator and each robot as an OS process, over iceoryx2.
+    #[arg(long)]
+    pub processes: bool,
+    /// Evaluate every trigger at an adaptable task and report each answer.
+    #[arg(long)]
+    pub explain: bool,
+    /// Write the simulation trace (JSON lines) here.
+    #[arg(long)]
+    pub trace: Option<PathBuf>,
+    /// Draw the run (SVG) here.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Where compiled plugins are cached (default: the user's cache directory).
+    #[arg(long)]
+    pub cache_dir: Option<PathBuf>,
+    /// Stop the run after this many simulated seconds even if the mission
+    /// has no time bound (default: the mission's `time_bound_s`, else 3600).
+    #[arg(long)]
+    pub max_sim_s: Option<f64>,
+}
+
+/// The default cache of compiled plugins: `$XDG_CACHE_HOME/adaptask/aot`,
+/// else `$HOME/.cache/adaptask/aot`.
+pub fn default_cache_dir() -> Option<PathBuf> {
+    let base = std::env::var_os("XDG_CACHE_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))?;
+    Some(base.join("adaptask").join("aot"))
+}
+
+fn config(args: &Args) -> RunConfig {
+    let mut config = RunConfig::new(&args.mission);
+    config.scenario = args.scenario.clone();
+    config.seed = args.seed;
+    config.without = args.without.clone();
+    config.pace = match args.speed {
+        Some(speed) if !args.fast => Pace::Speed(speed),
+        _ => Pace::Fast,
+    };
+    config.explain = args.explain;
+    config.cache_dir = args.cache_dir.clone().or_else(default_cache_dir);
+    config
+}
+
+fn print_outcome(report: &RunReport) -> ExitCode {
+    let choices: Vec<String> = report
+        .choices
+        .iter()
+        .map(|(task, alt)| format!("{task} → {alt}"))
+        .collect();
+    let timing = format!(
+        "{:.1} s simulated in {} steps, {:.2} s wall ({:.0}× real time)",
+        report.sim_time_s,
+        report.steps,
+        report.wall.as_secs_f64(),
+        report.realtime_factor()
+    );
+    match &report.failure {
+        None if report.completed => {
+            println!(
+                "mission completed: {timing}{}",
+                if choices.is_empty() {
+                    String::new()
+                } else {
+                    format!("; chosen: {}", choices.join(", "))
+                }
+            );
+            ExitCode::SUCCESS
+        }
+        Some(reason) => {
+            println!("mission failed: {reason} ({timing})");
+            ExitCode::FAILURE
+        }
+        None => {
+            println!("mission did not end ({timing})");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Runs `adaptask run`.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let config = config(&args);
+    let folder = adaptask_run::load_mission(&config)?;
+    let max_sim_s = args
+        .max_sim_s
+        .or(folder.mission.limits.time_bound_s.map(|t| t + 60.0))
+        .unwrap_or(3600.0);
+    println!(
+        "running mission {} in scenario {}{}",
+        folder.mission.name,
+        config.scenario_path()?.display(),
+        if args.processes {
+            " (simulator and robots as processes)"
+        } else {
+            ""
+        }
+    );
+    let mut run = EmbeddedRun::new(&config)?;
+    let watchdog = (max_sim_s / run.world().dt()).ceil() as u64;
+    while run.outcome().is_none() && run.steps() < watchdog {
+        run.step()?;
+        set_sim_time(run.world().time());
+    }
+    if run.outcome().is_none() {
+        run.coordinator()
+            .cancel(&format!("no outcome after {max_sim_s} simulated seconds"));
+    }
+    let report = run.finish()?;
+    if let Some(path) = &args.trace {
+        std::fs::write(path, run.world().trace_text())
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        println!("trace: {}", path.display());
+    }
+    if let Some(path) = &args.svg {
+        let title = format!("{} — {}", folder.mission.name, config.scenario_path()?.display());
+        std::fs::write(path, adaptask_sim::svg::render(run.world(), &title))
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        println!("picture: {}", path.display());
+    }
+    Ok(print_outcome(&report))
+}
