@@ -1,0 +1,415 @@
+//! [`Coordinator`]: its configuration, the tick that drains the bus, the
+//! watchdogs (heartbeats, time bound), the outcome, and sending.
+//!
+//! The coordinator owns no thread and names no bus backend: the driver
+//! calls [`Coordinator::tick`] with the run's clock, and hands it deploys,
+//! retracts and status requests between ticks. Everything it does is
+//! single-threaded, so a robot's `Deciding` and a deploy are ordered: the one
+//! handled first wins.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::sync::Arc;
+
+use adaptask_mission::{MissionFolder, Plans, RunningMission};
+use adaptask_plugin_host::PluginHost;
+use adaptask_protocol::{
+    Address, BusError, CoordinatorToRobot, Endpoint, Message, PlanRevision, PluginRef,
+    TriggerAnswer,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::catalog::PluginCatalog;
+use crate::distribution::Outgoing;
+use crate::error::CoordinatorError;
+use crate::inventory::{Inventory, RobotPhase};
+use crate::log::{LogBook, LogLevel, LogLine};
+
+/// Everything the coordinator of one run needs.
+#[derive(Debug, Clone)]
+pub struct CoordinatorConfig {
+    /// The mission folder (alternatives already filtered, e.g. by `run --without`).
+    pub folder: MissionFolder,
+    /// Plugin name → component bytes, for every plugin the plans may name.
+    pub catalog: PluginCatalog,
+    /// Facts given to every robot's knowledge base (e.g. clinical records).
+    pub knowledge: BTreeMap<String, String>,
+    /// Robots whose hello the coordinator waits for before forming the coalition.
+    pub expected_robots: Vec<String>,
+    /// A coalition robot silent this long (by the `now_s` clock) is lost.
+    pub heartbeat_timeout_s: f64,
+    /// Simulation step length: reported steps × `dt_s` are checked against
+    /// the mission's `time_bound_s`.
+    pub dt_s: f64,
+}
+
+/// How the mission ended.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(tag = "outcome", rename_all = "snake_case")]
+pub enum Outcome {
+    /// Every coalition robot ran its main plan to the end.
+    Completed,
+    /// The mission failed (or was cancelled).
+    Failed {
+        /// Why.
+        reason: String,
+    },
+}
+
+impl fmt::Display for Outcome {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Outcome::Completed => f.write_str("completed"),
+            Outcome::Failed { reason } => write!(f, "failed: {reason}"),
+        }
+    }
+}
+
+/// Before the coalition is formed the coordinator holds the folder; after,
+/// the running mission (which owns it, with every deployed alternative).
+#[derive(Debug)]
+pub(crate) enum Stage {
+    Forming(Box<MissionFolder>),
+    Running(Box<RunningMission>),
+}
+
+/// What the robot deciding an adaptable task reported.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Decision {
+    /// The robot that decided.
+    pub robot: String,
+    /// Its choice (`None`: no applicable alternative).
+    pub alternative: Option<String>,
+    /// Every trigger's answer, in selection order.
+    pub answers: Vec<TriggerAnswer>,
+}
+
+/// The coordinator of one run: inventory, coalition, distribution of plans
+/// and plugins, hot deployment, and the mission's outcome.
+pub struct Coordinator {
+    pub(crate) stage: Stage,
+    pub(crate) catalog: PluginCatalog,
+    pub(crate) knowledge: BTreeMap<String, String>,
+    pub(crate) expected: Vec<String>,
+    pub(crate) heartbeat_timeout_s: f64,
+    pub(crate) dt_s: f64,
+    pub(crate) endpoint: Box<dyn Endpoint>,
+    pub(crate) host: Arc<PluginHost>,
+    pub(crate) inventory: Inventory,
+    pub(crate) outcome: Option<Outcome>,
+    /// Adaptable task → the robot that said it is deciding it.
+    pub(crate) deciding: BTreeMap<String, String>,
+    /// Adaptable task → what was decided.
+    pub(crate) decisions: BTreeMap<String, Decision>,
+    /// SHA-256 → the ref it was offered under (a fetch must name one of these).
+    pub(crate) offered: BTreeMap<String, PluginRef>,
+    pub(crate) log: LogBook,
+    pub(crate) now_s: f64,
+    /// The largest simulation step any robot reported.
+    pub(crate) max_step: u64,
+    pub(crate) span: tracing::Span,
+}
+
+impl fmt::Debug for Coordinator {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Coordinator")
+            .field("mission", &self.folder().mission.name)
+            .field("outcome", &self.outcome)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Coordinator {
+    /// A coordinator for `config`, talking over `endpoint` (the coordinator's
+    /// address), checking deployed plugins with `host`.
+    pub fn new(
+        config: CoordinatorConfig,
+        endpoint: Box<dyn Endpoint>,
+        host: Arc<PluginHost>,
+    ) -> Result<Self, CoordinatorError> {
+        let folder = config.folder;
+        for robot in &config.expected_robots {
+            if folder.robot(robot).is_none() {
+                return Err(CoordinatorError::UnknownExpectedRobot {
+                    robot: robot.clone(),
+                    mission: folder.mission.name.clone(),
+                    known: robot_list(&folder),
+                });
+            }
+        }
+        let positive = |setting, value: f64| {
+            if value > 0.0 && value.is_finite() {
+                Ok(())
+            } else {
+                Err(CoordinatorError::InvalidConfig {
+                    setting,
+                    expected: "a positive number of seconds",
+                    value,
+                })
+            }
+        };
+        positive("heartbeat_timeout_s", config.heartbeat_timeout_s)?;
+        positive("dt_s", config.dt_s)?;
+        let span = tracing::info_span!("mission", name = %folder.mission.name);
+        Ok(Self {
+            stage: Stage::Forming(Box::new(folder)),
+            catalog: config.catalog,
+            knowledge: config.knowledge,
+            expected: config.expected_robots,
+            heartbeat_timeout_s: config.heartbeat_timeout_s,
+            dt_s: config.dt_s,
+            endpoint,
+            host,
+            inventory: Inventory::default(),
+            outcome: None,
+            deciding: BTreeMap::new(),
+            decisions: BTreeMap::new(),
+            offered: BTreeMap::new(),
+            log: LogBook::default(),
+            now_s: 0.0,
+            max_step: 0,
+            span,
+        })
+    }
+
+    /// Drains the endpoint and handles every message; forms the coalition
+    /// once every expected robot said hello; then checks the heartbeats and
+    /// the time bound. `now_s` is the run's clock (simulation time in the
+    /// deterministic embedded run, wall seconds since start across processes).
+    pub fn tick(&mut self, now_s: f64) -> Result<(), CoordinatorError> {
+        let span = self.span.clone();
+        let _entered = span.enter();
+        self.now_s = now_s;
+        loop {
+            match self.endpoint.try_receive() {
+                Ok(Some(message)) => self.on_message(message),
+                Ok(None) => break,
+                Err(BusError::Decode { address, source }) => self.warn(
+                    None,
+                    format!("dropped a message to {address} that could not be decoded: {source}"),
+                ),
+                Err(other) => return Err(other.into()),
+            }
+        }
+        self.try_form();
+        self.watch();
+        Ok(())
+    }
+
+    /// How the mission ended, once it has.
+    pub fn outcome(&self) -> Option<&Outcome> {
+        self.outcome.as_ref()
+    }
+
+    /// The user interrupted the run: `Cancel` to every robot, outcome failed
+    /// with `cancelled: <reason>` (unless the mission had already ended).
+    pub fn cancel(&mut self, reason: &str) {
+        let span = self.span.clone();
+        let _entered = span.enter();
+        let robots: Vec<String> = self.inventory.iter().map(|(id, _)| id.clone()).collect();
+        if self.outcome.is_none() {
+            let reason = format!("cancelled: {reason}");
+            self.info(None, format!("mission failed: {reason}"));
+            self.outcome = Some(Outcome::Failed { reason });
+        }
+        for robot in robots {
+            self.send(
+                &robot,
+                CoordinatorToRobot::Cancel {
+                    reason: format!("cancelled: {reason}"),
+                },
+            );
+        }
+    }
+
+    /// The log lines written since the last call (oldest first).
+    pub fn log(&mut self) -> Vec<LogLine> {
+        self.log.take()
+    }
+
+    /// The mission folder with every alternative deployed so far.
+    pub fn folder(&self) -> &MissionFolder {
+        match &self.stage {
+            Stage::Forming(folder) => folder,
+            Stage::Running(running) => running.folder(),
+        }
+    }
+
+    /// The current local plans, once the coalition is formed.
+    pub fn plans(&self) -> Option<&Plans> {
+        match &self.stage {
+            Stage::Forming(_) => None,
+            Stage::Running(running) => Some(running.plans()),
+        }
+    }
+
+    /// The plugin catalog (every version deployed so far).
+    pub fn catalog(&self) -> &PluginCatalog {
+        &self.catalog
+    }
+
+    /// Whether every robot of the coalition holds the latest revision of its
+    /// plans (said `Ready` with it). False before the coalition is formed.
+    pub fn all_ready(&self) -> bool {
+        let Some(plans) = self.plans() else {
+            return false;
+        };
+        plans.robots.iter().all(|r| {
+            self.inventory
+                .get(&r.robot)
+                .is_some_and(|rec| rec.ready == Some(rec.revision))
+        })
+    }
+
+    /// The running mission, or why a change cannot be made now.
+    pub(crate) fn running(&self) -> Option<&RunningMission> {
+        match &self.stage {
+            Stage::Forming(_) => None,
+            Stage::Running(running) => Some(running),
+        }
+    }
+
+    /// Sends `message` to `robot`. A robot that does not listen is logged
+    /// (it is lost only by its heartbeat); any other failure to reach a
+    /// coalition robot fails the mission.
+    pub(crate) fn send(&mut self, robot: &str, message: CoordinatorToRobot) {
+        let to = Address::robot(robot);
+        match self
+            .endpoint
+            .send(&to, &Message::CoordinatorToRobot(message))
+        {
+            Ok(()) => {}
+            Err(BusError::NoReceiver(_)) => self.warn(
+                Some(robot),
+                "does not listen; message dropped (a robot that stays silent is lost by its heartbeat)".to_string(),
+            ),
+            Err(error) => {
+                self.warn(Some(robot), format!("cannot be sent to: {error}"));
+                let assigned = self
+                    .inventory
+                    .get(robot)
+                    .is_some_and(|r| r.phase == RobotPhase::Assigned);
+                if assigned {
+                    self.fail(format!("cannot reach robot `{robot}`: {error}"), Some(robot));
+                }
+            }
+        }
+    }
+
+    /// Sends a plan message, raising the robot's revision; returns the revision.
+    pub(crate) fn dispatch(&mut self, out: Outgoing) -> PlanRevision {
+        let now_s = self.now_s;
+        let Some(record) = self.inventory.get_mut(&out.robot) else {
+            return 0;
+        };
+        record.revision += 1;
+        let revision = record.revision;
+        record.plugins.clone_from(&out.plugins);
+        if let crate::distribution::Body::Assign(assignment) = &out.body {
+            record.phase = RobotPhase::Assigned;
+            record.role = Some(assignment.role.clone());
+            // The heartbeat watch starts now.
+            record.last_seen_s = now_s;
+        }
+        for plugin in &out.plugins {
+            self.offered.insert(plugin.sha256.clone(), plugin.clone());
+        }
+        let robot = out.robot.clone();
+        self.send(&robot, out.message(revision));
+        revision
+    }
+
+    /// Ends the mission as failed (the first outcome wins) and cancels
+    /// every robot still going but `except`.
+    pub(crate) fn fail(&mut self, reason: String, except: Option<&str>) {
+        if self.outcome.is_some() {
+            return;
+        }
+        self.warn(None, format!("mission failed: {reason}"));
+        self.outcome = Some(Outcome::Failed {
+            reason: reason.clone(),
+        });
+        self.cancel_going(&format!("mission failed: {reason}"), except);
+    }
+
+    /// Ends the mission as completed and stops the robots that were not needed.
+    pub(crate) fn complete(&mut self) {
+        if self.outcome.is_some() {
+            return;
+        }
+        self.info(None, "mission completed".to_string());
+        self.outcome = Some(Outcome::Completed);
+        self.cancel_going("the mission completed", None);
+    }
+
+    /// `Cancel` to every robot that said hello and is not done or failed.
+    fn cancel_going(&mut self, reason: &str, except: Option<&str>) {
+        let going: Vec<String> = self
+            .inventory
+            .iter()
+            .filter(|(id, r)| {
+                Some(id.as_str()) != except
+                    && matches!(
+                        r.phase,
+                        RobotPhase::Waiting | RobotPhase::Assigned | RobotPhase::Released
+                    )
+            })
+            .map(|(id, _)| id.clone())
+            .collect();
+        for robot in going {
+            self.send(
+                &robot,
+                CoordinatorToRobot::Cancel {
+                    reason: reason.to_string(),
+                },
+            );
+        }
+    }
+
+    /// The heartbeat watch and the time bound.
+    fn watch(&mut self) {
+        if self.outcome.is_some() || self.running().is_none() {
+            return;
+        }
+        if let Some((robot, silence)) = self.inventory.lost(self.now_s, self.heartbeat_timeout_s) {
+            if let Some(record) = self.inventory.get_mut(&robot) {
+                record.phase = RobotPhase::Failed;
+            }
+            self.fail(
+                format!("robot `{robot}` lost: no heartbeat for {silence:.1} s"),
+                Some(&robot),
+            );
+            return;
+        }
+        if let Some(bound) = self.folder().mission.limits.time_bound_s {
+            let elapsed = self.max_step as f64 * self.dt_s;
+            if elapsed > bound {
+                self.fail(
+                    format!(
+                        "time bound of {bound} s exceeded (a robot reported step {}, {elapsed:.2} s)",
+                        self.max_step
+                    ),
+                    None,
+                );
+            }
+        }
+    }
+
+    pub(crate) fn info(&mut self, robot: Option<&str>, text: String) {
+        self.log.push(self.now_s, robot, LogLevel::Info, text);
+    }
+
+    pub(crate) fn warn(&mut self, robot: Option<&str>, text: String) {
+        self.log.push(self.now_s, robot, LogLevel::Warn, text);
+    }
+}
+
+/// The robots of `robots.yaml`, comma separated.
+pub(crate) fn robot_list(folder: &MissionFolder) -> String {
+    folder
+        .robots
+        .iter()
+        .map(|r| r.id.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
+}

@@ -1,0 +1,218 @@
+//! How a mission ends: completed, a failed robot, a lost robot, no
+//! applicable alternative, the time bound, a user cancel.
+
+mod common;
+
+use adaptask_coordinator::{MissionState, Outcome};
+use adaptask_protocol::{CoordinatorToRobot, TriggerAnswer, TriggerOutcome};
+use common::{DT_S, HEARTBEAT_TIMEOUT_S, Run};
+
+fn cancelled(messages: &[CoordinatorToRobot]) -> bool {
+    messages
+        .iter()
+        .any(|m| matches!(m, CoordinatorToRobot::Cancel { .. }))
+}
+
+fn failure(run: &Run) -> String {
+    match run.coordinator.outcome() {
+        Some(Outcome::Failed { reason }) => reason.clone(),
+        other => panic!("expected a failure, got {other:?}"),
+    }
+}
+
+#[test]
+fn every_coalition_robot_done_completes_the_mission() {
+    let mut run = Run::formed(&[], &[]);
+    run.assignments();
+    run.peer("turtlebot1").deciding("deliver_meal");
+    run.peer("turtlebot1").decided(
+        "deliver_meal",
+        Some("bed_table_service"),
+        vec![TriggerAnswer {
+            alternative: "bed_table_service".into(),
+            outcome: TriggerOutcome::Holds,
+        }],
+    );
+    run.peer("turtlebot2").done();
+    run.tick();
+    assert_eq!(run.coordinator.outcome(), None);
+    run.peer("turtlebot1").done();
+    run.tick();
+    assert_eq!(run.coordinator.outcome(), Some(&Outcome::Completed));
+    let status = run.coordinator.status();
+    assert_eq!(status.state, MissionState::Completed);
+    assert_eq!(
+        status.adaptable[0].choice.as_deref(),
+        Some("bed_table_service")
+    );
+    assert_eq!(status.adaptable[0].answers[0].outcome, "holds");
+    // The released robots are told the mission is over; the done ones are left alone.
+    let inboxes = run.inboxes();
+    assert!(cancelled(&inboxes["turtlebot3"]) && cancelled(&inboxes["turtlebot4"]));
+    assert!(!inboxes.contains_key("turtlebot1") && !inboxes.contains_key("turtlebot2"));
+    let log: Vec<String> = run
+        .coordinator
+        .log()
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+    assert!(
+        log.iter()
+            .any(|l| l.contains("trigger of `bed_table_service` holds")),
+        "{log:#?}"
+    );
+    assert!(
+        log.iter().any(|l| l.contains("chose `bed_table_service`")),
+        "{log:#?}"
+    );
+    assert!(
+        log.iter().any(|l| l.ends_with("mission completed")),
+        "{log:#?}"
+    );
+}
+
+#[test]
+fn a_failed_robot_cancels_the_others_and_fails_the_mission() {
+    let mut run = Run::formed(&[], &[]);
+    run.assignments();
+    run.peer("turtlebot2")
+        .failed("navigation blocked for 600 steps");
+    run.tick();
+    assert_eq!(
+        failure(&run),
+        "robot `turtlebot2`: navigation blocked for 600 steps"
+    );
+    let inboxes = run.inboxes();
+    assert!(cancelled(&inboxes["turtlebot1"]), "{inboxes:?}");
+    assert!(
+        !inboxes.contains_key("turtlebot2"),
+        "the failed robot is not cancelled"
+    );
+    // Later news changes nothing.
+    run.peer("turtlebot1").done();
+    run.tick();
+    assert!(failure(&run).contains("turtlebot2"));
+}
+
+#[test]
+fn a_silent_coalition_robot_is_lost_after_the_heartbeat_timeout() {
+    let mut run = Run::formed(&[], &[]);
+    run.assignments();
+    let steps = (HEARTBEAT_TIMEOUT_S / DT_S) as u64;
+    for step in 0..steps - 2 {
+        run.peer("turtlebot1")
+            .heartbeat(step, "task navigate_to_kitchen");
+        run.peer("turtlebot2")
+            .heartbeat(step, "adaptation-wait deliver_meal");
+        run.tick();
+    }
+    assert_eq!(run.coordinator.outcome(), None);
+    // turtlebot2 goes silent; released robots are not watched.
+    for step in steps - 2..2 * steps + 4 {
+        run.peer("turtlebot1")
+            .heartbeat(step, "task navigate_to_kitchen");
+        run.tick();
+        if run.coordinator.outcome().is_some() {
+            break;
+        }
+    }
+    let reason = failure(&run);
+    assert!(
+        reason.starts_with("robot `turtlebot2` lost: no heartbeat for"),
+        "{reason}"
+    );
+    assert!(cancelled(&run.peer("turtlebot1").inbox()));
+}
+
+#[test]
+fn no_applicable_alternative_fails_the_mission() {
+    let mut run = Run::formed(&[], &[]);
+    run.assignments();
+    run.peer("turtlebot1").deciding("deliver_meal");
+    run.peer("turtlebot1").decided(
+        "deliver_meal",
+        None,
+        vec![TriggerAnswer {
+            alternative: "bed_table_service".into(),
+            outcome: TriggerOutcome::Error("trapped".into()),
+        }],
+    );
+    run.tick();
+    assert_eq!(
+        failure(&run),
+        "no applicable alternative for `deliver_meal`"
+    );
+    assert!(cancelled(&run.peer("turtlebot2").inbox()));
+    let status = run.coordinator.status();
+    assert_eq!(status.adaptable[0].answers[0].outcome, "error: trapped");
+}
+
+#[test]
+fn exceeding_the_time_bound_fails_the_mission() {
+    let mut run = Run::formed(&[], &[]);
+    run.assignments();
+    // 1800 s at 0.05 s per step.
+    run.peer("turtlebot1").heartbeat(35_990, "task return_home");
+    run.peer("turtlebot2")
+        .heartbeat(35_990, "adaptation-wait deliver_meal");
+    run.tick();
+    assert_eq!(run.coordinator.outcome(), None, "within the bound");
+    run.peer("turtlebot1").heartbeat(36_020, "task return_home");
+    run.tick();
+    assert!(
+        failure(&run).starts_with("time bound of 1800 s exceeded"),
+        "{}",
+        failure(&run)
+    );
+}
+
+#[test]
+fn a_user_cancel_stops_every_robot() {
+    let mut run = Run::formed(&[], &[]);
+    run.assignments();
+    run.coordinator.cancel("interrupted (Ctrl-C)");
+    assert_eq!(failure(&run), "cancelled: interrupted (Ctrl-C)");
+    let inboxes = run.inboxes();
+    for id in common::ROBOTS {
+        assert!(cancelled(&inboxes[id]), "{id}: {inboxes:?}");
+    }
+}
+
+#[test]
+fn heartbeats_show_in_status_and_log() {
+    let mut run = Run::formed(&[], &[]);
+    run.assignments();
+    run.coordinator.log();
+    run.peer("turtlebot1")
+        .heartbeat(40, "task navigate_to_kitchen [navigate place=kitchen]");
+    run.peer("turtlebot1")
+        .heartbeat(41, "task navigate_to_kitchen [navigate place=kitchen]");
+    run.tick();
+    let status = run.coordinator.status();
+    let carrier = status
+        .robots
+        .iter()
+        .find(|r| r.robot == "turtlebot1")
+        .expect("carrier");
+    assert_eq!(carrier.step, 41);
+    assert_eq!(
+        carrier.current,
+        "task navigate_to_kitchen [navigate place=kitchen]"
+    );
+    assert!((status.sim_time_s - 41.0 * DT_S).abs() < 1e-9);
+    let log = run.coordinator.log();
+    assert_eq!(
+        log.iter()
+            .filter(|l| l.text.contains("navigate_to_kitchen"))
+            .count(),
+        1,
+        "a step is logged when it changes: {log:?}"
+    );
+    let json = serde_json::to_string(&status).expect("json");
+    assert!(json.contains(r#""state":"running""#), "{json}");
+    let back: adaptask_coordinator::Status = serde_json::from_str(&json).expect("round trip");
+    assert_eq!(back, status);
+    let text = status.to_string();
+    assert!(text.starts_with("mission food-delivery: running"), "{text}");
+    assert!(text.contains("carrier → turtlebot1"), "{text}");
+}
