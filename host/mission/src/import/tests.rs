@@ -221,3 +221,46 @@ fn structural_errors_are_specific() {
         );
     }
 }
+
+#[test]
+fn a_tree_deeper_than_the_mission_format_allows_is_refused() {
+    // Task `i` has id 2 i, its method 2 i + 1; the last method holds one action.
+    let levels = 3_000;
+    let mut nodes = Vec::new();
+    for i in 0..levels {
+        let (task, method) = (2 * i, 2 * i + 1);
+        let parent = if i == 0 { -1 } else { 2 * i as i64 - 1 };
+        nodes.push(format!(
+            r#""{task}": {{"name": "T{i}", "type": "task", "parent": "{parent}", "children": ["{method}"]}}"#
+        ));
+        nodes.push(format!(
+            r#""{method}": {{"name": "M{i}", "type": "method", "parent": "{task}", "children": ["{}"]}}"#,
+            method + 1
+        ));
+    }
+    nodes.push(format!(
+        r#""{}": {{"name": "navto", "type": "action", "parent": "{}", "agents": ["r1"], "locations": ["Kitchen"]}}"#,
+        2 * levels,
+        2 * levels - 1
+    ));
+    let text = format!("{{\n{}\n}}\n", nodes.join(",\n"));
+    let err = std::thread::Builder::new()
+        .stack_size(2 * 1024 * 1024)
+        .spawn(move || {
+            import(&text, "deep.json", &ImportOptions::named("m")).expect_err("too deep")
+        })
+        .expect("spawns")
+        .join()
+        .expect("no panic");
+    let limit = crate::MAX_TASK_DEPTH;
+    // The root is node 0 on line 2: task T<limit> (level limit + 1) is node 2 limit.
+    assert_eq!(
+        err.to_string(),
+        format!(
+            "deep.json:{}: at $[\"{}\"]: \"T{limit}\" would be a task at level {}, beyond the mission format's limit of {limit} levels of tasks (a joint action adds one level): flatten the tree",
+            2 + 2 * limit,
+            2 * limit,
+            limit + 1
+        )
+    );
+}

@@ -4,6 +4,7 @@ use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 use super::ImportOptions;
 use super::raw::{NodeType, RawNode};
+use crate::load::MAX_TASK_DEPTH;
 
 /// The id of the root node.
 const ROOT_ID: &str = "0";
@@ -111,7 +112,7 @@ pub(super) fn build(
         places: BTreeMap::new(),
     };
     builder.visited.insert(ROOT_ID.to_owned());
-    let root_task = builder.task(ROOT_ID)?;
+    let root_task = builder.task(ROOT_ID, 1)?;
     if let Some(id) = nodes.keys().find(|id| !builder.visited.contains(*id)) {
         return Err(problem(
             id,
@@ -204,12 +205,18 @@ impl Builder<'_> {
         Ok(ids)
     }
 
-    /// A task node: its one method, whose children become the subtasks.
-    fn task(&mut self, id: &str) -> Result<Task, Problem> {
+    /// A task node at task level `level` (the root is 1): its one method,
+    /// whose children become the subtasks. A mission folder allows at most
+    /// [`MAX_TASK_DEPTH`] levels, so deeper trees are refused before the
+    /// recursion can go on.
+    fn task(&mut self, id: &str, level: usize) -> Result<Task, Problem> {
         let nodes = self.nodes;
         let node = &nodes[id];
+        if level > MAX_TASK_DEPTH {
+            return Err(too_deep(id, &node.name, level));
+        }
         match node.node_type {
-            NodeType::Action => return self.action(id),
+            NodeType::Action => return self.action(id, level),
             NodeType::Method => {
                 return Err(problem(
                     id,
@@ -261,7 +268,7 @@ impl Builder<'_> {
         }
         let subtasks = sub_ids
             .iter()
-            .map(|sub| self.task(sub))
+            .map(|sub| self.task(sub, level + 1))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Task::Abstract {
             name,
@@ -271,8 +278,9 @@ impl Builder<'_> {
         })
     }
 
-    /// An action: one concrete task, or a joint task with one part per agent.
-    fn action(&mut self, id: &str) -> Result<Task, Problem> {
+    /// An action at task level `level`: one concrete task, or a joint task
+    /// with one part per agent (one level further down).
+    fn action(&mut self, id: &str, level: usize) -> Result<Task, Problem> {
         let nodes = self.nodes;
         let node = &nodes[id];
         if !node.children.is_empty() {
@@ -336,6 +344,9 @@ impl Builder<'_> {
             let name = self.unique(base);
             return Ok(leaf(self, name, role));
         }
+        if level == MAX_TASK_DEPTH {
+            return Err(too_deep(id, &node.name, level + 1));
+        }
         let name = self.unique(base.clone());
         let mut parts = Vec::with_capacity(roles.len());
         for role in &roles {
@@ -378,6 +389,17 @@ impl Builder<'_> {
         }
         Ok(name)
     }
+}
+
+/// The problem of a node whose task would be at `level`, beyond the limit.
+fn too_deep(id: &str, name: &str, level: usize) -> Problem {
+    problem(
+        id,
+        format!("$[\"{id}\"]"),
+        format!(
+            "\"{name}\" would be a task at level {level}, beyond the mission format's limit of {MAX_TASK_DEPTH} levels of tasks (a joint action adds one level): flatten the tree"
+        ),
+    )
 }
 
 /// Whether a skill name looks like motion to a place (navigation cost).
