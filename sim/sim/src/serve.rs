@@ -98,7 +98,11 @@ impl Server {
                 return Ok(missing);
             }
             if now >= deadline {
-                tracing::warn!(step, ?missing, "robots did not acknowledge the step in time");
+                tracing::warn!(
+                    step,
+                    ?missing,
+                    "robots did not acknowledge the step in time"
+                );
                 return Ok(missing);
             }
             self.link.wait_commands(deadline - now)?;

@@ -4,62 +4,13 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader};
-use std::process::{Child, ChildStdout, Command, Stdio};
-use std::sync::mpsc;
 use std::time::Duration;
 
-use adaptask_sim::{Server, World};
+use adaptask_sim::Server;
 use adaptask_sim_ipc::{
     CommandKind, EventKind, RobotCommand, ServiceNames, SimLink, in_process_pair,
 };
-
-fn prefix(test: &str) -> String {
-    format!("test-{test}-{}", std::process::id())
-}
-
-struct Host {
-    child: Child,
-    lines: mpsc::Receiver<String>,
-}
-
-fn spawn_host(prefix: &str, args: &[&str]) -> Host {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_adaptask-sim-robot-host"))
-        .arg(prefix)
-        .arg("turtlebot1")
-        .args(args)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("spawn robot host");
-    let stdout: ChildStdout = child.stdout.take().expect("stdout");
-    let (send, lines) = mpsc::channel();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-            if send.send(line).is_err() {
-                break;
-            }
-        }
-    });
-    Host { child, lines }
-}
-
-/// Ticks the world (20 Hz of simulated time, as fast as the host answers)
-/// until the host prints a line, waiting on command wake-ups between ticks.
-fn tick_until_line(world: &mut World, server: &mut Server, host: &Host, max_ticks: u64) -> String {
-    for _ in 0..max_ticks {
-        server.tick(world).expect("tick");
-        if let Ok(line) = host.lines.try_recv() {
-            return line;
-        }
-        // Sleep on the command event, not a busy loop.
-        server
-            .link()
-            .wait_commands(Duration::from_millis(1))
-            .expect("wait");
-    }
-    panic!("the robot host printed nothing within {max_ticks} ticks");
-}
+use common::host::{prefix, spawn_host, tick_until_line};
 
 #[test]
 fn a_robot_host_in_another_process_drives_the_carrier_to_the_kitchen() {

@@ -2,6 +2,8 @@
 #![allow(missing_docs)]
 #![allow(dead_code)]
 
+pub mod host;
+
 use std::path::PathBuf;
 
 use adaptask_sim::{GoalScript, World};
