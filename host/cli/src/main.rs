@@ -37,6 +37,12 @@ enum Command {
     Sim(commands::sim::Args),
     /// Run a benchmark suite and print its figures.
     Bench(commands::bench::Args),
+    /// The simulator process of `run --processes` (internal).
+    #[command(hide = true)]
+    SimHost(commands::sim_host::Args),
+    /// A robot process of `run --processes` (internal).
+    #[command(hide = true)]
+    RobotHost(commands::robot_host::Args),
 }
 
 /// The runtime's crates, whose info events are the live log of `adaptask run`.
@@ -48,9 +54,13 @@ fn main() -> std::process::ExitCode {
         tracing_subscriber::EnvFilter::try_from_default_env()
             .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default))
     };
-    if matches!(cli.command, Command::Run(_)) {
+    if matches!(
+        cli.command,
+        Command::Run(_) | Command::RobotHost(_) | Command::SimHost(_)
+    ) {
         tracing_subscriber::fmt()
             .event_format(commands::run_log::RunFormat)
+            .with_ansi(false)
             .with_env_filter(filter(RUN_LOG))
             .with_writer(std::io::stdout)
             .init();
@@ -69,6 +79,8 @@ fn main() -> std::process::ExitCode {
         Command::Plugin(args) => commands::plugin::run(args),
         Command::Sim(args) => commands::sim::run(args),
         Command::Bench(args) => commands::bench::run(args),
+        Command::SimHost(args) => commands::sim_host::run(args),
+        Command::RobotHost(args) => commands::robot_host::run(args),
     };
     match result {
         Ok(code) => code,

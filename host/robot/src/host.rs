@@ -160,6 +160,11 @@ impl RobotHost {
         self.view.step()
     }
 
+    /// The step length of the latest world state received (0 before any).
+    pub fn world_dt(&self) -> f64 {
+        self.view.dt()
+    }
+
     /// The simulation link (e.g. to acknowledge a lock-step).
     pub fn link_mut(&mut self) -> &mut RobotLink {
         &mut self.link

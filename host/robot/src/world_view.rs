@@ -80,6 +80,11 @@ impl WorldView {
         self.state.read().unwrap_or_else(PoisonError::into_inner).step
     }
 
+    /// The step length of the latest world state.
+    pub(crate) fn dt(&self) -> f64 {
+        self.state.read().unwrap_or_else(PoisonError::into_inner).dt
+    }
+
     /// This robot's pose in the latest world state, if it is in it.
     pub(crate) fn pose(&self) -> Option<(f64, f64, f64)> {
         let state = self.state.read().unwrap_or_else(PoisonError::into_inner);

@@ -8,7 +8,7 @@ use crate::error::RunError;
 
 /// A catalog holding every built trigger and skill plugin.
 pub fn builtin_catalog() -> Result<PluginCatalog, RunError> {
-    let mut catalog = PluginCatalog::default();
+    let mut catalog = PluginCatalog::new();
     for plugin in PLUGINS.iter().filter(|p| p.kind != Kind::Fault) {
         let bytes = plugin.bytes().map_err(|e| {
             RunError::PluginHost(format!(

@@ -170,6 +170,7 @@ impl EmbeddedRun {
             .tick(self.world.time())
             .map_err(|e| RunError::Coordinator(e.to_string()))?;
         self.steps += 1;
+        crate::log_clock::set_sim_time(self.world.time());
         if let Pace::Speed(speed) = self.pace {
             let due = Duration::from_secs_f64(self.world.time() / speed.max(1e-6));
             if let Some(wait) = due.checked_sub(self.started.elapsed()) {

@@ -10,12 +10,17 @@
 //! - `knowledge` — the clinical records every robot is sent.
 //! - `embedded` — [`EmbeddedRun`]: everything in this process, in lock step.
 //! - `report` — [`RunReport`]: how a run ended, what happened.
+//! - [`log_clock`] — the simulated time the live log is stamped with.
+//! - [`processes`] — [`ProcessRun`]: the simulator and each robot as OS
+//!   processes over iceoryx2, the coordinator here; the two child mains.
 
 pub mod config;
 mod catalog;
 mod embedded;
 mod error;
 mod knowledge;
+pub mod log_clock;
+pub mod processes;
 mod report;
 
 pub use catalog::builtin_catalog;
@@ -23,4 +28,5 @@ pub use config::{Pace, RunConfig, default_scenario};
 pub use embedded::{EmbeddedRun, build_world, load_mission, robot_config};
 pub use error::RunError;
 pub use knowledge::clinical_records;
+pub use processes::{ProcessReport, ProcessRun, ProcessesConfig};
 pub use report::RunReport;

@@ -7,6 +7,8 @@ pub mod graph;
 pub mod import;
 pub mod plan;
 pub mod plugin;
+pub mod robot_host;
 pub mod run;
 pub mod run_log;
 pub mod sim;
+pub mod sim_host;

@@ -4,10 +4,12 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use adaptask_run::{EmbeddedRun, Pace, RunConfig, RunReport};
-use anyhow::Context;
+use std::time::Duration;
 
-use super::run_log::set_sim_time;
+use adaptask_coordinator::control::rundir::run_dir;
+use adaptask_coordinator::{ControlCalls, ControlServer, Outcome};
+use adaptask_run::{EmbeddedRun, Pace, ProcessRun, ProcessesConfig, RunConfig, RunReport};
+use anyhow::Context;
 
 /// Arguments of `adaptask run`.
 #[derive(Debug, clap::Args)]
@@ -44,10 +46,14 @@ pub struct Args {
     /// Where compiled plugins are cached (default: the user's cache directory).
     #[arg(long)]
     pub cache_dir: Option<PathBuf>,
-    /// Stop the run after this many simulated seconds even if the mission
-    /// has no time bound (default: the mission's `time_bound_s`, else 3600).
+    /// Stop the run after this many simulated seconds (default: the
+    /// mission's `time_bound_s` plus a minute, else 3600).
     #[arg(long)]
     pub max_sim_s: Option<f64>,
+    /// With --processes: wall seconds without a heartbeat after which a
+    /// robot process counts as lost.
+    #[arg(long, default_value_t = 5.0)]
+    pub heartbeat_timeout_s: f64,
 }
 
 /// The default cache of compiled plugins: `$XDG_CACHE_HOME/adaptask/aot`,
@@ -109,6 +115,25 @@ fn print_outcome(report: &RunReport) -> ExitCode {
     }
 }
 
+/// Starts the control endpoint (`adaptask deploy`, `retract`, `status`).
+/// Without one the run still goes on, with a warning.
+fn control(mission: &str) -> Option<(ControlServer, ControlCalls)> {
+    let started = run_dir(mission).and_then(|dir| ControlServer::start(&dir));
+    match started {
+        Ok((server, calls)) => {
+            println!(
+                "control endpoint: {} (adaptask deploy | retract | status)",
+                server.socket().display()
+            );
+            Some((server, calls))
+        }
+        Err(e) => {
+            println!("warning: no control endpoint, deploys are not possible: {e}");
+            None
+        }
+    }
+}
+
 /// Runs `adaptask run`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let config = config(&args);
@@ -122,16 +147,31 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         folder.mission.name,
         config.scenario_path()?.display(),
         if args.processes {
-            " (simulator and robots as processes)"
+            " (simulator and robots as processes, over iceoryx2)"
         } else {
             ""
         }
     );
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(1)
+        .enable_all()
+        .build()
+        .context("cannot start the async runtime")?;
+    let _entered = runtime.enter();
+    let endpoint = control(&folder.mission.name);
+    let calls = endpoint.as_ref().map(|(_, calls)| calls);
+    if args.processes {
+        return run_processes(&args, config, max_sim_s, calls);
+    }
     let mut run = EmbeddedRun::new(&config)?;
     let watchdog = (max_sim_s / run.world().dt()).ceil() as u64;
     while run.outcome().is_none() && run.steps() < watchdog {
         run.step()?;
-        set_sim_time(run.world().time());
+        if let Some(calls) = calls {
+            while let Some((call, responder)) = calls.try_next() {
+                responder.reply(run.coordinator().answer(call));
+            }
+        }
     }
     if run.outcome().is_none() {
         run.coordinator()
@@ -150,4 +190,49 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         println!("picture: {}", path.display());
     }
     Ok(print_outcome(&report))
+}
+
+fn run_processes(
+    args: &Args,
+    config: RunConfig,
+    max_sim_s: f64,
+    calls: Option<&ControlCalls>,
+) -> anyhow::Result<ExitCode> {
+    let max_wall = match config.pace {
+        Pace::Speed(x) => max_sim_s / x.max(1e-6) + 60.0,
+        Pace::Fast => max_sim_s,
+    };
+    let mut run = ProcessRun::start(&ProcessesConfig {
+        run: config,
+        executable: std::env::current_exe().context("cannot find the adaptask executable")?,
+        heartbeat_timeout_s: args.heartbeat_timeout_s,
+        trace: args.trace.clone(),
+        svg: args.svg.clone(),
+    })?;
+    let report = run.run(Duration::from_secs_f64(max_wall), calls)?;
+    let choices: Vec<String> = report
+        .choices()
+        .iter()
+        .map(|(task, alt)| format!("{task} → {alt}"))
+        .collect();
+    let timing = format!(
+        "{:.1} s simulated in {} steps, {:.2} s wall",
+        report.status.sim_time_s,
+        report.steps.map_or("?".to_string(), |s| s.to_string()),
+        report.wall.as_secs_f64()
+    );
+    Ok(match &report.outcome {
+        Some(Outcome::Completed) => {
+            println!("mission completed: {timing}; chosen: {}", choices.join(", "));
+            ExitCode::SUCCESS
+        }
+        Some(Outcome::Failed { reason }) => {
+            println!("mission failed: {reason} ({timing})");
+            ExitCode::FAILURE
+        }
+        None => {
+            println!("mission did not end ({timing})");
+            ExitCode::FAILURE
+        }
+    })
 }

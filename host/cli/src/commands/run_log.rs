@@ -2,23 +2,13 @@
 //! runtime, stamped with simulated time and naming the robot it is about.
 
 use std::fmt;
-use std::sync::atomic::{AtomicU64, Ordering};
+
+use adaptask_run::log_clock::sim_time;
 
 use tracing::{Event, Level, Subscriber};
 use tracing_subscriber::fmt::format::Writer;
 use tracing_subscriber::fmt::{FmtContext, FormatEvent, FormatFields, FormattedFields};
 use tracing_subscriber::registry::LookupSpan;
-
-static SIM_TIME_BITS: AtomicU64 = AtomicU64::new(0);
-
-/// Sets the simulated time the next lines are stamped with.
-pub fn set_sim_time(seconds: f64) {
-    SIM_TIME_BITS.store(seconds.to_bits(), Ordering::Relaxed);
-}
-
-fn sim_time() -> f64 {
-    f64::from_bits(SIM_TIME_BITS.load(Ordering::Relaxed))
-}
 
 /// `[  12.35 s] turtlebot1 starts task=navigate_to_kitchen skill=navigate`.
 pub struct RunFormat;

@@ -1,0 +1,356 @@
+//! [`ProcessRun`]: the coordinator of a multi-process run, the processes it
+//! spawned, and the loop that drives it on wall time.
+
+use std::collections::BTreeMap;
+use std::io::{BufRead, BufReader};
+use std::path::PathBuf;
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, PoisonError};
+use std::time::{Duration, Instant};
+
+use adaptask_coordinator::{ControlCalls, Coordinator, CoordinatorConfig, Outcome, Status};
+use adaptask_plugin_host::{HostConfig, PluginHost};
+use adaptask_protocol::{Address, Bus, IceoryxBus};
+
+use crate::catalog::builtin_catalog;
+use crate::config::{Pace, RunConfig};
+use crate::embedded::{build_world, load_mission, robot_config};
+use crate::error::RunError;
+use crate::knowledge::clinical_records;
+
+/// How the coordinator waits between ticks when nothing happens: it blocks
+/// on the control channel for at most this long (never spins).
+const IDLE_WAIT: Duration = Duration::from_millis(2);
+
+/// A multi-process run.
+#[derive(Debug, Clone)]
+pub struct ProcessesConfig {
+    /// The run.
+    pub run: RunConfig,
+    /// The `adaptask` executable that has the hidden `sim-host` / `robot-host` commands.
+    pub executable: PathBuf,
+    /// Wall seconds without a heartbeat after which a robot process counts as lost.
+    pub heartbeat_timeout_s: f64,
+    /// The simulator writes the trace here at the end.
+    pub trace: Option<PathBuf>,
+    /// The simulator draws the run here at the end.
+    pub svg: Option<PathBuf>,
+}
+
+/// How a multi-process run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProcessReport {
+    /// The outcome (`None`: stopped before one).
+    pub outcome: Option<Outcome>,
+    /// The coordinator's last status (choices, trigger answers, robots).
+    pub status: Status,
+    /// Wall time of the run.
+    pub wall: Duration,
+    /// Simulation steps, as the simulator reported when it stopped.
+    pub steps: Option<u64>,
+}
+
+impl ProcessReport {
+    /// The alternative chosen at each decided adaptable task.
+    pub fn choices(&self) -> BTreeMap<String, String> {
+        self.status
+            .adaptable
+            .iter()
+            .filter_map(|a| a.choice.clone().map(|c| (a.task.clone(), c)))
+            .collect()
+    }
+}
+
+struct ChildProcess {
+    name: String,
+    child: Child,
+    stdin: Option<ChildStdin>,
+}
+
+/// A run whose simulator and robots are processes.
+pub struct ProcessRun {
+    coordinator: Coordinator,
+    children: Vec<ChildProcess>,
+    started: Instant,
+    steps: Arc<AtomicU64>,
+    exits: Arc<Mutex<Vec<String>>>,
+}
+
+impl std::fmt::Debug for ProcessRun {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ProcessRun")
+            .field("children", &self.children.len())
+            .finish_non_exhaustive()
+    }
+}
+
+/// A prefix for the run's iceoryx2 services, unique on this machine.
+fn unique_prefix() -> String {
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    format!(
+        "adaptask_{}_{}",
+        std::process::id(),
+        NEXT.fetch_add(1, Ordering::Relaxed)
+    )
+}
+
+fn pace_arg(pace: Pace) -> String {
+    match pace {
+        Pace::Fast => "fast".into(),
+        Pace::Speed(x) => x.to_string(),
+    }
+}
+
+impl ProcessRun {
+    /// Opens the coordinator's endpoint, starts the simulator, waits for its
+    /// `ready`, then starts one process per robot of the scenario.
+    pub fn start(config: &ProcessesConfig) -> Result<Self, RunError> {
+        if let Err(e) = IceoryxBus::cleanup_stale() {
+            tracing::warn!("cleaning up stale shared memory failed: {e}");
+        }
+        let run = &config.run;
+        let folder = load_mission(run)?;
+        let world = build_world(run)?;
+        let ids: Vec<String> = world
+            .robot_ids()
+            .filter(|id| folder.robot(id).is_some())
+            .map(str::to_string)
+            .collect();
+        let prefix = unique_prefix();
+        let bus = IceoryxBus::new(&prefix);
+        let host = Arc::new(
+            PluginHost::new(HostConfig {
+                cache_dir: run.cache_dir.clone(),
+                ..HostConfig::default()
+            })
+            .map_err(|e| RunError::PluginHost(e.to_string()))?,
+        );
+        let coordinator = Coordinator::new(
+            CoordinatorConfig {
+                catalog: builtin_catalog()?,
+                knowledge: clinical_records(&world),
+                expected_robots: ids.clone(),
+                heartbeat_timeout_s: config.heartbeat_timeout_s,
+                dt_s: world.dt(),
+                folder: folder.clone(),
+            },
+            bus.open(&Address::Coordinator)?,
+            host,
+        )
+        .map_err(|e| RunError::Coordinator(e.to_string()))?;
+        let mut this = Self {
+            coordinator,
+            children: Vec::new(),
+            started: Instant::now(),
+            steps: Arc::new(AtomicU64::new(u64::MAX)),
+            exits: Arc::new(Mutex::new(Vec::new())),
+        };
+        let scenario = run.scenario_path()?;
+        let mut sim = Command::new(&config.executable);
+        sim.arg("sim-host")
+            .arg(&run.mission_dir)
+            .arg("--scenario")
+            .arg(&scenario)
+            .arg("--prefix")
+            .arg(&prefix)
+            .arg("--robots")
+            .arg(ids.join(","))
+            .arg("--pace")
+            .arg(pace_arg(run.pace));
+        if let Some(seed) = run.seed {
+            sim.arg("--seed").arg(seed.to_string());
+        }
+        if let Some(trace) = &config.trace {
+            sim.arg("--trace").arg(trace);
+        }
+        if let Some(svg) = &config.svg {
+            sim.arg("--svg").arg(svg);
+        }
+        let ready = this.spawn("simulator", sim)?;
+        ready
+            .recv_timeout(Duration::from_secs(60))
+            .map_err(|_| RunError::Process("the simulator process did not get ready".into()))?;
+        for id in &ids {
+            let Some(robot) = robot_config(&folder, id, run.explain) else {
+                continue;
+            };
+            let json = serde_json::to_string(&robot)
+                .map_err(|e| RunError::Process(format!("robot `{id}`: {e}")))?;
+            let mut command = Command::new(&config.executable);
+            command
+                .arg("robot-host")
+                .arg("--prefix")
+                .arg(&prefix)
+                .arg("--robot")
+                .arg(json);
+            if let Some(dir) = &run.cache_dir {
+                command.arg("--cache-dir").arg(dir);
+            }
+            this.spawn(&format!("robot {id}"), command)?;
+        }
+        Ok(this)
+    }
+
+    /// Spawns a child whose standard input we hold (closing it stops the
+    /// child) and whose output lines go to the log. Returns a receiver of
+    /// its first line.
+    fn spawn(
+        &mut self,
+        name: &str,
+        mut command: Command,
+    ) -> Result<std::sync::mpsc::Receiver<String>, RunError> {
+        let mut child = command
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .map_err(|e| RunError::Process(format!("cannot start the {name} process: {e}")))?;
+        tracing::info!(pid = child.id(), "started the {name} process");
+        let (first_tx, first_rx) = std::sync::mpsc::channel();
+        if let Some(stdout) = child.stdout.take() {
+            let label = name.to_string();
+            let steps = self.steps.clone();
+            let exits = self.exits.clone();
+            std::thread::spawn(move || {
+                let mut first = Some(first_tx);
+                for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                    if let Some(n) = line.strip_prefix("steps ").and_then(|n| n.parse().ok()) {
+                        steps.store(n, Ordering::Relaxed);
+                    }
+                    match first.take() {
+                        Some(tx) => {
+                            let _ = tx.send(line);
+                        }
+                        None => println!("{line}"),
+                    }
+                }
+                exits
+                    .lock()
+                    .unwrap_or_else(PoisonError::into_inner)
+                    .push(label);
+            });
+        }
+        let stdin = child.stdin.take();
+        self.children.push(ChildProcess {
+            name: name.to_string(),
+            child,
+            stdin,
+        });
+        Ok(first_rx)
+    }
+
+    /// The process id of robot `id`'s process.
+    pub fn robot_pid(&self, id: &str) -> Option<u32> {
+        let name = format!("robot {id}");
+        self.children
+            .iter()
+            .find(|c| c.name == name)
+            .map(|c| c.child.id())
+    }
+
+    /// The coordinator (deploy, retract, status).
+    pub fn coordinator(&mut self) -> &mut Coordinator {
+        &mut self.coordinator
+    }
+
+    /// Wall seconds since the run started.
+    pub fn elapsed_s(&self) -> f64 {
+        self.started.elapsed().as_secs_f64()
+    }
+
+    /// One coordinator tick on wall time, then answers pending control calls
+    /// (waiting for one at most briefly, so the loop never spins).
+    pub fn tick(&mut self, control: Option<&ControlCalls>) -> Result<(), RunError> {
+        let now = self.elapsed_s();
+        self.coordinator
+            .tick(now)
+            .map_err(|e| RunError::Coordinator(e.to_string()))?;
+        match control {
+            Some(calls) => {
+                if let Some((call, responder)) = calls.next_timeout(IDLE_WAIT) {
+                    responder.reply(self.coordinator.answer(call));
+                }
+            }
+            None => std::thread::sleep(IDLE_WAIT),
+        }
+        Ok(())
+    }
+
+    /// Ticks until the mission ends or `max_wall` passes, then stops every process.
+    pub fn run(
+        &mut self,
+        max_wall: Duration,
+        control: Option<&ControlCalls>,
+    ) -> Result<ProcessReport, RunError> {
+        while self.coordinator.outcome().is_none() && self.started.elapsed() < max_wall {
+            self.tick(control)?;
+        }
+        if self.coordinator.outcome().is_none() {
+            self.coordinator
+                .cancel(&format!("no outcome after {} s of wall time", max_wall.as_secs()));
+        }
+        // Let the cancellations and last reports go out.
+        for _ in 0..10 {
+            self.tick(None)?;
+        }
+        let status = self.coordinator.status();
+        let outcome = self.coordinator.outcome().cloned();
+        self.stop();
+        let steps = self.steps.load(Ordering::Relaxed);
+        Ok(ProcessReport {
+            outcome,
+            status,
+            wall: self.started.elapsed(),
+            steps: (steps != u64::MAX).then_some(steps),
+        })
+    }
+
+    /// Closes every child's standard input and waits for it (killing it
+    /// after a grace period).
+    pub fn stop(&mut self) {
+        for child in &mut self.children {
+            child.stdin = None;
+        }
+        let deadline = Instant::now() + Duration::from_secs(10);
+        for child in &mut self.children {
+            loop {
+                match child.child.try_wait() {
+                    Ok(Some(status)) => {
+                        tracing::debug!("the {} process exited: {status}", child.name);
+                        break;
+                    }
+                    Ok(None) if Instant::now() < deadline => {
+                        std::thread::sleep(Duration::from_millis(10))
+                    }
+                    _ => {
+                        tracing::warn!("the {} process did not stop; killing it", child.name);
+                        let _ = child.child.kill();
+                        let _ = child.child.wait();
+                        break;
+                    }
+                }
+            }
+        }
+        // Give the stdout readers a moment to record the simulator's last line.
+        let wait_until = Instant::now() + Duration::from_secs(2);
+        while self.steps.load(Ordering::Relaxed) == u64::MAX && Instant::now() < wait_until {
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        if let Err(e) = IceoryxBus::cleanup_stale() {
+            tracing::warn!("cleaning up stale shared memory failed: {e}");
+        }
+    }
+}
+
+impl Drop for ProcessRun {
+    fn drop(&mut self) {
+        let running = self
+            .children
+            .iter_mut()
+            .any(|c| matches!(c.child.try_wait(), Ok(None)));
+        if running {
+            self.stop();
+        }
+    }
+}
