@@ -1,0 +1,41 @@
+//! `adaptask status [--json] [--mission NAME]`: a running mission's state
+//! (forming, running, completed, failed with the reason), its coalition,
+//! each robot's current step and plan revisions, the alternatives of each
+//! adaptable task (in selection order, the choice once decided) and the
+//! plugin versions.
+
+use std::process::ExitCode;
+
+use adaptask_coordinator::control::{call, find_socket};
+use adaptask_coordinator::{ControlReply, ControlRequest};
+
+/// Arguments of `adaptask status`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+    /// The running mission (default: the only one running).
+    #[arg(long, value_name = "NAME")]
+    pub mission: Option<String>,
+}
+
+/// Runs `adaptask status`.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let socket = find_socket(args.mission.as_deref())?;
+    match call(&socket, &ControlRequest::Status)? {
+        ControlReply::Status(status) => {
+            if args.json {
+                println!("{}", serde_json::to_string(&status)?);
+            } else {
+                println!("{status}");
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        ControlReply::Error { message } => {
+            eprintln!("{message}");
+            Ok(ExitCode::FAILURE)
+        }
+        ControlReply::Changed(_) => anyhow::bail!("the run answered with a deploy report instead of its status"),
+    }
+}
