@@ -2,6 +2,10 @@
 
 use std::path::PathBuf;
 
+use adaptask_mission::model::Loc;
+
+use crate::placement::Obstacle;
+
 /// What went wrong while loading or running a simulation.
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
@@ -55,12 +59,43 @@ pub enum SimError {
         /// The limit.
         max: usize,
     },
+    /// A robot's start pose runs into a wall, a person or another robot, or
+    /// lies outside the rooms (see [`BadStartPose`]).
+    #[error(transparent)]
+    StartPose(Box<BadStartPose>),
     /// A robot or person id does not fit the 31 bytes of a world-state name.
     #[error("id `{0}` is longer than 31 bytes")]
     NameTooLong(String),
     /// The IPC link failed.
     #[error(transparent)]
     Link(#[from] adaptask_sim_ipc::LinkError),
+}
+
+/// A refused robot start pose.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "{}robot `{robot}` (footprint radius {radius} m) cannot start at ({x:.2}, {y:.2}): {obstacle}",
+    located(.loc)
+)]
+pub struct BadStartPose {
+    /// Where the pose was given, `file:line:col`: the scenario file for a
+    /// scenario override, `robots.yaml` otherwise; `None` for a
+    /// [`crate::WorldSpec`] built in code.
+    pub loc: Option<Loc>,
+    /// The robot.
+    pub robot: String,
+    /// Start x.
+    pub x: f64,
+    /// Start y.
+    pub y: f64,
+    /// The robot's footprint radius, metres.
+    pub radius: f64,
+    /// What it runs into.
+    pub obstacle: Obstacle,
+}
+
+fn located(loc: &Option<Loc>) -> String {
+    loc.as_ref().map(|l| format!("{l}: ")).unwrap_or_default()
 }
 
 impl SimError {

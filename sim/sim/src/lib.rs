@@ -14,6 +14,7 @@
 //! - `files` — YAML parsing with located errors, start poses.
 //! - `scenario` — the scenario file format (see `docs/scenario-format.md`).
 //! - `setup` — mission folder + scenario → [`WorldSpec`] → [`World`].
+//! - `placement` — start poses that run into walls, people or other robots ([`start_pose_obstacle`]).
 //! - `model` — TurtleBot3 burger / waffle limits.
 //! - `world` — rapier bodies, robots, people, objects, the fixed step, the world state.
 //! - `grid` — occupancy grid from the walls (inflated by the footprint) and A*.
@@ -36,6 +37,7 @@ mod grid;
 mod model;
 mod nav;
 pub mod perception;
+mod placement;
 mod replay;
 mod scenario;
 mod serve;
@@ -45,15 +47,19 @@ mod trace;
 mod world;
 
 pub use commands::{ACTION_RANGE, BED_PLACE, KITCHEN_PLACE, TABLE_PLACE};
-pub use error::SimError;
+pub use error::{BadStartPose, SimError};
 pub use files::PoseSpec;
 pub use goals::{GoalOutcome, GoalScript};
 pub use grid::{Grid, map_bounds};
 pub use model::{BURGER, RobotModel, WAFFLE};
 pub use nav::{ARRIVAL_TOLERANCE, BLOCKED_STEPS};
+pub use placement::{Obstacle, start_pose_obstacle};
 pub use replay::replay;
 pub use scenario::{Scenario, ScenarioFile, load_scenario, parse_scenario};
 pub use serve::Server;
 pub use setup::{load_world, world_spec};
 pub use trace::{RecordedCommand, read_commands};
-pub use world::{DEFAULT_DT, HUMAN_RADIUS, HumanSpec, Meal, RobotSpec, World, WorldSpec};
+pub use world::{
+    DEFAULT_DT, HUMAN_RADIUS, HumanSpec, Meal, RobotSpec, WALL_HALF_THICKNESS, WALL_OVERHANG,
+    World, WorldSpec,
+};

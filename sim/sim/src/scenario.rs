@@ -4,6 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use marked_yaml::Spanned;
 use serde::Deserialize;
 
 use crate::error::SimError;
@@ -18,10 +19,11 @@ pub struct Scenario {
     /// Free text.
     #[serde(default)]
     pub description: Option<String>,
-    /// Robots present (ids of robots.yaml) with optional start-pose overrides;
-    /// absent = every robot of robots.yaml at its own pose.
+    /// Robots present (ids of robots.yaml) with optional start-pose overrides
+    /// (located, for errors about the pose); absent = every robot of
+    /// robots.yaml at its own pose.
     #[serde(default)]
-    pub robots: Option<BTreeMap<String, PoseSpec>>,
+    pub robots: Option<BTreeMap<String, Spanned<PoseSpec>>>,
     /// People in the world.
     #[serde(default)]
     pub people: Vec<PersonSpec>,

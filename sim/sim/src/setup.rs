@@ -4,8 +4,8 @@ use std::path::Path;
 
 use adaptask_sim_ipc::{HumanKind, HumanPosture, HumanStatus};
 
-use crate::error::SimError;
-use adaptask_mission::model::Pose;
+use crate::error::{BadStartPose, SimError};
+use adaptask_mission::model::{Loc, Pose};
 
 use crate::files::PoseSpec;
 use crate::model::RobotModel;
@@ -16,10 +16,16 @@ use crate::world::{DEFAULT_DT, HumanSpec, Meal, RobotSpec, World, WorldSpec};
 
 /// Reads `map.yaml` and `robots.yaml` of `mission_dir` and the scenario at
 /// `scenario_path`, and returns the world spec.
+///
+/// A robot start pose that runs into a wall, a person or another robot is a
+/// [`SimError::StartPose`] located at the pose: in the scenario file when the
+/// scenario gives it, in `robots.yaml` otherwise.
 pub fn world_spec(
     mission_dir: &Path,
     scenario_path: &Path,
 ) -> Result<(WorldSpec, Scenario), SimError> {
+    let span = tracing::info_span!("world_setup", scenario = %scenario_path.display());
+    let _entered = span.enter();
     let folder = adaptask_mission::load(mission_dir).map_err(|errors| SimError::Mission {
         dir: mission_dir.to_path_buf(),
         message: errors.to_string(),
@@ -29,14 +35,24 @@ pub fn world_spec(
     let robots_file = mission_dir.join("robots.yaml");
     let scenario = scenario::load_scenario(scenario_path)?.scenario;
     let invalid = |message: String| SimError::invalid(scenario_path, message);
-    let selected: Vec<(String, Option<PoseSpec>)> = match &scenario.robots {
+    let scenario_file: std::sync::Arc<str> = scenario_path.display().to_string().into();
+    let selected: Vec<(String, Option<(PoseSpec, Loc)>)> = match &scenario.robots {
         Some(robots) => robots
             .iter()
-            .map(|(id, pose)| (id.clone(), pose.as_pose().cloned()))
+            .map(|(id, pose)| {
+                let marker = pose.span().start();
+                let loc = Loc {
+                    file: scenario_file.clone(),
+                    line: marker.map_or(0, |m| m.line()),
+                    col: marker.map_or(0, |m| m.column()),
+                };
+                (id.clone(), pose.as_pose().map(|p| (p.clone(), loc)))
+            })
             .collect(),
         None => entries.iter().map(|e| (e.id.clone(), None)).collect(),
     };
     let mut robots = Vec::new();
+    let mut pose_locs = Vec::new();
     for (id, pose) in selected {
         let entry = entries
             .iter()
@@ -52,19 +68,23 @@ pub fn world_spec(
             )
         })?;
         model.max_speed = entry.max_speed.min(model.max_speed).max(0.01);
-        let pose = pose.unwrap_or_else(|| match &entry.pose {
-            Pose::Place { place } => PoseSpec {
-                place: Some(place.clone()),
-                x: None,
-                y: None,
-                theta: None,
-            },
-            Pose::Coordinates { x, y, theta } => PoseSpec {
-                place: None,
-                x: Some(*x),
-                y: Some(*y),
-                theta: Some(*theta),
-            },
+        let (pose, loc) = pose.unwrap_or_else(|| {
+            let loc = entry.field_locs.get("pose", &entry.loc);
+            let pose = match &entry.pose {
+                Pose::Place { place } => PoseSpec {
+                    place: Some(place.clone()),
+                    x: None,
+                    y: None,
+                    theta: None,
+                },
+                Pose::Coordinates { x, y, theta } => PoseSpec {
+                    place: None,
+                    x: Some(*x),
+                    y: Some(*y),
+                    theta: Some(*theta),
+                },
+            };
+            (pose, loc)
         });
         let (x, y, theta) = pose
             .resolve(&map, &format!("robot `{id}`"))
@@ -76,6 +96,7 @@ pub fn world_spec(
             y,
             theta,
         });
+        pose_locs.push(loc);
     }
     let mut humans = Vec::new();
     for person in &scenario.people {
@@ -124,6 +145,23 @@ pub fn world_spec(
             })?)
         }
     };
+    if let Some((i, obstacle)) = crate::placement::first_bad_start_pose(&map, &humans, &robots) {
+        let r = &robots[i];
+        return Err(SimError::StartPose(Box::new(BadStartPose {
+            loc: pose_locs.get(i).cloned(),
+            robot: r.id.clone(),
+            x: r.x,
+            y: r.y,
+            radius: r.model.radius,
+            obstacle,
+        })));
+    }
+    tracing::debug!(
+        robots = robots.len(),
+        people = humans.len(),
+        seed = scenario.seed,
+        "world spec ready"
+    );
     let spec = WorldSpec {
         map,
         robots,

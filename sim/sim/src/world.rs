@@ -13,7 +13,7 @@ use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::*;
 
 use crate::behaviour::Behaviour;
-use crate::error::SimError;
+use crate::error::{BadStartPose, SimError};
 use crate::grid::{Disc, Grid};
 use crate::model::RobotModel;
 use crate::nav::{self, Control, Neighbour, Plan};
@@ -23,6 +23,10 @@ use crate::trace::Trace;
 pub const DEFAULT_DT: f64 = 0.05;
 /// Radius of a person's body, metres.
 pub const HUMAN_RADIUS: f64 = 0.25;
+/// Half the thickness of a wall's collider, metres.
+pub const WALL_HALF_THICKNESS: f64 = 0.03;
+/// How far a wall's collider reaches past each end of its segment, metres.
+pub const WALL_OVERHANG: f64 = 0.02;
 /// Trajectory samples are kept every this many steps.
 const TRAJECTORY_EVERY: u64 = 10;
 
@@ -148,7 +152,10 @@ fn name(text: &str) -> Name {
 }
 
 impl World {
-    /// Builds the world. Fails when there are more robots or people than a world state carries.
+    /// Builds the world. Fails when there are more robots or people than a
+    /// world state carries, or when a robot's start pose runs into a wall, a
+    /// person or another robot ([`SimError::StartPose`], unlocated here;
+    /// [`crate::world_spec`] locates it in the files).
     pub fn new(spec: WorldSpec) -> Result<Self, SimError> {
         if spec.robots.len() > MAX_ROBOTS {
             return Err(SimError::Capacity {
@@ -172,6 +179,19 @@ impl World {
         if let Some(long) = ids.into_iter().find(|id| Name::new(id).is_none()) {
             return Err(SimError::NameTooLong(long.clone()));
         }
+        if let Some((i, obstacle)) =
+            crate::placement::first_bad_start_pose(&spec.map, &spec.humans, &spec.robots)
+        {
+            let r = &spec.robots[i];
+            return Err(SimError::StartPose(Box::new(BadStartPose {
+                loc: None,
+                robot: r.id.clone(),
+                x: r.x,
+                y: r.y,
+                radius: r.model.radius,
+                obstacle,
+            })));
+        }
         let mut physics = PhysicsWorld {
             gravity: Vector::ZERO,
             ..PhysicsWorld::default()
@@ -181,13 +201,14 @@ impl World {
             let (a, b) = (wall.from, wall.to);
             let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
             let half = ((dx * dx + dy * dy).sqrt() / 2.0) as f32;
-            let collider = ColliderBuilder::cuboid(half + 0.02, 0.03)
-                .translation(Vector::new(
-                    ((a[0] + b[0]) / 2.0) as f32,
-                    ((a[1] + b[1]) / 2.0) as f32,
-                ))
-                .rotation(dy.atan2(dx) as f32)
-                .friction(0.0);
+            let collider =
+                ColliderBuilder::cuboid(half + WALL_OVERHANG as f32, WALL_HALF_THICKNESS as f32)
+                    .translation(Vector::new(
+                        ((a[0] + b[0]) / 2.0) as f32,
+                        ((a[1] + b[1]) / 2.0) as f32,
+                    ))
+                    .rotation(dy.atan2(dx) as f32)
+                    .friction(0.0);
             physics.insert_collider(collider, None);
         }
         for human in &spec.humans {

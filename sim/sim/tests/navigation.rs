@@ -63,18 +63,17 @@ fn every_reachable_goal_is_reached_from_200_random_start_poses() {
             rng.random_range(min[1]..max[1]),
         );
         let theta = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-        let mut world = one_robot(
-            &map,
-            &humans,
-            RobotSpec {
-                id: "r".into(),
-                model,
-                x,
-                y,
-                theta,
-            },
-            cases,
-        );
+        let robot = RobotSpec {
+            id: "r".into(),
+            model,
+            x,
+            y,
+            theta,
+        };
+        if adaptask_sim::start_pose_obstacle(&map, &humans, &[], &robot).is_some() {
+            continue; // the world refuses it as a start pose
+        }
+        let mut world = one_robot(&map, &humans, robot, cases);
         if !world.is_free_for(model.radius, x, y) {
             continue; // not a start pose inside the free space
         }

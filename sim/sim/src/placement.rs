@@ -1,0 +1,151 @@
+//! Checking robot start poses: a robot's footprint must not touch a wall (the
+//! bed and the table are walls), a person standing or sitting, or another
+//! robot's footprint, and when the map has rooms its centre must lie in one.
+
+use adaptask_mission::map::Map;
+use adaptask_sim_ipc::HumanPosture;
+
+use crate::nav::dist;
+use crate::world::{HUMAN_RADIUS, HumanSpec, RobotSpec, WALL_HALF_THICKNESS, WALL_OVERHANG};
+
+/// What a start pose runs into.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Obstacle {
+    /// A coordinate is NaN or infinite.
+    NotFinite,
+    /// The map has rooms and the robot's centre lies in none of them.
+    OutsideRooms,
+    /// A wall of `map.yaml` (its collider: the segment, 0.03 m each side, 0.02 m past each end).
+    Wall {
+        /// One end.
+        from: [f64; 2],
+        /// The other end.
+        to: [f64; 2],
+    },
+    /// A person who is not in bed (a disc of [`HUMAN_RADIUS`]).
+    Person {
+        /// The person's id.
+        id: String,
+        /// Where the person is.
+        at: [f64; 2],
+    },
+    /// Another robot's footprint.
+    Robot {
+        /// The other robot's id.
+        id: String,
+        /// Where it starts.
+        at: [f64; 2],
+    },
+}
+
+impl std::fmt::Display for Obstacle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let point = |p: &[f64; 2]| format!("({:.2}, {:.2})", p[0], p[1]);
+        match self {
+            Self::NotFinite => write!(f, "a coordinate is not a finite number"),
+            Self::OutsideRooms => write!(f, "its centre lies outside every room of the map"),
+            Self::Wall { from, to } => write!(
+                f,
+                "its footprint hits the wall from {} to {}",
+                point(from),
+                point(to)
+            ),
+            Self::Person { id, at } => {
+                write!(f, "its footprint overlaps person `{id}` at {}", point(at))
+            }
+            Self::Robot { id, at } => {
+                write!(f, "its footprint overlaps robot `{id}` at {}", point(at))
+            }
+        }
+    }
+}
+
+/// Distance from `p` to a wall's collider (a box around the segment).
+fn wall_distance(p: [f64; 2], from: [f64; 2], to: [f64; 2]) -> f64 {
+    let (dx, dy) = (to[0] - from[0], to[1] - from[1]);
+    let length = (dx * dx + dy * dy).sqrt();
+    let (ux, uy) = if length > 0.0 {
+        (dx / length, dy / length)
+    } else {
+        (1.0, 0.0)
+    };
+    let (cx, cy) = ((from[0] + to[0]) / 2.0, (from[1] + to[1]) / 2.0);
+    let (rx, ry) = (p[0] - cx, p[1] - cy);
+    let along = (rx * ux + ry * uy).abs() - (length / 2.0 + WALL_OVERHANG);
+    let across = (ry * ux - rx * uy).abs() - WALL_HALF_THICKNESS;
+    along.max(0.0).hypot(across.max(0.0))
+}
+
+/// What `robot`'s footprint at its start pose runs into, given the map, the
+/// people and the robots `placed` before it; `None` when it is free.
+/// Touching (distance equal to the sum of the radii) is allowed.
+pub fn start_pose_obstacle(
+    map: &Map,
+    humans: &[HumanSpec],
+    placed: &[RobotSpec],
+    robot: &RobotSpec,
+) -> Option<Obstacle> {
+    let (p, radius) = ([robot.x, robot.y], robot.model.radius);
+    if !(robot.x.is_finite() && robot.y.is_finite() && robot.theta.is_finite()) {
+        return Some(Obstacle::NotFinite);
+    }
+    if !map.rooms.is_empty() && !map.rooms.values().any(|r| r.contains(p[0], p[1])) {
+        return Some(Obstacle::OutsideRooms);
+    }
+    if let Some(wall) = map
+        .walls
+        .iter()
+        .find(|w| wall_distance(p, w.from, w.to) < radius)
+    {
+        return Some(Obstacle::Wall {
+            from: wall.from,
+            to: wall.to,
+        });
+    }
+    if let Some(person) = humans
+        .iter()
+        .filter(|h| h.posture != HumanPosture::InBed)
+        .find(|h| dist(p, [h.x, h.y]) < radius + HUMAN_RADIUS)
+    {
+        return Some(Obstacle::Person {
+            id: person.id.clone(),
+            at: [person.x, person.y],
+        });
+    }
+    placed
+        .iter()
+        .find(|other| dist(p, [other.x, other.y]) < radius + other.model.radius)
+        .map(|other| Obstacle::Robot {
+            id: other.id.clone(),
+            at: [other.x, other.y],
+        })
+}
+
+/// The first robot (index) of `robots` whose start pose runs into something,
+/// checking each against the map, the people and the robots before it.
+pub(crate) fn first_bad_start_pose(
+    map: &Map,
+    humans: &[HumanSpec],
+    robots: &[RobotSpec],
+) -> Option<(usize, Obstacle)> {
+    robots.iter().enumerate().find_map(|(i, robot)| {
+        start_pose_obstacle(map, humans, &robots[..i], robot).map(|obstacle| (i, obstacle))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wall_distance_covers_the_collider_box() {
+        let (a, b) = ([0.0, 0.0], [2.0, 0.0]);
+        assert!((wall_distance([1.0, 1.0], a, b) - (1.0 - WALL_HALF_THICKNESS)).abs() < 1e-12);
+        assert_eq!(wall_distance([1.0, 0.01], a, b), 0.0);
+        let past_end = wall_distance([2.5, 0.0], a, b);
+        assert!((past_end - (0.5 - WALL_OVERHANG)).abs() < 1e-12);
+        // A vertical wall, and a degenerate one.
+        assert!((wall_distance([0.5, 1.0], [0.0, 0.0], [0.0, 2.0]) - 0.47).abs() < 1e-12);
+        assert!(wall_distance([0.0, 0.0], [0.0, 0.0], [0.0, 0.0]) == 0.0);
+    }
+}
