@@ -85,6 +85,7 @@ pub(crate) fn run(world: &mut World) {
             Meal::InKitchen if waited >= world.behaviour.load_delay => {
                 world.meal = Meal::OnTray(index);
                 world.behaviour.waited[index] = 0;
+                tracing::debug!(step = world.step, robot = %world.robots[index].id, "meal loaded");
                 world.event(
                     EventKind::MealLoaded,
                     index,
@@ -98,6 +99,7 @@ pub(crate) fn run(world: &mut World) {
                     world.meal = Meal::Taken(person);
                     world.behaviour.waited[index] = 0;
                     let id = world.humans[person].id.clone();
+                    tracing::debug!(step = world.step, robot = %world.robots[index].id, by = %id, "meal taken");
                     world.event(
                         EventKind::MealTaken,
                         index,

@@ -18,6 +18,7 @@ pub const ACTION_RANGE: f64 = 1.2;
 pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
     let robot = command.robot.as_str();
     let Some(index) = world.robot_index(robot) else {
+        tracing::warn!(robot, seq = command.seq, "command rejected: unknown robot");
         world.event(
             EventKind::Rejected,
             usize::MAX,
@@ -28,6 +29,12 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
         return;
     };
     let Some(kind) = command.command_kind() else {
+        tracing::warn!(
+            robot,
+            seq = command.seq,
+            code = command.kind,
+            "command rejected: unknown kind"
+        );
         world.event(
             EventKind::Rejected,
             index,
@@ -49,6 +56,7 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
             match world.map.places.get(place).copied() {
                 Some(p) => world.navigate(index, p.x, p.y, seq),
                 None => {
+                    tracing::warn!(robot, seq, place, "navigation failed: unknown place");
                     world.robots[index].status = NavStatus::UnknownPlace;
                     world.event(
                         EventKind::NavFailed,
@@ -90,13 +98,16 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
                     world.robots[index].status,
                     kind.as_str(),
                 ),
-                Err(reason) => world.event(
-                    EventKind::ActionFailed,
-                    index,
-                    seq,
-                    world.robots[index].status,
-                    reason,
-                ),
+                Err(reason) => {
+                    tracing::debug!(robot, seq, action = kind.as_str(), reason, "action failed");
+                    world.event(
+                        EventKind::ActionFailed,
+                        index,
+                        seq,
+                        world.robots[index].status,
+                        reason,
+                    );
+                }
             }
         }
     }

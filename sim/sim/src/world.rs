@@ -246,6 +246,14 @@ impl World {
         }
         let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
         let behaviour = Behaviour::new(&mut rng);
+        tracing::debug!(
+            robots = robots.len(),
+            people = spec.humans.len(),
+            walls = spec.map.walls.len(),
+            seed = spec.seed,
+            dt = spec.dt,
+            "world built"
+        );
         Ok(Self {
             map: spec.map,
             dt: spec.dt,
@@ -384,6 +392,16 @@ impl World {
         if command.command_kind() == Some(CommandKind::StepDone) {
             return;
         }
+        tracing::debug!(
+            step = self.step,
+            robot = %command.robot,
+            kind = command.command_kind().map_or("invalid", CommandKind::as_str),
+            seq = command.seq,
+            target = %command.target,
+            x = command.x,
+            y = command.y,
+            "apply command"
+        );
         if let Some(trace) = self.trace.as_mut() {
             trace.command(self.step, command);
         }
@@ -406,6 +424,14 @@ impl World {
             }
             None => {
                 let robot = &mut self.robots[index];
+                tracing::info!(
+                    step = self.step,
+                    robot = %robot.id,
+                    from = ?from,
+                    goal = ?[x, y],
+                    seq,
+                    "navigation failed: no path"
+                );
                 robot.plan = None;
                 robot.status = NavStatus::NoPath;
                 robot.v = 0.0;
@@ -517,6 +543,7 @@ impl World {
             let seq = plan.goal.seq;
             match decision {
                 Control::Arrived => {
+                    tracing::debug!(step = self.step, robot = %robot.id, seq, "arrived");
                     robot.plan = None;
                     robot.v = 0.0;
                     robot.w = 0.0;
@@ -527,6 +554,15 @@ impl World {
                     robot.v = v;
                     robot.w = w;
                     if stalled >= nav::BLOCKED_STEPS {
+                        tracing::warn!(
+                            step = self.step,
+                            robot = %robot.id,
+                            at = ?[robot.x, robot.y],
+                            goal = ?robot.goal,
+                            seq,
+                            stalled_steps = stalled,
+                            "navigation failed: blocked"
+                        );
                         robot.plan = None;
                         robot.v = 0.0;
                         robot.w = 0.0;
@@ -539,6 +575,12 @@ impl World {
                             "blocked",
                         );
                     } else if stalled > 0 && stalled.is_multiple_of(nav::REPLAN_STEPS) {
+                        tracing::debug!(
+                            step = self.step,
+                            robot = %robot.id,
+                            stalled_steps = stalled,
+                            "no progress: replanning around neighbours"
+                        );
                         self.replan_around_neighbours(index, &neighbours);
                     }
                 }
