@@ -5,7 +5,8 @@
 //! step counter as its clock and a seeded ChaCha generator for every random
 //! choice, so the same scenario and seed give a byte-identical trace
 //! ([`World::trace_text`]) and a recorded run replays identically
-//! ([`replay`]). [`Server`] runs it behind an `adaptask-sim-ipc` link;
+//! ([`replay`]). [`Server`] runs it behind an `adaptask-sim-ipc` link (and
+//! can wait for every robot host to acknowledge a step before the next);
 //! [`perception`] answers the plugins' questions from the world state.
 //!
 //! # Layout
@@ -24,7 +25,7 @@
 //! - `trace` — the JSON-lines trace and reading commands back from it.
 //! - `replay` — re-running the commands of a trace.
 //! - `goals` — a per-robot goal script (used by `adaptask sim --goal`).
-//! - `serve` — [`Server`]: a world behind a [`adaptask_sim_ipc::SimLink`].
+//! - `serve` — [`Server`]: a world behind a [`adaptask_sim_ipc::SimLink`], free-running or lock-stepped ([`Server::wait_step_done`]).
 //! - `perception` — own pose, humans in a room / radius, object states, navigation status.
 //! - `svg` — drawing a run.
 
