@@ -13,3 +13,6 @@ routes:
   - [corridor, laboratory]
   - [laboratory, arm_station]
   - [laboratory, lab_storage]
+
+# The world's observable events; a human task's `done_when` names one.
+events: [sample-deposited, sample-taken]

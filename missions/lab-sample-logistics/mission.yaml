@@ -57,6 +57,7 @@ root:
           params: { object: locked_drawer }
         - task: deposit_sample
           role: nurse
+          done_when: sample-deposited
         - task: close_drawer_after_deposit
           role: transporter
           skill: operate_drawer

@@ -11,3 +11,6 @@ routes:
   - [courier_dock, corridor]
   - [corridor, patient_room]
   - [corridor, assistant_dock]
+
+# The world's observable events; a human task's `done_when` names one.
+events: [medicine-taken]

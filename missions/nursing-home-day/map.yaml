@@ -10,3 +10,6 @@ routes:
   - [hallway, common_room]
   - [hallway, dining_room]
   - [common_room, dining_room]
+
+# The world's observable events; a human task's `done_when` names one.
+events: [log-reviewed, medication-given]

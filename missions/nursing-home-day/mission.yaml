@@ -65,6 +65,7 @@ root:
       subtasks:
         - task: caregiver_reviews_log
           role: caregiver
+          done_when: log-reviewed
         - task: return_to_dock
           role: care_robot
           skill: navigate

@@ -14,3 +14,6 @@ routes:
   - [corridor, room_door]
   - [room_door, bed_side]
   - [corridor, sterilization_bay]
+
+# The world's observable events; a human task's `done_when` names one.
+events: [patient-ready]

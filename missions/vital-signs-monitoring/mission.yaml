@@ -65,6 +65,7 @@ root:
           params: { message: vital_signs_instructions }
         - task: patient_gets_ready
           role: patient
+          done_when: patient-ready
     # Adaptable: the measurements depend on the clinical condition (RoboMAX
     # "mission specification" uncertainty, Section 5.2 of the paper).
     - task: collect_vital_signs

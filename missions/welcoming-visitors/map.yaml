@@ -11,3 +11,6 @@ routes:
   - [entrance, escort_dock]
   - [entrance, main_corridor]
   - [main_corridor, cardiology_ward]
+
+# The world's observable events; a human task's `done_when` names one.
+events: [leave-approved, person-received]

@@ -63,6 +63,7 @@ root:
       subtasks:
         - task: operator_receives_person
           role: healthcare_operator
+          done_when: person-received
         - task: back_to_post
           role: reception_robot
           skill: navigate

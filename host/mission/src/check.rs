@@ -3,15 +3,15 @@
 //! - every `wait` has exactly one matching `send` (same task name, sent by the
 //!   awaited robot to the waiting robot), and every `send` is awaited; a wait
 //!   with `from: "environment"` matches a task of a not-managed role (a human)
-//!   of the same tree, by name;
+//!   of the same tree, by name, and awaits that task's `done_when` event;
 //! - the cross-robot synchronisation graph is acyclic: steps of one plan in
 //!   order, `send` → its `wait`, and (main plans) `adaptable` → every
 //!   `adaptation-wait` of that task. A cycle would deadlock the robots.
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fmt;
 
-use crate::model::{MissionFolder, Task};
+use crate::model::{MissionFolder, Task, TaskKind};
 use crate::plan::{ENVIRONMENT, Plans, Step, StepKind};
 
 /// A step of a plan, for reports.
@@ -96,18 +96,23 @@ pub fn check_plans(folder: &MissionFolder, plans: &Plans) -> Result<(), PlanChec
     }
 }
 
+/// The tasks of not-managed roles in a tree, by name, with their `done_when`.
 fn human_tasks<'a>(
     folder: &MissionFolder,
     root: &'a Task,
     extra: &BTreeSet<&str>,
-) -> BTreeSet<&'a str> {
-    let mut out = BTreeSet::new();
+) -> BTreeMap<&'a str, Option<&'a str>> {
+    let mut out = BTreeMap::new();
     root.walk(&mut |t| {
         if let Some(role) = t.role() {
             let human =
                 extra.contains(role) || folder.mission.roles.get(role).is_some_and(|r| !r.managed);
             if human {
-                out.insert(t.name.as_str());
+                let done_when = match &t.kind {
+                    TaskKind::Concrete { done_when, .. } => done_when.as_deref(),
+                    _ => None,
+                };
+                out.insert(t.name.as_str(), done_when);
             }
         }
     });
@@ -122,11 +127,13 @@ fn step_ref(robot: &str, index: usize, step: &Step) -> StepRef {
     }
 }
 
-/// Checks one scope: the plans (robot, steps) that run together.
+/// Checks one scope: the plans (robot, steps) that run together;
+/// `human_tasks` are the tasks of not-managed roles of its tree, by name,
+/// with the event that says each is done.
 pub fn check_scope(
     scope: &str,
     plans: &[(&str, &[Step])],
-    human_tasks: &BTreeSet<&str>,
+    human_tasks: &BTreeMap<&str, Option<&str>>,
     adaptation: bool,
     violations: &mut Vec<Violation>,
 ) {
@@ -173,13 +180,23 @@ pub fn check_scope(
                 StepKind::Wait => {
                     let from = step.from.as_deref().unwrap_or("");
                     if from == ENVIRONMENT {
-                        if !human_tasks.contains(step.name.as_str()) {
+                        let message = match human_tasks.get(step.name.as_str()) {
+                            None => Some(format!(
+                                "wait on the environment for `{}`, which is no task of a not-managed role",
+                                step.name
+                            )),
+                            Some(event) if *event != step.done_when.as_deref() => Some(format!(
+                                "wait on the environment for `{}` awaits event {}, but the task is done when {}",
+                                step.name,
+                                event_name(step.done_when.as_deref()),
+                                event_name(*event)
+                            )),
+                            Some(_) => None,
+                        };
+                        if let Some(message) = message {
                             violations.push(Violation {
                                 scope: scope.to_string(),
-                                message: format!(
-                                    "wait on the environment for `{}`, which is no task of a not-managed role",
-                                    step.name
-                                ),
+                                message,
                                 steps: vec![step_ref(robot, i, step)],
                             });
                         }
@@ -241,6 +258,11 @@ pub fn check_scope(
             steps: cycle.into_iter().map(locate).collect(),
         });
     }
+}
+
+/// `` `event` ``, or "(none)".
+fn event_name(event: Option<&str>) -> String {
+    event.map_or_else(|| "(none)".to_string(), |e| format!("`{e}`"))
 }
 
 /// Kahn's algorithm; on a cycle, one cycle's nodes in order.
@@ -309,9 +331,15 @@ mod tests {
         s
     }
 
+    fn human_wait(name: &str, event: Option<&str>) -> Step {
+        let mut s = step(StepKind::Wait, name, Some(ENVIRONMENT));
+        s.done_when = event.map(str::to_string);
+        s
+    }
+
     fn run(plans: &[(&str, Vec<Step>)]) -> Vec<Violation> {
         let scope: Vec<(&str, &[Step])> = plans.iter().map(|(r, s)| (*r, s.as_slice())).collect();
-        let humans = BTreeSet::from(["human_task"]);
+        let humans = BTreeMap::from([("human_task", Some("task-done"))]);
         let mut violations = Vec::new();
         check_scope("main", &scope, &humans, true, &mut violations);
         violations
@@ -327,7 +355,7 @@ mod tests {
                 vec![
                     step(Wait, "x", Some("a")),
                     step(Task, "y", None),
-                    step(Wait, "human_task", Some(ENVIRONMENT)),
+                    human_wait("human_task", Some("task-done")),
                 ],
             ),
         ];
@@ -393,5 +421,25 @@ mod tests {
         assert_eq!(v.len(), 2, "{v:?}");
         assert!(v[0].message.contains("no task of a not-managed role"));
         assert!(v[1].message.contains("which no robot adapts"));
+    }
+
+    #[test]
+    fn a_wait_on_the_environment_must_await_the_tasks_event() {
+        let plans = [(
+            "a",
+            vec![
+                human_wait("human_task", None),
+                human_wait("human_task", Some("other-event")),
+            ],
+        )];
+        let v = run(&plans);
+        let messages: Vec<&str> = v.iter().map(|v| v.message.as_str()).collect();
+        assert_eq!(
+            messages,
+            [
+                "wait on the environment for `human_task` awaits event (none), but the task is done when `task-done`",
+                "wait on the environment for `human_task` awaits event `other-event`, but the task is done when `task-done`",
+            ]
+        );
     }
 }

@@ -86,9 +86,58 @@ pub(crate) fn convert_map(raw: RawMap, file: &SourceFile, errors: &mut Errors) -
     Map {
         places,
         routes,
+        events: convert_events(raw.events.unwrap_or_default(), file, errors),
         walls,
         rooms,
     }
+}
+
+/// `events:` of map.yaml: kebab-case names, each listed once.
+fn convert_events(raw: Vec<S>, file: &SourceFile, errors: &mut Errors) -> Vec<String> {
+    let mut first: BTreeMap<&str, Loc> = BTreeMap::new();
+    for event in &raw {
+        if !is_kebab_case(event) {
+            errors.push(
+                file.at(event),
+                ErrorKind::Invalid {
+                    message: format!(
+                        "event `{}` is not a kebab-case name; {KEBAB_CASE}",
+                        event.as_str()
+                    ),
+                },
+            );
+        }
+        if let Some(at) = first.get(event.as_str()) {
+            errors.push(
+                file.at(event),
+                ErrorKind::Invalid {
+                    message: format!(
+                        "event `{}` is listed twice in `events:` (first at {at}); list each event once",
+                        event.as_str()
+                    ),
+                },
+            );
+        } else {
+            first.insert(event.as_str(), file.at(event));
+        }
+    }
+    raw.iter().map(|e| e.to_string()).collect()
+}
+
+/// What a kebab-case name is, for error messages.
+const KEBAB_CASE: &str =
+    "use lowercase letters, digits and single hyphens, starting with a letter (e.g. `meal-loaded`)";
+
+/// `meal-loaded`, `sample-2-unloaded`: lowercase ASCII letters and digits in
+/// words joined by single hyphens, starting with a letter.
+pub(crate) fn is_kebab_case(name: &str) -> bool {
+    name.starts_with(|c: char| c.is_ascii_lowercase())
+        && name.split('-').all(|word| {
+            !word.is_empty()
+                && word
+                    .chars()
+                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit())
+        })
 }
 
 pub(crate) fn convert_skills(
@@ -391,6 +440,7 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
         ("skill", &raw.skill),
         ("method", &raw.method),
         ("order", &raw.order),
+        ("done_when", &raw.done_when),
     ] {
         if let Some(v) = value {
             field_locs.0.insert(field.into(), file.at(v));
@@ -433,6 +483,14 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
             "abstract",
             "adaptable",
             raw.adaptable.as_ref().map(|r| r.span()),
+        );
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "abstract",
+            "done_when",
+            raw.done_when.as_ref().map(|r| r.span()),
         );
         let method = match &raw.method {
             Some(m) => m.to_string(),
@@ -516,6 +574,14 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
                 .and_then(|p| p.keys().next())
                 .map(|k| k.0.span()),
         );
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "adaptable",
+            "done_when",
+            raw.done_when.as_ref().map(|r| r.span()),
+        );
         match &raw.role {
             Some(role) => TaskKind::Adaptable {
                 role: role.to_string(),
@@ -548,10 +614,25 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
                 String::new()
             }
         };
+        if let Some(event) = &raw.done_when
+            && !is_kebab_case(event)
+        {
+            errors.push(
+                file.at(event),
+                ErrorKind::Invalid {
+                    message: format!(
+                        "`done_when: {}` of task `{}` is not a kebab-case event name; {KEBAB_CASE}",
+                        event.as_str(),
+                        raw.task.as_str()
+                    ),
+                },
+            );
+        }
         TaskKind::Concrete {
             role,
             skill: raw.skill.as_ref().map(|s| s.to_string()),
             params: convert_params(raw.params, file, &mut field_locs),
+            done_when: raw.done_when.as_ref().map(|e| e.to_string()),
         }
     };
     Task {
@@ -559,5 +640,29 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
         kind,
         loc,
         field_locs,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::is_kebab_case;
+
+    #[test]
+    fn kebab_case_is_lowercase_words_joined_by_single_hyphens() {
+        for good in ["meal-loaded", "sample-2-taken", "done", "a1"] {
+            assert!(is_kebab_case(good), "{good}");
+        }
+        for bad in [
+            "",
+            "Meal-loaded",
+            "meal_loaded",
+            "meal--loaded",
+            "-meal",
+            "meal-",
+            "2-meals",
+            "meal loaded",
+        ] {
+            assert!(!is_kebab_case(bad), "{bad}");
+        }
     }
 }

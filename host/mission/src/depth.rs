@@ -173,3 +173,64 @@ fn take_value(stack: &mut [Frame]) {
         *key = None;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A chain of `levels` tasks in flow style (one line).
+    fn flow_chain(levels: usize, name_last: bool) -> String {
+        let mut tree = if name_last {
+            format!("{{task: t{levels}, role: r}}")
+        } else {
+            "{role: r}".to_string()
+        };
+        for i in (1..levels).rev() {
+            tree = format!("{{task: t{i}, subtasks: [{tree}]}}");
+        }
+        format!("root: {tree}\n")
+    }
+
+    #[test]
+    fn trees_up_to_the_limit_pass() {
+        assert_eq!(check(&flow_chain(MAX_TASK_DEPTH, true)), None);
+        assert_eq!(check("places: { a: { x: 1, y: 2 } }\n"), None);
+    }
+
+    #[test]
+    fn the_first_task_beyond_the_limit_is_named() {
+        let text = flow_chain(MAX_TASK_DEPTH + 1, true);
+        let found = check(&text).expect("too deep");
+        let name = format!("t{}", MAX_TASK_DEPTH + 1);
+        assert_eq!(found.what, Depth::Tasks { task: name.clone() });
+        assert_eq!(found.line, 1);
+        assert_eq!(text.find(&name).map(|i| i + 1), Some(found.col));
+    }
+
+    #[test]
+    fn a_task_without_a_name_is_located_at_its_mapping() {
+        let text = flow_chain(MAX_TASK_DEPTH + 1, false);
+        let found = check(&text).expect("too deep");
+        assert_eq!(
+            found.what,
+            Depth::Tasks {
+                task: String::new()
+            }
+        );
+        assert_eq!(text.find("{role").map(|i| i + 1), Some(found.col));
+    }
+
+    #[test]
+    fn only_root_and_subtasks_make_task_levels() {
+        // Deep nesting under another key is YAML depth, not task depth.
+        let text = format!("other: {}1{}\n", "[".repeat(200), "]".repeat(200));
+        assert_eq!(check(&text), None);
+        let text = format!("other:\n  {}x\n", "- ".repeat(MAX_YAML_DEPTH));
+        assert_eq!(check(&text).map(|d| d.what), Some(Depth::Yaml));
+    }
+
+    #[test]
+    fn a_syntax_error_is_left_to_the_loader() {
+        assert_eq!(check("root: { task: t1, subtasks: [\n"), None);
+    }
+}

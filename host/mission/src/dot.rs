@@ -142,10 +142,18 @@ fn tree(out: &mut String, prefix: &str, task: &Task, managed: &dyn Fn(&str) -> b
                 }
             }
         }
-        TaskKind::Concrete { role, skill, .. } => {
-            let label = match skill {
-                Some(skill) => format!("{}\n{role} · {skill}", task.name),
-                None => format!("{}\n{role} (not managed)", task.name),
+        TaskKind::Concrete {
+            role,
+            skill,
+            done_when,
+            ..
+        } => {
+            let label = match (skill, done_when) {
+                (Some(skill), _) => format!("{}\n{role} · {skill}", task.name),
+                (None, Some(event)) => {
+                    format!("{}\n{role} (not managed)\ndone when {event}", task.name)
+                }
+                (None, None) => format!("{}\n{role} (not managed)", task.name),
             };
             let style = if managed(role) {
                 String::new()

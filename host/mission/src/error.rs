@@ -156,6 +156,26 @@ pub enum ErrorKind {
         /// Where the role would come from, in words.
         from: String,
     },
+    /// A task of a not-managed role does not say how it ends.
+    #[error(
+        "task `{task}` of not-managed role `{role}` needs `done_when: <event>`, the world event that says it is done (e.g. `meal-loaded`); add one"
+    )]
+    MissingDoneWhen {
+        /// The task.
+        task: String,
+        /// Its (human) role.
+        role: String,
+    },
+    /// A `done_when` names an event map.yaml does not declare.
+    #[error(
+        "unknown event `{event}`; declare it under `events:` in map.yaml or use one of: {known}"
+    )]
+    UnknownEvent {
+        /// The event named.
+        event: String,
+        /// The declared events, comma-separated.
+        known: String,
+    },
     /// A task tree nested deeper than [`MAX_TASK_DEPTH`](crate::load::MAX_TASK_DEPTH)
     /// levels; located at the first task beyond the limit.
     #[error(

@@ -1,5 +1,6 @@
 //! The environment descriptor: named places, the route graph between them,
-//! and the optional wall / room geometry the simulation builds its world from.
+//! the world's observable events, and the optional wall / room geometry the
+//! simulation builds its world from.
 //!
 //! This is the in-memory form of a mission folder's `map.yaml`; parsing and
 //! located validation live with the rest of the mission-folder loader, route
@@ -17,6 +18,11 @@ pub struct Map {
     /// Undirected routes between places; a route's length is the straight-line
     /// distance between its two places.
     pub routes: Vec<Route>,
+    /// The world's observable events (kebab-case, e.g. `meal-loaded`), in
+    /// file order; a human task's `done_when` must name one of them. Empty
+    /// when map.yaml declares none (then any kebab-case name is accepted).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub events: Vec<String>,
     /// Wall segments (for the simulation).
     pub walls: Vec<Wall>,
     /// Named rectangular rooms (for the simulation and for "humans in room" perception).

@@ -124,7 +124,7 @@ pub struct Task {
     /// Where the task is declared (its `task:` value).
     #[serde(skip)]
     pub loc: Loc,
-    /// Where its fields are (`role`, `skill`, `method`, `params.<key>`).
+    /// Where its fields are (`role`, `skill`, `method`, `done_when`, `params.<key>`).
     #[serde(skip)]
     pub field_locs: FieldLocs,
 }
@@ -142,8 +142,9 @@ pub enum TaskKind {
         /// The subtasks (never empty).
         subtasks: Vec<Task>,
     },
-    /// A leaf bound to a role; `skill` is `None` exactly when the role is not
-    /// managed (the task is done by a human and observed as an event).
+    /// A leaf bound to a role; `skill` is `None` and `done_when` is `Some`
+    /// exactly when the role is not managed (the task is done by a human and
+    /// observed as the event `done_when`).
     Concrete {
         /// The role that performs the task.
         role: String,
@@ -151,6 +152,10 @@ pub enum TaskKind {
         skill: Option<String>,
         /// Skill parameters (scalars as strings). The key `place` names a map place.
         params: BTreeMap<String, String>,
+        /// Not-managed roles: the world event (kebab-case, e.g. `meal-loaded`)
+        /// that says the task is done; robots that wait for the task wait for it.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        done_when: Option<String>,
     },
     /// A leaf bound to a role, refined at run time by one of its alternatives.
     Adaptable {

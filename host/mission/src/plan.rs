@@ -144,14 +144,20 @@ impl fmt::Display for Step {
                 self.name,
                 self.to.as_deref().unwrap_or("?")
             ),
-            StepKind::Wait => match &self.role {
-                Some(role) => write!(
+            StepKind::Wait => match (&self.role, &self.done_when) {
+                (Some(role), Some(event)) => write!(
+                    f,
+                    "wait {} <- {} ({role}, on {event})",
+                    self.name,
+                    self.from.as_deref().unwrap_or("?")
+                ),
+                (Some(role), None) => write!(
                     f,
                     "wait {} <- {} ({role})",
                     self.name,
                     self.from.as_deref().unwrap_or("?")
                 ),
-                None => write!(
+                (None, _) => write!(
                     f,
                     "wait {} <- {}",
                     self.name,

@@ -77,6 +77,7 @@ pub(crate) struct RawTask {
     pub role: Option<S>,
     pub skill: Option<S>,
     pub params: Option<Params>,
+    pub done_when: Option<S>,
     pub adaptable: Option<Spanned<bool>>,
 }
 
@@ -162,6 +163,7 @@ pub(crate) enum RawCost {
 pub(crate) struct RawMap {
     pub places: BTreeMap<Key, RawPlace>,
     pub routes: Option<Vec<Vec<S>>>,
+    pub events: Option<Vec<S>>,
     pub walls: Option<Vec<RawWall>>,
     pub rooms: Option<BTreeMap<Key, RawRoom>>,
 }

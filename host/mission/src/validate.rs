@@ -1,13 +1,19 @@
 //! Cross-file validation of a parsed mission folder: names that must exist
-//! (roles, skills, places, adaptable tasks), uniqueness, defaults, and
-//! reachability through the route graph.
+//! (roles, skills, places, events, adaptable tasks), uniqueness, defaults,
+//! how human tasks end (`done_when`), and reachability through the route
+//! graph ([`reach`]).
+
+mod reach;
 
 use std::collections::{BTreeMap, HashMap};
 
+use crate::convert::is_kebab_case;
 use crate::error::ErrorKind;
 use crate::load::{Errors, join};
-use crate::map::Map;
 use crate::model::{Alternative, Cost, Loc, MissionFolder, Pose, Role, Task, TaskKind};
+
+use reach::{alternative_reachability, reachability, role_places_until};
+pub(crate) use reach::{role_places_at_adaptables, role_places_before, start_place};
 
 /// The robot id reserved for waits on the environment (human tasks).
 pub const ENVIRONMENT: &str = "environment";
@@ -85,51 +91,6 @@ pub(crate) fn alternative_in(folder: &MissionFolder, alt: &Alternative, errors: 
     let mut snapshots = HashMap::new();
     snapshots.insert(alt.refines.clone(), places);
     alternative_reachability(folder, alt, &snapshots, errors);
-}
-
-/// Where each of `roles` is when adaptable task `adaptable` is reached (its
-/// last navigation target before it, depth-first); one walk that stops at
-/// the adaptable task, no copies.
-pub(crate) fn role_places_before(
-    folder: &MissionFolder,
-    adaptable: &str,
-    roles: &std::collections::HashSet<&str>,
-) -> HashMap<String, String> {
-    role_places_until(folder, adaptable, roles).0
-}
-
-/// [`role_places_before`], and whether the adaptable task was found.
-fn role_places_until(
-    folder: &MissionFolder,
-    adaptable: &str,
-    roles: &std::collections::HashSet<&str>,
-) -> (HashMap<String, String>, bool) {
-    fn visit(
-        folder: &MissionFolder,
-        task: &Task,
-        adaptable: &str,
-        roles: &std::collections::HashSet<&str>,
-        at: &mut HashMap<String, String>,
-    ) -> bool {
-        match &task.kind {
-            TaskKind::Adaptable { .. } => task.name == adaptable,
-            TaskKind::Abstract { subtasks, .. } => subtasks
-                .iter()
-                .any(|sub| visit(folder, sub, adaptable, roles, at)),
-            TaskKind::Concrete { role, .. } => {
-                if roles.contains(role.as_str())
-                    && let Some(place) = folder.navigation_target(task)
-                    && folder.map.places.contains_key(place)
-                {
-                    at.insert(role.clone(), place.to_string());
-                }
-                false
-            }
-        }
-    }
-    let mut at = HashMap::new();
-    let found = visit(folder, &folder.mission.root, adaptable, roles, &mut at);
-    (at, found)
 }
 
 /// Checks one alternative; `refined` = whether its adaptable task exists, when already known.
@@ -286,23 +247,50 @@ fn tree(
                     );
                 }
             }
-            TaskKind::Concrete { skill, params, .. } => {
-                concrete(folder, task, role_name, role, skill.as_deref(), params, errors);
+            TaskKind::Concrete {
+                skill,
+                params,
+                done_when,
+                ..
+            } => {
+                let leaf = Leaf {
+                    task,
+                    role_name,
+                    role,
+                    skill: skill.as_deref(),
+                    done_when: done_when.as_deref(),
+                };
+                concrete(folder, &leaf, params, errors);
+                completion(folder, &leaf, errors);
             }
             TaskKind::Abstract { .. } => {}
         }
     });
 }
 
+/// A concrete task with its role resolved.
+struct Leaf<'a> {
+    task: &'a Task,
+    role_name: &'a str,
+    role: &'a Role,
+    skill: Option<&'a str>,
+    done_when: Option<&'a str>,
+}
+
+/// The skill and parameters of a concrete task.
 fn concrete(
     folder: &MissionFolder,
-    task: &Task,
-    role_name: &str,
-    role: &Role,
-    skill: Option<&str>,
+    leaf: &Leaf<'_>,
     params: &BTreeMap<String, String>,
     errors: &mut Errors,
 ) {
+    let Leaf {
+        task,
+        role_name,
+        role,
+        skill,
+        done_when,
+    } = *leaf;
     match (role.managed, skill) {
         (true, None) => errors.push(
             task.loc.clone(),
@@ -318,8 +306,13 @@ fn concrete(
             task.field_locs.get("skill", &task.loc),
             ErrorKind::Invalid {
                 message: format!(
-                    "task `{}` belongs to role `{role_name}`, which is not managed (a human): remove `skill`",
-                    task.name
+                    "task `{}` belongs to role `{role_name}`, which is not managed (a human): remove `skill`{}",
+                    task.name,
+                    if done_when.is_none() {
+                        " and add `done_when: <event>`, the world event that says it is done"
+                    } else {
+                        ""
+                    }
                 ),
             },
         ),
@@ -368,6 +361,46 @@ fn concrete(
     }
 }
 
+/// How a concrete task ends: a robot's by its skill, a human's by the world
+/// event `done_when`, which must be one of map.yaml's `events` when the map
+/// declares them. (Its kebab-case form is checked with the file; a name that
+/// is not kebab-case is not looked up again.)
+fn completion(folder: &MissionFolder, leaf: &Leaf<'_>, errors: &mut Errors) {
+    let task = leaf.task;
+    match (leaf.role.managed, leaf.done_when) {
+        (true, Some(_)) => errors.push(
+            task.field_locs.get("done_when", &task.loc),
+            ErrorKind::Invalid {
+                message: format!(
+                    "task `{}` belongs to managed role `{}`: its robot finishes it by its skill, so `done_when` does not apply; remove it",
+                    task.name, leaf.role_name
+                ),
+            },
+        ),
+        (false, None) if leaf.skill.is_none() => errors.push(
+            task.loc.clone(),
+            ErrorKind::MissingDoneWhen {
+                task: task.name.clone(),
+                role: leaf.role_name.to_string(),
+            },
+        ),
+        (false, Some(event))
+            if is_kebab_case(event)
+                && !folder.map.events.is_empty()
+                && !folder.map.events.iter().any(|e| e == event) =>
+        {
+            errors.push(
+                task.field_locs.get("done_when", &task.loc),
+                ErrorKind::UnknownEvent {
+                    event: event.to_string(),
+                    known: folder.map.events.join(", "),
+                },
+            );
+        }
+        _ => {}
+    }
+}
+
 fn robots(folder: &MissionFolder, errors: &mut Errors) {
     let mut ids: HashMap<&str, &Loc> = HashMap::new();
     for robot in &folder.robots {
@@ -413,169 +446,4 @@ fn robots(folder: &MissionFolder, errors: &mut Errors) {
             );
         }
     }
-}
-
-/// Connected components of the route graph (union-find over place names).
-pub(crate) struct Components {
-    index: HashMap<String, usize>,
-    parent: Vec<usize>,
-}
-
-impl Components {
-    pub(crate) fn new(map: &Map) -> Self {
-        let index: HashMap<String, usize> = map
-            .places
-            .keys()
-            .enumerate()
-            .map(|(i, n)| (n.clone(), i))
-            .collect();
-        let mut c = Components {
-            parent: (0..index.len()).collect(),
-            index,
-        };
-        for route in &map.routes {
-            if let (Some(&a), Some(&b)) = (c.index.get(&route.from), c.index.get(&route.to)) {
-                let (ra, rb) = (c.root(a), c.root(b));
-                c.parent[ra] = rb;
-            }
-        }
-        c
-    }
-
-    fn root(&mut self, mut i: usize) -> usize {
-        while self.parent[i] != i {
-            self.parent[i] = self.parent[self.parent[i]];
-            i = self.parent[i];
-        }
-        i
-    }
-
-    /// Whether two places are connected (false when either is unknown).
-    pub(crate) fn connected(&mut self, a: &str, b: &str) -> bool {
-        match (self.index.get(a).copied(), self.index.get(b).copied()) {
-            (Some(a), Some(b)) => self.root(a) == self.root(b),
-            _ => false,
-        }
-    }
-}
-
-/// The place a robot starts from: its named place, or the place nearest to its coordinates.
-pub(crate) fn start_place<'a>(map: &'a Map, pose: &'a Pose) -> Option<&'a str> {
-    match pose {
-        Pose::Place { place } => Some(place),
-        Pose::Coordinates { x, y, .. } => map
-            .places
-            .iter()
-            .min_by(|a, b| {
-                let da = (a.1.x - x).powi(2) + (a.1.y - y).powi(2);
-                let db = (b.1.x - x).powi(2) + (b.1.y - y).powi(2);
-                da.total_cmp(&db)
-            })
-            .map(|(name, _)| name.as_str()),
-    }
-}
-
-/// For each adaptable task of the mission: where each role is when it is
-/// reached (its last navigation target before it, in depth-first order).
-pub(crate) fn role_places_at_adaptables(
-    folder: &MissionFolder,
-) -> HashMap<String, HashMap<String, String>> {
-    let mut at: HashMap<String, String> = HashMap::new();
-    let mut snapshots = HashMap::new();
-    folder.mission.root.walk(&mut |task| {
-        if matches!(task.kind, TaskKind::Adaptable { .. }) {
-            snapshots.insert(task.name.clone(), at.clone());
-        } else if let (Some(role), Some(place)) = (task.role(), folder.navigation_target(task))
-            && folder.map.places.contains_key(place)
-        {
-            at.insert(role.to_string(), place.to_string());
-        }
-    });
-    snapshots
-}
-
-fn reachability(folder: &MissionFolder, errors: &mut Errors) {
-    let mut components = Components::new(&folder.map);
-    check_tree_routes(
-        folder,
-        &folder.mission.root,
-        &HashMap::new(),
-        &mut components,
-        errors,
-    );
-    let snapshots = role_places_at_adaptables(folder);
-    for alt in &folder.alternatives {
-        alternative_reachability(folder, alt, &snapshots, errors);
-    }
-}
-
-fn alternative_reachability(
-    folder: &MissionFolder,
-    alt: &Alternative,
-    snapshots: &HashMap<String, HashMap<String, String>>,
-    errors: &mut Errors,
-) {
-    let mut components = Components::new(&folder.map);
-    let empty = HashMap::new();
-    let from = snapshots.get(&alt.refines).unwrap_or(&empty);
-    check_tree_routes(folder, &alt.root, from, &mut components, errors);
-}
-
-/// Checks that every navigation target of each role is connected to where
-/// the role comes from: its previous target, the place it has at the start
-/// of the tree (`from`), or — for its first move — some robot's position.
-fn check_tree_routes(
-    folder: &MissionFolder,
-    root: &Task,
-    from: &HashMap<String, String>,
-    components: &mut Components,
-    errors: &mut Errors,
-) {
-    let mut at: HashMap<String, String> = from.clone();
-    // Robot positions, computed at the first move that needs them.
-    let mut robot_starts: Option<Vec<&str>> = None;
-    root.walk(&mut |task| {
-        let (Some(role), Some(place)) = (task.role(), folder.navigation_target(task)) else {
-            return;
-        };
-        if !folder.map.places.contains_key(place) {
-            return; // reported as an unknown place
-        }
-        let loc = task.field_locs.get("params.place", &task.loc);
-        match at.get(role) {
-            Some(previous) => {
-                if !components.connected(previous, place) {
-                    errors.push(
-                        loc,
-                        ErrorKind::Unreachable {
-                            place: place.to_string(),
-                            from: format!("`{previous}`, where role `{role}` is before task `{}`", task.name),
-                        },
-                    );
-                }
-            }
-            None => {
-                let starts = robot_starts.get_or_insert_with(|| {
-                    folder
-                        .robots
-                        .iter()
-                        .filter_map(|r| start_place(&folder.map, &r.pose))
-                        .collect()
-                });
-                if !starts.is_empty() && !starts.iter().any(|s| components.connected(s, place)) {
-                    errors.push(
-                        loc,
-                        ErrorKind::Unreachable {
-                            place: place.to_string(),
-                            from: format!(
-                                "the position of any robot (role `{role}` goes there first, in task `{}`)",
-                                task.name
-                            ),
-                        },
-                    );
-                }
-            }
-        }
-        at.insert(role.to_string(), place.to_string());
-    });
 }

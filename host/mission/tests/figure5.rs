@@ -61,6 +61,13 @@ fn figure_5_local_plans() {
     assert_eq!(adaptable.default.as_deref(), Some("tray_handover"));
     assert_eq!(carrier.main[2].from.as_deref(), Some("environment"));
     assert_eq!(carrier.main[2].role.as_deref(), Some("kitchen_assistant"));
+    assert_eq!(carrier.main[2].done_when.as_deref(), Some("meal-loaded"));
+    let handover = &carrier.alternatives["tray_handover"];
+    let taken = handover
+        .iter()
+        .find(|s| s.name == "take_from_tray")
+        .expect("the carrier waits for the companion");
+    assert_eq!(taken.done_when.as_deref(), Some("meal-taken"));
 
     let assistant = plans.robot("turtlebot2").expect("assistant plans");
     assert_eq!(kinds(&assistant.main), [(AdaptationWait, "deliver_meal")]);

@@ -17,6 +17,7 @@ fn the_format_document_embeds_the_food_delivery_files() {
         "alternatives/bed_table_service.yaml",
         "robots.yaml",
         "skills.yaml",
+        "map.yaml",
     ] {
         let text = std::fs::read_to_string(mission.join(file)).expect("example file exists");
         if !doc.contains(text.trim_end()) {

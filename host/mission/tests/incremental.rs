@@ -277,3 +277,55 @@ fn accepted_alternatives_update_the_winning_estimate() {
     assert!(after > before + 50.0, "{before} -> {after}");
     mission.remove_alternative("fetch_again").expect("removed");
 }
+
+const WITH_NURSE: &str = "
+name: nurse_serves
+refines: deliver_meal
+priority: 15
+trigger:
+  plugin: trigger-nurse-in-room
+  skills: [perceive_humans]
+roles:
+  carrier: { managed: true }
+  nurse: { managed: false, description: the nurse on the ward }
+root:
+  task: nurse_service
+  method: m_nurse
+  order: sequential
+  subtasks:
+    - task: nurse_takes_meal
+      role: nurse
+      done_when: meal-taken
+    - task: back_off
+      role: carrier
+      skill: navigate
+      params: { place: patient_room_door }
+";
+
+#[test]
+fn an_added_alternative_with_a_human_task_waits_for_its_event() {
+    let mut mission = running(food_delivery());
+    let alt = parse_alternative("nurse_serves.yaml", WITH_NURSE, mission.folder()).expect("valid");
+    let update = mission.add_alternative(alt).expect("added");
+    let change = update
+        .changes
+        .iter()
+        .find(|c| c.alternative.as_deref() == Some("nurse_serves"))
+        .expect("the carrier's adaptation plan");
+    let steps = change.steps.as_ref().expect("a new plan");
+    assert_eq!(steps[0].kind, StepKind::Wait);
+    assert_eq!(steps[0].name, "nurse_takes_meal");
+    assert_eq!(steps[0].from.as_deref(), Some("environment"));
+    assert_eq!(steps[0].done_when.as_deref(), Some("meal-taken"));
+    check_plans(mission.folder(), mission.plans()).expect("checks pass");
+
+    // An event the map does not declare is refused when parsing.
+    let wrong = WITH_NURSE.replace("done_when: meal-taken", "done_when: meal-served");
+    let errors = parse_alternative("nurse_serves.yaml", &wrong, mission.folder())
+        .expect_err("meal-served is no event of the map")
+        .to_string();
+    assert_eq!(
+        errors,
+        "nurse_serves.yaml:18:18: unknown event `meal-served`; declare it under `events:` in map.yaml or use one of: meal-loaded, meal-taken"
+    );
+}

@@ -72,5 +72,29 @@ fn food_delivery_loads() {
         loc.expect("deliver_meal exists")
     };
     assert!(deliver_loc.file.ends_with("mission.yaml"));
-    assert_eq!((deliver_loc.line, deliver_loc.col), (47, 13));
+    assert_eq!((deliver_loc.line, deliver_loc.col), (48, 13));
+
+    // Human tasks end on a world event declared in map.yaml.
+    assert_eq!(folder.map.events, ["meal-loaded", "meal-taken"]);
+    let mut done_when = Vec::new();
+    let trees =
+        std::iter::once(&folder.mission.root).chain(folder.alternatives.iter().map(|a| &a.root));
+    for root in trees {
+        root.walk(&mut |t| {
+            if let TaskKind::Concrete {
+                done_when: Some(event),
+                ..
+            } = &t.kind
+            {
+                done_when.push((t.name.clone(), event.clone()));
+            }
+        });
+    }
+    assert_eq!(
+        done_when,
+        [
+            ("place_on_tray".to_string(), "meal-loaded".to_string()),
+            ("take_from_tray".to_string(), "meal-taken".to_string()),
+        ]
+    );
 }

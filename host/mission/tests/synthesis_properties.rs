@@ -6,6 +6,7 @@
 //! - every cross-role dependency of the tree is covered: in the
 //!   synchronisation graph (plan order, send → wait, environment event → wait,
 //!   adaptable → adaptation-wait) the earlier task reaches the later one;
+//! - a wait on the environment awaits the human task's `done_when` event;
 //! - the plan checks pass on the synthesized plans.
 
 use std::collections::{BTreeMap, HashMap, VecDeque};
@@ -53,6 +54,7 @@ fn leaf(prefix: &str, counter: &mut usize, role: usize) -> Task {
             role: ROLES[role].to_string(),
             skill: (!human).then(|| "work".to_string()),
             params: BTreeMap::new(),
+            done_when: human.then(|| format!("{prefix}{counter}-done")),
         },
     )
 }
@@ -257,6 +259,12 @@ fn sync_graph(
             let node = offsets[p] + i;
             match step.kind {
                 StepKind::Wait if step.from.as_deref() == Some(ENVIRONMENT) => {
+                    // It awaits the human task's own `done_when` event.
+                    assert_eq!(
+                        step.done_when.as_deref(),
+                        Some(format!("{}-done", step.name).as_str()),
+                        "{step:?}"
+                    );
                     let event = node_of[&step.name];
                     edges[event].push(node);
                 }

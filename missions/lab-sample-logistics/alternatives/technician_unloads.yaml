@@ -32,6 +32,7 @@ root:
       params: { object: locked_drawer }
     - task: technician_takes_sample
       role: technician
+      done_when: sample-taken
     - task: close_drawer_after_technician
       role: transporter
       skill: operate_drawer

@@ -36,6 +36,7 @@ root:
       subtasks:
         - task: nurse_takes_medicine
           role: nurse
+          done_when: medicine-taken
         - task: wait_drawer_emptied
           role: courier
           skill: wait_drawer_emptied

@@ -30,6 +30,7 @@ root:
       subtasks:
         - task: nurse_gives_medication
           role: nurse
+          done_when: medication-given
         - task: pour_water
           role: care_robot
           skill: pour_water

@@ -27,6 +27,7 @@ root:
       params: { role: entrance_manager }
     - task: manager_approves
       role: entrance_manager
+      done_when: leave-approved
     - task: guide_to_ward
       role: reception_robot
       skill: navigate

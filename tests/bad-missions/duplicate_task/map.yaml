@@ -22,6 +22,10 @@ routes:
   - [assistant_dock, patient_table]
   - [assistant_dock, patient_room_door]
 
+# The world's observable events (reported by the simulated people); a
+# human task's `done_when` names one.
+events: [meal-loaded, meal-taken]
+
 # Geometry of the simulated hospital (owned by the simulation; see
 # docs/scenario-format.md). A corridor x 3..5 runs south-north; the kitchen
 # and the charging bay open onto it from the west through door gaps, the

@@ -36,6 +36,7 @@ root:
           subtasks:
             - task: place_on_tray
               role: kitchen_assistant
+              done_when: meal-loaded   # the world event that says the meal is on the tray
               skill: pick_from_tray
             - task: wait_load
               role: carrier

@@ -36,6 +36,7 @@ root:
           subtasks:
             - task: place_on_tray
               role: kitchen_assistant
+              done_when: meal-loaded   # the world event that says the meal is on the tray
             - task: wait_load
               role: carrier
               skill: wait_tray_loaded

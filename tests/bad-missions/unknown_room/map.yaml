@@ -27,6 +27,10 @@ routes:
   - [handover_point, patient_table]
   - [handover_point, bed_side]
 
+# The world's observable events (reported by the simulated people); a
+# human task's `done_when` names one.
+events: [meal-loaded, meal-taken]
+
 # Geometry of the simulated hospital (owned by the simulation; see
 # docs/scenario-format.md). A corridor x 3..5 runs south-north; the kitchen
 # and the charging bay open onto it from the west through door gaps, the

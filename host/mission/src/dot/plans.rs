@@ -2,7 +2,8 @@
 //! plan; one sub-cluster per local adaptation plan, hung off the robot's
 //! `adaptable` / `adaptation-wait` step for the task it refines; dotted
 //! send → wait edges between robots (within the main plans, and within each
-//! alternative); waits on human tasks come from one `environment` node.
+//! alternative); waits on human tasks come from one `environment` node, each
+//! edge labelled with the event awaited (`done_when`).
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -111,9 +112,14 @@ pub fn plans(folder: &MissionFolder, plans: &Plans) -> String {
     for (scope, robot, wait, wait_id) in &waits {
         let from = wait.from.as_deref().unwrap_or_default();
         if from == ENVIRONMENT {
+            let label = wait
+                .done_when
+                .as_deref()
+                .map(|event| format!(", label={}", quote(event)))
+                .unwrap_or_default();
             let _ = writeln!(
                 out,
-                "  {} -> {} [style=dotted, constraint=false];",
+                "  {} -> {} [style=dotted, constraint=false{label}];",
                 quote(ENVIRONMENT),
                 quote(wait_id)
             );

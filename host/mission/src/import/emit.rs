@@ -117,6 +117,7 @@ fn task_yaml(out: &mut String, task: &Task, first: &str, indent: &str) {
             role,
             skill,
             params,
+            done_when,
         } => {
             let _ = writeln!(out, "{first}task: {}", scalar(name));
             let _ = writeln!(out, "{indent}role: {}", scalar(role));
@@ -129,6 +130,12 @@ fn task_yaml(out: &mut String, task: &Task, first: &str, indent: &str) {
                     .map(|(k, v)| format!("{}: {}", scalar(k), scalar(v)))
                     .collect();
                 let _ = writeln!(out, "{indent}params: {{ {} }}", pairs.join(", "));
+            }
+            if let Some(event) = done_when {
+                let _ = writeln!(
+                    out,
+                    "{indent}done_when: {event}   # placeholder: the world event that says this human task is done"
+                );
             }
         }
     }
@@ -216,6 +223,16 @@ fn map_yaml(mission: &Mission, source: &str) -> String {
         out.push_str("\nroutes:\n");
         for (name, _) in &others {
             let _ = writeln!(out, "  - [{START_PLACE}, {}]", scalar(name));
+        }
+    }
+    if !mission.events.is_empty() {
+        out.push_str(
+            "\n# The JSON names no events: each human task is done on a placeholder\n\
+             # event `<task>-done`; rename them to the events your world reports.\n\
+             events:\n",
+        );
+        for event in &mission.events {
+            let _ = writeln!(out, "  - {event}");
         }
     }
     out

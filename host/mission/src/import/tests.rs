@@ -100,6 +100,26 @@ fn food_logistics_delivery_imports_and_loads() {
             "wait_for_human_to_fetch_room_a_patient1",
         ]
     );
+    // Human tasks end on a placeholder event, declared in map.yaml.
+    let mut events = Vec::new();
+    folder.mission.root.walk(&mut |task| {
+        if let crate::model::TaskKind::Concrete {
+            done_when: Some(event),
+            ..
+        } = &task.kind
+        {
+            events.push(event.as_str());
+        }
+    });
+    assert_eq!(
+        events,
+        [
+            "wait-for-food-kitchen-delivery1-done",
+            "approach-human-room-a-patient1-done",
+            "wait-for-human-to-fetch-room-a-patient1-done",
+        ]
+    );
+    assert_eq!(folder.map.events, events);
     assert_eq!(folder.robots.len(), 1);
     assert_eq!(folder.robots[0].id, "r1");
     assert!(folder.map.places.contains_key("kitchen") && folder.map.places.contains_key("room_a"));

@@ -28,6 +28,9 @@ pub(super) enum Task {
         skill: Option<String>,
         /// `place`, then `location_2`, ... in the action's order.
         params: Vec<(String, String)>,
+        /// For a not-managed role: the placeholder event `<task>-done`
+        /// (the JSON names no events).
+        done_when: Option<String>,
     },
 }
 
@@ -62,6 +65,8 @@ pub(super) struct Mission {
     pub places: BTreeMap<String, String>,
     /// Agents named only on tasks or methods, never on an action.
     pub agents_without_actions: BTreeSet<String>,
+    /// The placeholder events of the not-managed roles' tasks, in tree order.
+    pub events: Vec<String>,
 }
 
 /// A structural problem, located by node id and JSON path.
@@ -110,6 +115,7 @@ pub(super) fn build(
         role_agents: HashMap::new(),
         skills: BTreeMap::new(),
         places: BTreeMap::new(),
+        events: Vec::new(),
     };
     builder.visited.insert(ROOT_ID.to_owned());
     let root_task = builder.task(ROOT_ID, 1)?;
@@ -134,6 +140,7 @@ pub(super) fn build(
         skills: builder.skills,
         places: builder.places,
         agents_without_actions: named.difference(&acting).cloned().collect(),
+        events: builder.events,
     })
 }
 
@@ -148,6 +155,8 @@ struct Builder<'a> {
     role_agents: HashMap<String, String>,
     skills: BTreeMap<String, Skill>,
     places: BTreeMap<String, String>,
+    /// Placeholder events handed out so far, in tree order.
+    events: Vec<String>,
 }
 
 impl Builder<'_> {
@@ -333,11 +342,14 @@ impl Builder<'_> {
                 });
                 entry.navigation &= navigation;
             }
+            let done_when = (!managed).then(|| placeholder_event(&name));
+            this.events.extend(done_when.clone());
             Task::Leaf {
                 name,
                 role: role.clone(),
                 skill: managed.then(|| skill.clone()),
                 params: params.clone(),
+                done_when,
             }
         };
         if let [role] = roles.as_slice() {
@@ -402,6 +414,13 @@ fn too_deep(id: &str, name: &str, level: usize) -> Problem {
     )
 }
 
+/// The placeholder completion event of a human task: its (unique) name in
+/// kebab-case plus `-done`, e.g. `deposit_room_2` → `deposit-room-2-done`.
+fn placeholder_event(task: &str) -> String {
+    let words: Vec<&str> = task.split('_').filter(|w| !w.is_empty()).collect();
+    format!("{}-done", words.join("-"))
+}
+
 /// Whether a skill name looks like motion to a place (navigation cost).
 fn looks_like_motion(skill: &str) -> bool {
     ["nav", "move", "goto", "go_to", "drive"]
@@ -453,5 +472,14 @@ mod tests {
         );
         assert_eq!(sanitize("2nd floor"), "n_2nd_floor");
         assert_eq!(sanitize("--"), "n_");
+    }
+
+    #[test]
+    fn placeholder_events_are_kebab_case() {
+        assert_eq!(placeholder_event("deposit_room_2"), "deposit-room-2-done");
+        assert_eq!(placeholder_event("n_"), "n-done");
+        assert!(crate::convert::is_kebab_case(&placeholder_event(
+            &sanitize("Wait For Human_2")
+        )));
     }
 }

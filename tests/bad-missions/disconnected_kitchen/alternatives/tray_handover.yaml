@@ -31,6 +31,7 @@ root:
       subtasks:
         - task: take_from_tray
           role: companion
+          done_when: meal-taken   # someone took the meal from the tray
         - task: wait_unload
           role: carrier
           skill: wait_tray_empty
