@@ -26,7 +26,10 @@ pub const MAX_MESSAGE_BYTES: usize = 33 << 20;
 
 /// The version as it travels in the header (checked at compile time to fit).
 const WIRE_VERSION: u16 = {
-    assert!(PROTOCOL_VERSION <= u16::MAX as u32, "the header carries the version as u16");
+    assert!(
+        PROTOCOL_VERSION <= u16::MAX as u32,
+        "the header carries the version as u16"
+    );
     PROTOCOL_VERSION as u16
 };
 
@@ -75,8 +78,8 @@ pub fn encode(message: &Message) -> Vec<u8> {
 /// Decodes a message encoded by [`encode`] of the same protocol version.
 pub fn decode(bytes: &[u8]) -> Result<Message, CodecError> {
     let body = check_header(bytes)?;
-    let (message, rest) =
-        postcard::take_from_bytes::<Message>(body).map_err(|err| CodecError::Malformed(err.to_string()))?;
+    let (message, rest) = postcard::take_from_bytes::<Message>(body)
+        .map_err(|err| CodecError::Malformed(err.to_string()))?;
     if !rest.is_empty() {
         return Err(CodecError::Malformed(format!(
             "{} bytes left over after the message",
@@ -117,11 +120,16 @@ mod tests {
     use crate::coordinator_to_robot::{
         Assignment, CoordinatorToRobot, PluginOffer, PluginRef, PluginWorld, TriggerRef,
     };
-    use crate::robot_to_coordinator::{Hello, RobotReport, RobotToCoordinator, TriggerAnswer, TriggerOutcome};
+    use crate::robot_to_coordinator::{
+        Hello, RobotReport, RobotToCoordinator, TriggerAnswer, TriggerOutcome,
+    };
     use crate::robot_to_robot::{RobotToRobot, SyncKey, Tree};
 
     fn map(pairs: &[(&str, &str)]) -> BTreeMap<String, String> {
-        pairs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect()
+        pairs
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect()
     }
 
     fn step(kind: StepKind, name: &str) -> Step {
@@ -190,11 +198,24 @@ mod tests {
             ]
             .into_iter()
             .collect(),
-            routes: vec![Route { from: "kitchen".into(), to: "room_101".into() }],
-            walls: vec![Wall { from: [0.0, 0.0], to: [10.0, 0.0] }],
-            rooms: [("room_101".to_string(), Room { min: [6.0, -5.0], max: [10.0, -1.0] })]
-                .into_iter()
-                .collect(),
+            routes: vec![Route {
+                from: "kitchen".into(),
+                to: "room_101".into(),
+            }],
+            events: vec!["meal-loaded".into()],
+            walls: vec![Wall {
+                from: [0.0, 0.0],
+                to: [10.0, 0.0],
+            }],
+            rooms: [(
+                "room_101".to_string(),
+                Room {
+                    min: [6.0, -5.0],
+                    max: [10.0, -1.0],
+                },
+            )]
+            .into_iter()
+            .collect(),
         }
     }
 
@@ -213,7 +234,9 @@ mod tests {
             .collect(),
             coalition: map(&[("carrier", "r1"), ("assistant", "r2")]),
             skills: map(&[("navigate", "skill-navigate")]),
-            triggers: [("help_patient".to_string(), trigger())].into_iter().collect(),
+            triggers: [("help_patient".to_string(), trigger())]
+                .into_iter()
+                .collect(),
             plugins: vec![
                 plugin("skill-navigate", PluginWorld::Skill),
                 plugin("trigger-mobility", PluginWorld::Trigger),
@@ -225,6 +248,12 @@ mod tests {
             CoordinatorToRobot::Refused {
                 reason: "the robot speaks protocol version 2, this build speaks 1".into(),
             },
+            CoordinatorToRobot::Assign(Assignment {
+                main: vec![],
+                alternatives: BTreeMap::new(),
+                map: Map::default(),
+                ..assignment.clone()
+            }),
             CoordinatorToRobot::Assign(assignment),
             CoordinatorToRobot::PlanUpdate {
                 revision: 8,
@@ -237,13 +266,19 @@ mod tests {
                 main: Some(main_plan()),
                 selections: [(
                     "deliver".to_string(),
-                    (vec!["help_patient".to_string()], Some("leave_tray".to_string())),
+                    (
+                        vec!["help_patient".to_string()],
+                        Some("leave_tray".to_string()),
+                    ),
                 )]
                 .into_iter()
                 .collect(),
-                triggers: [("help_patient".to_string(), Some(trigger())), ("old".to_string(), None)]
-                    .into_iter()
-                    .collect(),
+                triggers: [
+                    ("help_patient".to_string(), Some(trigger())),
+                    ("old".to_string(), None),
+                ]
+                .into_iter()
+                .collect(),
                 skills: map(&[("unfold", "skill-unfold")]),
                 plugins: vec![plugin("skill-unfold", PluginWorld::Skill)],
                 coalition: map(&[("carrier", "r1")]),
@@ -262,8 +297,12 @@ mod tests {
                 plugin: plugin("skill-navigate", PluginWorld::Skill),
                 bytes: (0..=255u8).cycle().take(10_000).collect(),
             }),
-            CoordinatorToRobot::Release { reason: "not chosen".into() },
-            CoordinatorToRobot::Cancel { reason: "r2 failed".into() },
+            CoordinatorToRobot::Release {
+                reason: "not chosen".into(),
+            },
+            CoordinatorToRobot::Cancel {
+                reason: "r2 failed".into(),
+            },
         ];
         let r2c = vec![
             RobotToCoordinator::Hello(Hello {
@@ -282,18 +321,39 @@ mod tests {
                     current: "task go_to_kitchen".into(),
                 },
             },
-            RobotToCoordinator::FetchPlugin { robot: "r1".into(), sha256: "ab".repeat(32) },
-            RobotToCoordinator::Ready { robot: "r1".into(), revision: 7 },
-            RobotToCoordinator::Deciding { robot: "r1".into(), task: "deliver".into() },
+            RobotToCoordinator::FetchPlugin {
+                robot: "r1".into(),
+                sha256: "ab".repeat(32),
+            },
+            RobotToCoordinator::Ready {
+                robot: "r1".into(),
+                revision: 7,
+            },
+            RobotToCoordinator::Deciding {
+                robot: "r1".into(),
+                task: "deliver".into(),
+            },
             RobotToCoordinator::Decided {
                 robot: "r1".into(),
                 task: "deliver".into(),
                 alternative: Some("help_patient".into()),
                 answers: vec![
-                    TriggerAnswer { alternative: "a".into(), outcome: TriggerOutcome::Holds },
-                    TriggerAnswer { alternative: "b".into(), outcome: TriggerOutcome::DoesNotHold },
-                    TriggerAnswer { alternative: "c".into(), outcome: TriggerOutcome::Error("out of fuel".into()) },
-                    TriggerAnswer { alternative: "d".into(), outcome: TriggerOutcome::NotEvaluated },
+                    TriggerAnswer {
+                        alternative: "a".into(),
+                        outcome: TriggerOutcome::Holds,
+                    },
+                    TriggerAnswer {
+                        alternative: "b".into(),
+                        outcome: TriggerOutcome::DoesNotHold,
+                    },
+                    TriggerAnswer {
+                        alternative: "c".into(),
+                        outcome: TriggerOutcome::Error("out of fuel".into()),
+                    },
+                    TriggerAnswer {
+                        alternative: "d".into(),
+                        outcome: TriggerOutcome::NotEvaluated,
+                    },
                 ],
             },
             RobotToCoordinator::Decided {
@@ -303,7 +363,10 @@ mod tests {
                 answers: vec![],
             },
             RobotToCoordinator::Done { robot: "r1".into() },
-            RobotToCoordinator::Failed { robot: "r1".into(), reason: "no path to kitchen".into() },
+            RobotToCoordinator::Failed {
+                robot: "r1".into(),
+                reason: "no path to kitchen".into(),
+            },
         ];
         let r2r = vec![
             RobotToRobot::Sync(SyncKey {
@@ -345,16 +408,25 @@ mod tests {
     fn header_errors_name_what_is_wrong() {
         assert_eq!(decode(b"AT\x01"), Err(CodecError::TooShort { len: 3 }));
         assert_eq!(decode(b""), Err(CodecError::TooShort { len: 0 }));
-        assert_eq!(decode(b"XY\x01\x00\x00"), Err(CodecError::BadMagic { found: *b"XY" }));
+        assert_eq!(
+            decode(b"XY\x01\x00\x00"),
+            Err(CodecError::BadMagic { found: *b"XY" })
+        );
         let mut bytes = encode(&every_message()[0]);
         bytes[2] = 2;
         let err = decode(&bytes).expect_err("version 2");
         assert_eq!(err, CodecError::Version { ours: 1, theirs: 2 });
-        assert_eq!(err.to_string(), "the sender speaks protocol version 2, this build speaks 1");
+        assert_eq!(
+            err.to_string(),
+            "the sender speaks protocol version 2, this build speaks 1"
+        );
         let mut bytes = encode(&every_message()[0]);
         bytes.push(0);
         assert!(matches!(decode(&bytes), Err(CodecError::Malformed(m)) if m.contains("left over")));
-        assert!(matches!(decode(b"AT\x01\x00"), Err(CodecError::Malformed(_))));
+        assert!(matches!(
+            decode(b"AT\x01\x00"),
+            Err(CodecError::Malformed(_))
+        ));
     }
 
     /// The prefix of a PluginOffer up to (not including) the length of its bytes.
@@ -391,19 +463,28 @@ mod tests {
             let mut bytes = offer_prefix();
             varint(claimed, &mut bytes);
             bytes.extend_from_slice(&[1, 2, 3]);
-            assert!(matches!(decode(&bytes), Err(CodecError::Malformed(_))), "{claimed}");
+            assert!(
+                matches!(decode(&bytes), Err(CodecError::Malformed(_))),
+                "{claimed}"
+            );
             // a string (the robot id of a Done)
             let mut bytes = b"AT\x01\x00".to_vec();
             bytes.extend_from_slice(&[1, 6]); // RobotToCoordinator::Done
             varint(claimed, &mut bytes);
             bytes.extend_from_slice(b"r1");
-            assert!(matches!(decode(&bytes), Err(CodecError::Malformed(_))), "{claimed}");
+            assert!(
+                matches!(decode(&bytes), Err(CodecError::Malformed(_))),
+                "{claimed}"
+            );
             // a sequence of steps (an Assign's main plan): mission, revision, role, then main
             let mut bytes = b"AT\x01\x00".to_vec();
             bytes.extend_from_slice(&[0, 1, 0, 7, 0]); // CoordinatorToRobot::Assign, "", 7, ""
             varint(claimed, &mut bytes);
             bytes.extend_from_slice(&[0, 0, 0, 0, 0, 0, 0, 0, 0, 0]);
-            assert!(matches!(decode(&bytes), Err(CodecError::Malformed(_))), "{claimed}");
+            assert!(
+                matches!(decode(&bytes), Err(CodecError::Malformed(_))),
+                "{claimed}"
+            );
         }
     }
 

@@ -1,7 +1,8 @@
 //! Messages from the coordinator to one robot.
 //!
-//! Fields holding [`Step`]s travel in the wire form of the private `wire_step`
-//! module (every field always present), not in `Step`'s JSON-oriented serde form.
+//! Fields holding [`Step`]s or a [`Map`] travel in the wire form of the
+//! private `wire` module (every field always present), not in those types'
+//! JSON-oriented serde form.
 
 use std::collections::BTreeMap;
 
@@ -54,10 +55,10 @@ pub struct Assignment {
     /// The role the robot plays.
     pub role: String,
     /// Its main local plan.
-    #[serde(with = "crate::wire_step::plan")]
+    #[serde(with = "crate::wire::plan")]
     pub main: Vec<Step>,
     /// Its local adaptation plans, by alternative.
-    #[serde(with = "crate::wire_step::plans")]
+    #[serde(with = "crate::wire::plans")]
     pub alternatives: BTreeMap<String, Vec<Step>>,
     /// Role → robot, every managed role of the coalition.
     pub coalition: BTreeMap<String, String>,
@@ -70,6 +71,7 @@ pub struct Assignment {
     /// Facts the robot's knowledge base starts with (e.g. clinical records).
     pub knowledge: BTreeMap<String, String>,
     /// The environment: places (navigation targets) and rooms (perception).
+    #[serde(with = "crate::wire::map")]
     pub map: Map,
 }
 
@@ -97,10 +99,10 @@ pub enum CoordinatorToRobot {
         /// The revision of the robot's plans after this update.
         revision: PlanRevision,
         /// Changed local adaptation plans: `None` removes the alternative's plan.
-        #[serde(with = "crate::wire_step::optional_plans")]
+        #[serde(with = "crate::wire::optional_plans")]
         alternatives: BTreeMap<String, Option<Vec<Step>>>,
         /// A new main plan, if it changed.
-        #[serde(with = "crate::wire_step::optional_plan")]
+        #[serde(with = "crate::wire::optional_plan")]
         main: Option<Vec<Step>>,
         /// New selection orders, by adaptable task: alternatives in order and the default.
         selections: BTreeMap<String, (Vec<String>, Option<String>)>,

@@ -14,8 +14,9 @@
 //! - [`robot_to_robot`] — sync of a send/wait (keyed by mission, tree, task, receiver) and the choice.
 //! - [`message`] — [`Message`], the one type on the wire, and [`Address`].
 //! - [`codec`] — the versioned binary codec (postcard): never panics on any input.
-//! - `wire_step` (private) — the wire form of `adaptask_mission::Step`, used by
-//!   the fields of [`coordinator_to_robot`] that carry plans.
+//! - `wire` (private) — the wire form of the mission's `Step` and `Map` (whose
+//!   own serde forms skip empty fields), used by the fields of
+//!   [`coordinator_to_robot`] that carry plans and the map.
 //! - [`bus`] — the [`Bus`] / [`Endpoint`] traits and [`BusError`].
 //! - [`in_process`] — the in-process backend (one process, no shared memory).
 //! - [`iceoryx`] — the iceoryx2 backend (many processes, one host): services,
@@ -33,13 +34,17 @@ pub mod in_process;
 pub mod message;
 pub mod robot_to_coordinator;
 pub mod robot_to_robot;
-mod wire_step;
+mod wire;
 
 pub use bus::{Bus, BusError, Endpoint};
 pub use codec::{CodecError, MAX_MESSAGE_BYTES, PROTOCOL_VERSION, decode, encode};
-pub use coordinator_to_robot::{Assignment, CoordinatorToRobot, PlanRevision, PluginOffer, PluginRef, PluginWorld, TriggerRef};
+pub use coordinator_to_robot::{
+    Assignment, CoordinatorToRobot, PlanRevision, PluginOffer, PluginRef, PluginWorld, TriggerRef,
+};
 pub use iceoryx::{IceoryxBus, StaleCleanup};
 pub use in_process::InProcessBus;
 pub use message::{Address, Message};
-pub use robot_to_coordinator::{Hello, RobotReport, RobotToCoordinator, TriggerAnswer, TriggerOutcome};
+pub use robot_to_coordinator::{
+    Hello, RobotReport, RobotToCoordinator, TriggerAnswer, TriggerOutcome,
+};
 pub use robot_to_robot::{RobotToRobot, SyncKey, Tree};

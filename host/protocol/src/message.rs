@@ -42,6 +42,10 @@ impl fmt::Display for Address {
 }
 
 /// Everything that travels on the bus, by direction.
+// An assignment (plans and map) makes the coordinator's variant the largest;
+// a message is built once and moved a few times, so it stays unboxed and the
+// variants keep their plain shape for pattern matching.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Message {
     /// From the coordinator to one robot.
