@@ -150,7 +150,7 @@ impl Coordinator {
         };
         positive("heartbeat_timeout_s", config.heartbeat_timeout_s)?;
         positive("dt_s", config.dt_s)?;
-        let span = tracing::info_span!("mission", name = %folder.mission.name);
+        let span = tracing::info_span!("mission", mission = %folder.mission.name);
         Ok(Self {
             stage: Stage::Forming(Box::new(folder)),
             catalog: config.catalog,
@@ -222,7 +222,8 @@ impl Coordinator {
         }
     }
 
-    /// The log lines written since the last call (oldest first).
+    /// The live-log lines written since the last call (oldest first). The
+    /// same lines are `tracing` events ([`crate::log`]): print one or the other.
     pub fn log(&mut self) -> Vec<LogLine> {
         self.log.take()
     }
@@ -395,12 +396,43 @@ impl Coordinator {
         }
     }
 
+    /// A line of the live log (a `tracing` event at info).
     pub(crate) fn info(&mut self, robot: Option<&str>, text: String) {
-        self.log.push(self.now_s, robot, LogLevel::Info, text);
+        self.line(robot, LogLevel::Info, tracing::Level::INFO, text);
     }
 
+    /// A line of the live log that robot hosts report themselves too (a `tracing` event at debug).
+    pub(crate) fn progress(&mut self, robot: Option<&str>, text: String) {
+        self.line(robot, LogLevel::Info, tracing::Level::DEBUG, text);
+    }
+
+    /// A warning line of the live log (a `tracing` event at warn).
     pub(crate) fn warn(&mut self, robot: Option<&str>, text: String) {
-        self.log.push(self.now_s, robot, LogLevel::Warn, text);
+        self.line(robot, LogLevel::Warn, tracing::Level::WARN, text);
+    }
+
+    fn line(&mut self, robot: Option<&str>, level: LogLevel, trace: tracing::Level, text: String) {
+        let span = robot
+            .and_then(|r| self.inventory.get(r))
+            .map(|r| r.span.clone());
+        {
+            let _entered = span.as_ref().map(tracing::Span::enter);
+            // A robot without a span (refused at hello) is named in the text.
+            let shown = match (robot, &span) {
+                (Some(robot), None) => format!("{robot}: {text}"),
+                _ => text.clone(),
+            };
+            match trace {
+                tracing::Level::WARN => {
+                    tracing::warn!(target: "adaptask_coordinator::log", "{shown}")
+                }
+                tracing::Level::INFO => {
+                    tracing::info!(target: "adaptask_coordinator::log", "{shown}")
+                }
+                _ => tracing::debug!(target: "adaptask_coordinator::log", "{shown}"),
+            }
+        }
+        self.log.push(self.now_s, robot, level, text);
     }
 }
 

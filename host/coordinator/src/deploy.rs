@@ -227,7 +227,7 @@ impl Coordinator {
     fn log_change(&mut self, what: &str, result: &Result<DeployReport, DeployError>) {
         match result {
             Ok(report) => {
-                let text = report.to_string().replace('\n', ";");
+                let text = report.to_string().replace("\n  ", "; ");
                 self.info(None, text);
             }
             Err(error) => self.warn(None, format!("{what} refused: {error}")),

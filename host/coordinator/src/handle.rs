@@ -218,7 +218,7 @@ impl Coordinator {
         let current = report.current.clone();
         record.report = report;
         if changed {
-            self.info(Some(robot), current);
+            self.progress(Some(robot), current);
         }
     }
 
@@ -232,7 +232,7 @@ impl Coordinator {
         });
         match offer {
             Some(offer) => {
-                self.info(
+                self.progress(
                     Some(robot),
                     format!(
                         "fetched plugin {} v{} ({} bytes)",

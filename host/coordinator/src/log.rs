@@ -1,10 +1,12 @@
 //! The live log: readable lines of what happened, for `adaptask run` to print.
 //!
-//! Every line is also emitted as a `tracing` event at `debug` level (target
-//! `adaptask_coordinator::log`, fields `robot` and `level`), so a subscriber
-//! can see them without the driver printing [`LogLine`]s; the driver that
-//! prints the lines should leave that target at `info` or above to avoid
-//! seeing each line twice.
+//! There are two ways to show it; use one. Either take the lines with
+//! [`crate::Coordinator::log`] and print them, or let a `tracing` subscriber
+//! print the events: every line is also a `tracing` event (target
+//! `adaptask_coordinator::log`, inside the `mission` span — field `mission` —
+//! and, for a line about a robot, that robot's `robot` span — field `id`) at
+//! `info` or `warn`, except progress seen in heartbeats (a robot's current
+//! step), which is `debug` since the robot hosts log their own steps.
 
 use std::collections::VecDeque;
 use std::fmt;
@@ -58,12 +60,6 @@ pub(crate) struct LogBook {
 
 impl LogBook {
     pub(crate) fn push(&mut self, time_s: f64, robot: Option<&str>, level: LogLevel, text: String) {
-        tracing::debug!(
-            target: "adaptask_coordinator::log",
-            robot = robot.unwrap_or(""),
-            level = ?level,
-            "{text}"
-        );
         if self.lines.len() == LOG_CAPACITY {
             self.lines.pop_front();
         }
