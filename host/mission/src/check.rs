@@ -62,6 +62,7 @@ pub struct PlanCheckError {
 
 /// Checks the main plans and every alternative's plans.
 pub fn check_plans(folder: &MissionFolder, plans: &Plans) -> Result<(), PlanCheckError> {
+    let _span = tracing::info_span!("check_plans", mission = %folder.mission.name).entered();
     let mut violations = Vec::new();
     let main: Vec<(&str, &[Step])> = plans
         .robots
@@ -89,6 +90,7 @@ pub fn check_plans(folder: &MissionFolder, plans: &Plans) -> Result<(), PlanChec
         let humans = human_tasks(folder, &alt.root, &not_managed);
         check_scope(&alt.name, &scope, &humans, false, &mut violations);
     }
+    tracing::debug!(violations = violations.len(), "plans checked");
     if violations.is_empty() {
         Ok(())
     } else {

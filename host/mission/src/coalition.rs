@@ -195,6 +195,12 @@ pub(crate) fn adaptables(root: &Task) -> HashMap<&str, &str> {
 
 /// Forms the coalition for a folder (see the module docs for the rules).
 pub fn form(folder: &MissionFolder) -> Result<Coalition, CoalitionError> {
+    let _span = tracing::info_span!(
+        "form_coalition",
+        mission = %folder.mission.name,
+        robots = folder.robots.len()
+    )
+    .entered();
     let mut estimator = Estimator::new(folder);
     let demands = demands(folder, &mut estimator);
     let roles: Vec<&String> = demands.keys().collect();
@@ -273,8 +279,11 @@ pub fn form(folder: &MissionFolder) -> Result<Coalition, CoalitionError> {
         }
     }
     if failures.is_empty() {
+        tracing::debug!(coalition = ?coalition.roles(), "coalition formed");
         Ok(coalition)
     } else {
+        let failing: Vec<&str> = failures.iter().map(|f| f.role.as_str()).collect();
+        tracing::debug!(roles = ?failing, "no coalition");
         Err(CoalitionError { failures })
     }
 }

@@ -139,6 +139,7 @@ pub fn import(
     file: &str,
     options: &ImportOptions,
 ) -> Result<Vec<ImportedFile>, ImportError> {
+    let _span = tracing::info_span!("import", file).entered();
     let nodes = raw::parse(text).map_err(|err| ImportError::Json {
         file: file.to_owned(),
         line: err.line(),
@@ -151,6 +152,11 @@ pub fn import(
         path: problem.path,
         message: problem.message,
     })?;
+    tracing::debug!(
+        nodes = nodes.len(),
+        roles = mission.roles.len(),
+        "iHTN imported"
+    );
     Ok(emit::folder(&mission, file))
 }
 

@@ -123,6 +123,20 @@ pub struct PlanUpdate {
     pub selections: Vec<SelectionChange>,
 }
 
+/// Logs the outcome of a change (inside its span).
+fn logged(result: Result<PlanUpdate, IncrementalError>) -> Result<PlanUpdate, IncrementalError> {
+    match &result {
+        Ok(update) => tracing::debug!(
+            recruited = update.recruited.len(),
+            changes = update.changes.len(),
+            selections = update.selections.len(),
+            "alternatives changed"
+        ),
+        Err(err) => tracing::debug!(reason = %err, "change refused"),
+    }
+    result
+}
+
 /// A synthesized mission that is running and can take new alternatives.
 #[derive(Debug, Clone)]
 pub struct RunningMission {
@@ -142,6 +156,8 @@ pub struct RunningMission {
 impl RunningMission {
     /// Synthesizes the plans of `folder` for `coalition` and starts tracking them.
     pub fn new(folder: MissionFolder, coalition: Coalition) -> Self {
+        let _span =
+            tracing::info_span!("running_mission", mission = %folder.mission.name).entered();
         let plans = synthesize(&folder, &coalition);
         let mut adaptable_role = HashMap::new();
         let mut adaptable_order = Vec::new();
@@ -193,6 +209,7 @@ impl RunningMission {
         if !self.adaptable_role.contains_key(task) {
             return Err(IncrementalError::NotAdaptable(task.to_string()));
         }
+        tracing::debug!(task, "adaptable task decided");
         self.decided.insert(task.to_string());
         Ok(())
     }
@@ -205,26 +222,29 @@ impl RunningMission {
     /// Adds a new alternative (parse it with [`crate::load::parse_alternative`]
     /// against [`RunningMission::folder`] first, which validates it).
     pub fn add_alternative(&mut self, alt: Alternative) -> Result<PlanUpdate, IncrementalError> {
+        let _span = tracing::info_span!("add_alternative", alternative = %alt.name).entered();
         if self.folder.alternative(&alt.name).is_some() {
-            return Err(IncrementalError::Exists(alt.name));
+            return logged(Err(IncrementalError::Exists(alt.name)));
         }
-        self.apply(None, Some(alt))
+        logged(self.apply(None, Some(alt)))
     }
 
     /// Replaces the alternative of the same name.
     pub fn update_alternative(&mut self, alt: Alternative) -> Result<PlanUpdate, IncrementalError> {
+        let _span = tracing::info_span!("update_alternative", alternative = %alt.name).entered();
         let Some(old) = self.folder.alternative(&alt.name).cloned() else {
-            return Err(IncrementalError::Unknown(alt.name));
+            return logged(Err(IncrementalError::Unknown(alt.name)));
         };
-        self.apply(Some(old), Some(alt))
+        logged(self.apply(Some(old), Some(alt)))
     }
 
     /// Removes an alternative.
     pub fn remove_alternative(&mut self, name: &str) -> Result<PlanUpdate, IncrementalError> {
+        let _span = tracing::info_span!("remove_alternative", alternative = name).entered();
         let Some(old) = self.folder.alternative(name).cloned() else {
-            return Err(IncrementalError::Unknown(name.to_string()));
+            return logged(Err(IncrementalError::Unknown(name.to_string())));
         };
-        self.apply(Some(old), None)
+        logged(self.apply(Some(old), None))
     }
 
     fn refuse_if_decided(&self, alt: &Alternative) -> Result<(), IncrementalError> {

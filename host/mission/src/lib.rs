@@ -22,6 +22,10 @@
 //! - [`import`] — converting MissionControl / MutRoSe flat iHTN JSON into a mission folder.
 //!
 //! This crate depends on no runtime crate (no wasmtime, tokio, iceoryx2, rapier).
+//! It logs through `tracing`: an info span per big operation (loading a folder
+//! or an alternative, coalition formation, synthesis, plan checks, each change
+//! to a running mission, import) with a debug event for its outcome; nothing
+//! per task.
 
 pub mod check;
 pub mod coalition;

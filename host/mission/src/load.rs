@@ -80,6 +80,7 @@ impl SourceFile {
 /// found is returned, each located at `file:line:col`.
 pub fn load(dir: impl AsRef<Path>) -> Result<MissionFolder, LoadErrors> {
     let dir = dir.as_ref();
+    let _span = tracing::info_span!("load_mission", dir = %dir.display()).entered();
     let mut errors = Errors { list: Vec::new() };
 
     let map = parse_file::<RawMap>(&dir.join("map.yaml"), &mut errors)
@@ -101,7 +102,7 @@ pub fn load(dir: impl AsRef<Path>) -> Result<MissionFolder, LoadErrors> {
 
     let (Some(map), Some(skills), Some(robots), Some(mission)) = (map, skills, robots, mission)
     else {
-        return Err(finish(errors.list));
+        return Err(rejected(errors.list));
     };
     let folder = MissionFolder {
         dir: dir.to_path_buf(),
@@ -113,9 +114,18 @@ pub fn load(dir: impl AsRef<Path>) -> Result<MissionFolder, LoadErrors> {
     };
     validate::folder(&folder, &mut errors);
     if errors.list.is_empty() {
+        let mut tasks = 0;
+        folder.mission.root.walk(&mut |_| tasks += 1);
+        tracing::debug!(
+            mission = %folder.mission.name,
+            tasks,
+            alternatives = folder.alternatives.len(),
+            robots = folder.robots.len(),
+            "mission folder loaded"
+        );
         Ok(folder)
     } else {
-        Err(finish(errors.list))
+        Err(rejected(errors.list))
     }
 }
 
@@ -126,16 +136,14 @@ pub fn load_alternative(
     path: impl AsRef<Path>,
     folder: &MissionFolder,
 ) -> Result<Alternative, LoadErrors> {
+    let path = path.as_ref();
+    let _span = tracing::info_span!("load_alternative", file = %path.display()).entered();
     let mut errors = Errors { list: Vec::new() };
-    let Some(alt) = load_alternative_file(path.as_ref(), &mut errors) else {
-        return Err(finish(errors.list));
+    let Some(alt) = load_alternative_file(path, &mut errors) else {
+        return Err(rejected(errors.list));
     };
     validate::alternative_in(folder, &alt, &mut errors);
-    if errors.list.is_empty() {
-        Ok(alt)
-    } else {
-        Err(finish(errors.list))
-    }
+    alternative_result(alt, errors)
 }
 
 /// Parses an alternative from YAML text (named `name` in locations) and
@@ -145,25 +153,33 @@ pub fn parse_alternative(
     text: &str,
     folder: &MissionFolder,
 ) -> Result<Alternative, LoadErrors> {
+    let _span = tracing::info_span!("load_alternative", file = name).entered();
     let mut errors = Errors { list: Vec::new() };
     let file = SourceFile {
         name: Arc::from(name),
     };
     let Some(raw) = parse_text::<RawAlternative>(&file, text, &mut errors) else {
-        return Err(finish(errors.list));
+        return Err(rejected(errors.list));
     };
     let alt = convert_alternative(raw, &file, &mut errors);
     validate::alternative_in(folder, &alt, &mut errors);
+    alternative_result(alt, errors)
+}
+
+fn alternative_result(alt: Alternative, errors: Errors) -> Result<Alternative, LoadErrors> {
     if errors.list.is_empty() {
+        tracing::debug!(alternative = %alt.name, refines = %alt.refines, "alternative loaded");
         Ok(alt)
     } else {
-        Err(finish(errors.list))
+        Err(rejected(errors.list))
     }
 }
 
-fn finish(mut list: Vec<LoadError>) -> LoadErrors {
+/// The errors in file order, each once.
+fn rejected(mut list: Vec<LoadError>) -> LoadErrors {
     list.sort_by(|a, b| a.loc.cmp(&b.loc));
     list.dedup();
+    tracing::debug!(errors = list.len(), "rejected");
     LoadErrors(list)
 }
 
@@ -237,6 +253,7 @@ fn parse_text<T: DeserializeOwned>(
             line: too_deep.line,
             col: too_deep.col,
         };
+        tracing::debug!(%loc, "nested too deeply; not parsed");
         errors.push(loc, kind);
         return None;
     }

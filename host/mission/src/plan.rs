@@ -28,6 +28,14 @@ impl Plans {
     pub fn robot(&self, id: &str) -> Option<&RobotPlans> {
         self.robots.iter().find(|r| r.robot == id)
     }
+
+    /// The number of steps of every plan, main and adaptation plans.
+    pub fn steps(&self) -> usize {
+        self.robots
+            .iter()
+            .map(|r| r.main.len() + r.alternatives.values().map(Vec::len).sum::<usize>())
+            .sum()
+    }
 }
 
 /// One robot's main local plan and its local adaptation plans.

@@ -35,6 +35,13 @@ use crate::plan::{ENVIRONMENT, Plans, RobotPlans, Step, StepKind};
 
 /// Synthesizes every coalition robot's main plan and adaptation plans.
 pub fn synthesize(folder: &MissionFolder, coalition: &Coalition) -> Plans {
+    let _span = tracing::info_span!(
+        "synthesize",
+        mission = %folder.mission.name,
+        robots = coalition.assignments.len(),
+        alternatives = folder.alternatives.len()
+    )
+    .entered();
     let robot_of: HashMap<&str, &str> = coalition
         .assignments
         .iter()
@@ -74,10 +81,12 @@ pub fn synthesize(folder: &MissionFolder, coalition: &Coalition) -> Plans {
         })
         .collect();
     robots.sort_by(|a, b| a.robot.cmp(&b.robot));
-    Plans {
+    let plans = Plans {
         coalition: coalition.roles(),
         robots,
-    }
+    };
+    tracing::debug!(steps = plans.steps(), "local plans synthesized");
+    plans
 }
 
 /// Adaptable task name → its role, for a mission tree.
