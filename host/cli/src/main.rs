@@ -23,6 +23,12 @@ struct Cli {
 enum Command {
     /// Run a mission in the simulated hospital: coordinator, robots, simulator.
     Run(commands::run::Args),
+    /// Deploy an alternative (and its plugins) into a running mission.
+    Deploy(commands::deploy::Args),
+    /// Retract an alternative from a running mission.
+    Retract(commands::retract::Args),
+    /// Show a running mission's state, coalition, robots and alternatives.
+    Status(commands::status::Args),
     /// Validate a mission folder and the plans synthesized from it.
     Check(commands::check::Args),
     /// Form the coalition and print the local plans of every robot.
@@ -59,8 +65,8 @@ fn main() -> std::process::ExitCode {
         Command::Run(_) | Command::RobotHost(_) | Command::SimHost(_)
     ) {
         tracing_subscriber::fmt()
-            .event_format(commands::run_log::RunFormat)
             .with_ansi(false)
+            .event_format(commands::run_log::RunFormat)
             .with_env_filter(filter(RUN_LOG))
             .with_writer(std::io::stdout)
             .init();
@@ -72,6 +78,9 @@ fn main() -> std::process::ExitCode {
     }
     let result = match cli.command {
         Command::Run(args) => commands::run::run(args),
+        Command::Deploy(args) => commands::deploy::run(args),
+        Command::Retract(args) => commands::retract::run(args),
+        Command::Status(args) => commands::status::run(args),
         Command::Check(args) => commands::check::run(args),
         Command::Plan(args) => commands::plan::run(args),
         Command::Graph(args) => commands::graph::run(args),

@@ -155,6 +155,20 @@ impl RobotHost {
         self.view.calls()
     }
 
+    /// The adaptable task the robot is deciding (it told the coordinator and
+    /// has not chosen yet), if any.
+    pub fn deciding(&self) -> Option<&str> {
+        match &self.deciding {
+            Some(Deciding::Asked(task) | Deciding::Cleared(task)) => Some(task),
+            None => None,
+        }
+    }
+
+    /// Whether the robot knows the choice made at adaptable task `task`.
+    pub fn knows_choice(&self, task: &str) -> bool {
+        self.choices.contains_key(task)
+    }
+
     /// The simulation step of the latest world state it received.
     pub fn world_step(&self) -> u64 {
         self.view.step()
@@ -353,7 +367,11 @@ impl RobotHost {
             }
             CoordinatorToRobot::Cancel { reason } => {
                 if !self.phase.is_final() {
-                    tracing::warn!("mission cancelled: {reason}");
+                    if self.phase == Phase::Released {
+                        tracing::info!("the mission ended: {reason}");
+                    } else {
+                        tracing::warn!("mission cancelled: {reason}");
+                    }
                     self.stop_skill();
                     self.sequencer.clear();
                     self.phase = Phase::Cancelled(reason);
@@ -597,7 +615,7 @@ impl RobotHost {
             self.config.explain,
         );
         for answer in &decision.answers {
-            tracing::info!(task = %task, alternative = %answer.alternative, "trigger: {:?}", answer.outcome);
+            tracing::debug!(task = %task, alternative = %answer.alternative, "trigger: {:?}", answer.outcome);
         }
         self.happenings.push(Happening::Chose {
             step: self.view.step(),
@@ -678,7 +696,7 @@ impl RobotHost {
     /// Records a finished skill; `true` on success (the plan goes on).
     fn finished(&mut self, task: &str, status: NodeStatus) -> Result<bool, RobotError> {
         let success = status == NodeStatus::Success;
-        tracing::info!(task, success, "finishes");
+        tracing::info!(task = %task, success, "finishes");
         self.happenings.push(Happening::Finished {
             step: self.view.step(),
             task: task.to_string(),

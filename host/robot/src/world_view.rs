@@ -320,7 +320,7 @@ impl Motion for WorldView {
 
 impl Fleet for WorldView {
     fn call_robot(&self, role: &str, reason: &str) -> CommandOutcome {
-        tracing::info!(robot = %self.id, role, reason, "calls the robot playing `{role}`");
+        tracing::info!(reason, "calls the robot playing `{role}`");
         lock(&self.calls).push((role.to_string(), reason.to_string()));
         CommandOutcome::Accepted
     }

@@ -2,13 +2,16 @@
 
 pub mod bench;
 pub mod check;
+pub mod deploy;
 pub mod folder;
 pub mod graph;
 pub mod import;
 pub mod plan;
 pub mod plugin;
+pub mod retract;
 pub mod robot_host;
 pub mod run;
 pub mod run_log;
 pub mod sim;
 pub mod sim_host;
+pub mod status;

@@ -66,6 +66,9 @@ struct ChildProcess {
     name: String,
     child: Child,
     stdin: Option<ChildStdin>,
+    /// How it was started (to start it again).
+    program: PathBuf,
+    args: Vec<std::ffi::OsString>,
 }
 
 /// A run whose simulator and robots are processes.
@@ -200,6 +203,8 @@ impl ProcessRun {
         name: &str,
         mut command: Command,
     ) -> Result<std::sync::mpsc::Receiver<String>, RunError> {
+        let program = PathBuf::from(command.get_program());
+        let args: Vec<std::ffi::OsString> = command.get_args().map(|a| a.to_owned()).collect();
         let mut child = command
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
@@ -236,8 +241,42 @@ impl ProcessRun {
             name: name.to_string(),
             child,
             stdin,
+            program,
+            args,
         });
         Ok(first_rx)
+    }
+
+    /// Kills robot `id`'s process (SIGKILL: no goodbye, as a crash would).
+    pub fn kill_robot(&mut self, id: &str) -> Result<(), RunError> {
+        let name = format!("robot {id}");
+        let at = self
+            .children
+            .iter()
+            .position(|c| c.name == name)
+            .ok_or_else(|| RunError::Process(format!("no process for robot `{id}`")))?;
+        let mut gone = self.children.remove(at);
+        gone.child
+            .kill()
+            .and_then(|()| gone.child.wait().map(|_| ()))
+            .map_err(|e| RunError::Process(format!("cannot kill robot `{id}`: {e}")))
+    }
+
+    /// Starts robot `id`'s process again, as it was first started (after [`Self::kill_robot`]).
+    pub fn restart_robot(&mut self, id: &str, program: &std::path::Path, args: &[std::ffi::OsString]) -> Result<(), RunError> {
+        let mut command = Command::new(program);
+        command.args(args);
+        self.spawn(&format!("robot {id}"), command)?;
+        Ok(())
+    }
+
+    /// How robot `id`'s process was started: program and arguments.
+    pub fn robot_command(&self, id: &str) -> Option<(PathBuf, Vec<std::ffi::OsString>)> {
+        let name = format!("robot {id}");
+        self.children
+            .iter()
+            .find(|c| c.name == name)
+            .map(|c| (c.program.clone(), c.args.clone()))
     }
 
     /// The process id of robot `id`'s process.

@@ -1,6 +1,7 @@
 //! `adaptask bench <suite>`: one module per suite, all printing through [`report`].
 
 pub mod generate;
+// pub mod mission;
 pub mod plugins;
 pub mod report;
 pub mod sim;
