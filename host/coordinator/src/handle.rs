@@ -278,6 +278,9 @@ impl Coordinator {
             }
             Err(error) => self.warn(Some(robot), format!("deciding `{task}`: {error}")),
         }
+        // The go-ahead: every update sent before it has reached the robot
+        // (in order), and no deploy can change the task any more.
+        self.send(robot, CoordinatorToRobot::Decide { task });
     }
 
     fn on_decided(
