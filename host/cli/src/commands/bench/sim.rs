@@ -1,22 +1,56 @@
 //! `adaptask bench sim`: simulation step rate with 100 robots (step plus
-//! world-state publish over iceoryx2), one-way IPC latency against a Unix
-//! socket, and the real-time factor of the food-delivery world.
+//! world-state publish over iceoryx2) and one-way IPC latency against a Unix
+//! socket, each transport measured blocking and spinning.
+//!
+//! Figures (medians unless noted):
+//!
+//! - `step_hz_100_robots` — ticks per second of a 40 m hall with 100 robots
+//!   (half burgers, half waffles) at seeded free, non-overlapping spawn points,
+//!   each driving to a seeded free goal; a tick applies commands, steps and
+//!   publishes the world state over iceoryx2;
+//! - `step_hz_100_robots_moving` — how many of those robots moved (more than
+//!   1 cm) during the measured ticks (count);
+//! - `ipc_blocking_latency_p50_ns` — one-way world-state latency (round trip
+//!   / 2) between two processes over iceoryx2, each end sleeping on the event
+//!   listener and woken by the publisher's notification: the product's path;
+//! - `uds_blocking_latency_p50_ns` — the same payload over a Unix stream
+//!   socket with blocking reads;
+//! - `ipc_vs_uds_blocking_ratio` — `uds_blocking / ipc_blocking`;
+//! - `ipc_spinning_latency_p50_ns` — iceoryx2 with both ends polling
+//!   `receive()` in a loop;
+//! - `uds_spinning_latency_p50_ns` — the socket with both ends polling a
+//!   non-blocking read in a loop;
+//! - `ipc_vs_uds_spinning_ratio` — `uds_spinning / ipc_spinning`;
+//! - `payload_bytes` — the size of the world state both transports carry.
+//!
+//! For every latency figure this process is pinned to core 0 and its peer to
+//! core 1 with `taskset` when possible. The spinning loops then `spin_loop`;
+//! when the ends cannot be pinned apart (no `taskset`, one core) they
+//! `yield_now` after each empty poll instead, since two spinners sharing a
+//! core pay a scheduler slice (≈ 4 ms) per hop — a warning says so.
+//!
+//! Run it in release: `cargo run --release -- bench sim`.
 
 #[path = "sim_latency.rs"]
 mod sim_latency;
 
-use std::path::PathBuf;
 use std::time::Instant;
 
 use adaptask_mission::map::{Map, Wall};
-use adaptask_sim::{BURGER, GoalScript, Meal, RobotSpec, Server, WAFFLE, World, WorldSpec};
+use adaptask_sim::{BURGER, Meal, RobotSpec, Server, WAFFLE, World, WorldSpec};
 use adaptask_sim_ipc::{CommandKind, RobotCommand, ServiceNames, SimLink};
-use anyhow::Context;
+use anyhow::{Context, bail};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use sim_latency::Wait;
 
 use super::Common;
 use super::report::Figure;
+
+/// A robot counts as moving when it ends the measurement this far from where it began, metres.
+const MOVED: f64 = 0.01;
+/// Random draws allowed per spawn point or goal before giving up.
+const ATTEMPTS: usize = 10_000;
 
 /// Arguments of `adaptask bench sim`.
 #[derive(Debug, clap::Args)]
@@ -30,10 +64,7 @@ pub struct Args {
     /// Round trips measured per latency figure.
     #[arg(long, default_value_t = 20000)]
     pub samples: usize,
-    /// The food-delivery mission folder (for `realtime_factor_food_delivery`).
-    #[arg(long, default_value = "missions/food-delivery")]
-    pub mission: PathBuf,
-    /// Internal: run as the latency peer (`ipc` or `uds`) of another bench process.
+    /// Internal: run as the latency peer (`ipc-<wait>` or `uds-<wait>`) of another bench process.
     #[arg(long, hide = true)]
     pub peer: Option<String>,
     /// Internal: the peer's service prefix or socket path.
@@ -57,32 +88,54 @@ fn hall() -> Map {
     map
 }
 
-fn step_rate(robots: usize, steps: u64) -> anyhow::Result<f64> {
+/// `count` robots at seeded spawn points that the world accepts: clear of
+/// the walls and of each other.
+fn spawn_points(map: &Map, count: usize, rng: &mut ChaCha8Rng) -> anyhow::Result<Vec<RobotSpec>> {
+    let mut robots: Vec<RobotSpec> = Vec::with_capacity(count);
+    for i in 0..count {
+        let model = if i % 2 == 0 { BURGER } else { WAFFLE };
+        let spot = (0..ATTEMPTS).find_map(|_| {
+            let candidate = RobotSpec {
+                id: format!("r{i}"),
+                model,
+                x: rng.random_range(1.0..39.0),
+                y: rng.random_range(1.0..39.0),
+                theta: rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+            };
+            adaptask_sim::start_pose_obstacle(map, &[], &robots, &candidate)
+                .is_none()
+                .then_some(candidate)
+        });
+        robots.push(spot.with_context(|| format!("no free spawn point for robot {i}"))?);
+    }
+    Ok(robots)
+}
+
+/// Ticks per second with `robots` robots, and how many of them moved while measured.
+fn step_rate(robots: usize, steps: u64) -> anyhow::Result<(f64, usize)> {
     let map = hall();
     let mut rng = ChaCha8Rng::seed_from_u64(100);
-    let specs: Vec<RobotSpec> = (0..robots)
-        .map(|i| RobotSpec {
-            id: format!("r{i}"),
-            model: if i % 2 == 0 { BURGER } else { WAFFLE },
-            x: 2.0 + (i % 10) as f64 * 4.0,
-            y: 2.0 + (i / 10) as f64 * 4.0,
-            theta: 0.0,
-        })
-        .collect();
+    let specs = spawn_points(&map, robots, &mut rng)?;
     let mut world = World::new(WorldSpec {
         map,
-        robots: specs,
+        robots: specs.clone(),
         humans: Vec::new(),
         meal: Meal::InKitchen,
         bed_table_unfolded: false,
         seed: 100,
         dt: adaptask_sim::DEFAULT_DT,
     })?;
-    for i in 0..robots {
-        let (x, y) = (rng.random_range(1.0..39.0), rng.random_range(1.0..39.0));
+    for (i, spec) in specs.iter().enumerate() {
+        let radius = spec.model.radius;
+        let goal = (0..ATTEMPTS)
+            .map(|_| (rng.random_range(1.0..39.0), rng.random_range(1.0..39.0)))
+            .find(|&(x, y)| world.is_free_for(radius, x, y));
+        let Some((x, y)) = goal else {
+            bail!("no free goal for robot {i}");
+        };
         world.apply(&RobotCommand::new(
             i as u64,
-            &format!("r{i}"),
+            &spec.id,
             CommandKind::GoToPoint,
             "",
             x,
@@ -94,33 +147,59 @@ fn step_rate(robots: usize, steps: u64) -> anyhow::Result<f64> {
     for _ in 0..50 {
         server.tick(&mut world)?;
     }
+    let before: Vec<(f64, f64, f64)> = (0..robots).filter_map(|i| world.pose(i)).collect();
     let started = Instant::now();
     for _ in 0..steps {
         server.tick(&mut world)?;
     }
-    Ok(steps as f64 / started.elapsed().as_secs_f64())
+    let hz = steps as f64 / started.elapsed().as_secs_f64();
+    let moving = before
+        .iter()
+        .enumerate()
+        .filter(|(i, (x0, y0, _))| {
+            world
+                .pose(*i)
+                .is_some_and(|(x, y, _)| (x - x0).hypot(y - y0) > MOVED)
+        })
+        .count();
+    Ok((hz, moving))
 }
 
-fn realtime_factor(mission: &std::path::Path) -> anyhow::Result<f64> {
-    let scenario = mission.join("scenarios/self-sufficient.yaml");
-    let mut world = adaptask_sim::load_world(mission, &scenario).with_context(|| {
-        format!(
-            "load {} (run from the repository root or pass --mission)",
-            scenario.display()
-        )
-    })?;
-    let mut script = GoalScript::new(100);
-    script.push("turtlebot1", "kitchen");
-    script.push("turtlebot1", "patient_table");
-    script.push("turtlebot1", "home");
-    let prefix = format!("bench-rtf-{}", std::process::id());
-    let mut server = Server::new(SimLink::ipc(&ServiceNames::new(&prefix))?);
-    let started = Instant::now();
-    while !script.finished() && world.step_count() < 20_000 {
-        script.tick(&mut world);
-        server.tick(&mut world)?;
+/// The latency figures, each transport blocking and spinning.
+fn latencies(samples: usize) -> anyhow::Result<Vec<Figure>> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let pinned = cores >= 2 && sim_latency::pin_self(0);
+    let (peer_core, spin) = if pinned {
+        (Some(1), Wait::Spin)
+    } else {
+        tracing::warn!(
+            "cannot pin the latency peers to separate cores (taskset, {cores} cores): \
+             the spinning loops yield between polls"
+        );
+        (None, Wait::Yield)
+    };
+    let prefix = format!("bench-lat-{}", std::process::id());
+    let dir = std::env::temp_dir();
+    let measured = (|| {
+        Ok::<_, anyhow::Error>([
+            sim_latency::ipc_latency(&prefix, samples, Wait::Block, peer_core)?,
+            sim_latency::uds_latency(&dir, samples, Wait::Block, peer_core)?,
+            sim_latency::ipc_latency(&prefix, samples, spin, peer_core)?,
+            sim_latency::uds_latency(&dir, samples, spin, peer_core)?,
+        ])
+    })();
+    if pinned {
+        sim_latency::unpin_self();
     }
-    Ok(world.time() / started.elapsed().as_secs_f64())
+    let [ipc_block, uds_block, ipc_spin, uds_spin] = measured?;
+    Ok(vec![
+        Figure::new("ipc_blocking_latency_p50_ns", ipc_block, "ns"),
+        Figure::new("uds_blocking_latency_p50_ns", uds_block, "ns"),
+        Figure::new("ipc_vs_uds_blocking_ratio", uds_block / ipc_block, "x"),
+        Figure::new("ipc_spinning_latency_p50_ns", ipc_spin, "ns"),
+        Figure::new("uds_spinning_latency_p50_ns", uds_spin, "ns"),
+        Figure::new("ipc_vs_uds_spinning_ratio", uds_spin / ipc_spin, "x"),
+    ])
 }
 
 /// Measures the suite and returns its figures.
@@ -130,32 +209,19 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
             .endpoint
             .as_deref()
             .context("--peer needs --endpoint")?;
-        match kind.as_str() {
-            "ipc" => sim_latency::ipc_peer(endpoint)?,
-            "uds" => sim_latency::uds_peer(endpoint)?,
-            other => anyhow::bail!("unknown peer kind `{other}`"),
-        }
+        sim_latency::peer(kind, endpoint)?;
         return Ok(Vec::new());
     }
-    let step_hz = step_rate(100, args.steps)?;
-    let rtf = realtime_factor(&args.mission)?;
-    let pinned = sim_latency::pin_self(0);
-    if !pinned {
-        tracing::warn!("taskset unavailable: latency peers are not pinned to separate cores");
-    }
-    let prefix = format!("bench-lat-{}", std::process::id());
-    let ipc = sim_latency::ipc_latency(&prefix, args.samples, pinned);
-    let uds = sim_latency::uds_latency(&std::env::temp_dir(), args.samples, pinned);
-    if pinned {
-        sim_latency::unpin_self();
-    }
-    let (ipc, uds) = (ipc?, uds?);
-    Ok(vec![
+    let (step_hz, moving) = step_rate(100, args.steps)?;
+    let mut figures = vec![
         Figure::new("step_hz_100_robots", step_hz, "hz"),
-        Figure::new("ipc_latency_p50_ns", ipc, "ns"),
-        Figure::new("uds_latency_p50_ns", uds, "ns"),
-        Figure::new("ipc_vs_uds_ratio", uds / ipc, "x"),
-        Figure::new("realtime_factor_food_delivery", rtf, "x"),
-        Figure::new("payload_bytes", sim_latency::payload_size() as f64, "bytes"),
-    ])
+        Figure::new("step_hz_100_robots_moving", moving as f64, "count"),
+    ];
+    figures.extend(latencies(args.samples)?);
+    figures.push(Figure::new(
+        "payload_bytes",
+        sim_latency::payload_size() as f64,
+        "bytes",
+    ));
+    Ok(figures)
 }
