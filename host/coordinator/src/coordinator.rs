@@ -262,6 +262,11 @@ impl Coordinator {
         })
     }
 
+    /// Simulated seconds: the largest step a robot reported × the step length.
+    pub fn sim_time_s(&self) -> f64 {
+        self.max_step as f64 * self.dt_s
+    }
+
     /// The running mission, or why a change cannot be made now.
     pub(crate) fn running(&self) -> Option<&RunningMission> {
         match &self.stage {
@@ -309,6 +314,7 @@ impl Coordinator {
         if let crate::distribution::Body::Assign(assignment) = &out.body {
             record.phase = RobotPhase::Assigned;
             record.role = Some(assignment.role.clone());
+            record.report.current = format!("assigned as {}", assignment.role);
             // The heartbeat watch starts now.
             record.last_seen_s = now_s;
         }

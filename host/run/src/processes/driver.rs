@@ -222,6 +222,7 @@ impl ProcessRun {
                 for line in BufReader::new(stdout).lines().map_while(Result::ok) {
                     if let Some(n) = line.strip_prefix("steps ").and_then(|n| n.parse().ok()) {
                         steps.store(n, Ordering::Relaxed);
+                        continue;
                     }
                     match first.take() {
                         Some(tx) => {
@@ -305,6 +306,7 @@ impl ProcessRun {
         self.coordinator
             .tick(now)
             .map_err(|e| RunError::Coordinator(e.to_string()))?;
+        crate::log_clock::set_sim_time(self.coordinator.sim_time_s());
         match control {
             Some(calls) => {
                 if let Some((call, responder)) = calls.next_timeout(IDLE_WAIT) {
@@ -345,30 +347,36 @@ impl ProcessRun {
         })
     }
 
-    /// Closes every child's standard input and waits for it (killing it
-    /// after a grace period).
+    /// Closes every child's standard input and waits for it to exit (killing
+    /// it after a grace period), still receiving what the robots send last.
     pub fn stop(&mut self) {
         for child in &mut self.children {
             child.stdin = None;
         }
         let deadline = Instant::now() + Duration::from_secs(10);
-        for child in &mut self.children {
-            loop {
-                match child.child.try_wait() {
-                    Ok(Some(status)) => {
-                        tracing::debug!("the {} process exited: {status}", child.name);
-                        break;
-                    }
-                    Ok(None) if Instant::now() < deadline => {
-                        std::thread::sleep(Duration::from_millis(10))
-                    }
-                    _ => {
+        loop {
+            let mut running = 0;
+            for child in &mut self.children {
+                if matches!(child.child.try_wait(), Ok(None)) {
+                    running += 1;
+                }
+            }
+            if running == 0 {
+                break;
+            }
+            if Instant::now() >= deadline {
+                for child in &mut self.children {
+                    if matches!(child.child.try_wait(), Ok(None)) {
                         tracing::warn!("the {} process did not stop; killing it", child.name);
                         let _ = child.child.kill();
                         let _ = child.child.wait();
-                        break;
                     }
                 }
+                break;
+            }
+            // Keep taking the robots' last messages, so that they can close.
+            if let Err(e) = self.tick(None) {
+                tracing::warn!("while stopping: {e}");
             }
         }
         // Give the stdout readers a moment to record the simulator's last line.
