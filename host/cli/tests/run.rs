@@ -1,0 +1,222 @@
+//! `adaptask run`, `deploy` and `status` as processes, as a user runs them:
+//! every food-delivery scenario over iceoryx2 with the simulator and each
+//! robot as an OS process; a robot process killed with SIGKILL; a deploy
+//! from a second command into a running mission.
+//!
+//! Every wait is bounded by a watchdog; no test asserts how long anything
+//! took. Each test has its own run directory (`XDG_RUNTIME_DIR`), so the
+//! control sockets of parallel tests never meet.
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::time::{Duration, Instant};
+
+const WATCHDOG: Duration = Duration::from_secs(240);
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn mission() -> PathBuf {
+    repo().join("missions/food-delivery")
+}
+
+fn scenario(name: &str) -> PathBuf {
+    mission().join("scenarios").join(name)
+}
+
+fn adaptask(runtime_dir: &Path) -> Command {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_adaptask"));
+    command
+        .env("XDG_RUNTIME_DIR", runtime_dir)
+        .env("XDG_CACHE_HOME", runtime_dir.join("cache"))
+        .env_remove("RUST_LOG");
+    command
+}
+
+fn text(out: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    )
+}
+
+/// A child whose stdout lines arrive on a channel.
+struct Running {
+    child: Child,
+    lines: Receiver<String>,
+    seen: Vec<String>,
+}
+
+impl Running {
+    fn start(mut command: Command) -> Self {
+        let mut child = command
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .expect("adaptask starts");
+        let stdout = child.stdout.take().expect("stdout");
+        let (tx, lines) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                if tx.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        Self {
+            child,
+            lines,
+            seen: Vec::new(),
+        }
+    }
+
+    /// Reads lines until one satisfies `wanted`; panics at the watchdog or at the end of output.
+    fn wait_for(&mut self, what: &str, wanted: impl Fn(&str) -> bool) -> String {
+        let deadline = Instant::now() + WATCHDOG;
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            match self.lines.recv_timeout(left) {
+                Ok(line) => {
+                    self.seen.push(line.clone());
+                    if wanted(&line) {
+                        return line;
+                    }
+                }
+                Err(RecvTimeoutError::Timeout) => {
+                    let _ = self.child.kill();
+                    panic!("watchdog: {what} never came; output:\n{}", self.seen.join("\n"))
+                }
+                Err(RecvTimeoutError::Disconnected) => {
+                    panic!("the run ended before {what}; output:\n{}", self.seen.join("\n"))
+                }
+            }
+        }
+    }
+
+    /// Reads every remaining line and waits for the exit.
+    fn finish(mut self) -> (bool, String) {
+        let deadline = Instant::now() + WATCHDOG;
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            match self.lines.recv_timeout(left) {
+                Ok(line) => self.seen.push(line),
+                Err(RecvTimeoutError::Disconnected) => break,
+                Err(RecvTimeoutError::Timeout) => {
+                    let _ = self.child.kill();
+                    panic!("watchdog: the run did not end; output:\n{}", self.seen.join("\n"));
+                }
+            }
+        }
+        let status = self.child.wait().expect("the run exits");
+        (status.success(), self.seen.join("\n"))
+    }
+}
+
+#[test]
+fn every_scenario_completes_with_its_alternative_over_iceoryx2_processes() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for (file, expected) in [
+        ("self-sufficient.yaml", "tray_handover"),
+        ("needs-help-alone.yaml", "assistant_places_meal"),
+        ("bedridden-alone.yaml", "bed_table_service"),
+        ("needs-help-with-visitor.yaml", "tray_handover"),
+        ("bedridden-with-nurse.yaml", "tray_handover"),
+    ] {
+        let out = adaptask(dir.path())
+            .arg("run")
+            .arg(mission())
+            .arg("--processes")
+            .arg("--scenario")
+            .arg(scenario(file))
+            .output()
+            .expect("adaptask run");
+        let text = text(&out);
+        assert!(out.status.success(), "{file}: {text}");
+        assert!(
+            text.contains(&format!("mission completed")) && text.contains(&format!("deliver_meal → {expected}")),
+            "{file}: {text}"
+        );
+        assert!(
+            text.contains("(simulator and robots as processes, over iceoryx2)"),
+            "{file} ran as processes: {text}"
+        );
+    }
+}
+
+#[test]
+fn a_killed_robot_process_fails_the_mission_by_heartbeat_timeout() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut command = adaptask(dir.path());
+    command
+        .arg("run")
+        .arg(mission())
+        .arg("--processes")
+        .args(["--speed", "10", "--heartbeat-timeout-s", "2"])
+        .arg("--scenario")
+        .arg(scenario("needs-help-alone.yaml"));
+    let mut run = Running::start(command);
+    let started = run.wait_for("the assistant robot's process", |l| {
+        l.contains("started the robot turtlebot2 process")
+    });
+    let pid: u32 = started
+        .split("pid=")
+        .nth(1)
+        .and_then(|p| p.split_whitespace().next())
+        .and_then(|p| p.parse().ok())
+        .unwrap_or_else(|| panic!("no pid in `{started}`"));
+    run.wait_for("the assistant robot being ready", |l| {
+        l.contains("turtlebot2: holds plan revision")
+    });
+    let killed = Command::new("kill")
+        .args(["-9", &pid.to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(killed.success());
+    let (ok, text) = run.finish();
+    assert!(!ok, "the mission must fail: {text}");
+    assert!(
+        text.contains("mission failed: robot `turtlebot2` lost"),
+        "the reason names the lost robot: {text}"
+    );
+    // The run cleaned up after the killed process: no dead node is left.
+    let stale = adaptask_protocol::IceoryxBus::cleanup_stale().expect("cleanup");
+    assert_eq!(stale.cleaned, 0, "stale shared memory was left behind");
+}
+
+#[test]
+fn a_deploy_from_another_command_is_selected_in_the_running_mission() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut command = adaptask(dir.path());
+    command
+        .arg("run")
+        .arg(mission())
+        .args(["--without", "bed_table_service", "--speed", "20"])
+        .arg("--scenario")
+        .arg(scenario("bedridden-alone.yaml"));
+    let mut run = Running::start(command);
+    run.wait_for("the control endpoint", |l| l.starts_with("control endpoint:"));
+    run.wait_for("the coalition", |l| l.contains("coalition formed"));
+    let out = adaptask(dir.path())
+        .arg("deploy")
+        .arg(mission().join("alternatives/bed_table_service.yaml"))
+        .output()
+        .expect("adaptask deploy");
+    let deployed = text(&out);
+    assert!(out.status.success(), "deploy: {deployed}");
+    assert!(deployed.contains("bed_table_service"), "deploy: {deployed}");
+    let out = adaptask(dir.path())
+        .args(["status", "--json"])
+        .output()
+        .expect("adaptask status");
+    let status: serde_json::Value = serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("status --json: {e}: {}", text(&out)));
+    let alternatives = &status["adaptable"][0]["alternatives"];
+    assert_eq!(alternatives[0], "bed_table_service", "{status}");
+    let (ok, text) = run.finish();
+    assert!(ok, "{text}");
+    assert!(text.contains("deliver_meal → bed_table_service"), "{text}");
+}
