@@ -163,6 +163,40 @@ impl fmt::Display for DeployReport {
     }
 }
 
+impl DeployReport {
+    /// One line: what changed, the new selection, who got plans, new plugin versions.
+    pub fn summary(&self) -> String {
+        let mut text = format!(
+            "{} alternative `{}` of `{}` (selection: {})",
+            self.action,
+            self.alternative,
+            self.refines,
+            display_selection(&self.selection, self.default.as_deref())
+        );
+        for recruit in &self.recruited {
+            text.push_str(&format!(
+                "; recruited {} as {}",
+                recruit.robot, recruit.role
+            ));
+        }
+        let robots: Vec<&str> = self.updated.iter().map(|u| u.robot.as_str()).collect();
+        text.push_str(&match robots.as_slice() {
+            [] => "; nobody needed new plans".to_string(),
+            _ => format!("; new plans for {}", robots.join(", ")),
+        });
+        let new: Vec<String> = self
+            .plugins
+            .iter()
+            .filter(|p| p.new)
+            .map(|p| format!("{} v{}", p.name, p.version))
+            .collect();
+        if !new.is_empty() {
+            text.push_str(&format!("; new plugins: {}", new.join(", ")));
+        }
+        text
+    }
+}
+
 /// `a > b > c (default c)`, or `none`.
 pub(crate) fn display_selection(order: &[String], default: Option<&str>) -> String {
     let mut text = if order.is_empty() {
@@ -211,7 +245,7 @@ impl Coordinator {
         let _entered = span.enter();
         let path = request.path.display().to_string();
         let result = self.try_deploy(request);
-        self.log_change(&path, &result);
+        self.log_change(&format!("deploy of {path}"), &result);
         result
     }
 
@@ -220,14 +254,14 @@ impl Coordinator {
         let span = self.span.clone();
         let _entered = span.enter();
         let result = self.try_retract(alternative);
-        self.log_change(alternative, &result);
+        self.log_change(&format!("retract of `{alternative}`"), &result);
         result
     }
 
     fn log_change(&mut self, what: &str, result: &Result<DeployReport, DeployError>) {
         match result {
             Ok(report) => {
-                let text = report.to_string().replace("\n  ", "; ");
+                let text = report.summary();
                 self.info(None, text);
             }
             Err(error) => self.warn(None, format!("{what} refused: {error}")),

@@ -92,10 +92,14 @@ impl Outgoing {
     pub(crate) fn summary(&self) -> Vec<String> {
         match &self.body {
             Body::Assign(a) => vec![format!(
-                "assignment as {} ({} main steps, {} alternative plans)",
+                "assignment as {} ({}, {})",
                 a.role,
-                a.main.len(),
-                a.alternatives.len()
+                count(a.main.len(), "main step", "main steps"),
+                count(
+                    a.alternatives.len(),
+                    "alternative plan",
+                    "alternative plans"
+                )
             )],
             Body::Update(u) => {
                 let mut parts = Vec::new();
@@ -124,6 +128,11 @@ impl Outgoing {
             }
         }
     }
+}
+
+/// `1 thing`, `2 things`.
+fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
 }
 
 /// The role of adaptable task `task` of the mission.

@@ -61,7 +61,7 @@ impl Coordinator {
             let revision = self.dispatch(out);
             self.info(
                 Some(&robot),
-                format!("assigned: {summary}, {plugins} plugins (revision {revision})"),
+                format!("assigned: {summary}, {plugins} plugins, plan revision {revision}"),
             );
         }
         for robot in self.inventory.in_phase(RobotPhase::Waiting) {

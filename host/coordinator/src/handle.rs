@@ -11,7 +11,9 @@
 //!   never hold its plans, so the mission fails with that reason rather than
 //!   hang (a robot outside the coalition is only warned about).
 //! - `Ready`, `Heartbeat`: recorded (status, watchdogs).
-//! - `Deciding`: the task is marked decided — deploys to it are refused from now on.
+//! - `Deciding`: the task is marked decided — deploys to it are refused from
+//!   now on — and the robot gets `Decide`, its go-ahead to evaluate the
+//!   triggers (every update sent before has reached it, in order).
 //! - `Decided`: every trigger answer and the choice are logged; no choice
 //!   fails the mission.
 //! - `Done` from every coalition robot completes the mission; `Failed` fails it.

@@ -223,17 +223,21 @@ impl fmt::Display for Status {
             write!(f, "\nrobots:")?;
         }
         for r in &self.robots {
-            let ready = r.ready_revision.map_or("-".to_string(), |v| v.to_string());
             write!(
                 f,
-                "\n  {} ({}, {}): {} — step {}, plans r{} (ready r{ready})",
+                "\n  {} ({}, {}) at step {}: {}",
                 r.robot,
                 r.role.as_deref().unwrap_or("no role"),
                 r.phase.as_str(),
-                r.current,
                 r.step,
-                r.revision,
+                r.current,
             )?;
+            if r.revision > 0 {
+                match r.ready_revision {
+                    Some(ready) => write!(f, "; plans r{}, holds r{ready}", r.revision)?,
+                    None => write!(f, "; plans r{}, not ready yet", r.revision)?,
+                }
+            }
         }
         for task in &self.adaptable {
             write!(

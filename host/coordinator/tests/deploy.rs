@@ -264,6 +264,13 @@ fn a_deploy_after_the_task_is_being_decided_is_refused_and_changes_nothing() {
     run.peer("turtlebot1").deciding("deliver_meal");
     run.tick();
     run.coordinator.log();
+    // The go-ahead to evaluate the triggers.
+    assert_eq!(
+        run.peer("turtlebot1").inbox(),
+        [CoordinatorToRobot::Decide {
+            task: "deliver_meal".into()
+        }]
+    );
     let before = run.coordinator.status();
     assert!(before.adaptable[0].decided);
     let error = run
@@ -285,7 +292,8 @@ fn a_deploy_after_the_task_is_being_decided_is_refused_and_changes_nothing() {
         "{error}"
     );
     assert_eq!(run.coordinator.status(), before);
-    assert!(run.inboxes().is_empty());
+    let inboxes = run.inboxes();
+    assert!(inboxes.is_empty(), "{inboxes:?}");
     let warned = run.coordinator.log();
     assert!(
         warned.iter().any(|l| l.text.contains("refused")),

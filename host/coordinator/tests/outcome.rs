@@ -49,7 +49,14 @@ fn every_coalition_robot_done_completes_the_mission() {
     // The released robots are told the mission is over; the done ones are left alone.
     let inboxes = run.inboxes();
     assert!(cancelled(&inboxes["turtlebot3"]) && cancelled(&inboxes["turtlebot4"]));
-    assert!(!inboxes.contains_key("turtlebot1") && !inboxes.contains_key("turtlebot2"));
+    assert_eq!(
+        inboxes["turtlebot1"],
+        [CoordinatorToRobot::Decide {
+            task: "deliver_meal".into()
+        }],
+        "only the go-ahead to decide"
+    );
+    assert!(!inboxes.contains_key("turtlebot2"));
     let log: Vec<String> = run
         .coordinator
         .log()
