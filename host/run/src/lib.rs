@@ -10,6 +10,7 @@
 //! - `knowledge` — the clinical records every robot is sent.
 //! - `embedded` — [`EmbeddedRun`]: everything in this process, in lock step.
 //! - `report` — [`RunReport`]: how a run ended, what happened.
+//! - [`watch`] — [`watch::FolderWatch`]: `run --watch`, deploys from the mission folder.
 //! - [`log_clock`] — the simulated time the live log is stamped with.
 //! - [`processes`] — [`ProcessRun`]: the simulator and each robot as OS
 //!   processes over iceoryx2, the coordinator here; the two child mains.
@@ -22,6 +23,7 @@ mod knowledge;
 pub mod log_clock;
 pub mod processes;
 mod report;
+pub mod watch;
 
 pub use catalog::builtin_catalog;
 pub use config::{Pace, RunConfig, default_scenario};

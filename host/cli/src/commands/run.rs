@@ -8,6 +8,7 @@ use std::time::Duration;
 
 use adaptask_coordinator::control::rundir::run_dir;
 use adaptask_coordinator::{ControlCalls, ControlServer, Outcome};
+use adaptask_run::watch::FolderWatch;
 use adaptask_run::{EmbeddedRun, Pace, ProcessRun, ProcessesConfig, RunConfig, RunReport};
 use anyhow::Context;
 
@@ -50,6 +51,11 @@ pub struct Args {
     /// mission's `time_bound_s` plus a minute, else 3600).
     #[arg(long)]
     pub max_sim_s: Option<f64>,
+    /// Deploy alternatives (`alternatives/*.yaml`) and plugins (`plugins/*.wasm`)
+    /// added to or changed in the mission folder while the run goes on;
+    /// retract an alternative whose file is removed.
+    #[arg(long)]
+    pub watch: bool,
     /// With --processes: wall seconds without a heartbeat after which a
     /// robot process counts as lost.
     #[arg(long, default_value_t = 5.0)]
@@ -164,6 +170,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         return run_processes(&args, config, max_sim_s, calls);
     }
     let mut run = EmbeddedRun::new(&config)?;
+    let mut watch = match args.watch {
+        true => Some(FolderWatch::start(&args.mission, run.coordinator())?),
+        false => None,
+    };
     let watchdog = (max_sim_s / run.world().dt()).ceil() as u64;
     while run.outcome().is_none() && run.steps() < watchdog {
         run.step()?;
@@ -171,6 +181,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             while let Some((call, responder)) = calls.try_next() {
                 responder.reply(run.coordinator().answer(call));
             }
+        }
+        if let Some(watch) = watch.as_mut() {
+            watch.apply(run.coordinator());
         }
     }
     if run.outcome().is_none() {
@@ -209,7 +222,11 @@ fn run_processes(
         trace: args.trace.clone(),
         svg: args.svg.clone(),
     })?;
-    let report = run.run(Duration::from_secs_f64(max_wall), calls)?;
+    let mut watch = match args.watch {
+        true => Some(FolderWatch::start(&args.mission, run.coordinator())?),
+        false => None,
+    };
+    let report = run.run(Duration::from_secs_f64(max_wall), calls, watch.as_mut())?;
     let choices: Vec<String> = report
         .choices()
         .iter()

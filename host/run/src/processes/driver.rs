@@ -323,9 +323,13 @@ impl ProcessRun {
         &mut self,
         max_wall: Duration,
         control: Option<&ControlCalls>,
+        mut watch: Option<&mut crate::watch::FolderWatch>,
     ) -> Result<ProcessReport, RunError> {
         while self.coordinator.outcome().is_none() && self.started.elapsed() < max_wall {
             self.tick(control)?;
+            if let Some(watch) = watch.as_deref_mut() {
+                watch.apply(&mut self.coordinator);
+            }
         }
         if self.coordinator.outcome().is_none() {
             self.coordinator
