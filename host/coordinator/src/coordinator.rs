@@ -418,25 +418,25 @@ impl Coordinator {
     }
 
     fn line(&mut self, robot: Option<&str>, level: LogLevel, trace: tracing::Level, text: String) {
-        let span = robot
+        // The event's parent is explicit, so a mission-wide line handled
+        // while a robot's span is entered is not shown as that robot's.
+        let robot_span = robot
             .and_then(|r| self.inventory.get(r))
             .map(|r| r.span.clone());
-        {
-            let _entered = span.as_ref().map(tracing::Span::enter);
-            // A robot without a span (refused at hello) is named in the text.
-            let shown = match (robot, &span) {
-                (Some(robot), None) => format!("{robot}: {text}"),
-                _ => text.clone(),
-            };
-            match trace {
-                tracing::Level::WARN => {
-                    tracing::warn!(target: "adaptask_coordinator::log", "{shown}")
-                }
-                tracing::Level::INFO => {
-                    tracing::info!(target: "adaptask_coordinator::log", "{shown}")
-                }
-                _ => tracing::debug!(target: "adaptask_coordinator::log", "{shown}"),
+        // A robot without a span (refused at hello) is named in the text.
+        let shown = match (robot, &robot_span) {
+            (Some(robot), None) => format!("{robot}: {text}"),
+            _ => text.clone(),
+        };
+        let parent = robot_span.unwrap_or_else(|| self.span.clone());
+        match trace {
+            tracing::Level::WARN => {
+                tracing::warn!(target: "adaptask_coordinator::log", parent: &parent, "{shown}")
             }
+            tracing::Level::INFO => {
+                tracing::info!(target: "adaptask_coordinator::log", parent: &parent, "{shown}")
+            }
+            _ => tracing::debug!(target: "adaptask_coordinator::log", parent: &parent, "{shown}"),
         }
         self.log.push(self.now_s, robot, level, text);
     }
