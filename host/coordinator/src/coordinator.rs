@@ -196,6 +196,34 @@ impl Coordinator {
         Ok(())
     }
 
+    /// Blocks until a message arrives or `timeout` passes (woken by the bus,
+    /// never spinning), handles it, then ticks as [`Coordinator::tick`] does.
+    /// For a real-time driver that has nothing else to wait on.
+    pub fn wait_and_tick(
+        &mut self,
+        timeout: std::time::Duration,
+        now_s: impl Fn() -> f64,
+    ) -> Result<(), CoordinatorError> {
+        let first = match self.endpoint.receive_timeout(timeout) {
+            Ok(message) => message,
+            Err(BusError::Decode { address, source }) => {
+                self.warn(
+                    None,
+                    format!("dropped a message to {address} that could not be decoded: {source}"),
+                );
+                None
+            }
+            Err(other) => return Err(other.into()),
+        };
+        if let Some(message) = first {
+            let span = self.span.clone();
+            let _entered = span.enter();
+            self.now_s = now_s();
+            self.on_message(message);
+        }
+        self.tick(now_s())
+    }
+
     /// How the mission ended, once it has.
     pub fn outcome(&self) -> Option<&Outcome> {
         self.outcome.as_ref()

@@ -68,6 +68,7 @@ impl Coordinator {
                 self.seen(&robot);
                 if let Some(record) = self.inventory.get_mut(&robot) {
                     record.ready = record.ready.max(Some(revision));
+                    record.ready_at_s = Some(self.now_s);
                 }
                 self.info(Some(&robot), format!("holds plan revision {revision}"));
             }

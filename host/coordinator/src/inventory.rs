@@ -58,6 +58,8 @@ pub(crate) struct RobotRecord {
     pub revision: PlanRevision,
     /// The revision it said it holds.
     pub ready: Option<PlanRevision>,
+    /// The run's clock when it last said `Ready`.
+    pub ready_at_s: Option<f64>,
     /// The plugins its plans need, as last sent.
     pub plugins: Vec<PluginRef>,
     /// Its tracing span (a child of the mission's).
@@ -103,6 +105,7 @@ impl Inventory {
                         role: None,
                         revision: 0,
                         ready: None,
+                        ready_at_s: None,
                         plugins: Vec::new(),
                         span,
                     },

@@ -64,6 +64,8 @@ pub struct RobotStatus {
     pub revision: u64,
     /// The revision it said it holds.
     pub ready_revision: Option<u64>,
+    /// The run's clock when it last said it holds its plans (`Ready`).
+    pub ready_at_s: Option<f64>,
     /// The run's clock when it was last heard from.
     pub last_seen_s: f64,
 }
@@ -149,6 +151,7 @@ impl Coordinator {
                 battery: r.battery,
                 revision: r.revision,
                 ready_revision: r.ready,
+                ready_at_s: r.ready_at_s,
                 last_seen_s: r.last_seen_s,
             })
             .collect();

@@ -417,7 +417,10 @@ impl RobotHost {
             step: self.view.step(),
             pose: self.view.pose().unwrap_or_default(),
             current: match &self.phase {
-                Phase::Running => self.sequencer.describe(),
+                Phase::Running => match &self.running {
+                    Some((task, _)) => format!("task {task} (running)"),
+                    None => self.sequencer.describe(),
+                },
                 Phase::Released => "released".into(),
                 Phase::Done => "done".into(),
                 Phase::Failed(reason) => format!("failed: {reason}"),

@@ -221,6 +221,7 @@ fn run_processes(
         heartbeat_timeout_s: args.heartbeat_timeout_s,
         trace: args.trace.clone(),
         svg: args.svg.clone(),
+        echo: true,
     })?;
     let mut watch = match args.watch {
         true => Some(FolderWatch::start(&args.mission, run.coordinator())?),

@@ -19,8 +19,8 @@ use crate::embedded::{build_world, load_mission, robot_config};
 use crate::error::RunError;
 use crate::knowledge::clinical_records;
 
-/// How the coordinator waits between ticks when nothing happens: it blocks
-/// on the control channel for at most this long (never spins).
+/// How long the coordinator blocks on its bus endpoint when nothing arrives
+/// before it looks at the control calls and the watchdogs again.
 const IDLE_WAIT: Duration = Duration::from_millis(2);
 
 /// A multi-process run.
@@ -36,6 +36,8 @@ pub struct ProcessesConfig {
     pub trace: Option<PathBuf>,
     /// The simulator draws the run here at the end.
     pub svg: Option<PathBuf>,
+    /// Print the children's output lines (their live log) on standard output.
+    pub echo: bool,
 }
 
 /// How a multi-process run ended.
@@ -78,6 +80,7 @@ pub struct ProcessRun {
     started: Instant,
     steps: Arc<AtomicU64>,
     exits: Arc<Mutex<Vec<String>>>,
+    echo: bool,
 }
 
 impl std::fmt::Debug for ProcessRun {
@@ -148,6 +151,7 @@ impl ProcessRun {
             started: Instant::now(),
             steps: Arc::new(AtomicU64::new(u64::MAX)),
             exits: Arc::new(Mutex::new(Vec::new())),
+            echo: config.echo,
         };
         let scenario = run.scenario_path()?;
         let mut sim = Command::new(&config.executable);
@@ -217,6 +221,7 @@ impl ProcessRun {
             let label = name.to_string();
             let steps = self.steps.clone();
             let exits = self.exits.clone();
+            let echo = self.echo;
             std::thread::spawn(move || {
                 let mut first = Some(first_tx);
                 for line in BufReader::new(stdout).lines().map_while(Result::ok) {
@@ -228,7 +233,8 @@ impl ProcessRun {
                         Some(tx) => {
                             let _ = tx.send(line);
                         }
-                        None => println!("{line}"),
+                        None if echo => println!("{line}"),
+                        None => {}
                     }
                 }
                 exits
@@ -299,21 +305,19 @@ impl ProcessRun {
         self.started.elapsed().as_secs_f64()
     }
 
-    /// One coordinator tick on wall time, then answers pending control calls
-    /// (waiting for one at most briefly, so the loop never spins).
+    /// Waits for the next bus message (at most briefly, woken by the bus,
+    /// never spinning), handles everything received, ticks the coordinator on
+    /// wall time, then answers pending control calls.
     pub fn tick(&mut self, control: Option<&ControlCalls>) -> Result<(), RunError> {
-        let now = self.elapsed_s();
+        let started = self.started;
         self.coordinator
-            .tick(now)
+            .wait_and_tick(IDLE_WAIT, || started.elapsed().as_secs_f64())
             .map_err(|e| RunError::Coordinator(e.to_string()))?;
         crate::log_clock::set_sim_time(self.coordinator.sim_time_s());
-        match control {
-            Some(calls) => {
-                if let Some((call, responder)) = calls.next_timeout(IDLE_WAIT) {
-                    responder.reply(self.coordinator.answer(call));
-                }
+        if let Some(calls) = control {
+            while let Some((call, responder)) = calls.try_next() {
+                responder.reply(self.coordinator.answer(call));
             }
-            None => std::thread::sleep(IDLE_WAIT),
         }
         Ok(())
     }

@@ -14,6 +14,6 @@ mod sim_host;
 mod stop;
 
 pub use driver::{ProcessReport, ProcessRun, ProcessesConfig};
-pub use robot_host::{RobotHostArgs, run_robot_host};
+pub use robot_host::{IDLE_TICK, RobotHostArgs, run_robot_host};
 pub use sim_host::{STARTUP_TIMEOUT, STEP_TIMEOUT, SimHostArgs, run_sim_host};
 pub use stop::StopFlag;

@@ -12,6 +12,11 @@ use adaptask_sim_ipc::{RobotLink, ServiceNames};
 use super::stop::StopFlag;
 use crate::error::RunError;
 
+/// The longest a robot process goes without a tick when no world state
+/// comes (the simulator waits for another robot): bus messages are then
+/// handled at least this often.
+pub const IDLE_TICK: Duration = Duration::from_millis(20);
+
 /// What a robot process is told.
 #[derive(Debug, Clone)]
 pub struct RobotHostArgs {
@@ -44,7 +49,7 @@ pub fn run_robot_host(args: RobotHostArgs) -> Result<(), RunError> {
     while !stop.is_set() {
         robot
             .link_mut()
-            .wait_world(Duration::from_millis(200))
+            .wait_world(IDLE_TICK)
             .map_err(|e| process(&e))?;
         robot.tick()?;
         let step = robot.world_step();

@@ -55,6 +55,16 @@ pub fn run_sim_host(args: SimHostArgs) -> Result<(), RunError> {
     }
     let started = Instant::now();
     while !stop.is_set() {
+        // A robot left out (it stopped answering) is back once it acknowledges
+        // a recent step again: a restarted robot process.
+        let step = world.step_count();
+        for robot in &args.robots {
+            let recent = server.acked_step(robot).is_some_and(|s| s + 1 >= step);
+            if recent && !alive.contains(robot) {
+                tracing::info!(robot = %robot, "the robot process answers again");
+                alive.push(robot.clone());
+            }
+        }
         server.tick(&mut world)?;
         let step = world.step_count();
         crate::log_clock::set_sim_time(world.time());

@@ -104,6 +104,45 @@ fn decision_in_process(dir: &Path, cache: &Path, samples: usize) -> anyhow::Resu
     Ok(Figure::new("adaptable_decision_us", median(micros), "us"))
 }
 
+/// Like `decision_round_trip_ipc_us`, in process: from the coordinator
+/// marking the task decided until it knows the carrier's choice.
+fn round_trip_in_process(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Figure> {
+    let mut micros = Vec::new();
+    for _ in 0..samples {
+        let mut run = EmbeddedRun::new(&config(dir, cache))?;
+        let state = |run: &mut EmbeddedRun| {
+            run.coordinator()
+                .status()
+                .adaptable
+                .iter()
+                .find(|a| a.task == "deliver_meal")
+                .map_or((false, false), |a| (a.decided, a.choice.is_some()))
+        };
+        while !state(&mut run).0 {
+            if run.steps() > WATCHDOG_STEPS {
+                bail!("the carrier never reached the adaptable task");
+            }
+            run.step()?;
+        }
+        let started = Instant::now();
+        while !state(&mut run).1 {
+            run.step()?;
+        }
+        micros.push(started.elapsed().as_secs_f64() * 1e6);
+    }
+    Ok(Figure::new("decision_round_trip_us", median(micros), "us"))
+}
+
+/// Whether the coordinator marked `deliver_meal` decided, and whether it knows the choice.
+fn decided(run: &mut ProcessRun) -> (bool, bool) {
+    let status = run.coordinator().status();
+    status
+        .adaptable
+        .iter()
+        .find(|a| a.task == "deliver_meal")
+        .map_or((false, false), |a| (a.decided, a.choice.is_some()))
+}
+
 fn ready_at(run: &mut ProcessRun, robot: &str) -> Option<f64> {
     run.coordinator()
         .status()
@@ -138,6 +177,7 @@ fn tick_until(
 fn processes(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Figure>> {
     let mut deploy_ms = Vec::new();
     let mut restart_ms = Vec::new();
+    let mut round_trip_us = Vec::new();
     for _ in 0..samples {
         let mut config = config(dir, cache);
         config.without = vec![NEW_ALTERNATIVE.into()];
@@ -147,6 +187,7 @@ fn processes(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fig
             heartbeat_timeout_s: 60.0,
             trace: None,
             svg: None,
+            echo: false,
         })?;
         tick_until(&mut run, "every robot being ready", |run| {
             run.coordinator().all_ready()
@@ -165,7 +206,8 @@ fn processes(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fig
             })
         })?;
         deploy_ms.push(started.elapsed().as_secs_f64() * 1e3);
-        // Restart: kill the assistant robot's process and start it again.
+        // Restart (before the decision, while the assistant robot waits):
+        // kill its process and start it again.
         let robot = "turtlebot2";
         let (program, args) = run
             .robot_command(robot)
@@ -178,11 +220,18 @@ fn processes(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fig
             ready_at(run, robot) != before
         })?;
         restart_ms.push(started.elapsed().as_secs_f64() * 1e3);
+        // The decision's round trip: the coordinator marks the task decided
+        // and answers; the carrier evaluates and reports its choice.
+        tick_until(&mut run, "the carrier deciding", |run| decided(run).0)?;
+        let started = Instant::now();
+        tick_until(&mut run, "the carrier's choice", |run| decided(run).1)?;
+        round_trip_us.push(started.elapsed().as_secs_f64() * 1e6);
         run.stop();
     }
     let deploy = median(deploy_ms);
     let restart = median(restart_ms);
     Ok(vec![
+        Figure::new("decision_round_trip_ipc_us", median(round_trip_us), "us"),
         Figure::new("deploy_to_ready_ms", deploy, "ms"),
         Figure::with_baseline("restart_robot_ms", restart, "ms", deploy),
         Figure::new("deploy_vs_restart_ratio", restart / deploy, "x"),
@@ -198,6 +247,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     EmbeddedRun::new(&config(dir, cache.path()))?.run(WATCHDOG_STEPS)?;
     let mut figures = whole_mission(dir, cache.path(), samples)?;
     figures.push(decision_in_process(dir, cache.path(), samples)?);
+    figures.push(round_trip_in_process(dir, cache.path(), samples)?);
     figures.extend(processes(dir, cache.path(), samples)?);
     Ok(figures)
 }

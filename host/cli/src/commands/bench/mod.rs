@@ -1,7 +1,7 @@
 //! `adaptask bench <suite>`: one module per suite, all printing through [`report`].
 
 pub mod generate;
-// pub mod mission;
+pub mod mission;
 pub mod plugins;
 pub mod report;
 pub mod sim;
@@ -32,8 +32,10 @@ enum Suite {
     Synthesis(synthesis::Args),
     /// Plugin compile, load, instantiate, call and hot-swap costs.
     Plugins(plugins::Args),
-    /// Simulation step rate, IPC latency and real-time factor.
+    /// Simulation step rate and IPC latency (blocking and spinning, against Unix sockets).
     Sim(sim::Args),
+    /// The runtime: whole mission, adaptable decision, hot deploy, robot restart.
+    Mission(mission::Args),
 }
 
 /// Runs the chosen suite and prints its figures.
@@ -42,6 +44,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Suite::Synthesis(a) => (a.common.clone(), synthesis::run(a)?),
         Suite::Plugins(a) => (a.common.clone(), plugins::run(a)?),
         Suite::Sim(a) => (a.common.clone(), sim::run(a)?),
+        Suite::Mission(a) => (a.common.clone(), mission::run(a)?),
     };
     report::print(&figures, common.json)?;
     Ok(ExitCode::SUCCESS)
