@@ -31,7 +31,9 @@ pub fn mission_dir(name: &str) -> PathBuf {
 
 /// `tests/data/<file>`.
 pub fn data(file: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("data").join(file)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("data")
+        .join(file)
 }
 
 /// The run configuration of `mission`'s scenario `scenario` (a file name in its `scenarios/`).

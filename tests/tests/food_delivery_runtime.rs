@@ -34,7 +34,11 @@ fn carrier_home(run: &EmbeddedRun) -> bool {
     let world = run.world();
     let home = world.map().places["home"];
     let (x, y, _) = world
-        .pose(world.robot_index("turtlebot1").expect("the carrier is in the world"))
+        .pose(
+            world
+                .robot_index("turtlebot1")
+                .expect("the carrier is in the world"),
+        )
         .expect("pose");
     ((x - home.x).powi(2) + (y - home.y).powi(2)).sqrt() < 0.3
 }
@@ -176,7 +180,10 @@ fn started(run: &EmbeddedRun, robot: &str, task: &str) -> bool {
 
 fn step_until(run: &mut EmbeddedRun, what: &str, done: impl Fn(&EmbeddedRun) -> bool) {
     while !done(run) {
-        assert!(run.steps() < WATCHDOG_STEPS, "watchdog: {what} never happened");
+        assert!(
+            run.steps() < WATCHDOG_STEPS,
+            "watchdog: {what} never happened"
+        );
         run.step().expect("the run steps");
     }
 }

@@ -88,10 +88,16 @@ impl Running {
                 }
                 Err(RecvTimeoutError::Timeout) => {
                     let _ = self.child.kill();
-                    panic!("watchdog: {what} never came; output:\n{}", self.seen.join("\n"))
+                    panic!(
+                        "watchdog: {what} never came; output:\n{}",
+                        self.seen.join("\n")
+                    )
                 }
                 Err(RecvTimeoutError::Disconnected) => {
-                    panic!("the run ended before {what}; output:\n{}", self.seen.join("\n"))
+                    panic!(
+                        "the run ended before {what}; output:\n{}",
+                        self.seen.join("\n")
+                    )
                 }
             }
         }
@@ -107,7 +113,10 @@ impl Running {
                 Err(RecvTimeoutError::Disconnected) => break,
                 Err(RecvTimeoutError::Timeout) => {
                     let _ = self.child.kill();
-                    panic!("watchdog: the run did not end; output:\n{}", self.seen.join("\n"));
+                    panic!(
+                        "watchdog: the run did not end; output:\n{}",
+                        self.seen.join("\n")
+                    );
                 }
             }
         }
@@ -137,7 +146,8 @@ fn every_scenario_completes_with_its_alternative_over_iceoryx2_processes() {
         let text = text(&out);
         assert!(out.status.success(), "{file}: {text}");
         assert!(
-            text.contains(&format!("mission completed")) && text.contains(&format!("deliver_meal → {expected}")),
+            text.contains("mission completed")
+                && text.contains(&format!("deliver_meal → {expected}")),
             "{file}: {text}"
         );
         assert!(
@@ -198,7 +208,9 @@ fn a_deploy_from_another_command_is_selected_in_the_running_mission() {
         .arg("--scenario")
         .arg(scenario("bedridden-alone.yaml"));
     let mut run = Running::start(command);
-    run.wait_for("the control endpoint", |l| l.starts_with("control endpoint:"));
+    run.wait_for("the control endpoint", |l| {
+        l.starts_with("control endpoint:")
+    });
     run.wait_for("the coalition", |l| l.contains("coalition formed"));
     let out = adaptask(dir.path())
         .arg("deploy")

@@ -190,7 +190,9 @@ impl RobotHost {
         let _entered = span.enter();
         self.receive_world()?;
         self.receive_messages()?;
-        if self.phase == Phase::Connecting && self.ticks % self.config.hello_every.max(1) == 0 {
+        if self.phase == Phase::Connecting
+            && self.ticks.is_multiple_of(self.config.hello_every.max(1))
+        {
             self.hello()?;
         }
         if self.phase == Phase::Running {
@@ -206,7 +208,9 @@ impl RobotHost {
                 })?;
         }
         if !matches!(self.phase, Phase::Connecting | Phase::Refused(_))
-            && self.ticks % self.config.heartbeat_every.max(1) == 0
+            && self
+                .ticks
+                .is_multiple_of(self.config.heartbeat_every.max(1))
         {
             self.heartbeat()?;
         }
@@ -255,10 +259,7 @@ impl RobotHost {
     }
 
     fn report(&mut self, message: RobotToCoordinator) -> Result<bool, RobotError> {
-        self.send(
-            &Address::Coordinator,
-            Message::RobotToCoordinator(message),
-        )
+        self.send(&Address::Coordinator, Message::RobotToCoordinator(message))
     }
 
     fn receive_messages(&mut self) -> Result<(), RobotError> {
@@ -276,7 +277,7 @@ impl RobotHost {
 
     fn handle(&mut self, message: Message) -> Result<(), RobotError> {
         match message {
-            Message::CoordinatorToRobot(m) => self.from_coordinator(m),
+            Message::CoordinatorToRobot(m) => self.on_coordinator_message(m),
             Message::RobotToRobot(RobotToRobot::Sync(key)) => {
                 if key.receiver == self.config.id {
                     self.syncs.insert(key);
@@ -307,7 +308,7 @@ impl RobotHost {
         }
     }
 
-    fn from_coordinator(&mut self, message: CoordinatorToRobot) -> Result<(), RobotError> {
+    fn on_coordinator_message(&mut self, message: CoordinatorToRobot) -> Result<(), RobotError> {
         match message {
             CoordinatorToRobot::Refused { reason } => {
                 tracing::error!("the coordinator refused this robot: {reason}");
@@ -436,7 +437,7 @@ impl RobotHost {
     }
 
     fn fetch_plugins(&mut self) -> Result<(), RobotError> {
-        for sha256 in self.plugins.to_fetch() {
+        for sha256 in self.plugins.missing_hashes() {
             self.report(RobotToCoordinator::FetchPlugin {
                 robot: self.config.id.clone(),
                 sha256,
@@ -465,10 +466,10 @@ impl RobotHost {
     }
 
     fn stop_skill(&mut self) {
-        if let Some((task, mut skill)) = self.running.take() {
-            if let Err(e) = skill.halt() {
-                tracing::warn!(task = %task, "halt failed: {e}");
-            }
+        if let Some((task, mut skill)) = self.running.take()
+            && let Err(e) = skill.halt()
+        {
+            tracing::warn!(task = %task, "halt failed: {e}");
         }
         self.view.halt();
     }

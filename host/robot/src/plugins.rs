@@ -63,7 +63,7 @@ impl PluginStore {
     }
 
     /// The hashes to ask the coordinator for (each asked once until it arrives).
-    pub(crate) fn to_fetch(&mut self) -> Vec<String> {
+    pub(crate) fn missing_hashes(&mut self) -> Vec<String> {
         let missing: Vec<String> = self
             .needed
             .values()

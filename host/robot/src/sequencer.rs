@@ -79,7 +79,12 @@ impl Sequencer {
     }
 
     /// Sets the selection order of the `adaptable` step of `task` in the main plan.
-    pub(crate) fn set_selection(&mut self, task: &str, order: Vec<String>, default: Option<String>) {
+    pub(crate) fn set_selection(
+        &mut self,
+        task: &str,
+        order: Vec<String>,
+        default: Option<String>,
+    ) {
         for frame in &mut self.frames {
             for step in &mut frame.steps[frame.next..] {
                 if step.kind == StepKind::Adaptable && step.name == task {
@@ -160,7 +165,10 @@ mod tests {
             vec![Step::new(StepKind::Adaptable, "adapt"), task("after")],
             BTreeMap::from([("alt".to_string(), vec![task("inside")])]),
         );
-        assert_eq!(s.current().map(|(_, st)| st.name.clone()), Some("adapt".into()));
+        assert_eq!(
+            s.current().map(|(_, st)| st.name.clone()),
+            Some("adapt".into())
+        );
         s.advance();
         assert!(s.enter("alt"));
         assert_eq!(
@@ -180,7 +188,10 @@ mod tests {
     #[test]
     fn a_selection_change_reaches_the_adaptable_step_ahead() {
         let mut s = Sequencer::default();
-        s.assign(vec![Step::new(StepKind::Adaptable, "adapt")], BTreeMap::new());
+        s.assign(
+            vec![Step::new(StepKind::Adaptable, "adapt")],
+            BTreeMap::new(),
+        );
         s.set_selection("adapt", vec!["b".into(), "a".into()], Some("a".into()));
         let (_, step) = s.current().expect("a step");
         assert_eq!(step.alternatives, ["b", "a"]);

@@ -77,7 +77,10 @@ impl WorldView {
 
     /// The step of the latest world state.
     pub(crate) fn step(&self) -> u64 {
-        self.state.read().unwrap_or_else(PoisonError::into_inner).step
+        self.state
+            .read()
+            .unwrap_or_else(PoisonError::into_inner)
+            .step
     }
 
     /// The step length of the latest world state.

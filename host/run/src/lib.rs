@@ -15,8 +15,8 @@
 //! - [`processes`] — [`ProcessRun`]: the simulator and each robot as OS
 //!   processes over iceoryx2, the coordinator here; the two child mains.
 
-pub mod config;
 mod catalog;
+pub mod config;
 mod embedded;
 mod error;
 mod knowledge;

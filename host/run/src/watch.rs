@@ -87,16 +87,17 @@ impl FolderWatch {
     /// Starts watching `mission_dir` (its `alternatives/` and, if it exists, `plugins/`).
     pub fn start(mission_dir: &Path, coordinator: &Coordinator) -> Result<Self, RunError> {
         let (tx, changes) = channel();
-        let watch_error =
-            |e: &dyn std::fmt::Display| RunError::Process(format!("--watch {}: {e}", mission_dir.display()));
+        let watch_error = |e: &dyn std::fmt::Display| {
+            RunError::Process(format!("--watch {}: {e}", mission_dir.display()))
+        };
         let mut debouncer = new_debouncer(DEBOUNCE, None, move |result: DebounceEventResult| {
             let Ok(events) = result else {
                 return;
             };
             for event in events {
                 let removed = matches!(event.kind, EventKind::Remove(_));
-                let relevant = removed
-                    || matches!(event.kind, EventKind::Create(_) | EventKind::Modify(_));
+                let relevant =
+                    removed || matches!(event.kind, EventKind::Create(_) | EventKind::Modify(_));
                 if !relevant {
                     continue;
                 }
@@ -159,7 +160,8 @@ impl FolderWatch {
         match coordinator.deploy(request) {
             Ok(report) => {
                 tracing::info!("--watch deployed {}: {report}", path.display());
-                self.names.insert(path.to_path_buf(), report.alternative.clone());
+                self.names
+                    .insert(path.to_path_buf(), report.alternative.clone());
             }
             Err(e) => tracing::warn!("--watch: {} not deployed: {e}", path.display()),
         }

@@ -79,6 +79,8 @@ pub(super) fn print_change(
             eprintln!("{}", shown(&message));
             Ok(ExitCode::FAILURE)
         }
-        ControlReply::Status(_) => anyhow::bail!("the run answered with its status instead of a report"),
+        ControlReply::Status(_) => {
+            anyhow::bail!("the run answered with its status instead of a report")
+        }
     }
 }

@@ -197,7 +197,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         println!("trace: {}", path.display());
     }
     if let Some(path) = &args.svg {
-        let title = format!("{} — {}", folder.mission.name, config.scenario_path()?.display());
+        let title = format!(
+            "{} — {}",
+            folder.mission.name,
+            config.scenario_path()?.display()
+        );
         std::fs::write(path, adaptask_sim::svg::render(run.world(), &title))
             .with_context(|| format!("cannot write {}", path.display()))?;
         println!("picture: {}", path.display());
@@ -241,7 +245,10 @@ fn run_processes(
     );
     Ok(match &report.outcome {
         Some(Outcome::Completed) => {
-            println!("mission completed: {timing}; chosen: {}", choices.join(", "));
+            println!(
+                "mission completed: {timing}; chosen: {}",
+                choices.join(", ")
+            );
             ExitCode::SUCCESS
         }
         Some(Outcome::Failed { reason }) => {

@@ -36,6 +36,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             eprintln!("{message}");
             Ok(ExitCode::FAILURE)
         }
-        ControlReply::Changed(_) => anyhow::bail!("the run answered with a deploy report instead of its status"),
+        ControlReply::Changed(_) => {
+            anyhow::bail!("the run answered with a deploy report instead of its status")
+        }
     }
 }

@@ -270,7 +270,12 @@ impl ProcessRun {
     }
 
     /// Starts robot `id`'s process again, as it was first started (after [`Self::kill_robot`]).
-    pub fn restart_robot(&mut self, id: &str, program: &std::path::Path, args: &[std::ffi::OsString]) -> Result<(), RunError> {
+    pub fn restart_robot(
+        &mut self,
+        id: &str,
+        program: &std::path::Path,
+        args: &[std::ffi::OsString],
+    ) -> Result<(), RunError> {
         let mut command = Command::new(program);
         command.args(args);
         self.spawn(&format!("robot {id}"), command)?;
@@ -336,8 +341,10 @@ impl ProcessRun {
             }
         }
         if self.coordinator.outcome().is_none() {
-            self.coordinator
-                .cancel(&format!("no outcome after {} s of wall time", max_wall.as_secs()));
+            self.coordinator.cancel(&format!(
+                "no outcome after {} s of wall time",
+                max_wall.as_secs()
+            ));
         }
         // Let the cancellations and last reports go out.
         for _ in 0..10 {

@@ -44,7 +44,10 @@ pub fn run_robot_host(args: RobotHostArgs) -> Result<(), RunError> {
     let endpoint = IceoryxBus::new(&args.prefix).open(&Address::robot(id.clone()))?;
     let mut robot = RobotHost::new(args.robot, endpoint, link, host);
     // The simulator waits for every robot's "step 0 done" before it steps.
-    robot.link_mut().step_done(&id, 0).map_err(|e| process(&e))?;
+    robot
+        .link_mut()
+        .step_done(&id, 0)
+        .map_err(|e| process(&e))?;
     let mut acked = 0;
     while !stop.is_set() {
         robot
@@ -55,7 +58,10 @@ pub fn run_robot_host(args: RobotHostArgs) -> Result<(), RunError> {
         let step = robot.world_step();
         crate::log_clock::set_sim_time(step as f64 * robot.world_dt());
         if step > acked {
-            robot.link_mut().step_done(&id, step).map_err(|e| process(&e))?;
+            robot
+                .link_mut()
+                .step_done(&id, step)
+                .map_err(|e| process(&e))?;
             acked = step;
         }
     }

@@ -71,7 +71,11 @@ pub fn run_sim_host(args: SimHostArgs) -> Result<(), RunError> {
         let names: Vec<&str> = alive.iter().map(String::as_str).collect();
         let missing = server.wait_step_done(step, &names, STEP_TIMEOUT)?;
         if !missing.is_empty() {
-            tracing::warn!(?missing, step, "robot processes stopped answering; stepping without them");
+            tracing::warn!(
+                ?missing,
+                step,
+                "robot processes stopped answering; stepping without them"
+            );
             alive.retain(|r| !missing.contains(r));
         }
         if let Pace::Speed(speed) = args.config.pace {

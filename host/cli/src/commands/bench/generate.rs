@@ -195,7 +195,10 @@ impl TreeGen<'_> {
     fn leaf(&mut self, name: &str, first: &str, indent: &str) {
         let _ = writeln!(self.out, "{first}task: {name}");
         if self.rng.random_bool(0.05) {
-            let _ = writeln!(self.out, "{indent}role: operator\n{indent}done_when: {name}-done");
+            let _ = writeln!(
+                self.out,
+                "{indent}role: operator\n{indent}done_when: {name}-done"
+            );
             return;
         }
         let r = self.rng.random_range(0..self.roles);

@@ -66,7 +66,10 @@ fn whole_mission(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec
     for _ in 0..samples {
         let report = EmbeddedRun::new(&config(dir, cache))?.run(WATCHDOG_STEPS)?;
         if !report.completed {
-            bail!("the benchmark mission did not complete: {:?}", report.failure);
+            bail!(
+                "the benchmark mission did not complete: {:?}",
+                report.failure
+            );
         }
         wall.push(report.wall.as_secs_f64() * 1e3);
         factor.push(report.realtime_factor());
