@@ -282,3 +282,28 @@ fn a_mission_run_is_deterministic() {
     assert_eq!(a.steps, b.steps);
     assert_eq!(run_a.world().trace_text(), run_b.world().trace_text());
 }
+
+#[test]
+fn no_applicable_alternative_fails_the_mission_with_that_reason() {
+    // Without the default (tray handover) and alternative 2, a patient who
+    // needs help is served by no alternative: alternative 3 is for
+    // bedridden patients only.
+    let mut config = config(MISSION, "needs-help-alone.yaml");
+    config.without = vec!["tray_handover".into(), "assistant_places_meal".into()];
+    let (report, run) = run_scenario(&config);
+    assert!(!report.completed);
+    let reason = report.failure.clone().unwrap_or_default();
+    assert!(
+        reason.contains("no applicable alternative for `deliver_meal`"),
+        "{reason}"
+    );
+    // Nothing hangs: every robot ended (the carrier failed, the others were cancelled).
+    for robot in run.robots() {
+        assert!(
+            robot.phase().is_final(),
+            "{}: {:?}",
+            robot.id(),
+            robot.phase()
+        );
+    }
+}

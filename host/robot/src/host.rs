@@ -489,7 +489,9 @@ impl RobotHost {
     /// Ticks the running skill, then takes steps until one needs time.
     fn advance(&mut self) -> Result<(), RobotError> {
         if let Some((task, mut skill)) = self.running.take() {
-            match skill.tick() {
+            let span = tracing::debug_span!("task", name = %task);
+            let ticked = span.in_scope(|| skill.tick());
+            match ticked {
                 Ok(NodeStatus::Running) => {
                     self.running = Some((task, skill));
                     return Ok(());
@@ -684,7 +686,9 @@ impl RobotHost {
             task: step.name.clone(),
             skill: skill_name,
         });
-        match skill.start(&params) {
+        let span = tracing::debug_span!("task", name = %step.name);
+        let started = span.in_scope(|| skill.start(&params));
+        match started {
             Ok(NodeStatus::Running) => {
                 self.running = Some((step.name.clone(), skill));
                 Ok(false)

@@ -32,6 +32,9 @@ where
         }
         if let Some(scope) = ctx.event_scope() {
             for span in scope.from_root() {
+                if !matches!(span.name(), "robot" | "mission") {
+                    continue;
+                }
                 let extensions = span.extensions();
                 if let Some(fields) = extensions.get::<FormattedFields<N>>() {
                     let text = fields.fields.as_str();
