@@ -137,11 +137,15 @@ impl FolderWatch {
         })
     }
 
-    /// Applies every change seen since the last call to the running mission.
-    pub fn apply(&mut self, coordinator: &mut Coordinator) {
+    /// Applies every change seen since the last call to the running mission;
+    /// returns how many there were.
+    pub fn apply(&mut self, coordinator: &mut Coordinator) -> usize {
+        let mut applied = 0;
         while let Ok(change) = self.changes.try_recv() {
             self.apply_one(coordinator, change);
+            applied += 1;
         }
+        applied
     }
 
     fn deploy(&mut self, coordinator: &mut Coordinator, path: &Path) {
@@ -199,5 +203,33 @@ impl FolderWatch {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_alternatives_and_components_count() {
+        let alt = Path::new("/m/alternatives/a.yaml");
+        assert_eq!(
+            classify(alt, false),
+            Some(FolderChange::Alternative(alt.into()))
+        );
+        assert_eq!(
+            classify(alt, true),
+            Some(FolderChange::AlternativeRemoved(alt.into()))
+        );
+        let wasm = Path::new("/m/plugins/t.wasm");
+        assert_eq!(
+            classify(wasm, false),
+            Some(FolderChange::Plugin(wasm.into()))
+        );
+        assert_eq!(
+            classify(Path::new("/m/alternatives/a.yaml.tmp"), false),
+            None
+        );
+        assert_eq!(classify(Path::new("/m/mission.yaml"), false), None);
     }
 }

@@ -1,0 +1,66 @@
+//! `run --watch`: an alternative file that appears in the mission folder of a
+//! running mission is deployed into it and selected.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use adaptask_robot::Happening;
+use adaptask_run::watch::FolderWatch;
+use adaptask_run::{EmbeddedRun, RunConfig};
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).expect("mkdir");
+    for entry in std::fs::read_dir(from).expect("read dir") {
+        let entry = entry.expect("entry");
+        let target = to.join(entry.file_name());
+        if entry.file_type().expect("type").is_dir() {
+            copy_dir(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), &target).expect("copy");
+        }
+    }
+}
+
+#[test]
+fn an_alternative_file_added_while_the_mission_runs_is_deployed_and_selected() {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mission = dir.path().join("food-delivery");
+    copy_dir(&source, &mission);
+    let alternative = mission.join("alternatives/bed_table_service.yaml");
+    let text = std::fs::read_to_string(&alternative).expect("alternative");
+    std::fs::remove_file(&alternative).expect("remove");
+
+    let mut config = RunConfig::new(&mission);
+    config.scenario = Some(mission.join("scenarios/bedridden-alone.yaml"));
+    let mut run = EmbeddedRun::new(&config).expect("run");
+    let mut watch = FolderWatch::start(&mission, run.coordinator()).expect("watch");
+    // The mission runs until the carrier drives to the room...
+    while !run
+        .robots()
+        .iter()
+        .flat_map(|r| r.happenings())
+        .any(|h| matches!(h, Happening::Started { task, .. } if task == "navigate_to_room"))
+    {
+        assert!(run.steps() < 40_000, "watchdog");
+        run.step().expect("step");
+    }
+    // ...then the file appears (written under another name, then renamed).
+    let staged = mission.join("alternatives/bed_table_service.yaml.tmp");
+    std::fs::write(&staged, text).expect("write");
+    std::fs::rename(&staged, &alternative).expect("rename");
+    // The run holds still until the watcher has seen it (a watchdog, not a timing assertion).
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while watch.apply(run.coordinator()) == 0 {
+        assert!(
+            Instant::now() < deadline,
+            "watchdog: the new file was never seen"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let selection = run.coordinator().status().adaptable[0].alternatives.clone();
+    assert_eq!(selection[0], "bed_table_service", "deployed: {selection:?}");
+    let report = run.run(40_000).expect("run");
+    assert!(report.completed, "{:?}", report.failure);
+    assert_eq!(report.choices["deliver_meal"], "bed_table_service");
+}
