@@ -197,11 +197,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         println!("trace: {}", path.display());
     }
     if let Some(path) = &args.svg {
-        let title = format!(
-            "{} — {}",
-            folder.mission.name,
-            config.scenario_path()?.display()
-        );
+        let scenario = config.scenario_path()?;
+        let name = scenario.file_name().unwrap_or_default().to_string_lossy();
+        let title = format!("{} — {name}", folder.mission.name);
         std::fs::write(path, adaptask_sim::svg::render(run.world(), &title))
             .with_context(|| format!("cannot write {}", path.display()))?;
         println!("picture: {}", path.display());
