@@ -84,6 +84,40 @@ pub fn build_world(config: &RunConfig) -> Result<World, RunError> {
     Ok(world)
 }
 
+/// The robots of the scenario's world that the mission's inventory lists, by id.
+pub fn scenario_robots(folder: &MissionFolder, world: &World) -> Vec<String> {
+    world
+        .robot_ids()
+        .filter(|id| folder.robot(id).is_some())
+        .map(str::to_string)
+        .collect()
+}
+
+/// The coordinator of a run: the mission, the built-in plugins, the
+/// scenario's clinical records, waiting for the hellos of `robots`.
+pub fn start_coordinator(
+    folder: &MissionFolder,
+    world: &World,
+    robots: &[String],
+    heartbeat_timeout_s: f64,
+    endpoint: Box<dyn adaptask_protocol::Endpoint>,
+    host: Arc<PluginHost>,
+) -> Result<Coordinator, RunError> {
+    Coordinator::new(
+        CoordinatorConfig {
+            catalog: builtin_catalog()?,
+            knowledge: clinical_records(world),
+            expected_robots: robots.to_vec(),
+            heartbeat_timeout_s,
+            dt_s: world.dt(),
+            folder: folder.clone(),
+        },
+        endpoint,
+        host,
+    )
+    .map_err(|e| RunError::Coordinator(e.to_string()))
+}
+
 /// The robot hosts' own configuration, from the mission's robot inventory.
 pub fn robot_config(folder: &MissionFolder, id: &str, explain: bool) -> Option<RobotConfig> {
     let robot = folder.robot(id)?;
@@ -117,24 +151,15 @@ impl EmbeddedRun {
         };
         let bus = InProcessBus::new();
         let (sim_link, connector) = in_process_link();
-        let ids: Vec<String> = world
-            .robot_ids()
-            .filter(|id| folder.robot(id).is_some())
-            .map(str::to_string)
-            .collect();
-        let coordinator = Coordinator::new(
-            CoordinatorConfig {
-                catalog: builtin_catalog()?,
-                knowledge: clinical_records(&world),
-                expected_robots: ids.clone(),
-                heartbeat_timeout_s: config.heartbeat_timeout_s,
-                dt_s: world.dt(),
-                folder: folder.clone(),
-            },
+        let ids = scenario_robots(&folder, &world);
+        let coordinator = start_coordinator(
+            &folder,
+            &world,
+            &ids,
+            config.heartbeat_timeout_s,
             bus.open(&Address::Coordinator)?,
             host.clone(),
-        )
-        .map_err(|e| RunError::Coordinator(e.to_string()))?;
+        )?;
         let mut robots = Vec::new();
         for id in &ids {
             let Some(robot) = robot_config(&folder, id, config.explain) else {

@@ -27,7 +27,9 @@ pub mod watch;
 
 pub use catalog::builtin_catalog;
 pub use config::{Pace, RunConfig, default_scenario};
-pub use embedded::{EmbeddedRun, build_world, load_mission, robot_config};
+pub use embedded::{
+    EmbeddedRun, build_world, load_mission, robot_config, scenario_robots, start_coordinator,
+};
 pub use error::RunError;
 pub use knowledge::clinical_records;
 pub use processes::{ProcessReport, ProcessRun, ProcessesConfig};

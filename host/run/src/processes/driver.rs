@@ -9,15 +9,15 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
-use adaptask_coordinator::{ControlCalls, Coordinator, CoordinatorConfig, Outcome, Status};
+use adaptask_coordinator::{ControlCalls, Coordinator, Outcome, Status};
 use adaptask_plugin_host::{HostConfig, PluginHost};
 use adaptask_protocol::{Address, Bus, IceoryxBus};
 
-use crate::catalog::builtin_catalog;
 use crate::config::{Pace, RunConfig};
-use crate::embedded::{build_world, load_mission, robot_config};
+use crate::embedded::{
+    build_world, load_mission, robot_config, scenario_robots, start_coordinator,
+};
 use crate::error::RunError;
-use crate::knowledge::clinical_records;
 
 /// How long the coordinator blocks on its bus endpoint when nothing arrives
 /// before it looks at the control calls and the watchdogs again.
@@ -118,11 +118,7 @@ impl ProcessRun {
         let run = &config.run;
         let folder = load_mission(run)?;
         let world = build_world(run)?;
-        let ids: Vec<String> = world
-            .robot_ids()
-            .filter(|id| folder.robot(id).is_some())
-            .map(str::to_string)
-            .collect();
+        let ids = scenario_robots(&folder, &world);
         let prefix = unique_prefix();
         let bus = IceoryxBus::new(&prefix);
         let host = Arc::new(
@@ -132,19 +128,14 @@ impl ProcessRun {
             })
             .map_err(|e| RunError::PluginHost(e.to_string()))?,
         );
-        let coordinator = Coordinator::new(
-            CoordinatorConfig {
-                catalog: builtin_catalog()?,
-                knowledge: clinical_records(&world),
-                expected_robots: ids.clone(),
-                heartbeat_timeout_s: config.heartbeat_timeout_s,
-                dt_s: world.dt(),
-                folder: folder.clone(),
-            },
+        let coordinator = start_coordinator(
+            &folder,
+            &world,
+            &ids,
+            config.heartbeat_timeout_s,
             bus.open(&Address::Coordinator)?,
             host,
-        )
-        .map_err(|e| RunError::Coordinator(e.to_string()))?;
+        )?;
         let mut this = Self {
             coordinator,
             children: Vec::new(),
