@@ -7,14 +7,13 @@
 //! estimated ([`crate::estimate`]); a bid is viable if the robot is ready,
 //! fits the time bound and ends at or above the minimum battery.
 //!
-//! Assignment: **cheapest-first greedy with augmenting-path fallback**. All
-//! viable bids are taken in order of estimated time (ties: role name, then
-//! robot id) and granted when both the role and the robot are free. A role
-//! left without a robot then looks for an augmenting path (Kuhn's algorithm
-//! over the viable bids, cheapest first): a robot already granted to another
-//! role is moved to that role's next viable robot when that frees one. The
-//! result is a maximum matching, so a coalition is found whenever one exists,
-//! and one robot can never win two roles.
+//! Assignment: **optimal** (the Hungarian algorithm, `pathfinding`'s
+//! `kuhn_munkres`, over roles × candidate robots): among the assignments that
+//! fill the most roles (a maximum matching, so a coalition is found whenever
+//! one exists, and one robot never wins two roles), the one of least total
+//! estimated time. Ties are deterministic: roles in name order, and equal
+//! totals prefer smaller robot ids. A role left without a viable robot is
+//! explained (missing skills, battery, not ready, taken by another role).
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fmt;
@@ -23,7 +22,7 @@ use serde::Serialize;
 
 use crate::estimate::{Demand, Estimate, Estimator, Unfit};
 use crate::model::{MissionFolder, Task, TaskKind};
-use crate::validate::role_places_at_adaptables;
+use crate::validate::{role_next_moves_after_adaptables, role_places_at_adaptables};
 
 /// The robot chosen for a role, and the bid that won.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -132,6 +131,7 @@ pub(crate) fn demands(
         .map(|a| leaves_by_role(&a.root))
         .collect();
     let snapshots = role_places_at_adaptables(folder);
+    let next_moves = role_next_moves_after_adaptables(folder);
     let adaptable_role: HashMap<&str, &str> = adaptables(&folder.mission.root);
     let mut out = BTreeMap::new();
     for role in managed {
@@ -152,7 +152,12 @@ pub(crate) fn demands(
                 .and_then(|s| s.get(role))
                 .map(String::as_str);
             let trigger: &[String] = if evaluates { &alt.trigger.skills } else { &[] };
-            let share = estimator.alt_demand(tasks.unwrap_or(&empty), start, trigger);
+            let next = next_moves
+                .get(&alt.refines)
+                .and_then(|n| n.get(role))
+                .copied();
+            let share =
+                estimator.alt_demand(&alt.refines, tasks.unwrap_or(&empty), start, next, trigger);
             demand.set_alternative(&alt.name, share);
         }
         out.insert(role.to_string(), demand);
@@ -195,6 +200,26 @@ pub(crate) fn adaptables(root: &Task) -> HashMap<&str, &str> {
 
 /// Forms the coalition for a folder (see the module docs for the rules).
 pub fn form(folder: &MissionFolder) -> Result<Coalition, CoalitionError> {
+    form_with(folder, optimal_assignment)
+}
+
+/// The old assignment (cheapest-first greedy, then augmenting paths), kept
+/// only as the baseline `adaptask bench synthesis` compares the optimal one
+/// with (`coalition_cost_vs_greedy`) and for a test. Not for use.
+#[doc(hidden)]
+pub fn form_greedy_baseline_for_bench(folder: &MissionFolder) -> Result<Coalition, CoalitionError> {
+    form_with(folder, greedy_assignment_baseline)
+}
+
+/// Viable bids per role (by role name), cheapest first, ties by robot id:
+/// (estimated time, robot index, estimate).
+type Bids = [Vec<(f64, usize, Estimate)>];
+
+/// An assignment strategy: fills `owner` (robot → role) and `granted`
+/// (role → index into its bids).
+type Strategy = fn(&MissionFolder, &[&String], &Bids, &mut [Option<usize>], &mut [Option<usize>]);
+
+fn form_with(folder: &MissionFolder, strategy: Strategy) -> Result<Coalition, CoalitionError> {
     let _span = tracing::info_span!(
         "form_coalition",
         mission = %folder.mission.name,
@@ -225,34 +250,7 @@ pub fn form(folder: &MissionFolder) -> Result<Coalition, CoalitionError> {
     }
     let mut owner: Vec<Option<usize>> = vec![None; folder.robots.len()]; // robot → role
     let mut granted: Vec<Option<usize>> = vec![None; roles.len()]; // role → index into its bids
-    let mut all: Vec<(f64, usize, usize)> = Vec::new();
-    for (role, list) in bids.iter().enumerate() {
-        for (i, bid) in list.iter().enumerate() {
-            all.push((bid.0, role, i));
-        }
-    }
-    all.sort_by(|a, b| {
-        a.0.total_cmp(&b.0)
-            .then_with(|| roles[a.1].cmp(roles[b.1]))
-            .then_with(|| {
-                folder.robots[bids[a.1][a.2].1]
-                    .id
-                    .cmp(&folder.robots[bids[b.1][b.2].1].id)
-            })
-    });
-    for (_, role, i) in all {
-        let robot = bids[role][i].1;
-        if granted[role].is_none() && owner[robot].is_none() {
-            granted[role] = Some(i);
-            owner[robot] = Some(role);
-        }
-    }
-    for role in 0..roles.len() {
-        if granted[role].is_none() {
-            let mut visited = vec![false; folder.robots.len()];
-            augment(role, &bids, &mut owner, &mut granted, &mut visited);
-        }
-    }
+    strategy(folder, &roles, &bids, &mut owner, &mut granted);
     let mut coalition = Coalition::default();
     let mut failures = Vec::new();
     for (role, name) in roles.iter().enumerate() {
@@ -288,10 +286,113 @@ pub fn form(folder: &MissionFolder) -> Result<Coalition, CoalitionError> {
     }
 }
 
+/// The optimal assignment: the Hungarian algorithm (`pathfinding`'s
+/// `kuhn_munkres`) over roles × candidate robots (robots with at least one
+/// viable bid, by robot id), minimising the total estimated time.
+///
+/// Weights are negated costs in milliseconds, scaled past any sum of robot
+/// ranks, plus the robot's rank by id, so equal totals prefer the smallest
+/// sum of robot ranks (roles are rows in name order; the algorithm is
+/// deterministic). A pair without a viable bid, and the
+/// padding columns when robots are fewer than roles, weigh `-PENALTY`, larger
+/// than any sum of real costs: the optimum first maximises the number of
+/// viable pairs (a maximum matching, so a coalition is found whenever one
+/// exists), then minimises their cost. Pairs assigned at the penalty are
+/// dropped afterwards; their roles get the per-role failure explanation.
+fn optimal_assignment(
+    folder: &MissionFolder,
+    roles: &[&String],
+    bids: &Bids,
+    owner: &mut [Option<usize>],
+    granted: &mut [Option<usize>],
+) {
+    if roles.is_empty() {
+        return;
+    }
+    // Candidate robots (columns), by id.
+    let mut candidates: Vec<usize> = bids.iter().flatten().map(|b| b.1).collect();
+    candidates.sort_by(|a, b| folder.robots[*a].id.cmp(&folder.robots[*b].id));
+    candidates.dedup();
+    let mut column_of = vec![usize::MAX; folder.robots.len()];
+    for (c, &r) in candidates.iter().enumerate() {
+        column_of[r] = c;
+    }
+    let columns = candidates.len().max(roles.len());
+    // i128: costs × scale × penalty never overflow.
+    let scale = (roles.len() * columns) as i128 + 1;
+    let weight = |time_s: f64, column: usize| -> i128 {
+        let ms = (time_s * 1000.0).round().max(0.0) as i128;
+        ms * scale + column as i128
+    };
+    let max_cost = bids
+        .iter()
+        .flatten()
+        .map(|b| weight(b.0, column_of[b.1]))
+        .max()
+        .unwrap_or(0);
+    let penalty = (max_cost + 1) * (roles.len() as i128 + 1);
+    let mut matrix = pathfinding::matrix::Matrix::new(roles.len(), columns, -penalty);
+    for (role, list) in bids.iter().enumerate() {
+        for &(time_s, robot, _) in list {
+            let c = column_of[robot];
+            matrix[(role, c)] = -weight(time_s, c);
+        }
+    }
+    let (_, columns_of_roles) = pathfinding::kuhn_munkres::kuhn_munkres(&matrix);
+    for (role, &c) in columns_of_roles.iter().enumerate() {
+        let Some(&robot) = candidates.get(c) else {
+            continue; // padding
+        };
+        if let Some(i) = bids[role].iter().position(|b| b.1 == robot) {
+            granted[role] = Some(i);
+            owner[robot] = Some(role);
+        }
+    }
+}
+
+/// Cheapest-first greedy, then an augmenting path for any role left empty:
+/// a maximum matching, but not of least total cost. The bench's baseline only.
+fn greedy_assignment_baseline(
+    folder: &MissionFolder,
+    roles: &[&String],
+    bids: &Bids,
+    owner: &mut [Option<usize>],
+    granted: &mut [Option<usize>],
+) {
+    let mut all: Vec<(f64, usize, usize)> = Vec::new();
+    for (role, list) in bids.iter().enumerate() {
+        for (i, bid) in list.iter().enumerate() {
+            all.push((bid.0, role, i));
+        }
+    }
+    all.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then_with(|| roles[a.1].cmp(roles[b.1]))
+            .then_with(|| {
+                folder.robots[bids[a.1][a.2].1]
+                    .id
+                    .cmp(&folder.robots[bids[b.1][b.2].1].id)
+            })
+    });
+    for (_, role, i) in all {
+        let robot = bids[role][i].1;
+        if granted[role].is_none() && owner[robot].is_none() {
+            granted[role] = Some(i);
+            owner[robot] = Some(role);
+        }
+    }
+    for role in 0..roles.len() {
+        if granted[role].is_none() {
+            let mut visited = vec![false; folder.robots.len()];
+            augment(role, bids, owner, granted, &mut visited);
+        }
+    }
+}
+
 /// Kuhn's augmenting path from `role`, trying its cheapest robots first.
 fn augment(
     role: usize,
-    bids: &[Vec<(f64, usize, Estimate)>],
+    bids: &Bids,
     owner: &mut [Option<usize>],
     granted: &mut [Option<usize>],
     visited: &mut [bool],

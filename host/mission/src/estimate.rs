@@ -19,7 +19,7 @@ use crate::validate::start_place;
 /// A robot's estimated share of the mission in a role.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Estimate {
-    /// Estimated time in seconds (main tasks + the longest alternative + trigger evaluations).
+    /// Estimated time in seconds (main tasks + the longest alternative of each adaptable task + trigger evaluations).
     pub time_s: f64,
     /// Estimated battery use in percent.
     pub energy_pct: f64,
@@ -110,6 +110,8 @@ pub(crate) struct Segment {
     const_energy: f64,
     /// A leg with no route: (from, to).
     unreachable: Option<(String, String)>,
+    /// The last navigation target: where the segment leaves the robot.
+    end: Option<usize>,
 }
 
 /// Everything a role needs from its robot, kept per alternative so a running
@@ -129,9 +131,13 @@ pub(crate) struct Demand {
 /// A role's share of one alternative.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct AltDemand {
+    /// The adaptable task the alternative refines: the worst alternative of
+    /// each adaptable task is charged, summed over the tasks.
+    refines: String,
     /// Skills of its tasks and, for the adaptable task's role, of the trigger.
     pub skills: BTreeSet<String>,
-    /// Its tasks.
+    /// Its tasks, plus the change to the role's next main-plan leg when the
+    /// alternative leaves the robot elsewhere than the main tree does.
     segment: Segment,
     /// One evaluation of the trigger (adaptable task's role only).
     trigger: Segment,
@@ -264,6 +270,7 @@ impl<'a> Estimator<'a> {
                         },
                     }
                     at = Some(target);
+                    segment.end = Some(target);
                 }
             }
         }
@@ -294,12 +301,22 @@ impl<'a> Estimator<'a> {
         segment
     }
 
-    /// A role's share of an alternative: its tasks there (starting at `start`,
-    /// or at the robot) and, if it evaluates the trigger, the trigger's skills.
+    /// A role's share of an alternative of adaptable task `refines`: its tasks
+    /// there (starting at `start`, or at the robot) and, if it evaluates the
+    /// trigger, the trigger's skills.
+    ///
+    /// `next` is the role's first navigation task after the adaptable task in
+    /// the main tree. The main segment costs that leg from `start` (the role's
+    /// last main-tree place); when the alternative leaves the robot elsewhere,
+    /// the share carries the difference, so the alternative's cost includes
+    /// the real leg from where it ends. (When the role has no main-tree place
+    /// before the adaptable task, the leg stays costed from the robot's start.)
     pub(crate) fn alt_demand(
         &mut self,
+        refines: &str,
         tasks: &[&Task],
         start: Option<&str>,
+        next: Option<&Task>,
         trigger_skills: &[String],
     ) -> AltDemand {
         let mut skills: BTreeSet<String> = tasks
@@ -313,11 +330,59 @@ impl<'a> Estimator<'a> {
             .collect();
         skills.extend(trigger_skills.iter().cloned());
         let refs: Vec<&String> = trigger_skills.iter().collect();
+        let mut segment = self.segment(tasks, start);
+        self.reroute_next_leg(&mut segment, start, next);
         AltDemand {
+            refines: refines.to_string(),
             skills,
-            segment: self.segment(tasks, start),
+            segment,
             trigger: self.trigger_segment(&refs),
         }
+    }
+
+    /// Adds to `segment` (an alternative's tasks) the difference between the
+    /// next main-plan leg from where the segment ends and the same leg from
+    /// `start`, as the main segment costs it.
+    fn reroute_next_leg(
+        &mut self,
+        segment: &mut Segment,
+        start: Option<&str>,
+        next: Option<&Task>,
+    ) {
+        let (Some(end), Some(start), Some(next)) =
+            (segment.end, start.and_then(|s| self.routes.place(s)), next)
+        else {
+            return;
+        };
+        if end == start || segment.unreachable.is_some() {
+            return;
+        }
+        let Some(target) = self
+            .folder
+            .navigation_target(next)
+            .and_then(|p| self.routes.place(p))
+        else {
+            return;
+        };
+        let rate = match &next.kind {
+            TaskKind::Concrete {
+                skill: Some(skill), ..
+            } => self
+                .folder
+                .skills
+                .get(skill)
+                .map_or(0.0, |d| d.energy_per_s),
+            _ => 0.0,
+        };
+        let Some(from_end) = self.routes.length(end, target) else {
+            segment.unreachable = Some((self.place_name(end), self.place_name(target)));
+            return;
+        };
+        // The main segment's leg; when it has no route the main segment reports it.
+        let from_start = self.routes.length(start, target).unwrap_or(0.0);
+        let delta = from_end - from_start;
+        segment.nav_len += delta;
+        segment.nav_energy_len += delta * rate;
     }
 
     /// The skill bitset of a demand.
@@ -359,17 +424,24 @@ impl<'a> Estimator<'a> {
         let main = self.cost(robot, &demand.main)?;
         time += main.0;
         energy += main.1;
-        let mut worst = (0.0, 0.0);
+        // Per adaptable task, its worst alternative by time and, separately,
+        // by energy (the robot runs one alternative of each task, unknown in
+        // advance); summed over the adaptable tasks. An alternative without
+        // the role costs it nothing, hence the 0 floor. Every trigger is
+        // evaluated once.
+        let mut worst: BTreeMap<&str, (f64, f64)> = BTreeMap::new();
         for share in demand.alternatives.values() {
             let cost = self.cost(robot, &share.segment)?;
-            if cost.0 > worst.0 {
-                worst = cost;
-            }
+            let w = worst.entry(share.refines.as_str()).or_insert((0.0, 0.0));
+            w.0 = w.0.max(cost.0);
+            w.1 = w.1.max(cost.1);
             time += share.trigger.const_time;
             energy += share.trigger.const_energy;
         }
-        time += worst.0;
-        energy += worst.1;
+        for (t, e) in worst.values() {
+            time += t;
+            energy += e;
+        }
         let end = spec.battery - energy;
         let limits = self.folder.mission.limits;
         if let Some(bound) = limits.time_bound_s

@@ -22,7 +22,7 @@ use crate::estimate::{Demand, Estimator, Unfit};
 use crate::model::{Alternative, MissionFolder, TaskKind};
 use crate::plan::{Plans, RobotPlans, Step, StepKind};
 use crate::synthesis::{alternative_plans, selection, synthesize};
-use crate::validate::role_places_before;
+use crate::validate::{role_next_moves_after_adaptables, role_places_before};
 
 /// Why a change to a running mission's alternatives was refused (nothing changed).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -437,6 +437,8 @@ impl RunningMission {
         roles.extend(evaluator);
         let role_set: std::collections::HashSet<&str> = roles.iter().copied().collect();
         let places = role_places_before(&self.folder, &alt.refines, &role_set);
+        let next_moves = role_next_moves_after_adaptables(&self.folder);
+        let next_moves = next_moves.get(&alt.refines);
         let mut estimator = Estimator::new(&self.folder);
         let mut staffed = self.coalition.clone();
         let mut out = Vec::new();
@@ -449,7 +451,8 @@ impl RunningMission {
                 &[]
             };
             let start = places.get(role).map(String::as_str);
-            let share = estimator.alt_demand(tasks, start, trigger);
+            let next = next_moves.and_then(|n| n.get(role)).copied();
+            let share = estimator.alt_demand(&alt.refines, tasks, start, next, trigger);
             let mut demand = self.demands.get(role).cloned().unwrap_or_default();
             demand.set_alternative(&alt.name, share);
             let assignment = match staffed.assignments.get(role) {

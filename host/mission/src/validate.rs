@@ -13,7 +13,9 @@ use crate::load::{Errors, join};
 use crate::model::{Alternative, Cost, Loc, MissionFolder, Pose, Role, Task, TaskKind};
 
 use reach::{alternative_reachability, reachability, role_places_until};
-pub(crate) use reach::{role_places_at_adaptables, role_places_before, start_place};
+pub(crate) use reach::{
+    role_next_moves_after_adaptables, role_places_at_adaptables, role_places_before, start_place,
+};
 
 /// The robot id reserved for waits on the environment (human tasks).
 pub const ENVIRONMENT: &str = "environment";

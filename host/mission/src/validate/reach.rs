@@ -133,6 +133,34 @@ pub(crate) fn role_places_at_adaptables(
     snapshots
 }
 
+/// For each adaptable task of the mission: each role's first navigation task
+/// after it in the main tree (depth-first order), the leg an alternative's
+/// end place changes. One walk.
+pub(crate) fn role_next_moves_after_adaptables(
+    folder: &MissionFolder,
+) -> HashMap<String, HashMap<String, &Task>> {
+    let mut seen: Vec<&str> = Vec::new();
+    // Per role: how many of `seen` already have its next move.
+    let mut resolved: HashMap<&str, usize> = HashMap::new();
+    let mut out: HashMap<String, HashMap<String, &Task>> = HashMap::new();
+    folder.mission.root.walk(&mut |task| {
+        if matches!(task.kind, TaskKind::Adaptable { .. }) {
+            seen.push(task.name.as_str());
+        } else if let (Some(role), Some(place)) = (task.role(), folder.navigation_target(task))
+            && folder.map.places.contains_key(place)
+        {
+            let done = resolved.entry(role).or_insert(0);
+            for adaptable in &seen[*done..] {
+                out.entry((*adaptable).to_string())
+                    .or_default()
+                    .insert(role.to_string(), task);
+            }
+            *done = seen.len();
+        }
+    });
+    out
+}
+
 pub(super) fn reachability(folder: &MissionFolder, errors: &mut Errors) {
     let mut components = Components::new(&folder.map);
     check_tree_routes(

@@ -15,7 +15,11 @@
 //!   on the parsed alternative: only the changed plans are synthesized);
 //!   `incremental_deploy_..._ms` the whole hot deployment of its YAML text
 //!   (parse, validate against the running folder, add), and
-//!   `incremental_changed_plans_...` how many plans the addition changed.
+//!   `incremental_changed_plans_...` how many plans the addition changed;
+//! - `coalition_cost_vs_greedy` — at the largest size, the total estimated
+//!   time of the coalition `form` finds (optimal assignment) divided by that
+//!   of the old cheapest-first greedy assignment (kept as a baseline only):
+//!   1 when greedy happened to be optimal, below 1 by what it wasted.
 //!
 //! Parsing the generated YAML is not timed. Run it in release:
 //! `cargo run --release -- bench synthesis`.
@@ -117,6 +121,11 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
                 synthesis_points.push((tasks as f64, synthesis_ms));
             }
             if tasks == largest_tasks && robots == largest_robots {
+                figures.push(Figure::new(
+                    "coalition_cost_vs_greedy",
+                    cost_vs_greedy(&folder, &coalition)?,
+                    "x",
+                ));
                 figures.extend(incremental(spec, &folder, &coalition)?);
             }
             tracing::info!(tasks, robots, coalition_ms, synthesis_ms, "measured");
@@ -187,6 +196,25 @@ fn incremental(
             "plans",
         ),
     ])
+}
+
+/// Total estimated time of `coalition` divided by that of the greedy baseline's.
+fn cost_vs_greedy(
+    folder: &adaptask_mission::MissionFolder,
+    coalition: &adaptask_mission::Coalition,
+) -> anyhow::Result<f64> {
+    let greedy = adaptask_mission::coalition::form_greedy_baseline_for_bench(folder)
+        .map_err(|err| anyhow::anyhow!("{err}"))
+        .context("greedy baseline found no coalition")?;
+    let total = |c: &adaptask_mission::Coalition| {
+        c.assignments
+            .values()
+            .map(|a| a.estimate.time_s)
+            .sum::<f64>()
+    };
+    let greedy_total = total(&greedy);
+    anyhow::ensure!(greedy_total > 0.0, "greedy coalition costs nothing");
+    Ok(total(coalition) / greedy_total)
 }
 
 /// Generates `spec` into a temporary folder, loads it and removes the folder.
