@@ -1,0 +1,190 @@
+//! A case: its scenario file, its conditions at the moment of the decision
+//! and its expected alternative; `cases.csv`, the sidecar listing them.
+
+use std::path::{Path, PathBuf};
+
+use adaptask_mission::map::Map;
+use adaptask_sim::HumanSpec;
+use adaptask_sim_ipc::{HumanKind, HumanPosture, HumanStatus};
+
+use crate::decision::{Company, DecisionTable, Mobility};
+use crate::error::ExperimentError;
+
+/// The sidecar file beside generated scenarios.
+pub const CASES_CSV: &str = "cases.csv";
+
+/// Who keeps the patient company (generation's choice).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Companion {
+    /// Nobody.
+    None,
+    /// A visitor.
+    Visitor,
+    /// A nurse.
+    Nurse,
+}
+
+impl Companion {
+    /// The person's id and kind in the scenario file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Visitor => "visitor",
+            Self::Nurse => "nurse",
+        }
+    }
+
+    /// The simulator's kind of person, if any.
+    pub fn kind(self) -> Option<HumanKind> {
+        match self {
+            Self::None => None,
+            Self::Visitor => Some(HumanKind::Visitor),
+            Self::Nurse => Some(HumanKind::Nurse),
+        }
+    }
+}
+
+/// One case of an experiment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseSpec {
+    /// The scenario file's name (`case-001.yaml`).
+    pub name: String,
+    /// Where the scenario file is (empty before it is written).
+    pub path: PathBuf,
+    /// The patient's clinical state.
+    pub mobility: Mobility,
+    /// The patient's posture.
+    pub posture: HumanPosture,
+    /// Visitors and nurses in the room, by kind (`none`, `visitor`, `nurse+visitor`).
+    pub companions: String,
+    /// Whether the patient is alone.
+    pub company: Company,
+    /// The decision table's alternative.
+    pub expected: String,
+}
+
+/// The header of `cases.csv`.
+pub fn conditions_header() -> String {
+    "case,mobility,posture,companions,company,expected".to_string()
+}
+
+impl CaseSpec {
+    /// The conditions of a world's people and the decision table's answer
+    /// (`None`: no patient, or no rule holds).
+    pub fn from_world(
+        name: String,
+        map: &Map,
+        table: &DecisionTable,
+        humans: &[HumanSpec],
+    ) -> Option<Self> {
+        let patient = humans.iter().find(|h| h.id == table.patient)?;
+        let mobility = match patient.status {
+            HumanStatus::SelfSufficient => Mobility::SelfSufficient,
+            HumanStatus::NeedsHelp => Mobility::NeedsHelp,
+            HumanStatus::Bedridden => Mobility::Bedridden,
+            _ => return None,
+        };
+        let room = map.rooms.get(&table.room)?;
+        let mut present: Vec<&str> = humans
+            .iter()
+            .filter(|h| matches!(h.kind, HumanKind::Visitor | HumanKind::Nurse))
+            .filter(|h| room.contains(h.x, h.y))
+            .map(|h| h.kind.as_str())
+            .collect();
+        present.sort_unstable();
+        present.dedup();
+        let company = if present.is_empty() {
+            Company::Alone
+        } else {
+            Company::Accompanied
+        };
+        let expected = table.expect(mobility, company)?.to_string();
+        Some(Self {
+            name,
+            path: PathBuf::new(),
+            mobility,
+            posture: patient.posture,
+            companions: if present.is_empty() {
+                "none".into()
+            } else {
+                present.join("+")
+            },
+            company,
+            expected,
+        })
+    }
+
+    /// The conditions of the scenario file at `path` (the world it builds),
+    /// with the decision table's answer.
+    pub fn from_scenario(
+        mission_dir: &Path,
+        table: &DecisionTable,
+        path: &Path,
+    ) -> Result<Self, ExperimentError> {
+        let (spec, _) =
+            adaptask_sim::world_spec(mission_dir, path).map_err(|e| ExperimentError::Invalid {
+                path: path.to_path_buf(),
+                reason: e.to_string(),
+            })?;
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let mut case = Self::from_world(name, &spec.map, table, &spec.humans).ok_or_else(|| {
+            ExperimentError::Invalid {
+                path: path.to_path_buf(),
+                reason: format!(
+                    "no expected alternative: no person `{}` with a clinical state, or no rule of the decision table holds",
+                    table.patient
+                ),
+            }
+        })?;
+        case.path = path.to_path_buf();
+        Ok(case)
+    }
+
+    /// One line of `cases.csv`.
+    pub fn csv_conditions(&self) -> String {
+        format!(
+            "{},{},{},{},{},{}",
+            self.name,
+            self.mobility.as_str(),
+            self.posture.as_str(),
+            self.companions,
+            self.company.as_str(),
+            self.expected
+        )
+    }
+
+    /// A one-line description (the scenario's `description`).
+    pub fn describe(&self) -> String {
+        let who = match self.companions.as_str() {
+            "none" => "alone".to_string(),
+            other => format!("with {} in the room", other.replace('+', " and ")),
+        };
+        format!(
+            "{} inpatient {}, {who}",
+            self.mobility.as_str(),
+            self.posture.as_str()
+        )
+    }
+}
+
+/// The cases of a folder of scenario files (`*.yaml`, by name), each with
+/// the conditions of its world and the decision table's alternative.
+pub fn read_cases_dir(mission_dir: &Path, dir: &Path) -> Result<Vec<CaseSpec>, ExperimentError> {
+    let table = DecisionTable::load(mission_dir)?;
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| ExperimentError::Io {
+            path: dir.to_path_buf(),
+            reason: e.to_string(),
+        })?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .collect();
+    files.sort();
+    files
+        .iter()
+        .map(|p| CaseSpec::from_scenario(mission_dir, &table, p))
+        .collect()
+}
