@@ -1,5 +1,6 @@
 //! Reachability through the route graph: where each role is before a task
-//! (its previous navigation target), connected components of the routes,
+//! (its previous navigation target), connectivity of the routes
+//! ([`RouteLengths::connected`]),
 //! and the check that every navigation target can be reached.
 
 use std::collections::{HashMap, HashSet};
@@ -8,6 +9,7 @@ use crate::error::ErrorKind;
 use crate::load::Errors;
 use crate::map::Map;
 use crate::model::{Alternative, MissionFolder, Pose, Task, TaskKind};
+use crate::routes::RouteLengths;
 
 /// Where each of `roles` is when adaptable task `adaptable` is reached (its
 /// last navigation target before it, depth-first); one walk that stops at
@@ -52,50 +54,6 @@ pub(super) fn role_places_until(
     let mut at = HashMap::new();
     let found = visit(folder, &folder.mission.root, adaptable, roles, &mut at);
     (at, found)
-}
-
-/// Connected components of the route graph (union-find over place names).
-pub(crate) struct Components {
-    index: HashMap<String, usize>,
-    parent: Vec<usize>,
-}
-
-impl Components {
-    pub(crate) fn new(map: &Map) -> Self {
-        let index: HashMap<String, usize> = map
-            .places
-            .keys()
-            .enumerate()
-            .map(|(i, n)| (n.clone(), i))
-            .collect();
-        let mut c = Components {
-            parent: (0..index.len()).collect(),
-            index,
-        };
-        for route in &map.routes {
-            if let (Some(&a), Some(&b)) = (c.index.get(&route.from), c.index.get(&route.to)) {
-                let (ra, rb) = (c.root(a), c.root(b));
-                c.parent[ra] = rb;
-            }
-        }
-        c
-    }
-
-    fn root(&mut self, mut i: usize) -> usize {
-        while self.parent[i] != i {
-            self.parent[i] = self.parent[self.parent[i]];
-            i = self.parent[i];
-        }
-        i
-    }
-
-    /// Whether two places are connected (false when either is unknown).
-    pub(crate) fn connected(&mut self, a: &str, b: &str) -> bool {
-        match (self.index.get(a).copied(), self.index.get(b).copied()) {
-            (Some(a), Some(b)) => self.root(a) == self.root(b),
-            _ => false,
-        }
-    }
 }
 
 /// The place a robot starts from: its named place, or the place nearest to its coordinates.
@@ -162,12 +120,12 @@ pub(crate) fn role_next_moves_after_adaptables(
 }
 
 pub(super) fn reachability(folder: &MissionFolder, errors: &mut Errors) {
-    let mut components = Components::new(&folder.map);
+    let components = RouteLengths::new(&folder.map);
     check_tree_routes(
         folder,
         &folder.mission.root,
         &HashMap::new(),
-        &mut components,
+        &components,
         errors,
     );
     let snapshots = role_places_at_adaptables(folder);
@@ -182,10 +140,10 @@ pub(super) fn alternative_reachability(
     snapshots: &HashMap<String, HashMap<String, String>>,
     errors: &mut Errors,
 ) {
-    let mut components = Components::new(&folder.map);
+    let components = RouteLengths::new(&folder.map);
     let empty = HashMap::new();
     let from = snapshots.get(&alt.refines).unwrap_or(&empty);
-    check_tree_routes(folder, &alt.root, from, &mut components, errors);
+    check_tree_routes(folder, &alt.root, from, &components, errors);
 }
 
 /// Checks that every navigation target of each role is connected to where
@@ -195,7 +153,7 @@ fn check_tree_routes(
     folder: &MissionFolder,
     root: &Task,
     from: &HashMap<String, String>,
-    components: &mut Components,
+    components: &RouteLengths,
     errors: &mut Errors,
 ) {
     let mut at: HashMap<String, String> = from.clone();
