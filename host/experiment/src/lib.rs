@@ -9,9 +9,11 @@
 //! - [`cases`] — [`CaseSpec`]: a case's scenario file, conditions and expectation; `cases.csv`.
 //! - [`generate`] — [`generate()`](generate::generate), [`write_cases`]: N seeded scenario files.
 //! - [`experiment`] — [`run_experiment`], [`ExperimentTable`]: the runs and Table 1.
+//! - `chart` — [`ExperimentTable::svg_chart`]: Table 1 as bars (the paper's Figure 7).
 //! - `error` — [`ExperimentError`].
 
 pub mod cases;
+mod chart;
 pub mod decision;
 mod error;
 pub mod experiment;

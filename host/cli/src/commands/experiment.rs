@@ -30,6 +30,9 @@ pub struct Args {
     /// The per-case CSV.
     #[arg(long, default_value = "experiment.csv")]
     pub csv: PathBuf,
+    /// Table 1 as a bar chart beside the paper's (SVG; like its Figure 7).
+    #[arg(long, default_value = "experiment.svg")]
+    pub chart: PathBuf,
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub workers: Option<usize>,
@@ -71,6 +74,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     std::fs::write(&args.csv, table.csv())
         .with_context(|| format!("cannot write {}", args.csv.display()))?;
     println!("per-case results: {}", args.csv.display());
+    std::fs::write(&args.chart, table.svg_chart())
+        .with_context(|| format!("cannot write {}", args.chart.display()))?;
+    println!("chart: {}", args.chart.display());
     let all_succeeded = table
         .cases
         .iter()
