@@ -29,6 +29,10 @@ enum Command {
     Retract(commands::retract::Args),
     /// Show a running mission's state, coalition, robots and alternatives.
     Status(commands::status::Args),
+    /// Write N seeded scenario files of a mission, with their expected alternatives (cases.csv).
+    Scenarios(commands::scenarios::Args),
+    /// Run the paper's Table 1 experiment through the runtime, on every core.
+    Experiment(commands::experiment::Args),
     /// Validate a mission folder and the plans synthesized from it.
     Check(commands::check::Args),
     /// Form the coalition and print the local plans of every robot.
@@ -81,6 +85,8 @@ fn main() -> std::process::ExitCode {
         Command::Deploy(args) => commands::deploy::run(args),
         Command::Retract(args) => commands::retract::run(args),
         Command::Status(args) => commands::status::run(args),
+        Command::Scenarios(args) => commands::scenarios::run(args),
+        Command::Experiment(args) => commands::experiment::run(args),
         Command::Check(args) => commands::check::run(args),
         Command::Plan(args) => commands::plan::run(args),
         Command::Graph(args) => commands::graph::run(args),

@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod check;
 pub mod deploy;
+pub mod experiment;
 pub mod folder;
 pub mod graph;
 pub mod import;
@@ -12,6 +13,7 @@ pub mod retract;
 pub mod robot_host;
 pub mod run;
 pub mod run_log;
+pub mod scenarios;
 pub mod sim;
 pub mod sim_host;
 pub mod status;
