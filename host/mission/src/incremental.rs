@@ -151,6 +151,9 @@ pub struct RunningMission {
     adaptable_step: HashMap<String, usize>,
     /// What each managed role needs, per alternative (for re-estimating on change).
     demands: BTreeMap<String, Demand>,
+    /// Adaptable task → role → the role's first navigation task after it in
+    /// the main tree (the main tree never changes while the mission runs).
+    next_moves: HashMap<String, HashMap<String, crate::model::Task>>,
 }
 
 impl RunningMission {
@@ -176,8 +179,19 @@ impl RunningMission {
             }
         }
         let demands = demands(&folder, &mut Estimator::new(&folder));
+        let next_moves = role_next_moves_after_adaptables(&folder)
+            .into_iter()
+            .map(|(task, roles)| {
+                let roles = roles
+                    .into_iter()
+                    .map(|(role, next)| (role, next.clone()))
+                    .collect();
+                (task, roles)
+            })
+            .collect();
         RunningMission {
             demands,
+            next_moves,
             folder,
             coalition,
             plans,
@@ -437,8 +451,7 @@ impl RunningMission {
         roles.extend(evaluator);
         let role_set: std::collections::HashSet<&str> = roles.iter().copied().collect();
         let places = role_places_before(&self.folder, &alt.refines, &role_set);
-        let next_moves = role_next_moves_after_adaptables(&self.folder);
-        let next_moves = next_moves.get(&alt.refines);
+        let next_moves = self.next_moves.get(&alt.refines);
         let mut estimator = Estimator::new(&self.folder);
         let mut staffed = self.coalition.clone();
         let mut out = Vec::new();
@@ -451,7 +464,7 @@ impl RunningMission {
                 &[]
             };
             let start = places.get(role).map(String::as_str);
-            let next = next_moves.and_then(|n| n.get(role)).copied();
+            let next = next_moves.and_then(|n| n.get(role));
             let share = estimator.alt_demand(&alt.refines, tasks, start, next, trigger);
             let mut demand = self.demands.get(role).cloned().unwrap_or_default();
             demand.set_alternative(&alt.name, share);
