@@ -17,8 +17,8 @@
 //!   say which agents are robots: [`is_robot_agent`] guesses from the name
 //!   (`r1`, `lab_arm`, `robot2`, ...), and [`ImportOptions`] overrides it.
 //!   Tasks of not-managed roles get no skill, and — the JSON names no world
-//!   events — the placeholder `done_when: <task>-done` (kebab-case), also
-//!   listed under `events:` in map.yaml, each marked as a placeholder.
+//!   events — a derived `done_when: <task>-done` (kebab-case), also
+//!   listed under `events:` in map.yaml, each marked as derived.
 //! - **Everything else** (robot models, speeds, batteries, skill durations,
 //!   place coordinates) is absent from the JSON: the emitted files use
 //!   defaults, each marked with a `# default` comment.

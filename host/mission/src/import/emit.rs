@@ -134,7 +134,7 @@ fn task_yaml(out: &mut String, task: &Task, first: &str, indent: &str) {
             if let Some(event) = done_when {
                 let _ = writeln!(
                     out,
-                    "{indent}done_when: {event}   # placeholder: the world event that says this human task is done"
+                    "{indent}done_when: {event}   # derived from the task's name: rename it to the world event that says this human task is done"
                 );
             }
         }
@@ -227,8 +227,8 @@ fn map_yaml(mission: &Mission, source: &str) -> String {
     }
     if !mission.events.is_empty() {
         out.push_str(
-            "\n# The JSON names no events: each human task is done on a placeholder\n\
-             # event `<task>-done`; rename them to the events your world reports.\n\
+            "\n# The JSON names no events: each human task is done on an event derived\n\
+             # from its name, `<task>-done`; rename them to the events your world reports.\n\
              events:\n",
         );
         for event in &mission.events {

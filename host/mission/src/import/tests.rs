@@ -100,7 +100,7 @@ fn food_logistics_delivery_imports_and_loads() {
             "wait_for_human_to_fetch_room_a_patient1",
         ]
     );
-    // Human tasks end on a placeholder event, declared in map.yaml.
+    // Human tasks end on a derived event, declared in map.yaml.
     let mut events = Vec::new();
     folder.mission.root.walk(&mut |task| {
         if let crate::model::TaskKind::Concrete {

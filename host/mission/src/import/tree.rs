@@ -28,7 +28,7 @@ pub(super) enum Task {
         skill: Option<String>,
         /// `place`, then `location_2`, ... in the action's order.
         params: Vec<(String, String)>,
-        /// For a not-managed role: the placeholder event `<task>-done`
+        /// For a not-managed role: the derived event `<task>-done`
         /// (the JSON names no events).
         done_when: Option<String>,
     },
@@ -65,7 +65,7 @@ pub(super) struct Mission {
     pub places: BTreeMap<String, String>,
     /// Agents named only on tasks or methods, never on an action.
     pub agents_without_actions: BTreeSet<String>,
-    /// The placeholder events of the not-managed roles' tasks, in tree order.
+    /// The derived events of the not-managed roles' tasks, in tree order.
     pub events: Vec<String>,
 }
 
@@ -342,7 +342,7 @@ impl Builder<'_> {
                 });
                 entry.navigation &= navigation;
             }
-            let done_when = (!managed).then(|| placeholder_event(&name));
+            let done_when = (!managed).then(|| derived_event(&name));
             this.events.extend(done_when.clone());
             Task::Leaf {
                 name,
@@ -414,9 +414,9 @@ fn too_deep(id: &str, name: &str, level: usize) -> Problem {
     )
 }
 
-/// The placeholder completion event of a human task: its (unique) name in
+/// The derived completion event of a human task: its (unique) name in
 /// kebab-case plus `-done`, e.g. `deposit_room_2` → `deposit-room-2-done`.
-fn placeholder_event(task: &str) -> String {
+fn derived_event(task: &str) -> String {
     let words: Vec<&str> = task.split('_').filter(|w| !w.is_empty()).collect();
     format!("{}-done", words.join("-"))
 }
@@ -475,11 +475,11 @@ mod tests {
     }
 
     #[test]
-    fn placeholder_events_are_kebab_case() {
-        assert_eq!(placeholder_event("deposit_room_2"), "deposit-room-2-done");
-        assert_eq!(placeholder_event("n_"), "n-done");
-        assert!(crate::convert::is_kebab_case(&placeholder_event(
-            &sanitize("Wait For Human_2")
-        )));
+    fn derived_events_are_kebab_case() {
+        assert_eq!(derived_event("deposit_room_2"), "deposit-room-2-done");
+        assert_eq!(derived_event("n_"), "n-done");
+        assert!(crate::convert::is_kebab_case(&derived_event(&sanitize(
+            "Wait For Human_2"
+        ))));
     }
 }
