@@ -174,15 +174,10 @@ impl CaseSpec {
 /// the conditions of its world and the decision table's alternative.
 pub fn read_cases_dir(mission_dir: &Path, dir: &Path) -> Result<Vec<CaseSpec>, ExperimentError> {
     let table = DecisionTable::load(mission_dir)?;
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| ExperimentError::Io {
-            path: dir.to_path_buf(),
-            reason: e.to_string(),
-        })?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    files.sort();
+    let files = adaptask_run::scenario_files(dir).map_err(|e| ExperimentError::Io {
+        path: dir.to_path_buf(),
+        reason: e.to_string(),
+    })?;
     files
         .iter()
         .map(|p| CaseSpec::from_scenario(mission_dir, &table, p))

@@ -66,17 +66,22 @@ pub fn default_scenario(mission_dir: &Path) -> Result<PathBuf, RunError> {
     if preferred.is_file() {
         return Ok(preferred);
     }
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .map_err(|e| RunError::NoScenario {
-            dir: dir.clone(),
-            reason: e.to_string(),
-        })?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    files.sort();
+    let files = scenario_files(&dir).map_err(|e| RunError::NoScenario {
+        dir: dir.clone(),
+        reason: e.to_string(),
+    })?;
     files.into_iter().next().ok_or(RunError::NoScenario {
         dir,
         reason: "it holds no .yaml file; pass --scenario".into(),
     })
+}
+
+/// The scenario files (`*.yaml`) of a folder, sorted by name.
+pub fn scenario_files(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .collect();
+    files.sort();
+    Ok(files)
 }

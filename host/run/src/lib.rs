@@ -26,7 +26,7 @@ mod report;
 pub mod watch;
 
 pub use catalog::builtin_catalog;
-pub use config::{Pace, RunConfig, default_scenario};
+pub use config::{Pace, RunConfig, default_scenario, scenario_files};
 pub use embedded::{
     EmbeddedRun, build_world, load_mission, robot_config, scenario_robots, start_coordinator,
 };
