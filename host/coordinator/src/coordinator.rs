@@ -290,6 +290,29 @@ impl Coordinator {
         })
     }
 
+    /// Whether adaptable task `task` was marked decided, and the alternative
+    /// chosen there once the deciding robot reported it (cheap, for drivers
+    /// and benchmarks; [`Coordinator::status`] has the full picture).
+    pub fn decision(&self, task: &str) -> (bool, Option<&str>) {
+        let decision = self.decisions.get(task);
+        (
+            self.deciding.contains_key(task) || decision.is_some(),
+            decision.and_then(|d| d.alternative.as_deref()),
+        )
+    }
+
+    /// Whether robot `robot` holds the latest revision of the plans sent to it.
+    pub fn is_ready(&self, robot: &str) -> bool {
+        self.inventory
+            .get(robot)
+            .is_some_and(|r| r.revision > 0 && r.ready == Some(r.revision))
+    }
+
+    /// The run's clock when robot `robot` last said it holds its plans.
+    pub fn ready_at_s(&self, robot: &str) -> Option<f64> {
+        self.inventory.get(robot).and_then(|r| r.ready_at_s)
+    }
+
     /// Simulated seconds: the largest step a robot reported × the step length.
     pub fn sim_time_s(&self) -> f64 {
         self.max_step as f64 * self.dt_s

@@ -114,12 +114,8 @@ fn round_trip_in_process(dir: &Path, cache: &Path, samples: usize) -> anyhow::Re
     for _ in 0..samples {
         let mut run = EmbeddedRun::new(&config(dir, cache))?;
         let state = |run: &mut EmbeddedRun| {
-            run.coordinator()
-                .status()
-                .adaptable
-                .iter()
-                .find(|a| a.task == "deliver_meal")
-                .map_or((false, false), |a| (a.decided, a.choice.is_some()))
+            let (decided, choice) = run.coordinator().decision("deliver_meal");
+            (decided, choice.is_some())
         };
         while !state(&mut run).0 {
             if run.steps() > WATCHDOG_STEPS {
@@ -138,21 +134,12 @@ fn round_trip_in_process(dir: &Path, cache: &Path, samples: usize) -> anyhow::Re
 
 /// Whether the coordinator marked `deliver_meal` decided, and whether it knows the choice.
 fn decided(run: &mut ProcessRun) -> (bool, bool) {
-    let status = run.coordinator().status();
-    status
-        .adaptable
-        .iter()
-        .find(|a| a.task == "deliver_meal")
-        .map_or((false, false), |a| (a.decided, a.choice.is_some()))
+    let (decided, choice) = run.coordinator().decision("deliver_meal");
+    (decided, choice.is_some())
 }
 
 fn ready_at(run: &mut ProcessRun, robot: &str) -> Option<f64> {
-    run.coordinator()
-        .status()
-        .robots
-        .iter()
-        .find(|r| r.robot == robot)
-        .and_then(|r| r.ready_at_s)
+    run.coordinator().ready_at_s(robot)
 }
 
 /// Ticks the multi-process run until `done` holds (a watchdog of 60 s wall).
@@ -200,13 +187,9 @@ fn processes(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fig
         let report = run.coordinator().deploy(deploy_request(dir)?)?;
         let involved: Vec<String> = report.updated.iter().map(|u| u.robot.clone()).collect();
         tick_until(&mut run, "the deployed plans being ready", |run| {
-            let status = run.coordinator().status();
-            involved.iter().all(|robot| {
-                status
-                    .robots
-                    .iter()
-                    .any(|r| r.robot == *robot && r.ready_revision == Some(r.revision))
-            })
+            involved
+                .iter()
+                .all(|robot| run.coordinator().is_ready(robot))
         })?;
         deploy_ms.push(started.elapsed().as_secs_f64() * 1e3);
         // Restart (before the decision, while the assistant robot waits):
