@@ -53,6 +53,10 @@ fn run() -> Result<(), String> {
         guests_dir.join("faults"),
         plugins_dir.join("logic"),
         wit_dir,
+        plugins_dir
+            .parent()
+            .ok_or("plugins/ has no parent folder")?
+            .join("host/plugin-host/wit-0.1"),
     ] {
         println!("cargo:rerun-if-changed={}", path.display());
     }

@@ -5,14 +5,14 @@
 pub(crate) mod trigger {
     wasmtime::component::bindgen!({
         world: "trigger",
-        path: "../../wit",
+        path: "wit-0.1",
     });
 }
 
 pub(crate) mod skill {
     wasmtime::component::bindgen!({
         world: "skill",
-        path: "../../wit",
+        path: "wit-0.1",
         with: {
             "adaptask:mission/types": super::trigger::adaptask::mission::types,
             "adaptask:mission/knowledge": super::trigger::adaptask::mission::knowledge,

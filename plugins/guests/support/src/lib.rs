@@ -16,7 +16,7 @@ pub use adaptask_plugin_logic as logic;
 #[macro_export]
 macro_rules! trigger_plugin {
     ($logic:path) => {
-        wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
+        wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
 
         use adaptask::mission::{knowledge, perception, types};
         use $crate::logic::env as logic_env;
@@ -71,7 +71,7 @@ macro_rules! trigger_plugin {
 #[macro_export]
 macro_rules! skill_plugin {
     ($skill:ty) => {
-        wit_bindgen::generate!({ world: "skill", path: "../../../../wit" });
+        wit_bindgen::generate!({ world: "skill", path: "../../../../host/plugin-host/wit-0.1" });
 
         use adaptask::mission::{
             clock, fleet, knowledge_write, logging, motion, perception, types,

@@ -5,7 +5,7 @@
 //! It returns `ok(true)` if any of them worked (the sandbox leaked) and
 //! otherwise `err(report)` listing what each attempt saw.
 
-wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
+wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
 
 struct Plugin;
 

@@ -1,6 +1,6 @@
 //! `fault-huge-output`: `evaluate` returns a 4 MiB error string.
 
-wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
+wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
 
 struct Plugin;
 

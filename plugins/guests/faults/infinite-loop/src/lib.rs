@@ -1,6 +1,6 @@
 //! `fault-infinite-loop`: `evaluate` never returns.
 
-wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
+wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
 
 struct Plugin;
 

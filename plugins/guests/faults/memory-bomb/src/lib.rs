@@ -1,7 +1,7 @@
 //! `fault-memory-bomb`: `evaluate` allocates 1 MiB blocks (touching one byte
 //! of each, so the loop is cheap and memory, not fuel, runs out first) forever.
 
-wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
+wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
 
 struct Plugin;
 

@@ -1,6 +1,6 @@
 //! `fault-trap`: `evaluate` panics, which traps the instance.
 
-wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
+wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
 
 struct Plugin;
 
