@@ -181,6 +181,7 @@ pub(crate) fn convert_skills(
                 plugin: skill.plugin.to_string(),
                 cost,
                 energy_per_s: *skill.energy_per_s,
+                plugin_loc: file.at(&skill.plugin),
             },
         );
     }

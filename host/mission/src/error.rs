@@ -86,6 +86,30 @@ pub enum ErrorKind {
         /// The described skills, comma-separated.
         known: String,
     },
+    /// A skill or trigger names a plugin that is neither available nor built in.
+    #[error(
+        "unknown plugin `{plugin}` ({used_by}); build it, deploy it with the alternative, or use one of: {known}"
+    )]
+    UnknownPlugin {
+        /// The plugin named.
+        plugin: String,
+        /// What names it (`skill `x``, `the trigger of alternative `y``).
+        used_by: String,
+        /// The available and built-in plugins, comma-separated.
+        known: String,
+    },
+    /// A task runs a skill whose plugin is a built-in trigger capability.
+    #[error(
+        "task `{task}` runs skill `{skill}`, whose plugin `{plugin}` is a built-in capability of trigger functions (the host's knowledge or perception interface), not a skill a robot can run; list it only under a trigger's `skills:`"
+    )]
+    BuiltinRunAsTask {
+        /// The task.
+        task: String,
+        /// The skill.
+        skill: String,
+        /// The built-in plugin.
+        plugin: String,
+    },
     /// A task, robot or route names a place missing from map.yaml.
     #[error("unknown place `{place}`; add it under `places:` in map.yaml or use one of: {known}")]
     UnknownPlace {

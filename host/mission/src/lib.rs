@@ -18,6 +18,7 @@
 //! - [`incremental`] — a running mission: add / update / remove alternatives, only changed plans returned.
 //! - [`check`] — plan checks: wait/send matching, acyclic synchronisation.
 //! - [`map`] — the environment descriptor (places, routes, walls, rooms).
+//! - [`plugins`] — whether every plugin a folder names exists (or is built in).
 //! - [`dot`] — Graphviz drawings of the iHTN and of local plans.
 //! - [`import`] — converting MissionControl / MutRoSe flat iHTN JSON into a mission folder.
 //!
@@ -41,6 +42,7 @@ mod locate;
 pub mod map;
 pub mod model;
 pub mod plan;
+pub mod plugins;
 mod raw;
 mod routes;
 pub mod synthesis;
@@ -53,4 +55,5 @@ pub use incremental::{IncrementalError, PlanUpdate, RunningMission};
 pub use load::{MAX_TASK_DEPTH, MAX_YAML_DEPTH, load, load_alternative, parse_alternative};
 pub use model::MissionFolder;
 pub use plan::{Plans, RobotPlans, Step, StepKind};
+pub use plugins::{BUILTIN_PLUGINS, check_plugins, is_builtin_plugin};
 pub use synthesis::synthesize;

@@ -299,6 +299,9 @@ pub struct Skill {
     pub cost: Cost,
     /// Battery drawn while running, in percent per second.
     pub energy_per_s: f64,
+    /// Where its `plugin:` value is (default when built in code).
+    #[serde(skip)]
+    pub plugin_loc: Loc,
 }
 
 /// A skill's duration model.

@@ -144,6 +144,7 @@ fn add_spin(folder: &mut MissionFolder) {
             plugin: "skill-wait-tray".into(),
             cost: adaptask_mission::model::Cost::ConstantS(10.0),
             energy_per_s: 0.2,
+            plugin_loc: Default::default(),
         },
     );
     folder.robots[0].skills.push("spin".into());

@@ -131,6 +131,7 @@ fn folder(before: &Shape, after: &Shape, alternative: &Shape) -> MissionFolder {
             plugin: "p".into(),
             cost: Cost::ConstantS(1.0),
             energy_per_s: 0.01,
+            plugin_loc: Default::default(),
         },
     );
     let mut map = Map::default();

@@ -15,7 +15,7 @@ use adaptask_coordinator::{Coordinator, CoordinatorConfig, Outcome};
 use adaptask_mission::MissionFolder;
 use adaptask_plugin_host::{HostConfig, PluginHost};
 use adaptask_protocol::{Address, Bus, InProcessBus};
-use adaptask_robot::{Happening, RobotConfig, RobotHost};
+use adaptask_robot::{Happening, RobotConfig, RobotHost, SensingNoise};
 use adaptask_sim::{Server, World, world_spec};
 use adaptask_sim_ipc::in_process_link;
 
@@ -52,6 +52,8 @@ impl std::fmt::Debug for EmbeddedRun {
 pub fn load_mission(config: &RunConfig) -> Result<MissionFolder, RunError> {
     let mut folder = adaptask_mission::load(&config.mission_dir)
         .map_err(|errors| RunError::Mission(errors.to_string()))?;
+    crate::catalog::check_mission_plugins(&folder)
+        .map_err(|errors| RunError::Mission(errors.to_string()))?;
     for name in &config.without {
         if folder.alternative(name).is_none() {
             return Err(RunError::UnknownAlternative {
@@ -71,6 +73,11 @@ pub fn load_mission(config: &RunConfig) -> Result<MissionFolder, RunError> {
 
 /// Builds the world of the run's scenario (with the seed override), recording its trace.
 pub fn build_world(config: &RunConfig) -> Result<World, RunError> {
+    build_seeded_world(config).map(|(world, _)| world)
+}
+
+/// [`build_world`], with the seed the world was built from.
+fn build_seeded_world(config: &RunConfig) -> Result<(World, u64), RunError> {
     let scenario = config.scenario_path()?;
     let (mut spec, file) = world_spec(&config.mission_dir, &scenario)?;
     let seed = config.seed.unwrap_or(file.seed);
@@ -81,7 +88,7 @@ pub fn build_world(config: &RunConfig) -> Result<World, RunError> {
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
     world.record_trace(&label, seed);
-    Ok(world)
+    Ok((world, seed))
 }
 
 /// The robots of the scenario's world that the mission's inventory lists, by id.
@@ -138,7 +145,9 @@ impl EmbeddedRun {
     /// (one engine per process).
     pub fn with_host(config: &RunConfig, host: Option<Arc<PluginHost>>) -> Result<Self, RunError> {
         let folder = load_mission(config)?;
-        let world = build_world(config)?;
+        let (world, seed) = build_seeded_world(config)?;
+        let sensing = SensingNoise::new(config.sensing_noise, seed)
+            .map_err(|e| RunError::Process(format!("--sensing-noise: {e}")))?;
         let host = match host {
             Some(host) => host,
             None => Arc::new(
@@ -162,9 +171,10 @@ impl EmbeddedRun {
         )?;
         let mut robots = Vec::new();
         for id in &ids {
-            let Some(robot) = robot_config(&folder, id, config.explain) else {
+            let Some(mut robot) = robot_config(&folder, id, config.explain) else {
                 continue;
             };
+            robot.sensing = sensing;
             robots.push(RobotHost::new(
                 robot,
                 bus.open(&Address::robot(id.clone()))?,

@@ -25,7 +25,7 @@ pub mod processes;
 mod report;
 pub mod watch;
 
-pub use catalog::builtin_catalog;
+pub use catalog::{builtin_catalog, builtin_plugin_names, check_mission_plugins};
 pub use config::{Pace, RunConfig, default_scenario, scenario_files};
 pub use embedded::{
     EmbeddedRun, build_world, load_mission, robot_config, scenario_robots, start_coordinator,

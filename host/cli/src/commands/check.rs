@@ -19,6 +19,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Ok(folder) => folder,
         Err(code) => return Ok(code),
     };
+    if let Err(errors) = adaptask_run::check_mission_plugins(&folder) {
+        eprintln!("{errors}");
+        eprintln!("{} error(s) in {}", errors.0.len(), args.dir.display());
+        return Ok(ExitCode::FAILURE);
+    }
     let coalition = match super::folder::form_or_report(&args.dir, &folder) {
         Ok(coalition) => coalition,
         Err(code) => return Ok(code),
@@ -80,5 +85,22 @@ mod tests {
         })
         .expect("runs");
         assert_eq!(no_coalition, ExitCode::FAILURE);
+    }
+
+    #[test]
+    fn a_mission_naming_plugins_that_do_not_exist_is_refused() {
+        let folder = adaptask_mission::load(&dir("missions/welcoming-visitors")).expect("loads");
+        let errors = adaptask_run::check_mission_plugins(&folder).expect_err("plugins are missing");
+        let text = errors.to_string();
+        assert!(text.contains("unknown plugin `"), "{text}");
+        assert!(
+            text.contains("skills.yaml:"),
+            "located in skills.yaml: {text}"
+        );
+        let code = run(Args {
+            dir: dir("missions/welcoming-visitors"),
+        })
+        .expect("runs");
+        assert_eq!(code, ExitCode::FAILURE);
     }
 }

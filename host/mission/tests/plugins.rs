@@ -1,0 +1,95 @@
+//! `check_plugins`: every plugin a mission folder names exists or is built in,
+//! and no task runs a built-in trigger capability.
+
+use std::path::PathBuf;
+
+use adaptask_mission::model::TaskKind;
+use adaptask_mission::{ErrorKind, check_plugins, load};
+
+fn food_delivery() -> adaptask_mission::MissionFolder {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
+    load(&dir).expect("food delivery loads")
+}
+
+const SHIPPED: &[&str] = &[
+    "skill-navigate",
+    "skill-wait-tray",
+    "skill-call-robot",
+    "skill-pick-place",
+    "skill-unfold-bed-table",
+    "trigger-self-care-or-company",
+    "trigger-needs-help-alone",
+    "trigger-bedridden-alone",
+];
+
+#[test]
+fn food_delivery_names_only_shipped_or_built_in_plugins() {
+    let folder = food_delivery();
+    check_plugins(&folder, &|n| SHIPPED.contains(&n), SHIPPED).expect("every plugin exists");
+}
+
+#[test]
+fn a_missing_skill_and_trigger_plugin_are_each_located_at_their_name() {
+    let folder = food_delivery();
+    let available: Vec<&str> = SHIPPED
+        .iter()
+        .copied()
+        .filter(|n| *n != "skill-unfold-bed-table" && *n != "trigger-needs-help-alone")
+        .collect();
+    let errors = check_plugins(&folder, &|n| available.contains(&n), &available)
+        .expect_err("two plugins are missing");
+    let text = errors.to_string();
+    assert_eq!(errors.0.len(), 2, "{text}");
+    let skill = errors
+        .0
+        .iter()
+        .find(|e| matches!(&e.kind, ErrorKind::UnknownPlugin { plugin, .. } if plugin == "skill-unfold-bed-table"))
+        .expect("the skill's plugin is reported");
+    assert!(skill.loc.file.ends_with("skills.yaml"), "{text}");
+    assert!(skill.loc.line > 0 && skill.loc.col > 0, "{text}");
+    assert!(text.contains("skill `unfold_bed_table`"), "{text}");
+    assert!(
+        text.contains("builtin-perception"),
+        "the known names include the built-ins: {text}"
+    );
+    let trigger = errors
+        .0
+        .iter()
+        .find(|e| matches!(&e.kind, ErrorKind::UnknownPlugin { plugin, .. } if plugin == "trigger-needs-help-alone"))
+        .expect("the trigger's plugin is reported");
+    assert!(
+        trigger.loc.file.ends_with("assistant_places_meal.yaml"),
+        "{text}"
+    );
+    assert!(
+        text.contains("the trigger of alternative `assistant_places_meal`"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_task_running_a_built_in_capability_is_refused_at_its_skill() {
+    fn first_concrete(task: &mut adaptask_mission::model::Task) -> Option<String> {
+        match &mut task.kind {
+            TaskKind::Concrete {
+                skill: Some(skill), ..
+            } => {
+                *skill = "read_clinical_record".into();
+                Some(task.name.clone())
+            }
+            TaskKind::Abstract { subtasks, .. } => subtasks.iter_mut().find_map(first_concrete),
+            _ => None,
+        }
+    }
+    let mut folder = food_delivery();
+    let task = first_concrete(&mut folder.mission.root).expect("the mission has a robot task");
+    let errors = check_plugins(&folder, &|n| SHIPPED.contains(&n), SHIPPED)
+        .expect_err("a task cannot run builtin-knowledge");
+    assert!(
+        errors.0.iter().any(|e| matches!(
+            &e.kind,
+            ErrorKind::BuiltinRunAsTask { task: t, plugin, .. } if *t == task && plugin == "builtin-knowledge"
+        )),
+        "{errors}"
+    );
+}
