@@ -20,6 +20,9 @@ pub struct RobotConfig {
     pub heartbeat_every: u64,
     /// Simulation steps between repeated hellos while unanswered.
     pub hello_every: u64,
+    /// Errors in perceiving people (default: none).
+    #[serde(default)]
+    pub sensing: crate::sensing::SensingNoise,
 }
 
 impl RobotConfig {
@@ -33,6 +36,7 @@ impl RobotConfig {
             explain: false,
             heartbeat_every: 20,
             hello_every: 10,
+            sensing: crate::sensing::SensingNoise::default(),
         }
     }
 }

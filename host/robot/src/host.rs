@@ -108,7 +108,7 @@ impl RobotHost {
         link: RobotLink,
         host: Arc<PluginHost>,
     ) -> Self {
-        let view = Arc::new(WorldView::new(&config.id));
+        let view = Arc::new(WorldView::new(&config.id, config.sensing));
         Self {
             endpoint,
             link,

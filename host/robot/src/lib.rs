@@ -17,6 +17,7 @@
 //! - `knowledge` — the robot's knowledge base.
 //! - `plugins` — the robot's plugin registry: fetch by SHA-256, verify, deploy.
 //! - `decision` — trigger evaluation at an adaptable task.
+//! - [`sensing`] — [`SensingNoise`]: seeded, stateless errors in perceiving people.
 //! - `sequencer` — the local plans as a stack of frames; one step at a time.
 //! - `host` — [`RobotHost`]: messages in, plan advanced, commands and reports out.
 //! - [`happening`] — [`Happening`]: what the robot did, in order.
@@ -28,6 +29,7 @@ pub mod happening;
 mod host;
 mod knowledge;
 mod plugins;
+pub mod sensing;
 mod sequencer;
 mod world_view;
 
@@ -35,3 +37,4 @@ pub use config::RobotConfig;
 pub use error::RobotError;
 pub use happening::Happening;
 pub use host::{Phase, RobotHost};
+pub use sensing::SensingNoise;

@@ -43,6 +43,7 @@ pub(crate) struct WorldView {
     navigation: Mutex<Track<NavigationStatus>>,
     action: Mutex<Track<ActionStatus>>,
     calls: Mutex<Vec<(String, String)>>,
+    sensing: crate::sensing::SensingNoise,
 }
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
@@ -51,7 +52,7 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 
 impl WorldView {
     /// The view of robot `id`, before any world state arrived.
-    pub(crate) fn new(id: &str) -> Self {
+    pub(crate) fn new(id: &str, sensing: crate::sensing::SensingNoise) -> Self {
         Self {
             id: id.to_string(),
             map: RwLock::new(Map::default()),
@@ -62,6 +63,7 @@ impl WorldView {
             navigation: Mutex::new(Track::Idle),
             action: Mutex::new(Track::Idle),
             calls: Mutex::new(Vec::new()),
+            sensing,
         }
     }
 
@@ -216,6 +218,10 @@ impl Perception for WorldView {
         let map = self.map.read().unwrap_or_else(PoisonError::into_inner);
         perception::humans_in_room(&state, &map, room)
             .map(|hs| hs.into_iter().map(human).collect())
+            .map(|hs| {
+                self.sensing
+                    .people_in_room(&self.id, room, state.step, hs, &map)
+            })
             .map_err(|e| e.to_string())
     }
 

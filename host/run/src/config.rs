@@ -32,6 +32,9 @@ pub struct RunConfig {
     pub cache_dir: Option<PathBuf>,
     /// Simulated seconds without a heartbeat after which a robot counts as lost.
     pub heartbeat_timeout_s: f64,
+    /// Probability (0..=1) that a robot misses a person present in a room or
+    /// reports an absent one (`adaptask_robot::SensingNoise`; 0: perfect sensing).
+    pub sensing_noise: f64,
 }
 
 impl RunConfig {
@@ -46,6 +49,7 @@ impl RunConfig {
             explain: false,
             cache_dir: None,
             heartbeat_timeout_s: 10.0,
+            sensing_noise: 0.0,
         }
     }
 
