@@ -367,6 +367,12 @@ pub(crate) fn convert_alternative(
     field_locs
         .0
         .insert("trigger.plugin".into(), file.at(&raw.trigger.plugin));
+    let leaves_early = raw.leaves_early.unwrap_or_default();
+    for (i, role) in leaves_early.iter().enumerate() {
+        field_locs
+            .0
+            .insert(format!("leaves_early.{i}"), file.at(role));
+    }
     let skills = raw.trigger.skills.unwrap_or_default();
     let mut trigger_locs = FieldLocs::default();
     for (i, s) in skills.iter().enumerate() {
@@ -384,6 +390,7 @@ pub(crate) fn convert_alternative(
             params: convert_params(raw.trigger.params, file, &mut trigger_locs),
             skills: skills.iter().map(|s| s.to_string()).collect(),
         },
+        leaves_early: leaves_early.iter().map(|r| r.to_string()).collect(),
         roles: convert_roles(raw.roles, file),
         root: convert_task(raw.root, file, errors),
         loc: file.at(&raw.name),

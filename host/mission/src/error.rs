@@ -110,6 +110,20 @@ pub enum ErrorKind {
         /// The built-in plugin.
         plugin: String,
     },
+    /// `leaves_early` names a role that does not wait at the alternative's end.
+    #[error(
+        "`leaves_early` names role `{role}`, but only `{adaptable_role}` (the role of adaptable task `{task}`) waits at the end of alternative `{alternative}`; the other roles never wait there, so remove `{role}`"
+    )]
+    LeavesEarlyNotAdaptableRole {
+        /// The alternative.
+        alternative: String,
+        /// The role named.
+        role: String,
+        /// The adaptable task refined.
+        task: String,
+        /// Its role.
+        adaptable_role: String,
+    },
     /// A task, robot or route names a place missing from map.yaml.
     #[error("unknown place `{place}`; add it under `places:` in map.yaml or use one of: {known}")]
     UnknownPlace {

@@ -197,6 +197,10 @@ pub struct Alternative {
     pub default: bool,
     /// The trigger function deciding whether the alternative fits.
     pub trigger: Trigger,
+    /// Roles that do not wait at the alternative's end for the others (only
+    /// the adaptable task's role waits there: the join). Empty by default,
+    /// the paper's join semantics.
+    pub leaves_early: Vec<String>,
     /// Roles declared by the alternative (shared ones must agree with the mission's).
     pub roles: BTreeMap<String, Role>,
     /// The sub-mission.

@@ -90,6 +90,7 @@ pub(crate) struct RawAlternative {
     pub priority: Spanned<i64>,
     pub default: Option<Spanned<bool>>,
     pub trigger: RawTrigger,
+    pub leaves_early: Option<Vec<S>>,
     pub roles: BTreeMap<Key, RawRole>,
     pub root: RawTask,
 }

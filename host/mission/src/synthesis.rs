@@ -47,7 +47,7 @@ pub fn synthesize(folder: &MissionFolder, coalition: &Coalition) -> Plans {
         .iter()
         .map(|(role, a)| (role.as_str(), a.robot.as_str()))
         .collect();
-    let mut main = project(&folder.mission.root, &robot_of, None);
+    let mut main = project(&folder.mission.root, &robot_of, None, false);
     let adaptables = adaptable_roles(&folder.mission.root);
     for step in main.values_mut().flatten() {
         if step.kind == StepKind::Adaptable {
@@ -112,13 +112,16 @@ pub fn selection(folder: &MissionFolder, adaptable: &str) -> (Vec<String>, Optio
 }
 
 /// The local adaptation plans of one alternative, by robot. The robot of
-/// `adaptable_role` always gets a plan (it ends with the join).
+/// `adaptable_role` always gets a plan; it ends with the join (waits for
+/// every other robot's last task), unless the alternative says that role
+/// `leaves_early`.
 pub fn alternative_plans<'a>(
     alt: &Alternative,
     adaptable_role: Option<&str>,
     robot_of: &HashMap<&str, &'a str>,
 ) -> BTreeMap<&'a str, Vec<Step>> {
-    project(&alt.root, robot_of, adaptable_role)
+    let joins = adaptable_role.is_some_and(|r| !alt.leaves_early.iter().any(|l| l == r));
+    project(&alt.root, robot_of, adaptable_role, joins)
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -308,11 +311,13 @@ fn reduce(mut entries: Vec<(Key, usize)>, latest: bool) -> Vec<(Key, usize)> {
 }
 
 /// Projects a tree onto the robots of `robot_of`. With `join_role`, the tree
-/// is an alternative: its end is joined on that role's robot.
+/// is an alternative whose plan on that role's robot always exists; with
+/// `joins`, its end is joined there.
 fn project<'a>(
     root: &Task,
     robot_of: &HashMap<&str, &'a str>,
     join_role: Option<&str>,
+    joins: bool,
 ) -> BTreeMap<&'a str, Vec<Step>> {
     let mut p = Projector {
         leaves: Vec::new(),
@@ -337,7 +342,7 @@ fn project<'a>(
             })
             .map(|k| (k, r))
     });
-    if let Some((join, _)) = join_key {
+    if let Some((join, _)) = join_key.filter(|_| joins) {
         for &(k, a) in &summary.last {
             if k != join {
                 p.edges.push((a, END));

@@ -120,6 +120,7 @@ fn alternative(
             },
         );
     }
+    leaves_early(folder, alt, errors);
     let mut known_roles: BTreeMap<&str, &Role> = folder
         .mission
         .roles
@@ -444,6 +445,35 @@ fn robots(folder: &MissionFolder, errors: &mut Errors) {
                 ErrorKind::UnknownPlace {
                     place: place.clone(),
                     known: join(folder.map.places.keys()),
+                },
+            );
+        }
+    }
+}
+
+/// Checks that `leaves_early` names only the refined adaptable task's role,
+/// the one role that waits at the alternative's end.
+fn leaves_early(folder: &MissionFolder, alt: &Alternative, errors: &mut Errors) {
+    let mut adaptable_role = None;
+    folder.mission.root.walk(&mut |t| {
+        if t.name == alt.refines
+            && let TaskKind::Adaptable { role } = &t.kind
+        {
+            adaptable_role = Some(role.as_str());
+        }
+    });
+    let Some(adaptable_role) = adaptable_role else {
+        return; // reported as an unknown adaptable task
+    };
+    for (i, role) in alt.leaves_early.iter().enumerate() {
+        if role != adaptable_role {
+            errors.push(
+                alt.field_locs.get(&format!("leaves_early.{i}"), &alt.loc),
+                ErrorKind::LeavesEarlyNotAdaptableRole {
+                    alternative: alt.name.clone(),
+                    role: role.clone(),
+                    task: alt.refines.clone(),
+                    adaptable_role: adaptable_role.to_string(),
                 },
             );
         }

@@ -170,6 +170,7 @@ fn folder(before: &Shape, after: &Shape, alternative: &Shape) -> MissionFolder {
                 params: BTreeMap::new(),
                 skills: Vec::new(),
             },
+            leaves_early: Vec::new(),
             roles,
             root: alt_root,
             loc: Loc::default(),

@@ -1,7 +1,10 @@
 # Neither the arm nor a technician is free, and the lab has an assistant
 # robot (Section 5.2: "if, e.g., an assistant robot is introduced in the
 # lab"): the transporter calls it; it takes the sample and carries it to the
-# arm's input tray, so the transporter can leave at once.
+# arm's input tray, so the transporter can leave at once: once it has closed
+# the drawer it goes on with its mission without waiting for the assistant
+# (`leaves_early`; by default the adaptable task's robot waits at the end of
+# an alternative until every robot of it is done).
 name: assistant_robot_unloads
 refines: unload_sample
 priority: 5
@@ -9,6 +12,7 @@ trigger:
   plugin: trigger-lab-busy-assistant-free
   params: { place: laboratory }
   skills: [perceive_humans, query_lab_status]
+leaves_early: [transporter]
 
 roles:
   transporter:
