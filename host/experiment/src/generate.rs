@@ -264,6 +264,7 @@ fn human(
         posture,
         x: p[0],
         y: p[1],
+        schedule: Vec::new(),
     }
 }
 

@@ -1,6 +1,7 @@
 //! Scripted people: the kitchen assistant loads the meal onto a carrier's
 //! tray; a self-sufficient inpatient or a companion takes it from a tray at
-//! the patient table. Delays are drawn from the world's seeded generator.
+//! the patient table (a self-sufficient inpatient in bed first gets up and
+//! walks to the carrier). Delays are drawn from the world's seeded generator.
 
 use adaptask_sim_ipc::{EventKind, HumanKind, HumanPosture, HumanStatus, NavStatus};
 use rand::Rng;
@@ -41,19 +42,42 @@ fn standing_at(world: &World, index: usize, place: &str) -> bool {
     r.status != NavStatus::Moving && r.v.abs() < 1e-3 && dist([r.x, r.y], [p.x, p.y]) <= SERVE_RANGE
 }
 
-/// Who would take the meal at the table: a self-sufficient inpatient out of bed, else a companion in the patient room.
+/// Who would take the meal at the table: a self-sufficient inpatient out of
+/// bed and standing still, else a companion present in the patient room.
 fn taker(world: &World) -> Option<usize> {
-    let patient = world.humans.iter().position(|h| {
+    let mut people = world.humans.iter().zip(&world.people);
+    let patient = people.position(|(h, p)| {
         h.kind == HumanKind::Inpatient
             && h.status == HumanStatus::SelfSufficient
             && h.posture != HumanPosture::InBed
+            && p.resting()
     });
     patient.or_else(|| {
         let room = world.map.rooms.get(PATIENT_ROOM)?;
-        world.humans.iter().position(|h| {
-            matches!(h.kind, HumanKind::Visitor | HumanKind::Nurse) && room.contains(h.x, h.y)
+        world.humans.iter().zip(&world.people).position(|(h, p)| {
+            matches!(h.kind, HumanKind::Visitor | HumanKind::Nurse)
+                && p.present
+                && room.contains(h.x, h.y)
         })
     })
+}
+
+/// A self-sufficient inpatient in bed, with nobody else to take the meal,
+/// gets up and walks to the carrier `index` standing at the table.
+fn call_patient(world: &mut World, index: usize) {
+    let walking = world.humans.iter().zip(&world.people).any(|(h, p)| {
+        h.kind == HumanKind::Inpatient
+            && h.status == HumanStatus::SelfSufficient
+            && p.walk.is_some()
+    });
+    if walking {
+        return;
+    }
+    if let Some(patient) = crate::people::patient_in_bed(world)
+        && !crate::people::get_up_to(world, patient, index)
+    {
+        tracing::info!(step = world.step, person = %world.humans[patient].id, "the patient finds no way to the table");
+    }
 }
 
 pub(crate) fn run(world: &mut World) {
@@ -70,8 +94,11 @@ pub(crate) fn run(world: &mut World) {
             Meal::InKitchen if has_assistant && world.robots[index].model.has_tray => {
                 standing_at(world, index, KITCHEN_PLACE)
             }
-            Meal::OnTray(r) if r == index => {
-                standing_at(world, index, TABLE_PLACE) && taker(world).is_some()
+            Meal::OnTray(r) if r == index && standing_at(world, index, TABLE_PLACE) => {
+                if taker(world).is_none() {
+                    call_patient(world, index);
+                }
+                taker(world).is_some()
             }
             _ => false,
         };

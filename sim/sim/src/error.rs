@@ -41,6 +41,14 @@ pub enum SimError {
         /// What is wrong and where.
         message: String,
     },
+    /// A value of a file is wrong, located at `file:line:col`.
+    #[error("{loc}: {message}")]
+    Located {
+        /// Where.
+        loc: Loc,
+        /// What is wrong.
+        message: String,
+    },
     /// A recorded trace could not be replayed.
     #[error("trace line {line}: {message}")]
     Trace {

@@ -22,6 +22,30 @@ pub struct Disc {
     pub r: f64,
 }
 
+/// An entry of the open set: lowest `f` first, ties by the lower cell index.
+#[derive(PartialEq)]
+struct Open {
+    f: f64,
+    cell: usize,
+}
+
+impl Eq for Open {}
+
+impl Ord for Open {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .f
+            .total_cmp(&self.f)
+            .then_with(|| other.cell.cmp(&self.cell))
+    }
+}
+
+impl PartialOrd for Open {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
 /// An occupancy grid for one footprint radius.
 #[derive(Debug, Clone)]
 pub struct Grid {
@@ -31,7 +55,8 @@ pub struct Grid {
     blocked: Vec<bool>,
 }
 
-fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+/// Distance from `p` to the segment `a`–`b`.
+pub(crate) fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let len2 = dx * dx + dy * dy;
     let t = if len2 > 0.0 {
@@ -179,6 +204,130 @@ impl Grid {
         best.map(|(_, index)| index)
     }
 
+    /// The centre of the free cell nearest to (x, y) within `reach` metres.
+    pub fn nearest_free_point(&self, x: f64, y: f64, reach: f64) -> Option<[f64; 2]> {
+        self.nearest_free(x, y, reach)
+            .map(|c| self.center(c % self.width, c / self.width))
+    }
+
+    /// The nearest free cell, by path length over free cells (8-connected,
+    /// no corner cutting, at most `reach` metres of path), whose centre
+    /// satisfies `accept`, starting from the free cell nearest to `from`
+    /// (within 0.3 m); returns the smoothed path there.
+    pub fn escape(
+        &self,
+        from: [f64; 2],
+        reach: f64,
+        accept: impl Fn([f64; 2]) -> bool,
+    ) -> Option<Vec<[f64; 2]>> {
+        let start = self.nearest_free(from[0], from[1], 0.3)?;
+        let limit = reach / RESOLUTION;
+        let mut cost = vec![f64::INFINITY; self.blocked.len()];
+        let mut parent = vec![usize::MAX; self.blocked.len()];
+        let mut open = BinaryHeap::new();
+        cost[start] = 0.0;
+        open.push(Open {
+            f: 0.0,
+            cell: start,
+        });
+        while let Some(Open { f, cell }) = open.pop() {
+            if f > cost[cell] {
+                continue;
+            }
+            if accept(self.center(cell % self.width, cell / self.width)) {
+                return Some(self.smooth(&self.chain(&parent, start, cell)));
+            }
+            for (next, step) in self.neighbours(cell) {
+                let candidate = f + step;
+                if candidate <= limit && candidate < cost[next] {
+                    cost[next] = candidate;
+                    parent[next] = cell;
+                    open.push(Open {
+                        f: candidate,
+                        cell: next,
+                    });
+                }
+            }
+        }
+        None
+    }
+
+    /// This grid with every free cell blocked that cannot be reached from
+    /// the free cell nearest to `from` (within 0.3 m); all blocked when
+    /// there is none.
+    pub fn reachable_from(&self, from: [f64; 2]) -> Grid {
+        let mut reached = vec![false; self.blocked.len()];
+        if let Some(start) = self.nearest_free(from[0], from[1], 0.3) {
+            let mut stack = vec![start];
+            reached[start] = true;
+            while let Some(cell) = stack.pop() {
+                for (next, _) in self.neighbours(cell) {
+                    if !reached[next] {
+                        reached[next] = true;
+                        stack.push(next);
+                    }
+                }
+            }
+        }
+        Grid {
+            blocked: reached.iter().map(|r| !r).collect(),
+            ..self.clone()
+        }
+    }
+
+    /// The cells from `start` to `end` along `parent` links.
+    fn chain(&self, parent: &[usize], start: usize, end: usize) -> Vec<usize> {
+        let mut path = vec![end];
+        let mut at = end;
+        while at != start {
+            at = parent[at];
+            path.push(at);
+        }
+        path.reverse();
+        path
+    }
+
+    /// The free 8-neighbours of a cell with their step costs (no corner
+    /// cutting between two blocked orthogonal cells).
+    fn neighbours(&self, cell: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let w = self.width as i64;
+        let (x, y) = ((cell % self.width) as i64, (cell / self.width) as i64);
+        [
+            (1, 0),
+            (-1, 0),
+            (0, 1),
+            (0, -1),
+            (1, 1),
+            (1, -1),
+            (-1, 1),
+            (-1, -1),
+        ]
+        .into_iter()
+        .filter_map(move |(dx, dy)| {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 0 || ny < 0 || nx >= w || ny >= self.height as i64 {
+                return None;
+            }
+            let next = (ny * w + nx) as usize;
+            if self.blocked[next] {
+                return None;
+            }
+            if dx != 0 && dy != 0 {
+                let a = (y * w + nx) as usize;
+                let b = (ny * w + x) as usize;
+                if self.blocked[a] || self.blocked[b] {
+                    return None;
+                }
+            }
+            let step = if dx != 0 && dy != 0 {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            };
+            Some((next, step))
+        })
+    }
+
     /// A* from `start` to `goal` (points); the start may sit up to 0.3 m
     /// inside an inflated obstacle, the goal up to `goal_tolerance`.
     /// Returns smoothed waypoints ending at the goal cell, or `None` when no path exists.
@@ -202,26 +351,6 @@ impl Grid {
     }
 
     fn astar(&self, start: usize, goal: usize) -> Option<Vec<usize>> {
-        #[derive(PartialEq)]
-        struct Open {
-            f: f64,
-            cell: usize,
-        }
-        impl Eq for Open {}
-        impl Ord for Open {
-            fn cmp(&self, other: &Self) -> Ordering {
-                other
-                    .f
-                    .total_cmp(&self.f)
-                    .then_with(|| other.cell.cmp(&self.cell))
-            }
-        }
-        impl PartialOrd for Open {
-            fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-                Some(self.cmp(other))
-            }
-        }
-        let w = self.width as i64;
         let (gx, gy) = ((goal % self.width) as f64, (goal / self.width) as f64);
         let heuristic = |cell: usize| {
             let dx = ((cell % self.width) as f64 - gx).abs();
@@ -238,47 +367,9 @@ impl Grid {
         });
         while let Some(Open { cell, .. }) = open.pop() {
             if cell == goal {
-                let mut path = vec![goal];
-                let mut at = goal;
-                while at != start {
-                    at = parent[at];
-                    path.push(at);
-                }
-                path.reverse();
-                return Some(path);
+                return Some(self.chain(&parent, start, goal));
             }
-            let (x, y) = ((cell % self.width) as i64, (cell / self.width) as i64);
-            for (dx, dy) in [
-                (1, 0),
-                (-1, 0),
-                (0, 1),
-                (0, -1),
-                (1, 1),
-                (1, -1),
-                (-1, 1),
-                (-1, -1),
-            ] {
-                let (nx, ny) = (x + dx, y + dy);
-                if nx < 0 || ny < 0 || nx >= w || ny >= self.height as i64 {
-                    continue;
-                }
-                let next = (ny * w + nx) as usize;
-                if self.blocked[next] {
-                    continue;
-                }
-                // No corner cutting between two blocked orthogonal cells.
-                if dx != 0 && dy != 0 {
-                    let a = (y * w + nx) as usize;
-                    let b = (ny * w + x) as usize;
-                    if self.blocked[a] || self.blocked[b] {
-                        continue;
-                    }
-                }
-                let step = if dx != 0 && dy != 0 {
-                    std::f64::consts::SQRT_2
-                } else {
-                    1.0
-                };
+            for (next, step) in self.neighbours(cell) {
                 let candidate = cost[cell] + step;
                 if candidate < cost[next] {
                     cost[next] = candidate;

@@ -22,6 +22,9 @@
 //! - `nav` — local control along a path: arrival, yielding, stall detection.
 //! - `commands` — navigation / velocity / stop / pick / place / unfold commands.
 //! - `behaviour` — scripted people: the kitchen assistant, the patient or companion.
+//! - `schedule` — people's timed moves (enter, walk, leave), checked with located errors.
+//! - `people` — people walking: schedules, the self-sufficient inpatient getting up.
+//! - `make_way` — idle robots moving aside; a later robot stopping beside a held goal.
 //! - `trace` — the JSON-lines trace and reading commands back from it.
 //! - `replay` — re-running the commands of a trace.
 //! - `goals` — a per-robot goal script (used by `adaptask sim --goal`).
@@ -35,12 +38,15 @@ mod error;
 mod files;
 mod goals;
 mod grid;
+mod make_way;
 mod model;
 mod nav;
+mod people;
 pub mod perception;
 mod placement;
 mod replay;
 mod scenario;
+mod schedule;
 mod serve;
 mod setup;
 pub mod svg;
@@ -54,9 +60,11 @@ pub use goals::{GoalOutcome, GoalScript};
 pub use grid::{Grid, map_bounds};
 pub use model::{BURGER, RobotModel, WAFFLE};
 pub use nav::{ARRIVAL_TOLERANCE, BLOCKED_STEPS};
+pub use people::WALK_SPEED;
 pub use placement::{Obstacle, start_pose_obstacle};
 pub use replay::replay;
 pub use scenario::{Scenario, ScenarioFile, load_scenario, parse_scenario};
+pub use schedule::{MoveAction, MoveSpec, ScheduledMove, TargetSpec};
 pub use serve::Server;
 pub use setup::{load_world, world_spec};
 pub use trace::{RecordedCommand, read_commands};

@@ -140,16 +140,19 @@ pub fn control(
         v = v.min(0.8 * dist(here, target) + 0.03);
     }
     let heading = [theta.cos(), theta.sin()];
+    let to_target = dist(here, target);
     for n in neighbours {
         // Stop only for what lies on the robot's course: ahead, within a short
         // braking distance (no farther than the waypoint), and laterally
-        // closer than the two footprints.
+        // closer than the two footprints. Driving up to a goal beside a
+        // neighbour that the footprint at the goal does not touch goes on.
         let rel = [n.at[0] - x, n.at[1] - y];
         let ahead = rel[0] * heading[0] + rel[1] * heading[1];
         let lateral = (rel[1] * heading[0] - rel[0] * heading[1]).abs();
         let reach = radius + n.radius;
-        let braking = (reach + 0.3).min(dist(here, target) + reach);
-        if ahead > 0.0 && ahead < braking && lateral < reach {
+        let braking = (reach + 0.3).min(to_target + reach);
+        let beyond_goal = plan.index == last && ahead > to_target && dist(n.at, target) >= reach;
+        if ahead > 0.0 && ahead < braking && lateral < reach && !beyond_goal {
             v = 0.0;
         }
     }

@@ -9,6 +9,7 @@ use serde::Deserialize;
 
 use crate::error::SimError;
 use crate::files::{self, PoseSpec};
+use crate::schedule::MoveSpec;
 
 /// A parsed scenario file.
 #[derive(Debug, Clone, Deserialize)]
@@ -101,6 +102,9 @@ pub struct PersonSpec {
     /// A place of the map (or `position`).
     #[serde(default)]
     pub place: Option<String>,
+    /// Timed moves: entering, walking, leaving (see `docs/scenario-format.md`).
+    #[serde(default)]
+    pub schedule: Vec<Spanned<MoveSpec>>,
 }
 
 /// The meal's start state.

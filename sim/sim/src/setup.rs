@@ -131,6 +131,7 @@ pub fn world_spec(
             },
             x,
             y,
+            schedule: crate::schedule::resolve(scenario_path, &person.id, &person.schedule, &map)?,
         });
     }
     let meal = match &scenario.objects.meal {
@@ -145,7 +146,12 @@ pub fn world_spec(
             })?)
         }
     };
-    if let Some((i, obstacle)) = crate::placement::first_bad_start_pose(&map, &humans, &robots) {
+    let present: Vec<HumanSpec> = humans
+        .iter()
+        .filter(|h| !crate::schedule::enters_later(&h.schedule))
+        .cloned()
+        .collect();
+    if let Some((i, obstacle)) = crate::placement::first_bad_start_pose(&map, &present, &robots) {
         let r = &robots[i];
         return Err(SimError::StartPose(Box::new(BadStartPose {
             loc: pose_locs.get(i).cloned(),

@@ -15,8 +15,11 @@ use rapier2d::prelude::*;
 use crate::behaviour::Behaviour;
 use crate::error::{BadStartPose, SimError};
 use crate::grid::{Disc, Grid};
+use crate::make_way::Aside;
 use crate::model::RobotModel;
 use crate::nav::{self, Control, Neighbour, Plan};
+use crate::people::Person;
+use crate::schedule::{ScheduledMove, enters_later};
 use crate::trace::Trace;
 
 /// Default step length, seconds (20 Hz).
@@ -60,6 +63,8 @@ pub struct HumanSpec {
     pub x: f64,
     /// y.
     pub y: f64,
+    /// Timed moves (empty: the person stays put).
+    pub schedule: Vec<ScheduledMove>,
 }
 
 /// Where the meal is.
@@ -111,7 +116,16 @@ pub(crate) struct Robot {
     pub(crate) plan: Option<Plan>,
     pub(crate) goal: [f64; 2],
     velocity: Option<(f64, f64)>,
+    /// A move aside the world gives the robot while it is idle.
+    pub(crate) aside: Option<Aside>,
     pub(crate) trajectory: Vec<[f64; 2]>,
+}
+
+impl Robot {
+    /// Whether a velocity command drives the robot.
+    pub(crate) fn driven(&self) -> bool {
+        self.velocity.is_some()
+    }
 }
 
 /// The simulated world.
@@ -119,9 +133,11 @@ pub struct World {
     pub(crate) map: Map,
     dt: f64,
     pub(crate) step: u64,
-    physics: PhysicsWorld,
+    pub(crate) physics: PhysicsWorld,
     pub(crate) robots: Vec<Robot>,
     pub(crate) humans: Vec<HumanSpec>,
+    /// The moving state of `humans`, index by index.
+    pub(crate) people: Vec<Person>,
     pub(crate) meal: Meal,
     pub(crate) bed_table_unfolded: bool,
     grids: BTreeMap<u64, Grid>,
@@ -179,8 +195,14 @@ impl World {
         if let Some(long) = ids.into_iter().find(|id| Name::new(id).is_none()) {
             return Err(SimError::NameTooLong(long.clone()));
         }
+        let present: Vec<HumanSpec> = spec
+            .humans
+            .iter()
+            .filter(|h| !enters_later(&h.schedule))
+            .cloned()
+            .collect();
         if let Some((i, obstacle)) =
-            crate::placement::first_bad_start_pose(&spec.map, &spec.humans, &spec.robots)
+            crate::placement::first_bad_start_pose(&spec.map, &present, &spec.robots)
         {
             let r = &spec.robots[i];
             return Err(SimError::StartPose(Box::new(BadStartPose {
@@ -211,15 +233,7 @@ impl World {
                     .friction(0.0);
             physics.insert_collider(collider, None);
         }
-        for human in &spec.humans {
-            if human.posture == HumanPosture::InBed {
-                continue; // lies inside the bed's walls
-            }
-            physics.insert(
-                RigidBodyBuilder::fixed().translation(Vector::new(human.x as f32, human.y as f32)),
-                ColliderBuilder::ball(HUMAN_RADIUS as f32).friction(0.0),
-            );
-        }
+        let people = crate::people::start(&mut physics, &spec.humans);
         let mut robots = Vec::with_capacity(spec.robots.len());
         for r in &spec.robots {
             let (body, _) = physics.insert(
@@ -241,6 +255,7 @@ impl World {
                 plan: None,
                 goal: [r.x, r.y],
                 velocity: None,
+                aside: None,
                 trajectory: vec![[r.x, r.y]],
             });
         }
@@ -261,6 +276,7 @@ impl World {
             physics,
             robots,
             humans: spec.humans,
+            people,
             meal: spec.meal,
             bed_table_unfolded: spec.bed_table_unfolded,
             grids: BTreeMap::new(),
@@ -340,21 +356,43 @@ impl World {
         self.grid(radius).plan(from, to, nav::GOAL_TOLERANCE)
     }
 
-    fn grid(&mut self, radius: f64) -> &Grid {
+    /// The people present in the world now, where they are now (the ones
+    /// perception sees).
+    pub fn present_humans(&self) -> impl Iterator<Item = &HumanSpec> {
+        self.humans
+            .iter()
+            .zip(&self.people)
+            .filter(|(_, p)| p.present)
+            .map(|(h, _)| h)
+    }
+
+    /// The occupancy grid of the walls alone for a footprint (cached).
+    pub(crate) fn walls_grid(&mut self, radius: f64) -> &Grid {
+        let map = &self.map;
+        self.grids
+            .entry(radius.to_bits())
+            .or_insert_with(|| Grid::build(map, radius, &[]))
+    }
+
+    /// The occupancy grid for a footprint: the walls and every person who
+    /// is present, still and not in bed.
+    pub(crate) fn grid(&mut self, radius: f64) -> Grid {
         let discs: Vec<Disc> = self
             .humans
             .iter()
-            .filter(|h| h.posture != HumanPosture::InBed)
-            .map(|h| Disc {
+            .zip(&self.people)
+            .filter(|(h, p)| p.resting() && h.posture != HumanPosture::InBed)
+            .map(|(h, _)| Disc {
                 x: h.x,
                 y: h.y,
                 r: HUMAN_RADIUS,
             })
             .collect();
-        let map = &self.map;
-        self.grids
-            .entry(radius.to_bits())
-            .or_insert_with(|| Grid::build(map, radius, &discs))
+        let mut grid = self.walls_grid(radius).clone();
+        for d in discs {
+            grid.block_disc(d, radius);
+        }
+        grid
     }
 
     pub(crate) fn event(
@@ -415,6 +453,7 @@ impl World {
             (r.model.radius, [r.x, r.y])
         };
         self.robots[index].velocity = None;
+        self.robots[index].aside = None;
         self.robots[index].goal = [x, y];
         match self.plan_path(radius, from, [x, y]) {
             Some(path) => {
@@ -450,6 +489,7 @@ impl World {
     pub(crate) fn set_velocity(&mut self, index: usize, v: f64, w: f64) {
         let robot = &mut self.robots[index];
         robot.plan = None;
+        robot.aside = None;
         let v = v.clamp(-robot.model.max_speed, robot.model.max_speed);
         let w = w.clamp(-robot.model.max_turn, robot.model.max_turn);
         robot.velocity = Some((v, w));
@@ -460,6 +500,7 @@ impl World {
         let robot = &mut self.robots[index];
         robot.plan = None;
         robot.velocity = None;
+        robot.aside = None;
         robot.v = 0.0;
         robot.w = 0.0;
         robot.status = NavStatus::Idle;
@@ -467,6 +508,8 @@ impl World {
 
     /// Advances the world by one fixed step.
     pub fn step(&mut self) {
+        crate::people::run(self);
+        crate::make_way::run(self);
         self.control_robots();
         for robot in &self.robots {
             if let Some(body) = self.physics.bodies.get_mut(robot.body) {
@@ -496,6 +539,31 @@ impl World {
         }
     }
 
+    /// The robots and present people (not in bed) within 1.5 m of robot `index`.
+    fn neighbours(&self, index: usize) -> Vec<Neighbour> {
+        let here = [self.robots[index].x, self.robots[index].y];
+        self.robots
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != index)
+            .map(|(_, r)| Neighbour {
+                at: [r.x, r.y],
+                radius: r.model.radius,
+            })
+            .chain(
+                self.humans
+                    .iter()
+                    .zip(&self.people)
+                    .filter(|(h, p)| p.present && h.posture != HumanPosture::InBed)
+                    .map(|(h, _)| Neighbour {
+                        at: [h.x, h.y],
+                        radius: HUMAN_RADIUS,
+                    }),
+            )
+            .filter(|n| nav::dist(n.at, here) < 1.5)
+            .collect()
+    }
+
     fn control_robots(&mut self) {
         for index in 0..self.robots.len() {
             if let Some((v, w)) = self.robots[index].velocity {
@@ -504,30 +572,16 @@ impl World {
                 continue;
             }
             if self.robots[index].plan.is_none() {
-                self.robots[index].v = 0.0;
-                self.robots[index].w = 0.0;
+                if crate::make_way::moving_aside(&self.robots[index]) {
+                    let neighbours = self.neighbours(index);
+                    crate::make_way::drive(self, index, &neighbours);
+                } else {
+                    self.robots[index].v = 0.0;
+                    self.robots[index].w = 0.0;
+                }
                 continue;
             }
-            let neighbours: Vec<Neighbour> = self
-                .robots
-                .iter()
-                .enumerate()
-                .filter(|(j, _)| *j != index)
-                .map(|(_, r)| Neighbour {
-                    at: [r.x, r.y],
-                    radius: r.model.radius,
-                })
-                .chain(
-                    self.humans
-                        .iter()
-                        .filter(|h| h.posture != HumanPosture::InBed)
-                        .map(|h| Neighbour {
-                            at: [h.x, h.y],
-                            radius: HUMAN_RADIUS,
-                        }),
-                )
-                .filter(|n| nav::dist(n.at, [self.robots[index].x, self.robots[index].y]) < 1.5)
-                .collect();
+            let neighbours = self.neighbours(index);
             let robot = &mut self.robots[index];
             let Some(plan) = robot.plan.as_mut() else {
                 continue;
@@ -598,7 +652,23 @@ impl World {
             return;
         };
         let goal = [plan.goal.x, plan.goal.y];
-        let mut grid = self.grid(radius).clone();
+        if let Some(path) = self.path_around(radius, from, goal, neighbours)
+            && let Some(plan) = self.robots[index].plan.as_mut()
+        {
+            plan.path = path;
+            plan.index = 0;
+        }
+    }
+
+    /// A path for footprint `radius` with `neighbours` as temporary obstacles.
+    pub(crate) fn path_around(
+        &mut self,
+        radius: f64,
+        from: [f64; 2],
+        goal: [f64; 2],
+        neighbours: &[Neighbour],
+    ) -> Option<Vec<[f64; 2]>> {
+        let mut grid = self.grid(radius);
         for n in neighbours {
             grid.block_disc(
                 Disc {
@@ -609,12 +679,7 @@ impl World {
                 radius,
             );
         }
-        if let Some(path) = grid.plan(from, goal, nav::GOAL_TOLERANCE)
-            && let Some(plan) = self.robots[index].plan.as_mut()
-        {
-            plan.path = path;
-            plan.index = 0;
-        }
+        grid.plan(from, goal, nav::GOAL_TOLERANCE)
     }
 
     /// Writes the world state (the IPC payload) in place.
@@ -640,8 +705,9 @@ impl World {
             Meal::Held(i) if i < self.robots.len() => out.robots[i].holding = 1,
             _ => {}
         }
-        out.human_count = self.humans.len() as u32;
-        for (slot, h) in out.humans.iter_mut().zip(&self.humans) {
+        let present: Vec<&HumanSpec> = self.present_humans().collect();
+        out.human_count = present.len() as u32;
+        for (slot, h) in out.humans.iter_mut().zip(present) {
             slot.id = name(&h.id);
             slot.x = h.x;
             slot.y = h.y;

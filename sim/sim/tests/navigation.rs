@@ -133,8 +133,10 @@ fn corridor() -> Map {
     map
 }
 
+/// A robot held by a velocity command of its own (here: standing still) is
+/// not idle and does not make way, so the corridor stays blocked.
 #[test]
-fn a_goal_behind_a_parked_robot_fails_as_blocked_after_the_timeout() {
+fn a_goal_behind_a_robot_held_in_place_fails_as_blocked_after_the_timeout() {
     let map = corridor();
     let mut world = World::new(WorldSpec {
         map,
@@ -161,6 +163,14 @@ fn a_goal_behind_a_parked_robot_fails_as_blocked_after_the_timeout() {
         dt: adaptask_sim::DEFAULT_DT,
     })
     .expect("world");
+    world.apply(&RobotCommand::new(
+        1,
+        "parked",
+        CommandKind::Velocity,
+        "",
+        0.0,
+        0.0,
+    ));
     world.apply(&RobotCommand::new(
         7,
         "mover",

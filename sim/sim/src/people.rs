@@ -1,0 +1,299 @@
+//! People in motion: the timed moves of a person's schedule (enter, walk to
+//! a place or point, leave) and a self-sufficient inpatient getting out of
+//! bed to walk to the table. People walk at [`WALK_SPEED`] along the
+//! occupancy grid of their own footprint (walls and the other people who
+//! stand still); they are kinematic rapier bodies, so they do not wait for
+//! robots: robots stop for them and idle robots make way
+//! ([`crate::make_way`]).
+
+use adaptask_sim_ipc::{HumanKind, HumanPosture, HumanStatus};
+use rapier2d::prelude::*;
+
+use crate::grid::{Disc, Grid};
+use crate::nav::{self, Control, Goal, Plan};
+use crate::schedule::{MoveAction, enters_later};
+use crate::world::{HUMAN_RADIUS, HumanSpec, World};
+
+/// Walking speed of a person, m/s.
+pub const WALK_SPEED: f64 = 0.8;
+/// Turn rate of a walking person, rad/s.
+const TURN_RATE: f64 = 4.0;
+/// How far from the bed a person getting up looks for a free spot, metres.
+const GET_UP_REACH: f64 = 2.5;
+
+/// What happens when a walk ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum AfterWalk {
+    /// The person stays where the walk ended.
+    Stay,
+    /// The person leaves the world.
+    Leave,
+    /// The person sits down by the table (posture `by-table`).
+    SitByTable,
+}
+
+/// A walk in progress.
+#[derive(Debug, Clone)]
+pub(crate) struct Walk {
+    pub(crate) plan: Plan,
+    then: AfterWalk,
+}
+
+/// The moving state of one person (parallel to the world's people).
+#[derive(Debug)]
+pub(crate) struct Person {
+    /// In the world: seen by perception, an obstacle (false before an
+    /// `enter` and after a `leave`).
+    pub(crate) present: bool,
+    /// The next schedule entry to start.
+    next: usize,
+    pub(crate) walk: Option<Walk>,
+    theta: f64,
+    body: Option<RigidBodyHandle>,
+}
+
+impl Person {
+    /// Whether the person stands (or sits, or lies) still in the world.
+    pub(crate) fn resting(&self) -> bool {
+        self.present && self.walk.is_none()
+    }
+}
+
+fn insert_body(physics: &mut PhysicsWorld, x: f64, y: f64) -> RigidBodyHandle {
+    physics
+        .insert(
+            RigidBodyBuilder::kinematic_position_based()
+                .translation(Vector::new(x as f32, y as f32)),
+            ColliderBuilder::ball(HUMAN_RADIUS as f32).friction(0.0),
+        )
+        .0
+}
+
+/// The moving state of every person at the start: present unless their
+/// schedule makes them enter later; a rapier body for each present person
+/// who is not in bed.
+pub(crate) fn start(physics: &mut PhysicsWorld, humans: &[HumanSpec]) -> Vec<Person> {
+    humans
+        .iter()
+        .map(|h| {
+            let present = !enters_later(&h.schedule);
+            let body = (present && h.posture != HumanPosture::InBed)
+                .then(|| insert_body(physics, h.x, h.y));
+            Person {
+                present,
+                next: 0,
+                walk: None,
+                theta: 0.0,
+                body,
+            }
+        })
+        .collect()
+}
+
+/// The occupancy grid a person plans on: walls, plus every other person who
+/// is present, still and not in bed, plus `extra` discs.
+fn person_grid(world: &mut World, who: usize, extra: &[Disc]) -> Grid {
+    let others: Vec<Disc> = world
+        .humans
+        .iter()
+        .zip(&world.people)
+        .enumerate()
+        .filter(|(i, (h, p))| *i != who && p.resting() && h.posture != HumanPosture::InBed)
+        .map(|(_, (h, _))| Disc {
+            x: h.x,
+            y: h.y,
+            r: HUMAN_RADIUS,
+        })
+        .chain(extra.iter().copied())
+        .collect();
+    let mut grid = world.walls_grid(HUMAN_RADIUS).clone();
+    for d in others {
+        grid.block_disc(d, HUMAN_RADIUS);
+    }
+    grid
+}
+
+/// Starts a walk of person `who` to `to`; a person in bed first gets up to
+/// the nearest free spot beside it. Returns false when there is no way.
+fn walk_to(world: &mut World, who: usize, to: [f64; 2], then: AfterWalk, extra: &[Disc]) -> bool {
+    let grid = person_grid(world, who, extra);
+    let h = &world.humans[who];
+    let mut from = [h.x, h.y];
+    let mut path = Vec::new();
+    if h.posture == HumanPosture::InBed || !grid.is_free(from[0], from[1]) {
+        let Some(spot) = grid.nearest_free_point(from[0], from[1], GET_UP_REACH) else {
+            return false;
+        };
+        path.push(spot);
+        from = spot;
+    }
+    let Some(rest) = grid.plan(from, to, nav::GOAL_TOLERANCE + HUMAN_RADIUS) else {
+        return false;
+    };
+    path.extend(rest);
+    let goal = path.last().copied().unwrap_or(to);
+    tracing::debug!(step = world.step, person = %world.humans[who].id, to = ?goal, ?then, "person walks");
+    if world.humans[who].posture == HumanPosture::InBed {
+        world.humans[who].posture = HumanPosture::Standing;
+    }
+    let (x, y) = (world.humans[who].x, world.humans[who].y);
+    let person = &mut world.people[who];
+    if person.body.is_none() {
+        person.body = Some(insert_body(&mut world.physics, x, y));
+    }
+    person.walk = Some(Walk {
+        plan: Plan::new(
+            Goal {
+                x: goal[0],
+                y: goal[1],
+                seq: 0,
+            },
+            path,
+        ),
+        then,
+    });
+    true
+}
+
+fn leave(world: &mut World, who: usize) {
+    tracing::debug!(step = world.step, person = %world.humans[who].id, "person leaves");
+    let person = &mut world.people[who];
+    person.present = false;
+    person.walk = None;
+    if let Some(body) = person.body.take() {
+        world.physics.remove_body(body);
+    }
+}
+
+/// The self-sufficient inpatient lying in bed, if present and still.
+pub(crate) fn patient_in_bed(world: &World) -> Option<usize> {
+    world.humans.iter().zip(&world.people).position(|(h, p)| {
+        h.kind == HumanKind::Inpatient
+            && h.status == HumanStatus::SelfSufficient
+            && h.posture == HumanPosture::InBed
+            && p.resting()
+    })
+}
+
+/// Person `who` gets out of bed and walks to the free spot nearest to the
+/// robot `robot` standing at the table, where they sit down. Returns false
+/// when there is no such spot or no way there.
+pub(crate) fn get_up_to(world: &mut World, who: usize, robot: usize) -> bool {
+    let r = &world.robots[robot];
+    let (at, disc) = (
+        [r.x, r.y],
+        Disc {
+            x: r.x,
+            y: r.y,
+            r: r.model.radius,
+        },
+    );
+    let mut grid = person_grid(world, who, &[disc]);
+    for (i, other) in world.robots.iter().enumerate() {
+        if i != robot {
+            grid.block_disc(
+                Disc {
+                    x: other.x,
+                    y: other.y,
+                    r: other.model.radius,
+                },
+                HUMAN_RADIUS,
+            );
+        }
+    }
+    let Some(spot) = grid.nearest_free_point(at[0], at[1], GET_UP_REACH) else {
+        return false;
+    };
+    walk_to(world, who, spot, AfterWalk::SitByTable, &[disc])
+}
+
+/// Starts the schedule entries that are due, then moves every walking person one step.
+pub(crate) fn run(world: &mut World) {
+    let now = world.time();
+    for who in 0..world.people.len() {
+        if world.people[who].walk.is_none() {
+            start_due(world, who, now);
+        }
+        step_walk(world, who);
+    }
+}
+
+fn start_due(world: &mut World, who: usize, now: f64) {
+    let next = world.people[who].next;
+    let Some(entry) = world.humans[who].schedule.get(next).copied() else {
+        return;
+    };
+    if now + 1e-9 < entry.at_s {
+        return;
+    }
+    match entry.action {
+        MoveAction::Enter => {
+            let h = &world.humans[who];
+            let (x, y) = (h.x, h.y);
+            // Wait until no robot stands where the person appears.
+            if world
+                .robots
+                .iter()
+                .any(|r| nav::dist([r.x, r.y], [x, y]) < r.model.radius + HUMAN_RADIUS)
+            {
+                return;
+            }
+            tracing::debug!(step = world.step, person = %h.id, "person enters");
+            let body =
+                (h.posture != HumanPosture::InBed).then(|| insert_body(&mut world.physics, x, y));
+            let person = &mut world.people[who];
+            person.present = true;
+            person.body = body;
+        }
+        MoveAction::GoTo { x, y } => {
+            if world.people[who].present && !walk_to(world, who, [x, y], AfterWalk::Stay, &[]) {
+                tracing::info!(step = world.step, person = %world.humans[who].id, to = ?[x, y], "person finds no way: stays");
+            }
+        }
+        MoveAction::Leave { x, y } => {
+            if world.people[who].present && !walk_to(world, who, [x, y], AfterWalk::Leave, &[]) {
+                leave(world, who);
+            }
+        }
+    }
+    world.people[who].next += 1;
+}
+
+fn step_walk(world: &mut World, who: usize) {
+    let theta = world.people[who].theta;
+    let Some(walk) = world.people[who].walk.as_mut() else {
+        return;
+    };
+    let h = &world.humans[who];
+    let pose = (h.x, h.y, theta);
+    let decision = nav::control(
+        &mut walk.plan,
+        pose,
+        HUMAN_RADIUS,
+        (WALK_SPEED, TURN_RATE),
+        &[],
+    );
+    let then = walk.then;
+    let dt = world.dt();
+    match decision {
+        Control::Arrived => {
+            world.people[who].walk = None;
+            match then {
+                AfterWalk::Stay => {}
+                AfterWalk::Leave => leave(world, who),
+                AfterWalk::SitByTable => world.humans[who].posture = HumanPosture::ByTable,
+            }
+        }
+        Control::Drive(v, w) => {
+            let person = &mut world.people[who];
+            person.theta = nav::wrap(theta + w * dt);
+            let (s, c) = person.theta.sin_cos();
+            let h = &mut world.humans[who];
+            h.x += v * c * dt;
+            h.y += v * s * dt;
+            if let Some(body) = person.body.and_then(|b| world.physics.bodies.get_mut(b)) {
+                body.set_next_kinematic_translation(Vector::new(h.x as f32, h.y as f32));
+            }
+        }
+    }
+}
