@@ -121,7 +121,9 @@ fn walk_to(world: &mut World, who: usize, to: [f64; 2], then: AfterWalk, extra: 
     let mut from = [h.x, h.y];
     let mut path = Vec::new();
     if h.posture == HumanPosture::InBed || !grid.is_free(from[0], from[1]) {
-        let Some(spot) = grid.nearest_free_point(from[0], from[1], GET_UP_REACH) else {
+        // Out of the bed (or a pocket) to the nearest spot connected to the goal.
+        let connected = grid.reachable_from(to);
+        let Some(spot) = connected.nearest_free_point(from[0], from[1], GET_UP_REACH) else {
             return false;
         };
         path.push(spot);

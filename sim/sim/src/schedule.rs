@@ -12,14 +12,37 @@ use serde::Deserialize;
 use crate::error::SimError;
 use crate::scenario::Point;
 
-/// Where a scheduled walk goes: a place of the map or a point.
-#[derive(Debug, Clone, Deserialize, PartialEq)]
-#[serde(untagged)]
+/// Where a scheduled walk goes: a place of the map (`go_to: kitchen`) or a
+/// point (`go_to: { x: 1.0, y: 7.5 }`).
+#[derive(Debug, Clone, PartialEq)]
 pub enum TargetSpec {
     /// A place of `map.yaml`.
     Place(String),
     /// Coordinates, metres.
     Point(Point),
+}
+
+impl<'de> Deserialize<'de> for TargetSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Target;
+        impl<'de> serde::de::Visitor<'de> for Target {
+            type Value = TargetSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a place name or a point `{ x, y }`")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<TargetSpec, E> {
+                Ok(TargetSpec::Place(v.to_string()))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> Result<TargetSpec, A::Error> {
+                Point::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+                    .map(TargetSpec::Point)
+            }
+        }
+        deserializer.deserialize_any(Target)
+    }
 }
 
 /// One entry of a person's `schedule:` as written.
