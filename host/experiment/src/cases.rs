@@ -143,6 +143,12 @@ impl CaseSpec {
         Ok(case)
     }
 
+    /// The expected alternative (`None`: none of the loaded alternatives
+    /// is expected, so the right answer is "no applicable alternative").
+    pub fn expected_alternative(&self) -> Option<&str> {
+        (!self.expected.is_empty()).then_some(self.expected.as_str())
+    }
+
     /// One line of `cases.csv`.
     pub fn csv_conditions(&self) -> String {
         format!(

@@ -1,95 +1,283 @@
-//! The paper's Figure 7 as SVG: Table 1's counts as grouped bars, adaptask
-//! beside the paper's 40 Gazebo runs (hand-written SVG, no dependency).
+//! [`Chart`]: Table 1 as grouped bars like the paper's Figure 7 (adaptask
+//! beside the paper's 40 Gazebo runs, as a percentage of each one's cases,
+//! counts on the bars), and with a sensing-noise sweep a second panel: the
+//! selection accuracy against the noise. Drawn with plotters, once for SVG
+//! and once for PNG; the PNG's text uses DejaVu Sans embedded in the binary
+//! (the `dejavu` crate), so no system font is needed.
 
-use std::fmt::Write as _;
+use std::sync::Once;
 
-use crate::experiment::{Counts, ExperimentTable, PAPER};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-const WIDTH: f64 = 720.0;
-const HEIGHT: f64 = 360.0;
-const LEFT: f64 = 50.0;
-const BOTTOM: f64 = 300.0;
-const TOP: f64 = 40.0;
+use crate::error::ExperimentError;
+use crate::table::{Counts, ExperimentTable, PAPER};
+
+/// One panel's size in pixels.
+const PANEL: (u32, u32) = (820, 460);
+const OURS: RGBColor = RGBColor(31, 119, 180);
+const THEIRS: RGBColor = RGBColor(170, 170, 170);
+
+/// The selection accuracy at one sensing-noise level.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AccuracyPoint {
+    /// The probability of each perception error.
+    pub noise: f64,
+    /// Correct selections.
+    pub correct: usize,
+    /// Decided cases.
+    pub decided: usize,
+}
+
+impl AccuracyPoint {
+    /// Correct over decided (1 when nothing was decided).
+    pub fn fraction(&self) -> f64 {
+        if self.decided == 0 {
+            1.0
+        } else {
+            self.correct as f64 / self.decided as f64
+        }
+    }
+}
+
+/// An experiment's chart: Table 1, and the accuracy panel when given.
+#[derive(Debug, Clone)]
+pub struct Chart<'a> {
+    table: &'a ExperimentTable,
+    accuracy: Vec<AccuracyPoint>,
+}
 
 fn rows(c: &Counts) -> [(&'static str, usize); 6] {
     [
         ("completed", c.completed),
-        ("failures before", c.failures_before),
-        ("failures after", c.failures_after),
-        ("correct selections", c.adaptation_successes),
-        ("wrong selections", c.adaptation_failures),
+        ("failed before", c.failures_before),
+        ("failed after", c.failures_after),
+        ("right choice", c.adaptation_successes),
+        ("wrong choice", c.adaptation_failures),
         ("total", c.total),
     ]
 }
 
-impl ExperimentTable {
-    /// Table 1 as a grouped bar chart (SVG): adaptask's counts, as a
-    /// percentage of its cases, beside the paper's.
-    pub fn svg_chart(&self) -> String {
-        let ours = self.counts();
-        let mut out = String::new();
-        let _ = writeln!(
-            out,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" font-family="sans-serif" font-size="11">"#
+fn register_font() {
+    static FONT: Once = Once::new();
+    FONT.call_once(|| {
+        // DejaVu Sans is a valid TrueType font; a failure would show as missing text.
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
         );
-        let _ = writeln!(
-            out,
-            r#"<text x="{}" y="20" text-anchor="middle" font-size="14">Table 1: adaptask ({} cases) beside the paper (40 runs in Gazebo), % of cases</text>"#,
-            WIDTH / 2.0,
+    });
+}
+
+fn drawing_error(e: impl std::fmt::Display) -> ExperimentError {
+    ExperimentError::Invalid {
+        path: "chart".into(),
+        reason: format!("cannot draw the chart: {e}"),
+    }
+}
+
+impl ExperimentTable {
+    /// Table 1 as an SVG bar chart (see [`Chart`]).
+    pub fn svg_chart(&self) -> Result<String, ExperimentError> {
+        Chart::new(self).svg()
+    }
+}
+
+impl<'a> Chart<'a> {
+    /// The chart of `table` (Table 1 only).
+    pub fn new(table: &'a ExperimentTable) -> Self {
+        Self {
+            table,
+            accuracy: Vec::new(),
+        }
+    }
+
+    /// Adds the panel of selection accuracy against sensing noise.
+    pub fn with_accuracy(mut self, points: Vec<AccuracyPoint>) -> Self {
+        self.accuracy = points;
+        self
+    }
+
+    /// The image size in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        let panels = if self.accuracy.is_empty() { 1 } else { 2 };
+        (PANEL.0 * panels, PANEL.1)
+    }
+
+    /// The chart as SVG text.
+    pub fn svg(&self) -> Result<String, ExperimentError> {
+        register_font();
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, self.size()).into_drawing_area();
+            self.draw(&root).map_err(drawing_error)?;
+            root.present().map_err(drawing_error)?;
+        }
+        Ok(out)
+    }
+
+    /// The chart as a PNG file's bytes (RGB, 8 bits).
+    pub fn png(&self) -> Result<Vec<u8>, ExperimentError> {
+        register_font();
+        let (w, h) = self.size();
+        let mut pixels = vec![0u8; (w * h * 3) as usize];
+        {
+            let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
+            self.draw(&root).map_err(drawing_error)?;
+            root.present().map_err(drawing_error)?;
+        }
+        let mut out = Vec::new();
+        let mut encoder = png::Encoder::new(&mut out, w, h);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        let mut writer = encoder.write_header().map_err(drawing_error)?;
+        writer.write_image_data(&pixels).map_err(drawing_error)?;
+        writer.finish().map_err(drawing_error)?;
+        Ok(out)
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        root.fill(&WHITE)?;
+        if self.accuracy.is_empty() {
+            self.draw_table(root)
+        } else {
+            let (left, right) = root.split_horizontally(PANEL.0);
+            self.draw_table(&left)?;
+            self.draw_accuracy(&right)
+        }
+    }
+
+    fn draw_table<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        let ours = self.table.counts();
+        let ours_rows = rows(&ours);
+        let mut caption = format!(
+            "Table 1: adaptask ({} cases) beside the paper (40 in Gazebo)",
             ours.total
         );
-        let scale = (BOTTOM - TOP) / 100.0;
-        for pct in [0, 25, 50, 75, 100] {
-            let y = BOTTOM - f64::from(pct) * scale;
-            let _ = writeln!(
-                out,
-                r##"<line x1="{LEFT}" y1="{y}" x2="{}" y2="{y}" stroke="#ddd"/><text x="{}" y="{}" text-anchor="end">{pct}</text>"##,
-                WIDTH - 10.0,
-                LEFT - 4.0,
-                y + 4.0
-            );
+        if self.table.sensing_noise > 0.0 {
+            caption.push_str(&format!(", noise {}", self.table.sensing_noise));
         }
-        let groups = rows(&ours).len() as f64;
-        let slot = (WIDTH - LEFT - 10.0) / groups;
-        let bar = slot * 0.35;
+        let mut chart = ChartBuilder::on(area)
+            .caption(caption, ("sans-serif", 20))
+            .margin(14)
+            .x_label_area_size(34)
+            .y_label_area_size(48)
+            .build_cartesian_2d(-0.5f64..5.5f64, 0f64..130f64)?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .light_line_style(TRANSPARENT)
+            .x_labels(6)
+            .x_label_formatter(&|x| {
+                let i = x.round();
+                if (x - i).abs() < 1e-6 && (0.0..6.0).contains(&i) {
+                    ours_rows[i as usize].0.to_string()
+                } else {
+                    String::new()
+                }
+            })
+            .y_labels(7)
+            .y_label_formatter(&|y| {
+                if *y <= 100.0 {
+                    format!("{y:.0}")
+                } else {
+                    String::new()
+                }
+            })
+            .y_desc("% of cases")
+            .label_style(("sans-serif", 14))
+            .draw()?;
         let pct = |n: usize, total: usize| 100.0 * n as f64 / total.max(1) as f64;
-        for (i, ((name, n), (_, p))) in rows(&ours).into_iter().zip(rows(&PAPER)).enumerate() {
-            let x = LEFT + slot * i as f64 + slot * 0.15;
-            for (j, (count, total, colour)) in
-                [(n, ours.total, "#1f77b4"), (p, PAPER.total, "#bbbbbb")]
-                    .into_iter()
-                    .enumerate()
-            {
-                let h = pct(count, total) * scale;
-                let bx = x + bar * j as f64;
-                let _ = writeln!(
-                    out,
-                    r#"<rect x="{bx:.1}" y="{:.1}" width="{bar:.1}" height="{h:.1}" fill="{colour}"/><text x="{:.1}" y="{:.1}" text-anchor="middle">{count}</text>"#,
-                    BOTTOM - h,
-                    bx + bar / 2.0,
-                    BOTTOM - h - 3.0
-                );
-            }
-            let _ = writeln!(
-                out,
-                r#"<text x="{:.1}" y="{}" text-anchor="middle" font-size="10">{name}</text>"#,
-                x + bar,
-                BOTTOM + 16.0
-            );
+        let width = 0.36;
+        for (who, rows, total, colour) in [
+            ("adaptask", ours_rows, ours.total, OURS),
+            ("paper", rows(&PAPER), PAPER.total, THEIRS),
+        ] {
+            let offset = if who == "adaptask" { -width } else { 0.0 };
+            chart
+                .draw_series(rows.iter().enumerate().map(|(i, (_, n))| {
+                    let x0 = i as f64 + offset;
+                    Rectangle::new([(x0, 0.0), (x0 + width, pct(*n, total))], colour.filled())
+                }))?
+                .label(who)
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 6), (x + 12, y + 6)], colour.filled())
+                });
+            let style = TextStyle::from(("sans-serif", 14).into_font())
+                .pos(Pos::new(HPos::Center, VPos::Bottom));
+            chart.draw_series(rows.iter().enumerate().map(|(i, (_, n))| {
+                let x = i as f64 + offset + width / 2.0;
+                Text::new(n.to_string(), (x, pct(*n, total) + 1.0), style.clone())
+            }))?;
         }
-        let _ = writeln!(
-            out,
-            r##"<rect x="{LEFT}" y="{}" width="10" height="10" fill="#1f77b4"/><text x="{}" y="{}">adaptask</text><rect x="{}" y="{}" width="10" height="10" fill="#bbbbbb"/><text x="{}" y="{}">paper</text>"##,
-            BOTTOM + 32.0,
-            LEFT + 14.0,
-            BOTTOM + 41.0,
-            LEFT + 90.0,
-            BOTTOM + 32.0,
-            LEFT + 104.0,
-            BOTTOM + 41.0
-        );
-        out.push_str("</svg>\n");
-        out
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperMiddle)
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .draw()
+    }
+
+    fn draw_accuracy<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        let max_noise = self
+            .accuracy
+            .iter()
+            .map(|p| p.noise)
+            .fold(0.0f64, f64::max)
+            .max(0.01);
+        let mut chart = ChartBuilder::on(area)
+            .caption(
+                "Selection accuracy against sensing noise P",
+                ("sans-serif", 20),
+            )
+            .margin(14)
+            .x_label_area_size(40)
+            .y_label_area_size(48)
+            .build_cartesian_2d(-0.04 * max_noise..max_noise * 1.06, 0f64..110f64)?;
+        chart
+            .configure_mesh()
+            .light_line_style(TRANSPARENT)
+            .x_desc("P (a person missed, or an absent one reported)")
+            .y_desc("correct selections, % of decided cases")
+            .x_label_formatter(&|x| format!("{x:.2}"))
+            .y_label_formatter(&|y| {
+                if *y <= 100.0 {
+                    format!("{y:.0}")
+                } else {
+                    String::new()
+                }
+            })
+            .label_style(("sans-serif", 14))
+            .draw()?;
+        let points: Vec<(f64, f64)> = self
+            .accuracy
+            .iter()
+            .map(|p| (p.noise, 100.0 * p.fraction()))
+            .collect();
+        chart.draw_series(LineSeries::new(points.clone(), OURS.stroke_width(2)))?;
+        chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, OURS.filled())))?;
+        let style = TextStyle::from(("sans-serif", 14).into_font())
+            .pos(Pos::new(HPos::Center, VPos::Bottom));
+        chart.draw_series(self.accuracy.iter().map(|p| {
+            Text::new(
+                format!("{}/{}", p.correct, p.decided),
+                (p.noise, 100.0 * p.fraction() + 1.5),
+                style.clone(),
+            )
+        }))?;
+        Ok(())
     }
 }
 
@@ -98,18 +286,53 @@ mod tests {
     use super::*;
     use std::time::Duration;
 
-    #[test]
-    fn an_empty_table_draws_the_paper_bars() {
-        let table = ExperimentTable {
+    fn empty() -> ExperimentTable {
+        ExperimentTable {
             cases: Vec::new(),
             alternatives: Vec::new(),
+            loaded: Vec::new(),
+            hot_deploy: None,
+            sensing_noise: 0.0,
             wall: Duration::ZERO,
             workers: 1,
-        };
-        let svg = table.svg_chart();
-        assert!(svg.starts_with("<svg"));
+        }
+    }
+
+    #[test]
+    fn an_empty_table_draws_the_paper_bars() {
+        let svg = empty().svg_chart().expect("drawn");
+        assert!(svg.starts_with("<svg"), "{svg}");
         assert!(svg.trim_end().ends_with("</svg>"));
-        assert!(svg.contains(">33</text>"), "the paper's completed count");
-        assert_eq!(svg.matches("<rect").count(), 12 + 2);
+        assert!(svg.contains("\n33\n</text>"), "the paper's completed count");
+        assert!(svg.contains("right choice"), "a group's name");
+    }
+
+    #[test]
+    fn the_png_decodes_to_the_chart_size_with_the_accuracy_panel() {
+        let table = empty();
+        let chart = Chart::new(&table).with_accuracy(vec![
+            AccuracyPoint {
+                noise: 0.0,
+                correct: 8,
+                decided: 8,
+            },
+            AccuracyPoint {
+                noise: 0.2,
+                correct: 5,
+                decided: 8,
+            },
+        ]);
+        let bytes = chart.png().expect("drawn");
+        let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+        let mut reader = decoder.read_info().expect("a PNG");
+        let mut pixels = vec![0; reader.output_buffer_size().expect("size")];
+        let info = reader.next_frame(&mut pixels).expect("a frame");
+        assert_eq!((info.width, info.height), chart.size());
+        assert_eq!(chart.size(), (2 * PANEL.0, PANEL.1));
+        let dark = pixels
+            .chunks(3)
+            .filter(|p| p.iter().all(|&c| c < 80))
+            .count();
+        assert!(dark > 1_000, "text and axes are drawn ({dark} dark pixels)");
     }
 }

@@ -74,6 +74,28 @@ pub struct When {
     pub company: Option<Company>,
 }
 
+/// A rule's expected alternative, or several in order of preference: the
+/// first one the mission has loaded counts (`[bed_table_service,
+/// assistant_places_meal]`: the bed table, or without it the assistant).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum Expect {
+    /// One alternative.
+    One(String),
+    /// Alternatives in order of preference.
+    Preferred(Vec<String>),
+}
+
+impl Expect {
+    /// The alternatives, preferred first.
+    pub fn names(&self) -> &[String] {
+        match self {
+            Self::One(name) => std::slice::from_ref(name),
+            Self::Preferred(names) => names,
+        }
+    }
+}
+
 /// One rule: conditions → alternative.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -82,7 +104,7 @@ pub struct Rule {
     #[serde(default)]
     pub when: When,
     /// The expected alternative.
-    pub expect: String,
+    pub expect: Expect,
 }
 
 /// A mission's decision table.
@@ -132,18 +154,49 @@ impl DecisionTable {
                 reason: "the table has no rules".into(),
             });
         }
+        if let Some(i) = table.rules.iter().position(|r| r.expect.names().is_empty()) {
+            return Err(ExperimentError::Invalid {
+                path: origin.to_path_buf(),
+                reason: format!("rule {} expects no alternative", i + 1),
+            });
+        }
         Ok(table)
     }
 
-    /// The expected alternative under these conditions (`None`: no rule holds).
+    /// The expected alternative under these conditions when every
+    /// alternative is loaded (`None`: no rule holds).
     pub fn expect(&self, mobility: Mobility, company: Company) -> Option<&str> {
+        self.expect_among(mobility, company, &|_| true)
+    }
+
+    /// The expected alternative when the mission has only the alternatives
+    /// `loaded` accepts: the first matching rule that names a loaded one,
+    /// its first loaded one (`None`: no such rule).
+    pub fn expect_among(
+        &self,
+        mobility: Mobility,
+        company: Company,
+        loaded: &dyn Fn(&str) -> bool,
+    ) -> Option<&str> {
         self.rules
             .iter()
-            .find(|r| {
+            .filter(|r| {
                 r.when.mobility.is_none_or(|m| m == mobility)
                     && r.when.company.is_none_or(|c| c == company)
             })
-            .map(|r| r.expect.as_str())
+            .find_map(|r| r.expect.names().iter().find(|n| loaded(n)))
+            .map(String::as_str)
+    }
+
+    /// Every alternative a rule names, in file order, once each.
+    pub fn alternatives(&self) -> Vec<&str> {
+        let mut names: Vec<&str> = Vec::new();
+        for name in self.rules.iter().flat_map(|r| r.expect.names()) {
+            if !names.contains(&name.as_str()) {
+                names.push(name);
+            }
+        }
+        names
     }
 }
 
@@ -171,6 +224,18 @@ mod tests {
             table.expect(Mobility::SelfSufficient, Company::Alone),
             Some("a1")
         );
+    }
+
+    #[test]
+    fn a_preference_list_falls_back_to_the_next_loaded_alternative() {
+        let text = "task: t\npatient: p\nroom: r\nrules:\n  - when: { mobility: bedridden, company: alone }\n    expect: [a3, a2]\n  - expect: a1\n";
+        let table = DecisionTable::parse(Path::new("d.yaml"), text).expect("valid");
+        let (m, c) = (Mobility::Bedridden, Company::Alone);
+        assert_eq!(table.expect(m, c), Some("a3"));
+        assert_eq!(table.expect_among(m, c, &|n| n != "a3"), Some("a2"));
+        assert_eq!(table.expect_among(m, c, &|n| n == "a1"), Some("a1"));
+        assert_eq!(table.expect_among(m, c, &|_| false), None);
+        assert_eq!(table.alternatives(), ["a3", "a2", "a1"]);
     }
 
     #[test]

@@ -1,20 +1,24 @@
 //! Running the cases through the product runtime (`adaptask_run::EmbeddedRun`),
-//! one worker thread per core, and the paper's Table 1 of the results.
+//! one worker thread per core, each with the chosen alternatives, hot
+//! deployment and sensing noise; one [`CaseResult`] per case.
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
+use adaptask_coordinator::DeployRequest;
 use adaptask_plugin_host::{HostConfig, PluginHost};
 use adaptask_protocol::TriggerOutcome;
 use adaptask_robot::Happening;
 use adaptask_run::{EmbeddedRun, RunConfig, RunReport};
 
 use crate::cases::CaseSpec;
+use crate::decision::DecisionTable;
 use crate::error::ExperimentError;
+use crate::hot_deploy::{DeployRecord, deploy_request, deploy_when_under_way};
+use crate::table::ExperimentTable;
 
 /// How an experiment runs.
 #[derive(Debug, Clone, Default)]
@@ -28,6 +32,14 @@ pub struct ExperimentOptions {
     /// Simulated seconds after which a run is stopped (`None`: the mission's
     /// `time_bound_s` plus a minute, else 3600).
     pub max_sim_s: Option<f64>,
+    /// The alternatives every case starts with (`None`: all of the mission's).
+    pub alternatives: Option<Vec<String>>,
+    /// An alternative each case starts without and gets deployed while the
+    /// first robot is under way (see [`crate::hot_deploy`]).
+    pub hot_deploy: Option<String>,
+    /// Probability (0..=1) of each perception error about people
+    /// (`adaptask_robot::SensingNoise`); 0: perfect sensing.
+    pub sensing_noise: f64,
 }
 
 /// Why a run did not succeed.
@@ -45,6 +57,8 @@ pub enum FailureKind {
     NoAlternative,
     /// The mission completed with another alternative than expected.
     WrongAlternative,
+    /// The coordinator refused the hot deployment.
+    DeployRefused,
     /// Anything else.
     Other,
 }
@@ -59,6 +73,7 @@ impl FailureKind {
             Self::PluginError => "plugin error",
             Self::NoAlternative => "no applicable alternative",
             Self::WrongAlternative => "wrong alternative",
+            Self::DeployRefused => "deploy refused",
             Self::Other => "other",
         }
     }
@@ -89,6 +104,8 @@ pub enum CaseOutcome {
     Success,
     /// Completed with another alternative (an adaptation failure).
     WrongAlternative,
+    /// Completed, but the hot deployment was refused or never made.
+    CompletedWithoutDeploy,
     /// Failed before the adaptable task was decided.
     FailedBefore,
     /// Failed after it was decided.
@@ -101,6 +118,7 @@ impl CaseOutcome {
         match self {
             Self::Success => "completed",
             Self::WrongAlternative => "completed, wrong alternative",
+            Self::CompletedWithoutDeploy => "completed without the hot deployment",
             Self::FailedBefore => "failed before the adaptation",
             Self::FailedAfter => "failed after the adaptation",
         }
@@ -126,6 +144,8 @@ pub struct CaseResult {
     pub failure: Option<String>,
     /// The failure's class, if it did not succeed.
     pub failure_kind: Option<FailureKind>,
+    /// The hot deployment, if one was asked for and the run got that far.
+    pub deploy: Option<DeployRecord>,
     /// Simulated seconds.
     pub sim_time_s: f64,
     /// Wall time of the run.
@@ -138,185 +158,62 @@ impl CaseResult {
         if !self.decided {
             return None;
         }
-        Some(self.selected.as_deref() == Some(self.case.expected.as_str()))
+        Some(self.selected.as_deref() == self.case.expected_alternative())
     }
 }
 
-/// The paper's Table 1 and the per-case results behind it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ExperimentTable {
-    /// Every case, in case order.
-    pub cases: Vec<CaseResult>,
-    /// The alternatives of the mission, high priority first (the CSV's trigger columns).
-    pub alternatives: Vec<String>,
-    /// Wall time of the whole experiment.
-    pub wall: Duration,
-    /// Worker threads used.
-    pub workers: usize,
+/// What every case of one experiment shares.
+struct Setup {
+    /// Alternatives removed from the mission as loaded.
+    without: Vec<String>,
+    /// The hot deployment, if any.
+    deploy: Option<DeployRequest>,
+    /// The sensing noise.
+    sensing_noise: f64,
+    /// Steps after which a run is stopped.
+    watchdog: u64,
 }
 
-/// Table 1's counts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Counts {
-    /// Cases run.
-    pub total: usize,
-    /// Missions that completed.
-    pub completed: usize,
-    /// Failures before the adaptation.
-    pub failures_before: usize,
-    /// Failures after the adaptation.
-    pub failures_after: usize,
-    /// Selections of the expected alternative.
-    pub adaptation_successes: usize,
-    /// Selections of another alternative (or none).
-    pub adaptation_failures: usize,
+/// The mission's alternatives, high priority first.
+fn by_priority(folder: &adaptask_mission::MissionFolder) -> Vec<String> {
+    let mut alternatives: Vec<_> = folder
+        .alternatives
+        .iter()
+        .map(|a| (std::cmp::Reverse(a.priority), a.name.clone()))
+        .collect();
+    alternatives.sort();
+    alternatives.into_iter().map(|(_, n)| n).collect()
 }
 
-/// The paper's figures (Filippone et al., SEAMS 2024, Table 1; 40 cases).
-pub const PAPER: Counts = Counts {
-    total: 40,
-    completed: 33,
-    failures_before: 3,
-    failures_after: 4,
-    adaptation_successes: 37,
-    adaptation_failures: 0,
-};
-
-impl ExperimentTable {
-    /// Table 1's counts.
-    pub fn counts(&self) -> Counts {
-        let count = |f: &dyn Fn(&CaseResult) -> bool| self.cases.iter().filter(|c| f(c)).count();
-        Counts {
-            total: self.cases.len(),
-            completed: count(&|c| c.completed),
-            failures_before: count(&|c| !c.completed && !c.decided),
-            failures_after: count(&|c| !c.completed && c.decided),
-            adaptation_successes: count(&|c| c.correct_selection() == Some(true)),
-            adaptation_failures: count(&|c| c.correct_selection() == Some(false)),
+/// The alternatives the cases start with, checked against the mission's.
+fn loaded_alternatives(all: &[String], options: &ExperimentOptions) -> Result<Vec<String>, String> {
+    let check = |flag: &str, name: &str| {
+        if all.iter().any(|a| a == name) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{flag} {name}: the mission has no alternative `{name}` (it has: {})",
+                all.join(", ")
+            ))
         }
-    }
-
-    /// Table 1 beside the paper's figures.
-    pub fn render(&self) -> String {
-        let c = self.counts();
-        let rows = [
-            ("total", c.total, PAPER.total),
-            ("completed", c.completed, PAPER.completed),
-            (
-                "failures",
-                c.failures_before + c.failures_after,
-                PAPER.failures_before + PAPER.failures_after,
-            ),
-            (
-                "  before the adaptation",
-                c.failures_before,
-                PAPER.failures_before,
-            ),
-            (
-                "  after the adaptation",
-                c.failures_after,
-                PAPER.failures_after,
-            ),
-            (
-                "adaptation successes",
-                c.adaptation_successes,
-                PAPER.adaptation_successes,
-            ),
-            (
-                "adaptation failures",
-                c.adaptation_failures,
-                PAPER.adaptation_failures,
-            ),
-        ];
-        let mut out = String::new();
-        let _ = writeln!(
-            out,
-            "{:<26} {:>9} {:>22}",
-            "Table 1", "adaptask", "paper (40 in Gazebo)"
-        );
-        for (name, ours, paper) in rows {
-            let _ = writeln!(out, "{name:<26} {ours:>9} {paper:>22}");
+    };
+    let mut loaded = match &options.alternatives {
+        None => all.to_vec(),
+        Some(names) if names.is_empty() => {
+            return Err("--alternatives: name at least one alternative, or `all`".into());
         }
-        let sim: f64 = self.cases.iter().map(|c| c.sim_time_s).sum();
-        let _ = writeln!(
-            out,
-            "{} cases on {} workers in {:.2} s wall; {:.0} s simulated ({:.0}× real time overall)",
-            c.total,
-            self.workers,
-            self.wall.as_secs_f64(),
-            sim,
-            sim / self.wall.as_secs_f64().max(1e-9)
-        );
-        let not_ok: Vec<&CaseResult> = self
-            .cases
-            .iter()
-            .filter(|c| c.outcome != CaseOutcome::Success)
-            .collect();
-        for case in not_ok {
-            let _ = writeln!(
-                out,
-                "  {}: {} ({}): {}",
-                case.case.name,
-                case.outcome.as_str(),
-                case.failure_kind.map_or("", FailureKind::as_str),
-                case.failure.as_deref().unwrap_or("")
-            );
-        }
-        out
-    }
-
-    /// The per-case CSV.
-    pub fn csv(&self) -> String {
-        let mut out = String::from("case,mobility,posture,companions,company,expected,selected");
-        for alt in &self.alternatives {
-            let _ = write!(out, ",trigger {alt}");
-        }
-        out.push_str(",outcome,failure reason,failure,sim time s,wall time s\n");
-        for c in &self.cases {
-            let _ = write!(
-                out,
-                "{},{}",
-                c.case.csv_conditions(),
-                c.selected.as_deref().unwrap_or("")
-            );
-            for alt in &self.alternatives {
-                let answer = c
-                    .answers
-                    .iter()
-                    .find(|(a, _)| a == alt)
-                    .map(|(_, o)| answer_str(o))
-                    .unwrap_or_default();
-                let _ = write!(out, ",{}", quote(&answer));
+        Some(names) => {
+            for name in names {
+                check("--alternatives", name)?;
             }
-            let _ = writeln!(
-                out,
-                ",{},{},{},{:.2},{:.3}",
-                quote(c.outcome.as_str()),
-                c.failure_kind.map_or("", FailureKind::as_str),
-                quote(c.failure.as_deref().unwrap_or("")),
-                c.sim_time_s,
-                c.wall.as_secs_f64()
-            );
+            all.iter().filter(|a| names.contains(a)).cloned().collect()
         }
-        out
+    };
+    if let Some(hot) = &options.hot_deploy {
+        check("--hot-deploy", hot)?;
+        loaded.retain(|a| a != hot);
     }
-}
-
-fn answer_str(o: &TriggerOutcome) -> String {
-    match o {
-        TriggerOutcome::Holds => "holds".into(),
-        TriggerOutcome::DoesNotHold => "does not hold".into(),
-        TriggerOutcome::Error(e) => format!("error: {e}"),
-        TriggerOutcome::NotEvaluated => "not evaluated".into(),
-    }
-}
-
-fn quote(field: &str) -> String {
-    if field.contains([',', '"', '\n']) {
-        format!("\"{}\"", field.replace('"', "\"\""))
-    } else {
-        field.to_string()
-    }
+    Ok(loaded)
 }
 
 /// Runs every case of `cases` through the runtime and tabulates them.
@@ -331,18 +228,45 @@ pub fn run_experiment(
         reason,
     };
     let folder = adaptask_mission::load(mission_dir).map_err(|e| mission(e.to_string()))?;
-    let mut alternatives: Vec<_> = folder
-        .alternatives
+    let alternatives = by_priority(&folder);
+    let loaded = loaded_alternatives(&alternatives, options).map_err(mission)?;
+    adaptask_robot::SensingNoise::new(options.sensing_noise, 0)
+        .map_err(|e| mission(format!("--sensing-noise: {e}")))?;
+    let deploy = match &options.hot_deploy {
+        Some(name) => Some(deploy_request(mission_dir, &folder, name)?),
+        None => None,
+    };
+    // The expected alternative among those the mission has at the decision.
+    let table = DecisionTable::load(mission_dir)?;
+    let at_decision = |name: &str| {
+        loaded.iter().any(|a| a == name) || options.hot_deploy.as_deref() == Some(name)
+    };
+    let cases: Vec<CaseSpec> = cases
         .iter()
-        .map(|a| (std::cmp::Reverse(a.priority), a.name.clone()))
+        .map(|c| {
+            let mut c = c.clone();
+            c.expected = table
+                .expect_among(c.mobility, c.company, &at_decision)
+                .unwrap_or_default()
+                .to_string();
+            c
+        })
         .collect();
-    alternatives.sort();
-    let alternatives: Vec<String> = alternatives.into_iter().map(|(_, n)| n).collect();
+    let cases = &cases[..];
     let max_sim_s = options
         .max_sim_s
         .or(folder.mission.limits.time_bound_s.map(|t| t + 60.0))
         .unwrap_or(3600.0);
-    let watchdog = (max_sim_s / adaptask_sim::DEFAULT_DT).ceil() as u64;
+    let setup = Setup {
+        without: alternatives
+            .iter()
+            .filter(|a| !loaded.contains(a))
+            .cloned()
+            .collect(),
+        deploy,
+        sensing_noise: options.sensing_noise,
+        watchdog: (max_sim_s / adaptask_sim::DEFAULT_DT).ceil() as u64,
+    };
     let temp;
     let cache_dir = match &options.cache_dir {
         Some(dir) => dir.clone(),
@@ -382,7 +306,7 @@ pub fn run_experiment(
     std::thread::scope(|scope| {
         for _ in 0..workers {
             let tx = tx.clone();
-            let (next, cache_dir) = (&next, &cache_dir);
+            let (next, cache_dir, setup) = (&next, &cache_dir, &setup);
             scope.spawn(move || {
                 let host = PluginHost::new(HostConfig {
                     cache_dir: Some(cache_dir.clone()),
@@ -393,7 +317,7 @@ pub fn run_experiment(
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(case) = cases.get(i) else { break };
                     let result = match &host {
-                        Ok(host) => run_case(mission_dir, case, cache_dir, host.clone(), watchdog),
+                        Ok(host) => run_case(mission_dir, case, cache_dir, host.clone(), setup),
                         Err(e) => Err(ExperimentError::Run {
                             case: case.name.clone(),
                             reason: format!("cannot start the plugin host: {e}"),
@@ -430,6 +354,9 @@ pub fn run_experiment(
     Ok(ExperimentTable {
         cases: results.into_iter().flatten().collect(),
         alternatives,
+        loaded,
+        hot_deploy: options.hot_deploy.clone(),
+        sensing_noise: options.sensing_noise,
         wall: started.elapsed(),
         workers,
     })
@@ -440,18 +367,42 @@ fn run_case(
     case: &CaseSpec,
     cache_dir: &Path,
     host: Arc<PluginHost>,
-    watchdog: u64,
+    setup: &Setup,
 ) -> Result<CaseResult, ExperimentError> {
     let mut config = RunConfig::new(mission_dir);
     config.scenario = Some(case.path.clone());
     config.cache_dir = Some(cache_dir.to_path_buf());
+    config.without = setup.without.clone();
+    config.sensing_noise = setup.sensing_noise;
+    // Every trigger is evaluated, so the CSV shows when several hold.
+    config.explain = true;
     let error = |e: adaptask_run::RunError| ExperimentError::Run {
         case: case.name.clone(),
         reason: e.to_string(),
     };
     let mut run = EmbeddedRun::with_host(&config, Some(host)).map_err(error)?;
-    let report = run.run(watchdog).map_err(error)?;
-    Ok(tabulate(case, &report))
+    let deploy = match &setup.deploy {
+        Some(request) => deploy_when_under_way(&mut run, request, setup.watchdog).map_err(error)?,
+        None => None,
+    };
+    let report = run.run(setup.watchdog).map_err(error)?;
+    let mut result = tabulate(case, &report);
+    if setup.deploy.is_some() {
+        with_deploy(&mut result, deploy);
+    }
+    Ok(result)
+}
+
+/// Records a case's hot deployment: a refused one is the case's failure
+/// reason (a run that ended before the deploy moment keeps its own).
+fn with_deploy(result: &mut CaseResult, deploy: Option<DeployRecord>) {
+    if deploy.as_ref().is_some_and(|d| !d.accepted) {
+        result.failure_kind = Some(FailureKind::DeployRefused);
+        if result.outcome == CaseOutcome::Success {
+            result.outcome = CaseOutcome::CompletedWithoutDeploy;
+        }
+    }
+    result.deploy = deploy;
 }
 
 /// One case's row from its run report.
@@ -474,7 +425,7 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
                 .collect()
         })
         .unwrap_or_default();
-    let right = selected.as_deref() == Some(case.expected.as_str());
+    let right = selected.as_deref() == case.expected_alternative();
     let (outcome, failure_kind) = match (report.completed, decided) {
         (true, _) if right => (CaseOutcome::Success, None),
         (true, _) => (
@@ -486,7 +437,10 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
                 .failure
                 .as_deref()
                 .map_or(FailureKind::Other, FailureKind::classify);
-            let kind = if d && !right && kind == FailureKind::Other {
+            // A wrong choice is the first thing that went wrong: what failed
+            // after it (e.g. a patient who cannot take the tray, so the time
+            // bound ran out) stays in the failure text.
+            let kind = if d && !right && kind != FailureKind::NoAlternative {
                 FailureKind::WrongAlternative
             } else {
                 kind
@@ -499,6 +453,20 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
             (outcome, Some(kind))
         }
     };
+    // A wrong choice says what was chosen and expected, then what followed.
+    let failure = if decided && !right {
+        let choice = format!(
+            "selected {}, expected {}",
+            selected.as_deref().unwrap_or("none"),
+            case.expected_alternative().unwrap_or("none")
+        );
+        Some(match &report.failure {
+            Some(then) => format!("{choice}; then {then}"),
+            None => choice,
+        })
+    } else {
+        report.failure.clone()
+    };
     CaseResult {
         case: case.clone(),
         decided,
@@ -506,8 +474,9 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
         answers,
         completed: report.completed,
         outcome,
-        failure: report.failure.clone(),
+        failure,
         failure_kind,
+        deploy: None,
         sim_time_s: report.sim_time_s,
         wall: report.wall,
     }
@@ -516,6 +485,56 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::decision::{Company, Mobility};
+
+    fn completed_case() -> CaseResult {
+        CaseResult {
+            case: CaseSpec {
+                name: "case-001.yaml".into(),
+                path: PathBuf::new(),
+                mobility: Mobility::Bedridden,
+                posture: adaptask_sim_ipc::HumanPosture::InBed,
+                companions: "none".into(),
+                company: Company::Alone,
+                expected: "assistant_places_meal".into(),
+            },
+            decided: true,
+            selected: Some("assistant_places_meal".into()),
+            answers: Vec::new(),
+            completed: true,
+            outcome: CaseOutcome::Success,
+            failure: None,
+            failure_kind: None,
+            deploy: None,
+            sim_time_s: 100.0,
+            wall: Duration::ZERO,
+        }
+    }
+
+    #[test]
+    fn a_refused_deploy_is_the_failure_reason_and_an_accepted_one_changes_nothing() {
+        let mut refused = completed_case();
+        with_deploy(
+            &mut refused,
+            Some(DeployRecord {
+                at_s: 0.1,
+                accepted: false,
+                refusal: Some("the task has already been decided".into()),
+            }),
+        );
+        assert_eq!(refused.outcome, CaseOutcome::CompletedWithoutDeploy);
+        assert_eq!(refused.failure_kind, Some(FailureKind::DeployRefused));
+        let mut accepted = completed_case();
+        let record = DeployRecord {
+            at_s: 0.1,
+            accepted: true,
+            refusal: None,
+        };
+        with_deploy(&mut accepted, Some(record.clone()));
+        assert_eq!(accepted.outcome, CaseOutcome::Success);
+        assert_eq!(accepted.failure_kind, None);
+        assert_eq!(accepted.deploy, Some(record));
+    }
 
     #[test]
     fn failure_texts_are_classified() {

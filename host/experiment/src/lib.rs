@@ -8,22 +8,32 @@
 //! - [`decision`] — [`DecisionTable`]: `<mission>/decision-table.yaml`, conditions → alternative.
 //! - [`cases`] — [`CaseSpec`]: a case's scenario file, conditions and expectation; `cases.csv`.
 //! - [`generate`] — [`generate()`](generate::generate), [`write_cases`]: N seeded scenario files.
-//! - [`experiment`] — [`run_experiment`], [`ExperimentTable`]: the runs and Table 1.
-//! - `chart` — [`ExperimentTable::svg_chart`]: Table 1 as bars (the paper's Figure 7).
+//! - [`experiment`] — [`run_experiment`], [`CaseResult`]: the runs.
+//! - [`hot_deploy`] — `--hot-deploy`: the deploy request and its moment.
+//! - [`table`] — [`ExperimentTable`]: Table 1, the lines beyond the paper, the CSV.
+//! - [`sweep`] — [`run_noise_sweep`]: the cases at several sensing-noise levels.
+//! - [`chart`] — [`Chart`]: Table 1 as bars (the paper's Figure 7) and the
+//!   selection accuracy against sensing noise, as SVG and PNG.
 //! - `error` — [`ExperimentError`].
 
 pub mod cases;
-mod chart;
+pub mod chart;
 pub mod decision;
 mod error;
 pub mod experiment;
 pub mod generate;
+pub mod hot_deploy;
+pub mod sweep;
+pub mod table;
 
 pub use cases::{CASES_CSV, CaseSpec, read_cases_dir};
+pub use chart::{AccuracyPoint, Chart};
 pub use decision::{Company, DecisionTable, Mobility};
 pub use error::ExperimentError;
 pub use experiment::{
-    CaseOutcome, CaseResult, Counts, ExperimentOptions, ExperimentTable, FailureKind, PAPER,
-    run_experiment,
+    CaseOutcome, CaseResult, ExperimentOptions, FailureKind, run_experiment, tabulate,
 };
 pub use generate::{GeneratedCase, generate, write_cases};
+pub use hot_deploy::DeployRecord;
+pub use sweep::{NoiseSweep, run_noise_sweep};
+pub use table::{Counts, DeployCounts, ExperimentTable, PAPER, PriorityCounts};

@@ -16,7 +16,7 @@ fn table_1_with_40_cases() {
     let table = run_experiment(&mission(), &cases, &ExperimentOptions::default()).expect("runs");
     println!("{}", table.render());
     if let Some(path) = std::env::var_os("ADAPTASK_TABLE_1_SVG") {
-        std::fs::write(path, table.svg_chart()).expect("chart written");
+        std::fs::write(path, table.svg_chart().expect("drawn")).expect("chart written");
     }
     // Measured: every case completes with its expected alternative (the
     // paper: 33 completed, 3 failures before and 4 after the adaptation,

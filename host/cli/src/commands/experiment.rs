@@ -1,12 +1,15 @@
 //! `adaptask experiment`: the paper's Table 1 as one command. Runs seeded
 //! generated cases (or the scenario files of `--cases-dir`) through the
-//! runtime on every core, prints Table 1 beside the paper's figures and
-//! writes the per-case CSV.
+//! runtime on every core, with a chosen set of alternatives, an optional hot
+//! deployment and sensing noise; prints Table 1 beside the paper's figures
+//! and writes the per-case CSV and the chart (SVG and PNG).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use adaptask_experiment::{ExperimentOptions, read_cases_dir, run_experiment, write_cases};
+use adaptask_experiment::{
+    CaseOutcome, Chart, ExperimentOptions, read_cases_dir, run_noise_sweep, write_cases,
+};
 use anyhow::Context;
 
 /// Arguments of `adaptask experiment`.
@@ -27,12 +30,28 @@ pub struct Args {
     /// (default: a temporary folder).
     #[arg(long, conflicts_with = "cases_dir")]
     pub out: Option<PathBuf>,
+    /// The alternatives the mission starts with: `all`, or names separated by commas.
+    #[arg(long, default_value = "all", value_name = "all|A,B")]
+    pub alternatives: String,
+    /// Start each case without this alternative and deploy it (its file and
+    /// its trigger plugin, through the coordinator's deploy path) as soon as
+    /// the first robot has started its plan.
+    #[arg(long, value_name = "A")]
+    pub hot_deploy: Option<String>,
+    /// Probability that perception misses a present person or reports an
+    /// absent one; a list (`0,0.05,0.1`) runs the cases at each level.
+    #[arg(long, value_name = "P[,P…]", default_value = "0")]
+    pub sensing_noise: String,
     /// The per-case CSV.
     #[arg(long, default_value = "experiment.csv")]
     pub csv: PathBuf,
-    /// Table 1 as a bar chart beside the paper's (SVG; like its Figure 7).
+    /// Table 1 as a bar chart beside the paper's (SVG; like its Figure 7),
+    /// with the accuracy against sensing noise when several levels run.
     #[arg(long, default_value = "experiment.svg")]
     pub chart: PathBuf,
+    /// The chart as PNG (default: the `--chart` path with `.png`).
+    #[arg(long)]
+    pub png: Option<PathBuf>,
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub workers: Option<usize>,
@@ -44,8 +63,56 @@ pub struct Args {
     pub quiet: bool,
 }
 
+/// `all` → `None`; `A,B` → the names.
+fn alternatives(text: &str) -> anyhow::Result<Option<Vec<String>>> {
+    if text.trim() == "all" {
+        return Ok(None);
+    }
+    let names: Vec<String> = text
+        .split(',')
+        .map(|n| n.trim().to_string())
+        .filter(|n| !n.is_empty())
+        .collect();
+    anyhow::ensure!(
+        !names.is_empty(),
+        "--alternatives {text:?}: give `all` or names separated by commas"
+    );
+    Ok(Some(names))
+}
+
+/// `0,0.05` → the levels, each in 0..=1.
+fn noise_levels(text: &str) -> anyhow::Result<Vec<f64>> {
+    text.split(',')
+        .map(|p| {
+            let p = p.trim();
+            let value: f64 = p
+                .parse()
+                .with_context(|| format!("--sensing-noise: `{p}` is not a number"))?;
+            anyhow::ensure!(
+                (0.0..=1.0).contains(&value),
+                "--sensing-noise: {p} is not a probability (0 ≤ P ≤ 1)"
+            );
+            Ok(value)
+        })
+        .collect()
+}
+
+fn write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    std::fs::write(path, bytes).with_context(|| format!("cannot write {}", path.display()))
+}
+
 /// Runs `adaptask experiment`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let noise = noise_levels(&args.sensing_noise)?;
+    let options = ExperimentOptions {
+        workers: args.workers,
+        cache_dir: args.cache_dir.clone(),
+        progress: !args.quiet,
+        max_sim_s: None,
+        alternatives: alternatives(&args.alternatives)?,
+        hot_deploy: args.hot_deploy.clone(),
+        sensing_noise: 0.0,
+    };
     let temp;
     let cases = match (&args.cases_dir, &args.out) {
         (Some(dir), _) => read_cases_dir(&args.mission, dir)?,
@@ -60,27 +127,31 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         None => format!("{} cases of seed {}", cases.len(), args.seed),
     };
     println!("experiment: {} — {source}", args.mission.display());
-    let table = run_experiment(
-        &args.mission,
-        &cases,
-        &ExperimentOptions {
-            workers: args.workers,
-            cache_dir: args.cache_dir.clone(),
-            progress: !args.quiet,
-            max_sim_s: None,
-        },
-    )?;
-    print!("{}", table.render());
-    std::fs::write(&args.csv, table.csv())
-        .with_context(|| format!("cannot write {}", args.csv.display()))?;
+    let sweep = run_noise_sweep(&args.mission, &cases, &options, &noise)?;
+    for table in &sweep.tables {
+        print!("{}", table.render());
+    }
+    let mut chart = Chart::new(&sweep.tables[0]);
+    if sweep.tables.len() > 1 {
+        print!("{}", sweep.render());
+        chart = chart.with_accuracy(sweep.accuracy());
+    }
+    write(&args.csv, sweep.csv().as_bytes())?;
     println!("per-case results: {}", args.csv.display());
-    std::fs::write(&args.chart, table.svg_chart())
-        .with_context(|| format!("cannot write {}", args.chart.display()))?;
-    println!("chart: {}", args.chart.display());
-    let all_succeeded = table
-        .cases
+    write(&args.chart, chart.svg()?.as_bytes())?;
+    let png = args
+        .png
+        .clone()
+        .unwrap_or_else(|| args.chart.with_extension("png"));
+    write(&png, &chart.png()?)?;
+    println!("chart: {} and {}", args.chart.display(), png.display());
+    // Noisy levels are measurements: only perfect sensing must succeed.
+    let all_succeeded = sweep
+        .tables
         .iter()
-        .all(|c| c.outcome == adaptask_experiment::CaseOutcome::Success);
+        .filter(|t| t.sensing_noise == 0.0)
+        .flat_map(|t| &t.cases)
+        .all(|c| c.outcome == CaseOutcome::Success);
     Ok(if all_succeeded {
         ExitCode::SUCCESS
     } else {

@@ -1,0 +1,307 @@
+//! [`ExperimentTable`]: the paper's Table 1 of an experiment's results, the
+//! lines beyond the paper (loaded alternatives, hot deployment, the priority
+//! rule, sensing noise, the real-time factor) and the per-case CSV.
+
+use std::fmt::Write as _;
+use std::time::Duration;
+
+use adaptask_protocol::TriggerOutcome;
+
+use crate::experiment::{CaseOutcome, CaseResult, FailureKind};
+
+/// The paper's Table 1 and the per-case results behind it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExperimentTable {
+    /// Every case, in case order.
+    pub cases: Vec<CaseResult>,
+    /// Every alternative of the mission, high priority first (the CSV's trigger columns).
+    pub alternatives: Vec<String>,
+    /// The alternatives each case started with, high priority first.
+    pub loaded: Vec<String>,
+    /// The alternative deployed into each case while it ran, if any.
+    pub hot_deploy: Option<String>,
+    /// The probability of a perception error about people (0: perfect sensing).
+    pub sensing_noise: f64,
+    /// Wall time of the whole experiment.
+    pub wall: Duration,
+    /// Worker threads used.
+    pub workers: usize,
+}
+
+/// Table 1's counts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Counts {
+    /// Cases run.
+    pub total: usize,
+    /// Missions that completed.
+    pub completed: usize,
+    /// Failures before the adaptation.
+    pub failures_before: usize,
+    /// Failures after the adaptation.
+    pub failures_after: usize,
+    /// Selections of the expected alternative.
+    pub adaptation_successes: usize,
+    /// Selections of another alternative (or none).
+    pub adaptation_failures: usize,
+}
+
+/// The paper's figures (Filippone et al., SEAMS 2024, Table 1; 40 cases).
+pub const PAPER: Counts = Counts {
+    total: 40,
+    completed: 33,
+    failures_before: 3,
+    failures_after: 4,
+    adaptation_successes: 37,
+    adaptation_failures: 0,
+};
+
+/// How the priority rule decided the cases where several triggers held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PriorityCounts {
+    /// Decided cases in which two or more triggers held.
+    pub several_held: usize,
+    /// Of those, the cases whose selection is the highest-priority holding one.
+    pub decided_by_priority: usize,
+}
+
+/// How the hot deployments went.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DeployCounts {
+    /// Cases in which the deploy was made.
+    pub attempted: usize,
+    /// Deploys the coordinator accepted.
+    pub accepted: usize,
+    /// Cases in which the deployed alternative was selected.
+    pub selected: usize,
+}
+
+impl ExperimentTable {
+    /// Table 1's counts.
+    pub fn counts(&self) -> Counts {
+        let count = |f: &dyn Fn(&CaseResult) -> bool| self.cases.iter().filter(|c| f(c)).count();
+        Counts {
+            total: self.cases.len(),
+            completed: count(&|c| c.completed),
+            failures_before: count(&|c| !c.completed && !c.decided),
+            failures_after: count(&|c| !c.completed && c.decided),
+            adaptation_successes: count(&|c| c.correct_selection() == Some(true)),
+            adaptation_failures: count(&|c| c.correct_selection() == Some(false)),
+        }
+    }
+
+    /// The cases where two or more triggers held (every trigger is
+    /// evaluated, in selection order) and whether the priority rule decided.
+    pub fn priority(&self) -> PriorityCounts {
+        let mut counts = PriorityCounts {
+            several_held: 0,
+            decided_by_priority: 0,
+        };
+        for case in self.cases.iter().filter(|c| c.decided) {
+            let mut holding = case
+                .answers
+                .iter()
+                .filter(|(_, o)| *o == TriggerOutcome::Holds)
+                .map(|(a, _)| a.as_str());
+            let Some(first) = holding.next() else {
+                continue;
+            };
+            if holding.next().is_some() {
+                counts.several_held += 1;
+                if case.selected.as_deref() == Some(first) {
+                    counts.decided_by_priority += 1;
+                }
+            }
+        }
+        counts
+    }
+
+    /// How the hot deployments went (`None`: nothing was hot-deployed).
+    pub fn deploys(&self) -> Option<DeployCounts> {
+        let name = self.hot_deploy.as_deref()?;
+        let deploys = self.cases.iter().filter_map(|c| c.deploy.as_ref());
+        Some(DeployCounts {
+            attempted: deploys.clone().count(),
+            accepted: deploys.filter(|d| d.accepted).count(),
+            selected: self
+                .cases
+                .iter()
+                .filter(|c| c.selected.as_deref() == Some(name))
+                .count(),
+        })
+    }
+
+    /// Simulated seconds over all cases per wall second of the experiment.
+    pub fn real_time_factor(&self) -> f64 {
+        let sim: f64 = self.cases.iter().map(|c| c.sim_time_s).sum();
+        sim / self.wall.as_secs_f64().max(1e-9)
+    }
+
+    /// Table 1 beside the paper's figures, then the lines beyond the paper
+    /// and every case that did not succeed.
+    pub fn render(&self) -> String {
+        let c = self.counts();
+        let rows = [
+            ("total", c.total, PAPER.total),
+            ("completed", c.completed, PAPER.completed),
+            (
+                "failures",
+                c.failures_before + c.failures_after,
+                PAPER.failures_before + PAPER.failures_after,
+            ),
+            (
+                "  before the adaptation",
+                c.failures_before,
+                PAPER.failures_before,
+            ),
+            (
+                "  after the adaptation",
+                c.failures_after,
+                PAPER.failures_after,
+            ),
+            (
+                "adaptation successes",
+                c.adaptation_successes,
+                PAPER.adaptation_successes,
+            ),
+            (
+                "adaptation failures",
+                c.adaptation_failures,
+                PAPER.adaptation_failures,
+            ),
+        ];
+        let mut out = String::new();
+        let mut loaded = self.loaded.join(", ");
+        if let Some(hot) = &self.hot_deploy {
+            let _ = write!(loaded, "; {hot} hot-deployed");
+        }
+        let _ = writeln!(out, "alternatives: {loaded}");
+        if self.sensing_noise > 0.0 {
+            let _ = writeln!(out, "sensing noise: P = {}", self.sensing_noise);
+        }
+        let _ = writeln!(
+            out,
+            "{:<26} {:>9} {:>22}",
+            "Table 1", "adaptask", "paper (40 in Gazebo)"
+        );
+        for (name, ours, paper) in rows {
+            let _ = writeln!(out, "{name:<26} {ours:>9} {paper:>22}");
+        }
+        if let Some(d) = self.deploys() {
+            let _ = writeln!(
+                out,
+                "hot deployments: {} made, {} accepted, {} selected",
+                d.attempted, d.accepted, d.selected
+            );
+        }
+        let p = self.priority();
+        let _ = writeln!(
+            out,
+            "cases with two triggers holding: {}, decided by priority: {}",
+            p.several_held, p.decided_by_priority
+        );
+        let sim: f64 = self.cases.iter().map(|c| c.sim_time_s).sum();
+        let _ = writeln!(
+            out,
+            "{} cases on {} workers in {:.2} s wall; {:.0} s simulated; real-time factor {:.0}",
+            c.total,
+            self.workers,
+            self.wall.as_secs_f64(),
+            sim,
+            self.real_time_factor()
+        );
+        for case in self
+            .cases
+            .iter()
+            .filter(|c| c.outcome != CaseOutcome::Success)
+        {
+            let _ = writeln!(
+                out,
+                "  {}: {} ({}): {}",
+                case.case.name,
+                case.outcome.as_str(),
+                case.failure_kind.map_or("", FailureKind::as_str),
+                case.failure.as_deref().unwrap_or("")
+            );
+        }
+        out
+    }
+
+    /// The header of the per-case CSV.
+    pub fn csv_header(&self) -> String {
+        let mut out = String::from(
+            "case,sensing noise,mobility,posture,companions,company,expected,selected",
+        );
+        for alt in &self.alternatives {
+            let _ = write!(out, ",trigger {alt}");
+        }
+        out.push_str(
+            ",deployed at s,deploy,outcome,failure reason,failure,sim time s,wall time s\n",
+        );
+        out
+    }
+
+    /// The per-case rows of the CSV, without the header.
+    pub fn csv_rows(&self) -> String {
+        let mut out = String::new();
+        for c in &self.cases {
+            let mut fields = c.case.csv_conditions();
+            fields.insert_str(
+                fields.find(',').unwrap_or(fields.len()),
+                &format!(",{}", self.sensing_noise),
+            );
+            let _ = write!(out, "{fields},{}", c.selected.as_deref().unwrap_or(""));
+            for alt in &self.alternatives {
+                let answer = c
+                    .answers
+                    .iter()
+                    .find(|(a, _)| a == alt)
+                    .map(|(_, o)| answer_str(o))
+                    .unwrap_or_default();
+                let _ = write!(out, ",{}", quote(&answer));
+            }
+            let (at, deploy) = match &c.deploy {
+                None => (String::new(), String::new()),
+                Some(d) => (
+                    format!("{:.2}", d.at_s),
+                    match &d.refusal {
+                        None => "accepted".to_string(),
+                        Some(reason) => format!("refused: {reason}"),
+                    },
+                ),
+            };
+            let _ = writeln!(
+                out,
+                ",{at},{},{},{},{},{:.2},{:.3}",
+                quote(&deploy),
+                quote(c.outcome.as_str()),
+                c.failure_kind.map_or("", FailureKind::as_str),
+                quote(c.failure.as_deref().unwrap_or("")),
+                c.sim_time_s,
+                c.wall.as_secs_f64()
+            );
+        }
+        out
+    }
+
+    /// The per-case CSV.
+    pub fn csv(&self) -> String {
+        self.csv_header() + &self.csv_rows()
+    }
+}
+
+fn answer_str(o: &TriggerOutcome) -> String {
+    match o {
+        TriggerOutcome::Holds => "holds".into(),
+        TriggerOutcome::DoesNotHold => "does not hold".into(),
+        TriggerOutcome::Error(e) => format!("error: {e}"),
+        TriggerOutcome::NotEvaluated => "not evaluated".into(),
+    }
+}
+
+fn quote(field: &str) -> String {
+    if field.contains([',', '"', '\n']) {
+        format!("\"{}\"", field.replace('"', "\"\""))
+    } else {
+        field.to_string()
+    }
+}

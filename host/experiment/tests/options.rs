@@ -1,0 +1,225 @@
+//! The experiment's options beyond the paper, each on 8 seeded cases through
+//! the product runtime: `--alternatives`, `--hot-deploy`, `--sensing-noise`,
+//! the priority rule and the chart.
+
+use std::path::{Path, PathBuf};
+
+use adaptask_experiment::{
+    CaseOutcome, CaseSpec, Chart, ExperimentOptions, ExperimentTable, FailureKind, run_experiment,
+    run_noise_sweep, write_cases,
+};
+
+fn mission() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery")
+}
+
+fn cases(dir: &Path) -> Vec<CaseSpec> {
+    write_cases(&mission(), 8, 1, dir).expect("generated")
+}
+
+fn options() -> ExperimentOptions {
+    ExperimentOptions {
+        workers: Some(2),
+        ..ExperimentOptions::default()
+    }
+}
+
+fn run(cases: &[CaseSpec], options: &ExperimentOptions) -> ExperimentTable {
+    let table = run_experiment(&mission(), cases, options).expect("the experiment runs");
+    eprintln!("{}", table.render());
+    table
+}
+
+fn count_selected(table: &ExperimentTable, name: &str) -> usize {
+    table
+        .cases
+        .iter()
+        .filter(|c| c.selected.as_deref() == Some(name))
+        .count()
+}
+
+#[test]
+fn a_subset_of_alternatives_is_loaded_and_the_expectation_follows_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = cases(dir.path());
+    let all = run(&cases, &options());
+    let bed_table = count_selected(&all, "bed_table_service");
+    assert!(
+        bed_table > 0,
+        "seed 1's first 8 cases include a bedridden patient alone"
+    );
+    let subset = run(
+        &cases,
+        &ExperimentOptions {
+            alternatives: Some(vec!["tray_handover".into(), "assistant_places_meal".into()]),
+            ..options()
+        },
+    );
+    assert_eq!(subset.loaded, ["assistant_places_meal", "tray_handover"]);
+    assert!(
+        subset
+            .render()
+            .starts_with("alternatives: assistant_places_meal, tray_handover\n"),
+        "{}",
+        subset.render()
+    );
+    assert_eq!(count_selected(&subset, "bed_table_service"), 0);
+    assert_eq!(
+        count_selected(&subset, "assistant_places_meal"),
+        count_selected(&all, "assistant_places_meal") + bed_table,
+        "without the bed table, the assistant serves the bedridden patient alone"
+    );
+    for case in &subset.cases {
+        assert_eq!(case.outcome, CaseOutcome::Success, "{case:?}");
+        assert!(
+            case.answers.iter().all(|(a, _)| a != "bed_table_service"),
+            "an alternative not loaded has no trigger: {case:?}"
+        );
+    }
+    let error = run_experiment(
+        &mission(),
+        &cases,
+        &ExperimentOptions {
+            alternatives: Some(vec!["tray_handover".into(), "teleport".into()]),
+            ..options()
+        },
+    )
+    .expect_err("an unknown alternative is refused");
+    let text = error.to_string();
+    assert!(
+        text.contains("teleport")
+            && text.contains("bed_table_service, assistant_places_meal, tray_handover"),
+        "the error names the unknown one and the known ones: {text}"
+    );
+}
+
+#[test]
+fn a_hot_deployed_alternative_is_accepted_selected_and_changes_no_outcome() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = cases(dir.path());
+    let loaded = run(&cases, &options());
+    let hot = run(
+        &cases,
+        &ExperimentOptions {
+            hot_deploy: Some("bed_table_service".into()),
+            ..options()
+        },
+    );
+    assert_eq!(hot.loaded, ["assistant_places_meal", "tray_handover"]);
+    let deploys = hot.deploys().expect("a hot deployment was asked for");
+    assert_eq!(deploys.attempted, 8);
+    assert_eq!(deploys.accepted, 8);
+    assert_eq!(
+        deploys.selected,
+        count_selected(&loaded, "bed_table_service")
+    );
+    assert!(deploys.selected > 0);
+    assert!(
+        hot.render()
+            .contains("hot deployments: 8 made, 8 accepted,")
+    );
+    for (h, l) in hot.cases.iter().zip(&loaded.cases) {
+        let deploy = h.deploy.as_ref().expect("deployed");
+        assert!(deploy.accepted && deploy.refusal.is_none(), "{h:?}");
+        assert!(
+            deploy.at_s > 0.0 && deploy.at_s < h.sim_time_s,
+            "{deploy:?}"
+        );
+        assert_eq!(h.outcome, CaseOutcome::Success, "{h:?}");
+        assert_eq!((&h.selected, h.completed), (&l.selected, l.completed));
+        assert_eq!(h.answers, l.answers, "{}", h.case.name);
+    }
+    let csv = hot.csv();
+    assert!(
+        csv.lines()
+            .next()
+            .expect("header")
+            .contains(",deployed at s,deploy,")
+    );
+    assert_eq!(csv.matches(",accepted,").count(), 8, "{csv}");
+}
+
+#[test]
+fn when_several_triggers_hold_the_priority_rule_decides() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let table = run(&cases(dir.path()), &options());
+    let p = table.priority();
+    // A bedridden patient alone satisfies both the bed-table and the assistant trigger.
+    assert_eq!(p.several_held, count_selected(&table, "bed_table_service"));
+    assert_eq!(p.decided_by_priority, p.several_held);
+    assert!(table.render().contains(&format!(
+        "cases with two triggers holding: {}, decided by priority: {}",
+        p.several_held, p.several_held
+    )));
+}
+
+#[test]
+fn sensing_noise_0_changes_nothing_and_noise_1_makes_wrong_selections() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = cases(dir.path());
+    let plain = run(&cases, &options());
+    let sweep = run_noise_sweep(&mission(), &cases, &options(), &[0.0, 1.0]).expect("runs");
+    let (zero, one) = (&sweep.tables[0], &sweep.tables[1]);
+    for (z, p) in zero.cases.iter().zip(&plain.cases) {
+        assert_eq!(
+            (&z.selected, &z.answers, z.outcome, z.sim_time_s),
+            (&p.selected, &p.answers, p.outcome, p.sim_time_s)
+        );
+    }
+    // With P = 1 every patient seems accompanied: the tray handover is chosen.
+    let wrong: Vec<_> = one
+        .cases
+        .iter()
+        .filter(|c| c.correct_selection() == Some(false))
+        .collect();
+    assert!(!wrong.is_empty(), "{}", one.render());
+    for case in &one.cases {
+        assert_eq!(case.selected.as_deref(), Some("tray_handover"), "{case:?}");
+    }
+    for case in &wrong {
+        assert_eq!(
+            case.failure_kind,
+            Some(FailureKind::WrongAlternative),
+            "{case:?}"
+        );
+    }
+    let rows = sweep.csv();
+    assert_eq!(rows.lines().count(), 1 + 16);
+    assert_eq!(
+        rows.lines()
+            .filter(|l| l.contains(",wrong alternative,"))
+            .count(),
+        wrong.len(),
+        "{rows}"
+    );
+    let accuracy = sweep.accuracy();
+    assert_eq!(accuracy[0].fraction(), 1.0);
+    assert_eq!(accuracy[1].correct, 8 - wrong.len());
+    // The chart with the accuracy panel, as a PNG that decodes.
+    let png = Chart::new(zero)
+        .with_accuracy(accuracy)
+        .png()
+        .expect("drawn");
+    let file = dir.path().join("experiment.png");
+    std::fs::write(&file, &png).expect("written");
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(&file).expect("opened"),
+    ));
+    let reader = decoder.read_info().expect("a PNG");
+    assert_eq!(reader.info().width, 1640);
+}
+
+#[test]
+fn a_sensing_noise_outside_0_to_1_is_refused() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let error = run_experiment(
+        &mission(),
+        &cases(dir.path()),
+        &ExperimentOptions {
+            sensing_noise: 1.5,
+            ..options()
+        },
+    )
+    .expect_err("refused");
+    assert!(error.to_string().contains("not a probability"), "{error}");
+}
