@@ -64,7 +64,7 @@ pub use people::WALK_SPEED;
 pub use placement::{Obstacle, start_pose_obstacle};
 pub use replay::replay;
 pub use scenario::{Scenario, ScenarioFile, load_scenario, parse_scenario};
-pub use schedule::{MoveAction, MoveSpec, ScheduledMove, TargetSpec};
+pub use schedule::{MoveAction, MoveSpec, ScheduledMove, TargetSpec, settled_humans};
 pub use serve::Server;
 pub use setup::{load_world, world_spec};
 pub use trace::{RecordedCommand, read_commands};

@@ -1,7 +1,7 @@
 //! Idle robots make way. A robot without a navigation goal or velocity of
 //! its own (never commanded, arrived, stopped, failed) whose footprint lies
 //! on the remaining path or the goal of a navigating robot or a walking
-//! person moves aside to the nearest free spot off every such path, and goes
+//! person, or where a person is due to enter, moves aside to the nearest free spot off every such path, and goes
 //! back to where it stood once that spot is clear again. These moves are the
 //! world's own: no command sequence number, no event, the robot's navigation
 //! status unchanged, so a robot host still sees its robot idle.
@@ -101,15 +101,19 @@ fn claims(world: &World) -> Vec<Claim> {
             aside,
         });
     }
+    let now = world.time();
     for (h, p) in world.humans.iter().zip(&world.people) {
-        if let Some(walk) = &p.walk {
-            out.push(Claim {
-                robot: None,
-                points: remaining([h.x, h.y], &walk.plan),
-                radius: HUMAN_RADIUS,
-                aside: false,
-            });
-        }
+        let points = match &p.walk {
+            Some(walk) => remaining([h.x, h.y], &walk.plan),
+            None if p.waiting_to_enter(h, now) => vec![[h.x, h.y]],
+            None => continue,
+        };
+        out.push(Claim {
+            robot: None,
+            points,
+            radius: HUMAN_RADIUS,
+            aside: false,
+        });
     }
     out
 }

@@ -57,6 +57,16 @@ impl Person {
     pub(crate) fn resting(&self) -> bool {
         self.present && self.walk.is_none()
     }
+
+    /// Whether the person's `enter` is due at `now` but not yet made (a
+    /// robot stands where they appear).
+    pub(crate) fn waiting_to_enter(&self, spec: &HumanSpec, now: f64) -> bool {
+        !self.present
+            && spec
+                .schedule
+                .get(self.next)
+                .is_some_and(|m| m.action == MoveAction::Enter && now + 1e-9 >= m.at_s)
+    }
 }
 
 fn insert_body(physics: &mut PhysicsWorld, x: f64, y: f64) -> RigidBodyHandle {

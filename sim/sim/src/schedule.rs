@@ -11,6 +11,7 @@ use serde::Deserialize;
 
 use crate::error::SimError;
 use crate::scenario::Point;
+use crate::world::HumanSpec;
 
 /// Where a scheduled walk goes: a place of the map (`go_to: kitchen`) or a
 /// point (`go_to: { x: 1.0, y: 7.5 }`).
@@ -200,4 +201,70 @@ pub(crate) fn resolve(
         });
     }
     Ok(out)
+}
+
+/// The people once every scheduled move has been made: who has left is
+/// gone, who enters is there, and who walks stands at the walk's target
+/// (the simulation stops them at the nearest free spot, within 0.55 m). This
+/// is the world of a decision taken after the last scheduled move ends.
+pub fn settled_humans(humans: &[HumanSpec]) -> Vec<HumanSpec> {
+    humans
+        .iter()
+        .filter_map(|h| {
+            let mut settled = HumanSpec {
+                schedule: Vec::new(),
+                ..h.clone()
+            };
+            for m in &h.schedule {
+                match m.action {
+                    MoveAction::Enter => {}
+                    MoveAction::GoTo { x, y } => (settled.x, settled.y) = (x, y),
+                    MoveAction::Leave { .. } => return None,
+                }
+            }
+            Some(settled)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use adaptask_sim_ipc::{HumanKind, HumanPosture, HumanStatus};
+
+    fn person(id: &str, schedule: Vec<ScheduledMove>) -> HumanSpec {
+        HumanSpec {
+            id: id.into(),
+            kind: HumanKind::Visitor,
+            status: HumanStatus::NotApplicable,
+            posture: HumanPosture::Standing,
+            x: 0.0,
+            y: 0.0,
+            schedule,
+        }
+    }
+
+    #[test]
+    fn settled_people_have_left_entered_and_walked() {
+        let at = |at_s, action| ScheduledMove { at_s, action };
+        let humans = [
+            person("stays", Vec::new()),
+            person(
+                "leaves",
+                vec![at(1.0, MoveAction::Leave { x: 4.0, y: 3.0 })],
+            ),
+            person(
+                "walks-in",
+                vec![
+                    at(2.0, MoveAction::Enter),
+                    at(2.0, MoveAction::GoTo { x: 1.0, y: 7.5 }),
+                ],
+            ),
+        ];
+        let settled = settled_humans(&humans);
+        let seen: Vec<(&str, f64, f64)> =
+            settled.iter().map(|h| (h.id.as_str(), h.x, h.y)).collect();
+        assert_eq!(seen, [("stays", 0.0, 0.0), ("walks-in", 1.0, 7.5)]);
+        assert!(settled.iter().all(|h| h.schedule.is_empty()));
+    }
 }

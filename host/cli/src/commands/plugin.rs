@@ -1,13 +1,18 @@
 //! `adaptask plugin check <file.wasm> [--world trigger|skill]`: checks a
-//! plugin component against its world (imports and exports), makes a smoke
-//! call under the default limits against the sample food-delivery world, and
-//! explains every problem plainly. Exits non-zero on any failure.
+//! plugin component against its world (package version, imports and
+//! exports), makes smoke calls under the default limits against the sample
+//! food-delivery world, and explains every problem plainly. A skill whose run
+//! fails there is flagged. Exits non-zero on any failure.
+
+pub(crate) mod sample;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
 
-use adaptask_plugin_host::memory::{self, MemoryKnowledge, MemoryWorld};
-use adaptask_plugin_host::{HostConfig, NodeStatus, Plugin, PluginError, PluginHost, World};
+use adaptask_plugin_host::{
+    CallError, HostConfig, LoadError, Plugin, PluginHost, PluginKind, Status, TriggerContext, world,
+};
 use anyhow::Context as _;
 
 /// Arguments of `adaptask plugin`.
@@ -30,7 +35,7 @@ struct CheckArgs {
     file: PathBuf,
     /// The world to check against (default: the world the exports match).
     #[arg(long)]
-    world: Option<World>,
+    world: Option<PluginKind>,
 }
 
 /// Runs `adaptask plugin`.
@@ -38,6 +43,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match args.command {
         Command::Check(a) => check(a),
     }
+}
+
+/// Why a check failed.
+enum Problem {
+    Load(LoadError),
+    Call(CallError),
+    /// A skill's run failed in the sample world.
+    SkillFailed(String),
 }
 
 fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
@@ -52,11 +65,13 @@ fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
     println!("checking {} ({} bytes)", args.file.display(), bytes.len());
     let plugin = match host.load(&name, &bytes, args.world) {
         Ok(p) => p,
-        Err(e) => return Ok(fail(&e)),
+        Err(e) => return Ok(fail(&Problem::Load(e))),
     };
     println!(
-        "  world: {} — imports and exports match adaptask:mission@0.1.0",
-        plugin.world()
+        "  world: {} — imports and exports match {}@{}",
+        plugin.kind(),
+        world::PACKAGE,
+        world::VERSION
     );
     let limits = plugin.limits();
     println!(
@@ -65,13 +80,13 @@ fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
         limits.memory_bytes >> 20,
         limits.output_bytes >> 10
     );
-    let smoke = match plugin.world() {
-        World::Trigger => smoke_trigger(&plugin),
-        World::Skill => smoke_skill(&plugin),
+    let smoke = match plugin.kind() {
+        PluginKind::Trigger => smoke_trigger(&plugin),
+        PluginKind::Skill => smoke_skill(&plugin),
     };
     match smoke {
         Ok(()) => {
-            println!("OK: `{name}` conforms to the {} world", plugin.world());
+            println!("OK: `{name}` conforms to the {} world", plugin.kind());
             Ok(ExitCode::SUCCESS)
         }
         Err(e) => Ok(fail(&e)),
@@ -79,28 +94,38 @@ fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
 }
 
 /// Evaluates the trigger for each patient mobility, alone in the room.
-fn smoke_trigger(plugin: &std::sync::Arc<Plugin>) -> Result<(), PluginError> {
-    let params = vec![
-        ("patient".to_string(), "inpatient".to_string()),
-        ("room".to_string(), "patient_room".to_string()),
-    ];
+fn smoke_trigger(plugin: &Arc<Plugin>) -> Result<(), Problem> {
+    let ctx = TriggerContext {
+        mission: "food-delivery".into(),
+        adaptable_task: "deliver_meal".into(),
+        alternative: "sample".into(),
+        robot: "carrier-1".into(),
+        params: vec![
+            ("patient".to_string(), "inpatient".to_string()),
+            ("room".to_string(), "patient_room".to_string()),
+        ],
+    };
     for mobility in ["self-sufficient", "needs-help", "bedridden"] {
-        let (world, knowledge) = memory::food_delivery(mobility);
-        let mut instance = plugin.instantiate_trigger(world.services(knowledge))?;
-        let verdict = instance.evaluate(&params)?;
+        let (world, knowledge) = sample::food_delivery(mobility);
+        let mut instance = plugin
+            .instantiate_trigger(world.services(knowledge))
+            .map_err(Problem::Call)?;
+        let verdict = instance.evaluate(&ctx).map_err(Problem::Call)?;
         println!(
-            "  smoke call: evaluate(patient=inpatient, room=patient_room) with {mobility} patient alone → {verdict}"
+            "  smoke call: evaluate(patient=inpatient, room=patient_room) with {mobility} patient alone → {} ({})",
+            verdict.holds, verdict.reason
         );
     }
     Ok(())
 }
 
-/// Starts the skill with sample parameters, ticks it while the sample world
-/// settles, and halts it.
-fn smoke_skill(plugin: &std::sync::Arc<Plugin>) -> Result<(), PluginError> {
-    let (world, knowledge): (std::sync::Arc<MemoryWorld>, std::sync::Arc<MemoryKnowledge>) =
-        memory::food_delivery("bedridden");
-    let mut skill = plugin.instantiate_skill(world.services(knowledge))?;
+/// Starts a run with sample parameters, ticks it while the sample world
+/// settles, and halts it; a run that fails is a problem.
+fn smoke_skill(plugin: &Arc<Plugin>) -> Result<(), Problem> {
+    let (world, knowledge) = sample::food_delivery("bedridden");
+    let mut skill = plugin
+        .instantiate_skill(world.services(knowledge))
+        .map_err(Problem::Call)?;
     let params: Vec<(String, String)> = [
         ("place", "patient_room_door"),
         ("object", "meal"),
@@ -111,55 +136,78 @@ fn smoke_skill(plugin: &std::sync::Arc<Plugin>) -> Result<(), PluginError> {
     .iter()
     .map(|(n, v)| (n.to_string(), v.to_string()))
     .collect();
-    let mut status = skill.start(&params)?;
-    let mut ticks = 0;
-    while status == NodeStatus::Running && ticks < 5 {
+    let run = skill.start(&params).map_err(Problem::Call)?;
+    let mut status = skill.tick(run).map_err(Problem::Call)?;
+    let mut ticks = 1;
+    while status == Status::Running && ticks < 6 {
         world.settle(0.1);
-        status = skill.tick()?;
+        status = skill.tick(run).map_err(Problem::Call)?;
         ticks += 1;
     }
-    skill.halt()?;
-    println!("  smoke call: start, {ticks} tick(s), halt → {status:?}");
-    Ok(())
+    if status == Status::Running {
+        skill.halt(run).map_err(Problem::Call)?;
+    }
+    println!("  smoke call: run, {ticks} tick(s) → {status:?}");
+    match status {
+        Status::Failure(reason) => Err(Problem::SkillFailed(reason)),
+        _ => Ok(()),
+    }
 }
 
 /// Prints the problem and what to do about it; returns the failure exit code.
-fn fail(error: &PluginError) -> ExitCode {
-    println!("FAIL: {error}");
-    println!("  {}", explain(error));
+fn fail(problem: &Problem) -> ExitCode {
+    match problem {
+        Problem::Load(e) => println!("FAIL: {e}"),
+        Problem::Call(e) => println!("FAIL: {e}"),
+        Problem::SkillFailed(reason) => {
+            println!("FAIL: the skill's run failed in the sample world: {reason}")
+        }
+    }
+    println!("  {}", explain(problem));
     ExitCode::FAILURE
 }
 
-fn explain(error: &PluginError) -> &'static str {
-    match error {
-        PluginError::NotAComponent { .. } => {
+fn explain(problem: &Problem) -> &'static str {
+    match problem {
+        Problem::Load(LoadError::NotAComponent { .. }) => {
             "adaptask runs WebAssembly components: build the plugin with `cargo build --target wasm32-wasip2 --release` and pass the .wasm it produces."
         }
-        PluginError::Compile { .. } => {
+        Problem::Load(LoadError::InitialMemory { .. }) => {
+            "the component declares more initial linear memory than a plugin may have: link it with a smaller initial memory (e.g. drop `--initial-memory`) and allocate as it runs."
+        }
+        Problem::Load(LoadError::Compile { .. }) => {
             "the file looks like a component but is invalid or truncated: rebuild it and make sure it was copied completely."
         }
-        PluginError::WorldMismatch { .. } => {
-            "the plugin was built against another world or package version: generate its bindings with wit-bindgen from wit/ of this adaptask (package adaptask:mission@0.1.0, world `trigger` or `skill`)."
+        Problem::Load(LoadError::Version { .. }) => {
+            "the plugin was built for another version of the package: regenerate its bindings from `adaptask wit` (or wit/) of this adaptask and rebuild it."
         }
-        PluginError::Trap { .. } => {
+        Problem::Load(LoadError::WorldMismatch { .. }) => {
+            "the plugin does not fit its world: generate its bindings with wit-bindgen from wit/ of this adaptask (world `trigger`, `skill`, `hospital-trigger` or `hospital-skill`); triggers may only read."
+        }
+        Problem::Load(LoadError::LimitTooLarge { .. }) => {
+            "ask for a memory cap no larger than the host maximum."
+        }
+        Problem::Call(CallError::Trap { .. }) => {
             "the plugin crashed during the smoke call (a panic or another trap); fix the guest code — a robot would see this call fail."
         }
-        PluginError::DeadlineExceeded { .. } => {
+        Problem::Call(CallError::DeadlineExceeded { .. }) => {
             "the smoke call did not finish within its fuel budget: the plugin loops forever or does far too much work for one call."
         }
-        PluginError::MemoryLimit { .. } => {
+        Problem::Call(CallError::MemoryLimit { .. }) => {
             "the plugin tried to grow its memory past its cap: it allocates without bound."
         }
-        PluginError::OutputTooLarge { .. } => {
-            "the plugin returned a string longer than the output limit; keep error messages short."
+        Problem::Call(CallError::OutputTooLarge { .. }) => {
+            "the plugin returned a string longer than the output limit; keep reasons and error messages short."
         }
-        PluginError::TriggerFailed { .. } => {
+        Problem::Call(CallError::TriggerFailed { .. }) => {
             "the trigger returned err(...) in the sample world, where the clinical record (inpatient.mobility) and the room (patient_room) exist; a trigger must decide there."
         }
-        PluginError::WrongKind { .. } => "pass --world matching the plugin's exports.",
-        PluginError::UnknownPlugin(_)
-        | PluginError::NothingToRollBack(_)
-        | PluginError::Io(_)
-        | PluginError::Runtime(_) => "the plugin runtime itself failed; see the message above.",
+        Problem::Call(CallError::WrongKind { .. }) => "pass --world matching the plugin's exports.",
+        Problem::Call(CallError::UnknownPlugin(_) | CallError::NoRun { .. }) => {
+            "the plugin runtime itself failed; see the message above."
+        }
+        Problem::SkillFailed(_) => {
+            "with the sample parameters (place=patient_room_door, object=meal, role=assistant_robot, action=pick, until=loaded) the run should not fail; a robot would see its task fail. Check the reason above."
+        }
     }
 }
