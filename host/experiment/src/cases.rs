@@ -114,8 +114,9 @@ impl CaseSpec {
         })
     }
 
-    /// The conditions of the scenario file at `path` (the world it builds),
-    /// with the decision table's answer.
+    /// The conditions of the scenario file at `path` (the world it builds,
+    /// its people once every scheduled move is made: where they are when the
+    /// carrier decides), with the decision table's answer.
     pub fn from_scenario(
         mission_dir: &Path,
         table: &DecisionTable,
@@ -130,7 +131,8 @@ impl CaseSpec {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
-        let mut case = Self::from_world(name, &spec.map, table, &spec.humans).ok_or_else(|| {
+        let people = adaptask_sim::settled_humans(&spec.humans);
+        let mut case = Self::from_world(name, &spec.map, table, &people).ok_or_else(|| {
             ExperimentError::Invalid {
                 path: path.to_path_buf(),
                 reason: format!(

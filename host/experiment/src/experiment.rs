@@ -453,6 +453,18 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
             (outcome, Some(kind))
         }
     };
+    // A run stopped by the clock says which tasks were still under way.
+    let report_failure = match (&report.failure, failure_kind) {
+        (Some(text), Some(FailureKind::TimeBound)) => {
+            let stuck = unfinished(report);
+            Some(if stuck.is_empty() {
+                text.clone()
+            } else {
+                format!("{text}; under way: {stuck}")
+            })
+        }
+        (text, _) => text.clone(),
+    };
     // A wrong choice says what was chosen and expected, then what followed.
     let failure = if decided && !right {
         let choice = format!(
@@ -460,12 +472,12 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
             selected.as_deref().unwrap_or("none"),
             case.expected_alternative().unwrap_or("none")
         );
-        Some(match &report.failure {
+        Some(match &report_failure {
             Some(then) => format!("{choice}; then {then}"),
             None => choice,
         })
     } else {
-        report.failure.clone()
+        report_failure
     };
     CaseResult {
         case: case.clone(),
@@ -480,6 +492,29 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
         sim_time_s: report.sim_time_s,
         wall: report.wall,
     }
+}
+
+/// Each robot's task started and not finished, with when it started
+/// (`turtlebot1 wait_load since 76.20 s, …`).
+fn unfinished(report: &RunReport) -> String {
+    let dt = report.sim_time_s / report.steps.max(1) as f64;
+    let mut out = Vec::new();
+    for (robot, happenings) in &report.happenings {
+        let mut open: Option<(&str, u64)> = None;
+        for h in happenings {
+            match h {
+                Happening::Started { step, task, .. } => open = Some((task, *step)),
+                Happening::Finished { task, .. } if open.is_some_and(|(t, _)| t == task) => {
+                    open = None;
+                }
+                _ => {}
+            }
+        }
+        if let Some((task, step)) = open {
+            out.push(format!("{robot} {task} since {:.2} s", step as f64 * dt));
+        }
+    }
+    out.join(", ")
 }
 
 #[cfg(test)]
