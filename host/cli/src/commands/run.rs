@@ -60,6 +60,10 @@ pub struct Args {
     /// robot process counts as lost.
     #[arg(long, default_value_t = 5.0)]
     pub heartbeat_timeout_s: f64,
+    /// Probability that perception misses a person present in a room or
+    /// reports an absent one (embedded run only; default 0: perfect sensing).
+    #[arg(long, default_value_t = 0.0, conflicts_with = "processes")]
+    pub sensing_noise: f64,
 }
 
 /// The default cache of compiled plugins: `$XDG_CACHE_HOME/adaptask/aot`,
@@ -81,6 +85,7 @@ fn config(args: &Args) -> RunConfig {
         _ => Pace::Fast,
     };
     config.explain = args.explain;
+    config.sensing_noise = args.sensing_noise;
     config.cache_dir = args.cache_dir.clone().or_else(default_cache_dir);
     config
 }
