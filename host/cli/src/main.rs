@@ -43,6 +43,8 @@ enum Command {
     Import(commands::import::Args),
     /// Work with WebAssembly plugins.
     Plugin(commands::plugin::Args),
+    /// Write the WIT package this binary speaks (for plugins built out of tree).
+    Wit(commands::wit::Args),
     /// Run the hospital simulation and draw it.
     Sim(commands::sim::Args),
     /// Run a benchmark suite and print its figures.
@@ -92,6 +94,7 @@ fn main() -> std::process::ExitCode {
         Command::Graph(args) => commands::graph::run(args),
         Command::Import(args) => commands::import::run(args),
         Command::Plugin(args) => commands::plugin::run(args),
+        Command::Wit(args) => commands::wit::run(args),
         Command::Sim(args) => commands::sim::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::SimHost(args) => commands::sim_host::run(args),

@@ -26,6 +26,10 @@ pub struct Args {
 enum Command {
     /// Check a component against its world and make a smoke call under limits.
     Check(CheckArgs),
+    /// Scaffold a plugin project (Rust or Python) outside the repository.
+    New(super::plugin_sdk::NewArgs),
+    /// Build a plugin project, check it, and print the component's path.
+    Build(super::plugin_sdk::BuildArgs),
 }
 
 /// Arguments of `adaptask plugin check`.
@@ -42,6 +46,10 @@ struct CheckArgs {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match args.command {
         Command::Check(a) => check(a),
+        Command::New(a) => super::plugin_sdk::new(a),
+        Command::Build(a) => {
+            super::plugin_sdk::build(a, |file, world| check(CheckArgs { file, world }))
+        }
     }
 }
 
@@ -61,7 +69,11 @@ fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "plugin".into());
-    let host = PluginHost::new(HostConfig::default())?;
+    // The run's AOT cache: a checked component then loads without compiling.
+    let host = PluginHost::new(HostConfig {
+        cache_dir: super::run::default_cache_dir(),
+        ..HostConfig::default()
+    })?;
     println!("checking {} ({} bytes)", args.file.display(), bytes.len());
     let plugin = match host.load(&name, &bytes, args.world) {
         Ok(p) => p,

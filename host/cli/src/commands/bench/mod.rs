@@ -3,6 +3,7 @@
 pub mod generate;
 pub mod mission;
 pub mod plugins;
+pub mod python_plugins;
 pub mod report;
 pub mod sim;
 pub mod synthesis;

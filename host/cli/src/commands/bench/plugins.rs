@@ -46,12 +46,12 @@ pub struct Args {
     pub samples: usize,
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
+pub(super) fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
 }
 
-fn micros(start: Instant) -> f64 {
+pub(super) fn micros(start: Instant) -> f64 {
     start.elapsed().as_secs_f64() * 1e6
 }
 
@@ -89,14 +89,14 @@ fn host(config: HostConfig) -> anyhow::Result<PluginHost> {
     Ok(PluginHost::new(config)?)
 }
 
-fn trigger_call(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
+pub(super) fn trigger_call(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
     let (world, knowledge) = memory::food_delivery("bedridden");
     let mut instance = plugin.instantiate_trigger(world.services(knowledge))?;
     let p = params();
     per_call(samples, || Ok(instance.evaluate(&p)?))
 }
 
-fn instantiate(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
+pub(super) fn instantiate(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
     let (world, knowledge) = memory::food_delivery("bedridden");
     let services = world.services(knowledge);
     let mut times = Vec::with_capacity(samples);
@@ -181,6 +181,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
         (call_us - unmetered_us) / unmetered_us * 100.0,
         "pct",
     ));
+    super::python_plugins::extend(&mut figures, samples)?;
     Ok(figures)
 }
 

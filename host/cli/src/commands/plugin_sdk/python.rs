@@ -1,0 +1,157 @@
+//! componentize-py, the Python → component compiler: found or installed once
+//! into a virtual environment of its own, at the pinned version.
+//!
+//! Where it comes from, first match wins:
+//!
+//! 1. `ADAPTASK_COMPONENTIZE_PY`: the path of a `componentize-py` executable
+//!    (CI installs one itself); its version must be the pinned one.
+//! 2. The tools folder (`--tools-dir`, else `ADAPTASK_TOOLS_DIR`, else
+//!    `$XDG_CACHE_HOME/adaptask/tools`, else `$HOME/.cache/adaptask/tools`):
+//!    `componentize-py-<version>/bin/componentize-py`, created with
+//!    `python3 -m venv` and `pip install componentize-py==<version>` when it
+//!    is missing (`ADAPTASK_PYTHON` names another interpreter). A file lock
+//!    makes concurrent builds install it once.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{Context as _, bail};
+
+/// The componentize-py release adaptask builds Python plugins with.
+pub const COMPONENTIZE_PY_VERSION: &str = "0.25.1";
+
+/// The environment variable naming a componentize-py executable.
+pub const EXECUTABLE_VAR: &str = "ADAPTASK_COMPONENTIZE_PY";
+/// The environment variable naming the tools folder.
+pub const TOOLS_DIR_VAR: &str = "ADAPTASK_TOOLS_DIR";
+/// The environment variable naming the Python interpreter used to create the venv.
+pub const PYTHON_VAR: &str = "ADAPTASK_PYTHON";
+
+/// The file marking a complete installation inside the venv.
+const INSTALLED_MARK: &str = ".adaptask-installed";
+
+/// The default tools folder: `$XDG_CACHE_HOME/adaptask/tools`, else `$HOME/.cache/adaptask/tools`.
+fn default_tools_dir() -> Option<PathBuf> {
+    let base = std::env::var_os("XDG_CACHE_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))?;
+    Some(base.join("adaptask").join("tools"))
+}
+
+/// The componentize-py executable to use, installing it into the tools
+/// folder first if it is not there.
+pub fn componentize_py(tools_dir: Option<&Path>) -> anyhow::Result<PathBuf> {
+    if let Some(exe) = std::env::var_os(EXECUTABLE_VAR) {
+        let exe = PathBuf::from(exe);
+        check_version(&exe).with_context(|| format!("{EXECUTABLE_VAR}={}", exe.display()))?;
+        return Ok(exe);
+    }
+    let tools = match tools_dir {
+        Some(dir) => dir.to_path_buf(),
+        None => std::env::var_os(TOOLS_DIR_VAR)
+            .map(PathBuf::from)
+            .or_else(default_tools_dir)
+            .context(
+                "no tools folder for componentize-py: set ADAPTASK_TOOLS_DIR or HOME, or pass --tools-dir",
+            )?,
+    };
+    install(&tools)
+}
+
+/// `<tools>/componentize-py-<version>`, installed if missing; returns its executable.
+fn install(tools: &Path) -> anyhow::Result<PathBuf> {
+    std::fs::create_dir_all(tools)
+        .with_context(|| format!("cannot create the tools folder {}", tools.display()))?;
+    let venv = tools.join(format!("componentize-py-{COMPONENTIZE_PY_VERSION}"));
+    let exe = venv.join("bin").join("componentize-py");
+    let lock_path = tools.join("componentize-py.lock");
+    let lock = std::fs::File::create(&lock_path)
+        .with_context(|| format!("cannot create {}", lock_path.display()))?;
+    lock.lock()
+        .with_context(|| format!("cannot lock {}", lock_path.display()))?;
+    if venv.join(INSTALLED_MARK).is_file() && exe.is_file() {
+        return Ok(exe);
+    }
+    if venv.exists() {
+        // An interrupted installation: start again.
+        std::fs::remove_dir_all(&venv)
+            .with_context(|| format!("cannot remove the incomplete {}", venv.display()))?;
+    }
+    let python = std::env::var_os(PYTHON_VAR).unwrap_or_else(|| "python3".into());
+    eprintln!(
+        "installing componentize-py {COMPONENTIZE_PY_VERSION} into {} (once)",
+        venv.display()
+    );
+    run(
+        Command::new(&python).arg("-m").arg("venv").arg(&venv),
+        &format!(
+            "`{} -m venv` failed: install Python 3 with its venv module (e.g. python3-venv), or set {PYTHON_VAR} or {EXECUTABLE_VAR}",
+            python.to_string_lossy()
+        ),
+    )?;
+    run(
+        Command::new(venv.join("bin").join("python"))
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+            ])
+            .arg(format!("componentize-py=={COMPONENTIZE_PY_VERSION}")),
+        &format!("pip could not install componentize-py {COMPONENTIZE_PY_VERSION} from PyPI"),
+    )?;
+    check_version(&exe)?;
+    std::fs::write(venv.join(INSTALLED_MARK), COMPONENTIZE_PY_VERSION)
+        .with_context(|| format!("cannot write into {}", venv.display()))?;
+    Ok(exe)
+}
+
+/// Runs `command`; on failure, `what` and the command's output.
+pub(super) fn run(command: &mut Command, what: &str) -> anyhow::Result<()> {
+    let out = command
+        .output()
+        .with_context(|| format!("{what} (cannot start {:?})", command.get_program()))?;
+    if !out.status.success() {
+        bail!(
+            "{what}:\n{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    Ok(())
+}
+
+/// Fails unless `exe --version` reports the pinned version.
+fn check_version(exe: &Path) -> anyhow::Result<()> {
+    let out = Command::new(exe)
+        .arg("--version")
+        .output()
+        .with_context(|| format!("cannot run {}", exe.display()))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let version = text.split_whitespace().nth(1).unwrap_or("");
+    if !out.status.success() || version != COMPONENTIZE_PY_VERSION {
+        bail!(
+            "{} reports `{}`; adaptask needs componentize-py {COMPONENTIZE_PY_VERSION}",
+            exe.display(),
+            text.trim()
+        );
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn ci_installs_the_pinned_version() {
+        let ci = include_str!("../../../../../.ci/run");
+        assert!(
+            ci.contains(&format!(
+                "componentize-py=={}",
+                super::COMPONENTIZE_PY_VERSION
+            )),
+            ".ci/run must install componentize-py {}",
+            super::COMPONENTIZE_PY_VERSION
+        );
+    }
+}

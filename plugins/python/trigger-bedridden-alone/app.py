@@ -1,0 +1,11 @@
+"""The trigger `trigger-bedridden-alone` in Python: the rule `bedridden-alone` of
+`food_delivery` (plugins/python/common)."""
+
+import food_delivery
+import wit_world
+from wit_world.imports.types import Context, Verdict
+
+
+class WitWorld(wit_world.WitWorld):
+    def evaluate(self, ctx: Context) -> Verdict:
+        return food_delivery.verdict(ctx, "bedridden-alone")
