@@ -53,13 +53,10 @@ fn run() -> Result<(), String> {
         guests_dir.join("faults"),
         plugins_dir.join("logic"),
         wit_dir,
-        plugins_dir
-            .parent()
-            .ok_or("plugins/ has no parent folder")?
-            .join("host/plugin-host/wit-0.1"),
     ] {
         println!("cargo:rerun-if-changed={}", path.display());
     }
+    println!("cargo:rerun-if-env-changed=CARGO_NET_OFFLINE");
 
     check_target_installed()?;
     let guests = discover(&guests_dir)?;
@@ -150,11 +147,13 @@ fn package_name(manifest: &Path) -> Result<String, String> {
         .ok_or_else(|| format!("{}: no `name = \"...\"` line", manifest.display()))
 }
 
-fn build(guests_dir: &Path, target_dir: &Path) -> Result<(), String> {
+/// A cargo command on the guest workspace, with the host build's variables
+/// that must not leak into it removed.
+fn guest_cargo(guests_dir: &Path, target_dir: &Path) -> Command {
     let cargo = env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(&cargo)
+    let mut command = Command::new(cargo);
+    command
         .current_dir(guests_dir)
-        .args(["build", "--release", "--target", TARGET])
         .env("CARGO_TARGET_DIR", target_dir)
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         // `cargo clippy` on the host sets these; the guests are built, not linted.
@@ -164,14 +163,45 @@ fn build(guests_dir: &Path, target_dir: &Path) -> Result<(), String> {
         .env_remove("RUSTFLAGS")
         .env_remove("CARGO_BUILD_TARGET")
         .env_remove("CARGO_PROFILE_RELEASE_INCREMENTAL")
-        .env_remove("CARGO_PROFILE_RELEASE_DEBUG")
+        .env_remove("CARGO_PROFILE_RELEASE_DEBUG");
+    command
+}
+
+fn offline_requested() -> bool {
+    env::var("CARGO_NET_OFFLINE").is_ok_and(|v| v == "true" || v == "1")
+}
+
+/// Builds the guests, always `--locked` (their Cargo.lock is part of the
+/// repository). Cargo tells a build script neither `--offline` nor
+/// `--locked`, so the guests build `--offline` whenever their dependencies
+/// are already in the local registry (`cargo fetch --offline` succeeds) or
+/// `CARGO_NET_OFFLINE` is set, and reach the network only otherwise.
+fn build(guests_dir: &Path, target_dir: &Path) -> Result<(), String> {
+    let fetched = guest_cargo(guests_dir, target_dir)
+        .args(["fetch", "--locked", "--offline", "--quiet"])
+        .stderr(std::process::Stdio::null())
         .status()
-        .map_err(|e| format!("cannot run {cargo}: {e}"))?;
+        .is_ok_and(|s| s.success());
+    if !fetched && offline_requested() {
+        return Err(format!(
+            "the guest plugins' dependencies are not in the local registry and CARGO_NET_OFFLINE is set: run `cargo fetch --locked --manifest-path {}` once with network",
+            guests_dir.join("Cargo.toml").display()
+        ));
+    }
+    let mut args = vec!["build", "--release", "--locked", "--target", TARGET];
+    if fetched {
+        args.push("--offline");
+    }
+    let status = guest_cargo(guests_dir, target_dir)
+        .args(&args)
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
     if status.success() {
         Ok(())
     } else {
         Err(format!(
-            "building the guest plugins failed ({status}); reproduce with `cargo build --release --target {TARGET} --manifest-path {}`",
+            "building the guest plugins failed ({status}); reproduce with `cargo {} --manifest-path {}`",
+            args.join(" "),
             guests_dir.join("Cargo.toml").display()
         ))
     }
@@ -184,9 +214,10 @@ fn generate(guests: &[Guest]) -> String {
     for g in guests {
         let _ = writeln!(
             src,
-            "    Plugin {{ name: {:?}, kind: Kind::{}, path: {:?} }},",
+            "    Plugin {{ name: {:?}, kind: Kind::{}, path: {:?}, embedded: include_bytes!({:?}) }},",
             g.name,
             g.kind,
+            g.component.display().to_string(),
             g.component.display().to_string()
         );
     }

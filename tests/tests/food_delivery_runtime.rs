@@ -168,6 +168,25 @@ fn explain_evaluates_every_trigger() {
             ("tray_handover".to_string(), TriggerOutcome::DoesNotHold),
         ]
     );
+    // Each evaluated trigger's reason reaches the robot's happening.
+    let reasons: Vec<String> = report
+        .happenings
+        .values()
+        .flatten()
+        .find_map(|h| match h {
+            Happening::Chose { answers, .. } => {
+                Some(answers.iter().map(|a| a.reason.clone()).collect())
+            }
+            _ => None,
+        })
+        .unwrap_or_default();
+    assert_eq!(reasons.len(), 3);
+    for reason in &reasons {
+        assert!(
+            reason.starts_with("inpatient bedridden, alone in "),
+            "{reason}"
+        );
+    }
 }
 
 fn started(run: &EmbeddedRun, robot: &str, task: &str) -> bool {

@@ -12,7 +12,13 @@ fn expected_reason(fault: &str) -> &'static str {
         "fault-memory-bomb" => "exceeded its memory limit",
         "fault-trap" => "fault-trap panics on purpose",
         "fault-capability" => "sandbox held",
-        "fault-wrong-world" => "adaptask:mission/knowledge@0.2.0",
+        "fault-wrong-world" => {
+            "import `adaptask:mission/motion@0.2.0`: is not offered to trigger plugins"
+        }
+        "fault-old-version" => "built for adaptask:mission@0.1.0",
+        "fault-newer-version" => "built for adaptask:mission@0.2.1",
+        "fault-initial-memory" => "asks for 1073741824 bytes of initial memory",
+        "fault-skill-fails" => "the skill's run failed in the sample world: the gripper is broken",
         "fault-huge-output" => "more than its limit",
         other => panic!("no expectation for fault plugin `{other}`: add one here"),
     }
@@ -61,7 +67,7 @@ fn names_the_missing_export_when_checked_against_the_wrong_world() {
     let skill = adaptask_plugin_artifacts::by_name("skill-navigate").expect("built");
     let (ok, text) = check(skill.path, Some("trigger"));
     assert!(!ok);
-    assert!(text.contains("export `evaluate`"), "{text}");
+    assert!(text.contains("the function `evaluate`"), "{text}");
 }
 
 #[test]

@@ -18,7 +18,7 @@ use adaptask_mission::synthesis::selection;
 use adaptask_mission::{
     IncrementalError, MissionFolder, PlanUpdate, RunningMission, parse_alternative,
 };
-use adaptask_plugin_host::World;
+use adaptask_plugin_host::PluginKind as World;
 use serde::{Deserialize, Serialize};
 
 use crate::catalog::PluginCatalog;
@@ -396,11 +396,11 @@ impl Coordinator {
                         source: Box::new(source),
                     })?;
             if let Some(used) = world
-                && plugin.world() != used
+                && plugin.kind() != used
             {
                 return Err(DeployError::WrongWorld {
                     plugin: name.clone(),
-                    given: plugin.world().to_string(),
+                    given: plugin.kind().to_string(),
                     used: format!("the mission uses it as a {used} plugin"),
                 });
             }

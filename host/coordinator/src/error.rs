@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use adaptask_mission::{IncrementalError, LoadErrors};
-use adaptask_plugin_host::PluginError;
+use adaptask_plugin_host::LoadError;
 use adaptask_protocol::BusError;
 
 /// Why the coordinator could not be created or could not tick.
@@ -66,7 +66,7 @@ pub enum DeployError {
         world: String,
         /// What was wrong.
         #[source]
-        source: Box<PluginError>,
+        source: Box<LoadError>,
     },
     /// A given plugin's world differs from the world it is used as.
     #[error(

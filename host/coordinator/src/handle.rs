@@ -296,8 +296,8 @@ impl Coordinator {
         self.seen(robot);
         for answer in &answers {
             let said = match &answer.outcome {
-                TriggerOutcome::Holds => "holds".to_string(),
-                TriggerOutcome::DoesNotHold => "does not hold".to_string(),
+                TriggerOutcome::Holds => format!("holds ({})", answer.reason),
+                TriggerOutcome::DoesNotHold => format!("does not hold ({})", answer.reason),
                 TriggerOutcome::Error(error) => format!("failed ({error}); counted as not holding"),
                 TriggerOutcome::NotEvaluated => "not evaluated".to_string(),
             };

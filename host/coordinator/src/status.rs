@@ -77,6 +77,9 @@ pub struct AnswerStatus {
     pub alternative: String,
     /// `holds`, `does not hold`, `error: …` or `not evaluated`.
     pub outcome: String,
+    /// The trigger's reason for its verdict (empty when it erred or was not evaluated).
+    #[serde(default)]
+    pub reason: String,
 }
 
 /// One adaptable task and its alternatives.
@@ -181,6 +184,7 @@ impl Coordinator {
                                     TriggerOutcome::Error(e) => format!("error: {e}"),
                                     TriggerOutcome::NotEvaluated => "not evaluated".to_string(),
                                 },
+                                reason: a.reason.clone(),
                             })
                             .collect()
                     })

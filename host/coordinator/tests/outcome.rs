@@ -31,6 +31,7 @@ fn every_coalition_robot_done_completes_the_mission() {
         vec![TriggerAnswer {
             alternative: "bed_table_service".into(),
             outcome: TriggerOutcome::Holds,
+            reason: "inpatient bedridden, alone in patient_room".into(),
         }],
     );
     run.peer("turtlebot2").done();
@@ -46,6 +47,10 @@ fn every_coalition_robot_done_completes_the_mission() {
         Some("bed_table_service")
     );
     assert_eq!(status.adaptable[0].answers[0].outcome, "holds");
+    assert_eq!(
+        status.adaptable[0].answers[0].reason,
+        "inpatient bedridden, alone in patient_room"
+    );
     // The released robots are told the mission is over; the done ones are left alone.
     let inboxes = run.inboxes();
     assert!(cancelled(&inboxes["turtlebot3"]) && cancelled(&inboxes["turtlebot4"]));
@@ -142,6 +147,7 @@ fn no_applicable_alternative_fails_the_mission() {
         vec![TriggerAnswer {
             alternative: "bed_table_service".into(),
             outcome: TriggerOutcome::Error("trapped".into()),
+            reason: String::new(),
         }],
     );
     run.tick();

@@ -1,15 +1,19 @@
 //! Seeded scenario generation: N scenario files of a mission, each with free
-//! start poses, an inpatient whose posture fits their condition, a visitor or
-//! nurse or nobody, the kitchen assistant, and its expected alternative from
-//! the decision table (written beside them in `cases.csv`).
+//! start poses (anywhere in the rooms, on and next to places too: idle robots
+//! make way in the simulation), an inpatient whose posture fits their
+//! condition, a visitor or nurse or nobody — some of them on a schedule: a
+//! visitor who leaves, a nurse who walks in, both before the carrier can
+//! reach the room —, the kitchen assistant, and its expected alternative
+//! from the decision table evaluated on the people at the moment of the
+//! decision (written beside them in `cases.csv`).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use adaptask_mission::map::Map;
 use adaptask_sim::{
-    DEFAULT_DT, HUMAN_RADIUS, HumanSpec, Meal, RobotModel, RobotSpec, World, WorldSpec,
-    start_pose_obstacle,
+    DEFAULT_DT, Grid, HUMAN_RADIUS, HumanSpec, Meal, MoveAction, RobotModel, RobotSpec,
+    ScheduledMove, World, WorldSpec, settled_humans, start_pose_obstacle,
 };
 use adaptask_sim_ipc::{HumanKind, HumanPosture, HumanStatus};
 use rand::{Rng, SeedableRng};
@@ -23,9 +27,27 @@ use crate::error::ExperimentError;
 const TRIES: usize = 10_000;
 /// Extra room kept around a person besides their own disc, metres.
 const PERSON_MARGIN: f64 = 0.05;
-/// A standing person or robot keeps this far (beyond their own radius) from
-/// every place of the map, so that nobody starts on another's goal.
+/// A standing person keeps this far (beyond their own radius) from every
+/// place of the map, so that nobody stands on a robot's goal.
 const PLACE_CLEARANCE: f64 = 0.45;
+/// Where a scheduled visitor leaves and a scheduled nurse comes in.
+const ROOM_DOOR: &str = "patient_room_door";
+/// Scheduled moves start within this window, seconds: they are over (a walk
+/// of at most 10 m at 0.8 m/s) well before the carrier, which has to load
+/// the meal in the kitchen (2 s or more) and drive at most 0.22 m/s over the
+/// 13 m from the kitchen to the door, can decide at the room (about 60 s).
+const SCHEDULE_WINDOW_S: (f64, f64) = (5.0, 30.0);
+
+/// Whether the visitor or nurse is there all along or on a schedule.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Visit {
+    /// There from the start to the end.
+    Stays,
+    /// There at the start, walks out through the door.
+    Leaves,
+    /// Walks in through the door.
+    WalksIn,
+}
 
 /// One generated case.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,6 +90,9 @@ pub fn generate(
         if !map.rooms.contains_key(room) {
             return Err(mission(format!("map.yaml has no room `{room}`")));
         }
+    }
+    if !map.places.contains_key(ROOM_DOOR) {
+        return Err(mission(format!("map.yaml has no place `{ROOM_DOOR}`")));
     }
     (0..cases)
         .map(|i| generate_case(map, &robots, &table, seed, i))
@@ -187,8 +212,8 @@ impl Sampler<'_> {
         })
     }
 
-    /// A start pose for a robot anywhere in the rooms (area-weighted), clear
-    /// of places, people and robots placed before it.
+    /// A start pose for a robot anywhere in the rooms (area-weighted), on a
+    /// place or not, clear of people and robots placed before it.
     fn robot(
         &mut self,
         id: &str,
@@ -219,7 +244,6 @@ impl Sampler<'_> {
                     .random_range(-std::f64::consts::PI..std::f64::consts::PI),
             );
             if free(self.map, humans, placed, p, model)
-                && clear_of_places(self.map, p, model.radius)
                 && reaches_every_place(world, self.map, p, model.radius)
             {
                 return Ok(RobotSpec {
@@ -284,10 +308,12 @@ fn generate_case(
     };
     let scenario_seed: u32 = s.rng.random();
     let mobility = Mobility::ALL[s.rng.random_range(0..3)];
-    let companion = match s.rng.random_range(0..4) {
-        0 => Companion::Visitor,
-        1 => Companion::Nurse,
-        _ => Companion::None,
+    let (companion, visit) = match s.rng.random_range(0..6) {
+        0 => (Companion::Visitor, Visit::Stays),
+        1 => (Companion::Nurse, Visit::Stays),
+        2 => (Companion::Visitor, Visit::Leaves),
+        3 => (Companion::Nurse, Visit::WalksIn),
+        _ => (Companion::None, Visit::Stays),
     };
     let mut humans = Vec::new();
     // The kitchen assistant, by the kitchen's west counters (off the carrier's route).
@@ -307,11 +333,12 @@ fn generate_case(
         assistant,
     ));
     // The inpatient: bedridden in bed; needs help in bed or by the table;
-    // self-sufficient by the table (sitting or standing).
+    // self-sufficient in bed (gets up when the meal comes) or by the table
+    // (sitting or standing).
     let in_bed = match mobility {
         Mobility::Bedridden => true,
         Mobility::NeedsHelp => s.rng.random_bool(0.5),
-        Mobility::SelfSufficient => false,
+        Mobility::SelfSufficient => s.rng.random_bool(1.0 / 3.0),
     };
     let (posture, patient) = if in_bed {
         // Inside the bed's frame (x -1.4..0.2, y 2.7..4.1 in food-delivery).
@@ -348,20 +375,67 @@ fn generate_case(
     ));
     let room = map.rooms[&table.room];
     if let Some(kind) = companion.kind() {
-        let p = s.person(
-            companion.as_str(),
-            [room.min[0] + 0.3, room.min[1] + 0.3],
-            [room.max[0] - 0.3, room.max[1] - 0.3],
-            &humans,
-            true,
-        )?;
-        humans.push(human(
+        // A spot a person can walk to from the door (not inside the bed's frame).
+        let walls = Grid::build(map, HUMAN_RADIUS, &[]);
+        let door = map.places[ROOM_DOOR];
+        let mut p = None;
+        for _ in 0..TRIES {
+            let q = s.person(
+                companion.as_str(),
+                [room.min[0] + 0.3, room.min[1] + 0.3],
+                [room.max[0] - 0.3, room.max[1] - 0.3],
+                &humans,
+                true,
+            )?;
+            if walls.is_free(q[0], q[1]) && walls.plan([door.x, door.y], q, 0.3).is_some() {
+                p = Some(q);
+                break;
+            }
+        }
+        let p = p.ok_or_else(|| ExperimentError::NoFreeSpot {
+            case: i + 1,
+            what: companion.as_str().into(),
+            tries: TRIES,
+        })?;
+        let mut person = human(
             companion.as_str(),
             kind,
             HumanStatus::NotApplicable,
             HumanPosture::Standing,
             p,
-        ));
+        );
+        let at_s = round2(
+            s.rng
+                .random_range(SCHEDULE_WINDOW_S.0..=SCHEDULE_WINDOW_S.1),
+        );
+        let door = map.places[ROOM_DOOR];
+        let door = [door.x, door.y];
+        match visit {
+            Visit::Stays => {}
+            Visit::Leaves => {
+                person.schedule = vec![ScheduledMove {
+                    at_s,
+                    action: MoveAction::Leave {
+                        x: door[0],
+                        y: door[1],
+                    },
+                }];
+            }
+            Visit::WalksIn => {
+                (person.x, person.y) = (door[0], door[1]);
+                person.schedule = vec![
+                    ScheduledMove {
+                        at_s,
+                        action: MoveAction::Enter,
+                    },
+                    ScheduledMove {
+                        at_s,
+                        action: MoveAction::GoTo { x: p[0], y: p[1] },
+                    },
+                ];
+            }
+        }
+        humans.push(person);
     }
     // The world of the people alone, for its navigation grids.
     let mut world = World::new(WorldSpec {
@@ -382,7 +456,9 @@ fn generate_case(
         let robot = s.robot(id, *model, &humans, &placed, &mut world)?;
         placed.push(robot);
     }
-    let spec = CaseSpec::from_world(format!("case-{:03}.yaml", i + 1), map, table, &humans)
+    // The decision comes after every scheduled move (SCHEDULE_WINDOW_S).
+    let at_decision = settled_humans(&humans);
+    let spec = CaseSpec::from_world(format!("case-{:03}.yaml", i + 1), map, table, &at_decision)
         .ok_or_else(|| ExperimentError::Invalid {
             path: PathBuf::from(crate::decision::DECISION_TABLE),
             reason: format!("no rule gives an alternative for case {}", i + 1),
@@ -425,6 +501,24 @@ fn render(
             let _ = writeln!(y, "    posture: {}", h.posture.as_str());
         }
         let _ = writeln!(y, "    position: {{ x: {:.2}, y: {:.2} }}", h.x, h.y);
+        if !h.schedule.is_empty() {
+            let _ = writeln!(y, "    schedule:");
+        }
+        for m in &h.schedule {
+            let _ = match m.action {
+                MoveAction::Enter => writeln!(y, "      - {{ at_s: {:.2}, enter: true }}", m.at_s),
+                MoveAction::GoTo { x, y: to_y } => writeln!(
+                    y,
+                    "      - {{ at_s: {:.2}, go_to: {{ x: {x:.2}, y: {to_y:.2} }} }}",
+                    m.at_s
+                ),
+                MoveAction::Leave { x, y: to_y } => writeln!(
+                    y,
+                    "      - {{ at_s: {:.2}, leave: {{ x: {x:.2}, y: {to_y:.2} }} }}",
+                    m.at_s
+                ),
+            };
+        }
     }
     let _ = writeln!(y, "objects:");
     let _ = writeln!(y, "  meal: in-kitchen");

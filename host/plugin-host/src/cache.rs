@@ -11,7 +11,7 @@ use sha2::{Digest, Sha256};
 use wasmtime::Engine;
 use wasmtime::component::Component;
 
-use crate::error::PluginError;
+use crate::error::HostError;
 
 /// Lower-case hex of bytes.
 pub(crate) fn hex(bytes: &[u8]) -> String {
@@ -52,12 +52,10 @@ pub(crate) struct Cache {
 
 impl Cache {
     /// Opens (creating) `dir`; `settings` names host settings that change the code.
-    pub(crate) fn open(dir: &Path, engine: &Engine, settings: &str) -> Result<Self, PluginError> {
-        fs::create_dir_all(dir).map_err(|e| {
-            PluginError::Io(format!(
-                "cannot create the plugin cache {}: {e}",
-                dir.display()
-            ))
+    pub(crate) fn open(dir: &Path, engine: &Engine, settings: &str) -> Result<Self, HostError> {
+        fs::create_dir_all(dir).map_err(|source| HostError::Cache {
+            dir: dir.to_path_buf(),
+            source,
         })?;
         let mut hasher = ShaHasher(Sha256::new());
         engine.precompile_compatibility_hash().hash(&mut hasher);
@@ -98,11 +96,13 @@ impl Cache {
         }
     }
 
-    /// Writes the compiled component (temp file + rename, so readers never see half an entry).
-    pub(crate) fn store(&self, hash: &str, component: &Component) -> Result<(), PluginError> {
-        let code = component.serialize().map_err(|e| {
-            PluginError::Runtime(format!("cannot serialize a compiled plugin: {e}"))
-        })?;
+    /// Writes the compiled component (temp file + rename, so readers never
+    /// see half an entry). A failure is only worth a warning: the plugin runs
+    /// from memory and is compiled again next time.
+    pub(crate) fn store(&self, hash: &str, component: &Component) -> Result<(), String> {
+        let code = component
+            .serialize()
+            .map_err(|e| format!("cannot serialize a compiled plugin: {e}"))?;
         let mut data = Sha256::digest(&code).to_vec();
         data.extend_from_slice(&code);
         let path = self.entry(hash);
@@ -110,10 +110,10 @@ impl Cache {
         fs::write(&tmp, &data)
             .and_then(|()| fs::rename(&tmp, &path))
             .map_err(|e| {
-                PluginError::Io(format!(
+                format!(
                     "cannot write the plugin cache entry {}: {e}",
                     path.display()
-                ))
+                )
             })
     }
 }

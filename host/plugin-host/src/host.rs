@@ -9,10 +9,10 @@ use wasmtime::{Config, Engine, InstanceAllocationStrategy, PoolingAllocationConf
 
 use crate::bindings::{skill, trigger};
 use crate::cache::{self, Cache};
-use crate::error::PluginError;
+use crate::error::{HostError, LoadError};
 use crate::plugin::{Plugin, Pre};
 use crate::state::StoreState;
-use crate::world::World;
+use crate::world::PluginKind;
 
 /// The largest memory cap a plugin may be given (the pooling allocator's slot size).
 pub const MAX_MEMORY_BYTES: usize = 64 << 20;
@@ -35,18 +35,18 @@ impl Limits {
         memory_bytes: 16 << 20,
         output_bytes: 64 << 10,
     };
-    /// Defaults for one skill call (start, tick or halt): 20 M fuel, 32 MiB, 64 KiB.
+    /// Defaults for one skill call (a run's constructor, tick or halt): 20 M fuel, 32 MiB, 64 KiB.
     pub const SKILL_TICK: Limits = Limits {
         fuel: 20_000_000,
         memory_bytes: 32 << 20,
         output_bytes: 64 << 10,
     };
 
-    /// The defaults of a world.
-    pub fn for_world(world: World) -> Limits {
-        match world {
-            World::Trigger => Self::TRIGGER,
-            World::Skill => Self::SKILL_TICK,
+    /// The defaults of a kind of plugin.
+    pub fn for_kind(kind: PluginKind) -> Limits {
+        match kind {
+            PluginKind::Trigger => Self::TRIGGER,
+            PluginKind::Skill => Self::SKILL_TICK,
         }
     }
 }
@@ -102,13 +102,16 @@ impl std::fmt::Debug for PluginHost {
     }
 }
 
-fn runtime(what: &str) -> impl Fn(wasmtime::Error) -> PluginError + '_ {
-    move |e| PluginError::Runtime(format!("{what}: {e}"))
+fn engine_error(what: &'static str) -> impl Fn(wasmtime::Error) -> HostError {
+    move |e| HostError::Engine {
+        what,
+        reason: format!("{e:#}"),
+    }
 }
 
 impl PluginHost {
     /// Creates the engine and links WASI (empty context) and the host interfaces.
-    pub fn new(config: HostConfig) -> Result<Self, PluginError> {
+    pub fn new(config: HostConfig) -> Result<Self, HostError> {
         let mut wasm = Config::new();
         wasm.consume_fuel(config.fuel);
         if config.pooling {
@@ -121,17 +124,15 @@ impl PluginHost {
                 .max_memory_size(MAX_MEMORY_BYTES);
             wasm.allocation_strategy(InstanceAllocationStrategy::Pooling(pool));
         }
-        let engine = Engine::new(&wasm).map_err(runtime("cannot create the wasmtime engine"))?;
+        let engine = Engine::new(&wasm).map_err(engine_error("the wasmtime engine"))?;
         let mut trigger_linker = Linker::new(&engine);
-        wasmtime_wasi::p2::add_to_linker_sync(&mut trigger_linker)
-            .map_err(runtime("cannot link WASI"))?;
-        trigger::Trigger::add_to_linker::<_, HasSelf<_>>(&mut trigger_linker, |s| s)
-            .map_err(runtime("cannot link the trigger world"))?;
+        wasmtime_wasi::p2::add_to_linker_sync(&mut trigger_linker).map_err(engine_error("WASI"))?;
+        trigger::HospitalTrigger::add_to_linker::<_, HasSelf<_>>(&mut trigger_linker, |s| s)
+            .map_err(engine_error("the trigger world"))?;
         let mut skill_linker = Linker::new(&engine);
-        wasmtime_wasi::p2::add_to_linker_sync(&mut skill_linker)
-            .map_err(runtime("cannot link WASI"))?;
-        skill::Skill::add_to_linker::<_, HasSelf<_>>(&mut skill_linker, |s| s)
-            .map_err(runtime("cannot link the skill world"))?;
+        wasmtime_wasi::p2::add_to_linker_sync(&mut skill_linker).map_err(engine_error("WASI"))?;
+        skill::HospitalSkill::add_to_linker::<_, HasSelf<_>>(&mut skill_linker, |s| s)
+            .map_err(engine_error("the skill world"))?;
         let settings = format!("fuel={} pooling={}", config.fuel, config.pooling);
         let cache = match &config.cache_dir {
             Some(dir) => Some(Cache::open(dir, &engine, &settings)?),
@@ -163,51 +164,85 @@ impl PluginHost {
         &self,
         name: &str,
         bytes: &[u8],
-        world: Option<World>,
-    ) -> Result<Arc<Plugin>, PluginError> {
-        self.load_with_limits(name, bytes, world, None)
+        kind: Option<PluginKind>,
+    ) -> Result<Arc<Plugin>, LoadError> {
+        self.load_with_limits(name, bytes, kind, None)
     }
 
-    /// Checks the magic bytes, compiles the component (or loads it from the
-    /// cache), checks it against `world` (or the world its exports match) and
-    /// prepares instantiation.
+    /// Checks the magic bytes and the initial memory, compiles the component
+    /// (or loads it from the cache), checks it against `kind` (or the kind
+    /// its exports match) and prepares instantiation.
     pub fn load_with_limits(
         &self,
         name: &str,
         bytes: &[u8],
-        world: Option<World>,
+        kind: Option<PluginKind>,
         limits: Option<Limits>,
-    ) -> Result<Arc<Plugin>, PluginError> {
+    ) -> Result<Arc<Plugin>, LoadError> {
         check_magic(name, bytes)?;
+        let initial = initial_memory(bytes);
+        if let Some(limits) = limits
+            && limits.memory_bytes > MAX_MEMORY_BYTES
+        {
+            return Err(LoadError::LimitTooLarge {
+                plugin: name.to_string(),
+                asked_bytes: limits.memory_bytes,
+                max_bytes: MAX_MEMORY_BYTES,
+            });
+        }
+        let check_initial = |limit_bytes: usize| match &initial {
+            Some((requested_bytes, module)) if *requested_bytes > limit_bytes as u64 => {
+                Err(LoadError::InitialMemory {
+                    plugin: name.to_string(),
+                    module: module.clone(),
+                    requested_bytes: *requested_bytes,
+                    limit_bytes,
+                })
+            }
+            _ => Ok(()),
+        };
+        check_initial(
+            limits
+                .or(kind.map(Limits::for_kind))
+                .map_or(MAX_MEMORY_BYTES, |l| l.memory_bytes),
+        )?;
         let hash = cache::content_hash(bytes);
         let (component, source) = self.compile(name, bytes, &hash)?;
-        let world = match world {
-            Some(w) => w,
-            None => World::detect(&self.engine, &component).ok_or_else(|| PluginError::WorldMismatch {
-                plugin: name.to_string(),
-                world: "trigger|skill".into(),
-                item: "exports".into(),
-                reason: "the component exports neither `evaluate` (trigger world) nor `start`, `tick` and `halt` (skill world)".into(),
+        let kind = match kind {
+            Some(k) => k,
+            None => PluginKind::detect(&self.engine, &component).ok_or_else(|| {
+                LoadError::WorldMismatch {
+                    plugin: name.to_string(),
+                    world: "trigger|skill".into(),
+                    item: "exports".into(),
+                    reason: format!(
+                        "the component exports neither {} (trigger world) nor {} (skill world)",
+                        PluginKind::Trigger.exports(),
+                        PluginKind::Skill.exports()
+                    ),
+                }
             })?,
         };
-        world.check(name, &self.engine, &component)?;
-        let link_error = |e: wasmtime::Error| PluginError::WorldMismatch {
+        kind.check(name, &self.engine, &component)?;
+        let limits = limits.unwrap_or(Limits::for_kind(kind));
+        check_initial(limits.memory_bytes)?;
+        let link_error = |e: wasmtime::Error| LoadError::WorldMismatch {
             plugin: name.to_string(),
-            world: world.to_string(),
+            world: kind.to_string(),
             item: "imports/exports".into(),
             reason: format!("{e:#}"),
         };
-        let pre = match world {
-            World::Trigger => Pre::Trigger(
-                trigger::TriggerPre::new(
+        let pre = match kind {
+            PluginKind::Trigger => Pre::Trigger(
+                trigger::HospitalTriggerPre::new(
                     self.trigger_linker
                         .instantiate_pre(&component)
                         .map_err(link_error)?,
                 )
                 .map_err(link_error)?,
             ),
-            World::Skill => Pre::Skill(
-                skill::SkillPre::new(
+            PluginKind::Skill => Pre::Skill(
+                skill::HospitalSkillPre::new(
                     self.skill_linker
                         .instantiate_pre(&component)
                         .map_err(link_error)?,
@@ -215,17 +250,10 @@ impl PluginHost {
                 .map_err(link_error)?,
             ),
         };
-        let limits = limits.unwrap_or(Limits::for_world(world));
-        if limits.memory_bytes > MAX_MEMORY_BYTES {
-            return Err(PluginError::Runtime(format!(
-                "plugin `{name}`: a memory cap of {} bytes exceeds the host maximum of {MAX_MEMORY_BYTES}",
-                limits.memory_bytes
-            )));
-        }
         let seed = cache::seed(&hash);
         Ok(Arc::new(Plugin {
             name: Arc::from(name),
-            world,
+            kind,
             hash,
             size_bytes: bytes.len(),
             source,
@@ -242,11 +270,11 @@ impl PluginHost {
         name: &str,
         bytes: &[u8],
         hash: &str,
-    ) -> Result<(Component, LoadSource), PluginError> {
+    ) -> Result<(Component, LoadSource), LoadError> {
         if let Some(component) = self.cache.as_ref().and_then(|c| c.load(&self.engine, hash)) {
             return Ok((component, LoadSource::Cache));
         }
-        let component = Component::new(&self.engine, bytes).map_err(|e| PluginError::Compile {
+        let component = Component::new(&self.engine, bytes).map_err(|e| LoadError::Compile {
             plugin: name.to_string(),
             reason: format!("{e:#}"),
         })?;
@@ -258,7 +286,7 @@ impl PluginHost {
 }
 
 /// Rejects anything but a binary component before wasmtime parses it.
-fn check_magic(name: &str, bytes: &[u8]) -> Result<(), PluginError> {
+fn check_magic(name: &str, bytes: &[u8]) -> Result<(), LoadError> {
     let reason = if bytes.len() < 8 || &bytes[..4] != b"\0asm" {
         let shown = String::from_utf8_lossy(&bytes[..bytes.len().min(8)])
             .escape_debug()
@@ -274,8 +302,39 @@ fn check_magic(name: &str, bytes: &[u8]) -> Result<(), PluginError> {
     } else {
         format!("unknown WebAssembly version/layer bytes {:?}", &bytes[4..8])
     };
-    Err(PluginError::NotAComponent {
+    Err(LoadError::NotAComponent {
         plugin: name.to_string(),
         reason,
     })
+}
+
+/// The largest initial linear memory any core module of the component
+/// declares, in bytes, with which memory of which module it is. `None` when
+/// there is none or the bytes cannot be read this far (compiling reports that).
+fn initial_memory(bytes: &[u8]) -> Option<(u64, String)> {
+    let mut largest: Option<(u64, String)> = None;
+    let mut module = 0usize;
+    for payload in wasmparser::Parser::new(0).parse_all(bytes) {
+        match payload.ok()? {
+            wasmparser::Payload::Version {
+                encoding: wasmparser::Encoding::Module,
+                ..
+            } => module += 1,
+            wasmparser::Payload::MemorySection(reader) => {
+                for (index, memory) in reader.into_iter().enumerate() {
+                    let memory = memory.ok()?;
+                    let page = 1u64 << memory.page_size_log2.unwrap_or(16);
+                    let size = memory.initial.saturating_mul(page);
+                    if largest.as_ref().is_none_or(|(l, _)| size > *l) {
+                        largest = Some((
+                            size,
+                            format!("memory {index} of core module {}", module.saturating_sub(1)),
+                        ));
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    largest
 }

@@ -3,16 +3,18 @@
 //! is dropped and the next call instantiates a fresh one from the plugin's
 //! `InstancePre`, so a fault only ever fails its own call.
 
+use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use wasmtime::Store;
+use wasmtime::component::ResourceAny;
 
 use crate::bindings::{skill, trigger, wit};
-use crate::error::PluginError;
+use crate::error::CallError;
 use crate::plugin::{Plugin, Pre};
-use crate::services::{NodeStatus, Param, Services};
+use crate::services::{Param, Services, Status, TriggerContext, Verdict};
 use crate::state::StoreState;
-use crate::world::World;
+use crate::world::PluginKind;
 
 struct Live<B> {
     store: Store<StoreState>,
@@ -29,7 +31,7 @@ fn call<B, R>(
     instantiate: impl FnOnce(&mut Store<StoreState>) -> wasmtime::Result<B>,
     function: &str,
     f: impl FnOnce(&B, &mut Store<StoreState>) -> wasmtime::Result<R>,
-) -> Result<R, PluginError> {
+) -> Result<R, CallError> {
     let live = match slot {
         Some(live) => live,
         None => {
@@ -60,23 +62,52 @@ fn wit_params(params: &[Param]) -> Vec<wit::Param> {
         .collect()
 }
 
+fn wit_context(ctx: &TriggerContext) -> wit::Context {
+    wit::Context {
+        mission: ctx.mission.clone(),
+        adaptable_task: ctx.adaptable_task.clone(),
+        alternative: ctx.alternative.clone(),
+        robot: ctx.robot.clone(),
+        params: wit_params(&ctx.params),
+    }
+}
+
+/// Whether the converted context is the one given.
+fn same_context(converted: &wit::Context, ctx: &TriggerContext) -> bool {
+    converted.mission == ctx.mission
+        && converted.adaptable_task == ctx.adaptable_task
+        && converted.alternative == ctx.alternative
+        && converted.robot == ctx.robot
+        && converted.params.len() == ctx.params.len()
+        && converted
+            .params
+            .iter()
+            .zip(&ctx.params)
+            .all(|(c, (name, value))| c.name == *name && c.value == *value)
+}
+
+/// Refuses a string longer than the plugin's output limit.
+fn check_output(plugin: &Plugin, function: &str, text: &str) -> Result<(), CallError> {
+    let limit_bytes = plugin.limits.output_bytes;
+    if text.len() > limit_bytes {
+        return Err(CallError::OutputTooLarge {
+            plugin: plugin.name.to_string(),
+            function: function.into(),
+            bytes: text.len(),
+            limit_bytes,
+        });
+    }
+    Ok(())
+}
+
 /// A trigger plugin instance bound to one robot's services.
 pub struct TriggerInstance {
     plugin: Arc<Plugin>,
     services: Services,
-    live: Option<Live<trigger::Trigger>>,
-    /// The parameters of the last call, converted (a trigger is usually
-    /// evaluated with the same parameters again and again).
-    params: Vec<wit::Param>,
-}
-
-/// Whether the converted parameters are those given.
-fn same_params(converted: &[wit::Param], params: &[Param]) -> bool {
-    converted.len() == params.len()
-        && converted
-            .iter()
-            .zip(params)
-            .all(|(c, (name, value))| c.name == *name && c.value == *value)
+    live: Option<Live<trigger::HospitalTrigger>>,
+    /// The context of the last call, converted (a trigger is usually
+    /// evaluated in the same context again and again).
+    context: Option<wit::Context>,
 }
 
 impl std::fmt::Debug for TriggerInstance {
@@ -89,17 +120,17 @@ impl std::fmt::Debug for TriggerInstance {
 }
 
 impl TriggerInstance {
-    pub(crate) fn new(plugin: Arc<Plugin>, services: Services) -> Result<Self, PluginError> {
-        if plugin.world != World::Trigger {
-            return Err(plugin.wrong_kind(World::Trigger));
+    pub(crate) fn new(plugin: Arc<Plugin>, services: Services) -> Result<Self, CallError> {
+        if plugin.kind != PluginKind::Trigger {
+            return Err(plugin.wrong_kind(PluginKind::Trigger));
         }
         let mut instance = Self {
             plugin,
             services,
             live: None,
-            params: Vec::new(),
+            context: None,
         };
-        instance.ready()?;
+        instance.call("instantiate", |_, _| Ok(()))?;
         Ok(instance)
     }
 
@@ -108,18 +139,13 @@ impl TriggerInstance {
         &self.plugin
     }
 
-    /// Makes the instance live (instantiates it) if it is not.
-    fn ready(&mut self) -> Result<(), PluginError> {
-        self.call("instantiate", |_, _| Ok(()))
-    }
-
     fn call<R>(
         &mut self,
         function: &str,
-        f: impl FnOnce(&trigger::Trigger, &mut Store<StoreState>) -> wasmtime::Result<R>,
-    ) -> Result<R, PluginError> {
+        f: impl FnOnce(&trigger::HospitalTrigger, &mut Store<StoreState>) -> wasmtime::Result<R>,
+    ) -> Result<R, CallError> {
         let Pre::Trigger(pre) = &self.plugin.pre else {
-            return Err(self.plugin.wrong_kind(World::Trigger));
+            return Err(self.plugin.wrong_kind(PluginKind::Trigger));
         };
         call(
             &mut self.live,
@@ -131,16 +157,18 @@ impl TriggerInstance {
         )
     }
 
-    /// Evaluates the trigger. `Ok(true)`: the alternative applies.
-    /// [`PluginError::TriggerFailed`]: the trigger could not decide.
-    pub fn evaluate(&mut self, params: &[Param]) -> Result<bool, PluginError> {
-        if !same_params(&self.params, params) {
-            self.params = wit_params(params);
+    /// Evaluates the trigger in `ctx`: its verdict (holds, reason), or
+    /// [`CallError::TriggerFailed`] when the trigger could not decide.
+    pub fn evaluate(&mut self, ctx: &TriggerContext) -> Result<Verdict, CallError> {
+        if !self.context.as_ref().is_some_and(|c| same_context(c, ctx)) {
+            self.context = Some(wit_context(ctx));
         }
         let Pre::Trigger(pre) = &self.plugin.pre else {
-            return Err(self.plugin.wrong_kind(World::Trigger));
+            return Err(self.plugin.wrong_kind(PluginKind::Trigger));
         };
-        let converted = &self.params;
+        let Some(converted) = &self.context else {
+            return Err(self.plugin.wrong_kind(PluginKind::Trigger));
+        };
         let outcome = call(
             &mut self.live,
             &self.plugin,
@@ -148,29 +176,38 @@ impl TriggerInstance {
             |store| pre.instantiate(store),
             "evaluate",
             |b, s| b.call_evaluate(s, converted),
-        );
-        let limits = self.plugin.limits;
-        match outcome? {
-            Ok(verdict) => Ok(verdict),
-            Err(reason) if reason.len() > limits.output_bytes => Err(PluginError::OutputTooLarge {
-                plugin: self.plugin.name.to_string(),
-                function: "evaluate".into(),
-                bytes: reason.len(),
-                limit_bytes: limits.output_bytes,
-            }),
-            Err(reason) => Err(PluginError::TriggerFailed {
-                plugin: self.plugin.name.to_string(),
-                reason,
-            }),
+        )?;
+        match outcome {
+            Ok(verdict) => {
+                check_output(&self.plugin, "evaluate", &verdict.reason)?;
+                Ok(Verdict {
+                    holds: verdict.holds,
+                    reason: verdict.reason,
+                })
+            }
+            Err(reason) => {
+                check_output(&self.plugin, "evaluate", &reason)?;
+                Err(CallError::TriggerFailed {
+                    plugin: self.plugin.name.to_string(),
+                    reason,
+                })
+            }
         }
     }
 }
 
-/// A skill plugin instance bound to one robot's services.
+/// Identifies one run of a skill on a [`SkillInstance`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct RunId(u64);
+
+/// A skill plugin instance bound to one robot's services. It serves any
+/// number of runs (the WIT `run` resource), each started with its own parameters.
 pub struct SkillInstance {
     plugin: Arc<Plugin>,
     services: Services,
-    live: Option<Live<skill::Skill>>,
+    live: Option<Live<skill::HospitalSkill>>,
+    runs: BTreeMap<RunId, ResourceAny>,
+    next_run: u64,
 }
 
 impl std::fmt::Debug for SkillInstance {
@@ -178,29 +215,32 @@ impl std::fmt::Debug for SkillInstance {
         f.debug_struct("SkillInstance")
             .field("plugin", &self.plugin)
             .field("ready", &self.live.is_some())
+            .field("runs", &self.runs.len())
             .finish()
     }
 }
 
-fn status(s: wit::NodeStatus) -> NodeStatus {
+fn status(s: wit::Status) -> Status {
     match s {
-        wit::NodeStatus::Running => NodeStatus::Running,
-        wit::NodeStatus::Success => NodeStatus::Success,
-        wit::NodeStatus::Failure => NodeStatus::Failure,
+        wit::Status::Running => Status::Running,
+        wit::Status::Success => Status::Success,
+        wit::Status::Failure(reason) => Status::Failure(reason),
     }
 }
 
 impl SkillInstance {
-    pub(crate) fn new(plugin: Arc<Plugin>, services: Services) -> Result<Self, PluginError> {
-        if plugin.world != World::Skill {
-            return Err(plugin.wrong_kind(World::Skill));
+    pub(crate) fn new(plugin: Arc<Plugin>, services: Services) -> Result<Self, CallError> {
+        if plugin.kind != PluginKind::Skill {
+            return Err(plugin.wrong_kind(PluginKind::Skill));
         }
         let mut instance = Self {
             plugin,
             services,
             live: None,
+            runs: BTreeMap::new(),
+            next_run: 0,
         };
-        instance.ready()?;
+        instance.call("instantiate", |_, _| Ok(()))?;
         Ok(instance)
     }
 
@@ -209,43 +249,89 @@ impl SkillInstance {
         &self.plugin
     }
 
-    /// Makes the instance live (instantiates it) if it is not.
-    fn ready(&mut self) -> Result<(), PluginError> {
-        self.call("instantiate", |_, _| Ok(()))
+    /// How many runs are under way.
+    pub fn runs(&self) -> usize {
+        self.runs.len()
     }
 
     fn call<R>(
         &mut self,
         function: &str,
-        f: impl FnOnce(&skill::Skill, &mut Store<StoreState>) -> wasmtime::Result<R>,
-    ) -> Result<R, PluginError> {
+        f: impl FnOnce(&skill::HospitalSkill, &mut Store<StoreState>) -> wasmtime::Result<R>,
+    ) -> Result<R, CallError> {
         let Pre::Skill(pre) = &self.plugin.pre else {
-            return Err(self.plugin.wrong_kind(World::Skill));
+            return Err(self.plugin.wrong_kind(PluginKind::Skill));
         };
-        call(
+        let result = call(
             &mut self.live,
             &self.plugin,
             &self.services,
             |store| pre.instantiate(store),
             function,
             f,
-        )
+        );
+        if self.live.is_none() {
+            // The instance died: its runs died with it.
+            self.runs.clear();
+        }
+        result
     }
 
-    /// Starts the skill with the task's parameters.
-    pub fn start(&mut self, params: &[Param]) -> Result<NodeStatus, PluginError> {
+    fn no_run(&self) -> CallError {
+        CallError::NoRun {
+            plugin: self.plugin.name.to_string(),
+        }
+    }
+
+    /// Starts a run with the task's parameters (the `run` constructor).
+    pub fn start(&mut self, params: &[Param]) -> Result<RunId, CallError> {
         let params = wit_params(params);
-        self.call("start", |b, s| b.call_start(s, &params))
-            .map(status)
+        let resource = self.call("run.constructor", |b, s| {
+            b.adaptask_mission_skill_run()
+                .run()
+                .call_constructor(s, &params)
+        })?;
+        let id = RunId(self.next_run);
+        self.next_run += 1;
+        self.runs.insert(id, resource);
+        Ok(id)
     }
 
-    /// Ticks the started skill.
-    pub fn tick(&mut self) -> Result<NodeStatus, PluginError> {
-        self.call("tick", |b, s| b.call_tick(s)).map(status)
+    /// Ticks a run. A run that returns `success` or `failure` has ended.
+    pub fn tick(&mut self, run: RunId) -> Result<Status, CallError> {
+        let resource = *self.runs.get(&run).ok_or_else(|| self.no_run())?;
+        let result = self
+            .call("run.tick", |b, s| {
+                b.adaptask_mission_skill_run().run().call_tick(s, resource)
+            })
+            .map(status);
+        if !matches!(result, Ok(Status::Running)) {
+            self.end(run);
+        }
+        if let Ok(Status::Failure(reason)) = &result {
+            check_output(&self.plugin, "run.tick", reason)?;
+        }
+        result
     }
 
-    /// Halts the skill.
-    pub fn halt(&mut self) -> Result<(), PluginError> {
-        self.call("halt", |b, s| b.call_halt(s))
+    /// Halts a run early and ends it.
+    pub fn halt(&mut self, run: RunId) -> Result<(), CallError> {
+        let resource = *self.runs.get(&run).ok_or_else(|| self.no_run())?;
+        let result = self.call("run.halt", |b, s| {
+            b.adaptask_mission_skill_run().run().call_halt(s, resource)
+        });
+        self.end(run);
+        result
+    }
+
+    /// Drops a run's resource (the guest's destructor runs).
+    fn end(&mut self, run: RunId) {
+        let Some(resource) = self.runs.remove(&run) else {
+            return;
+        };
+        let result = self.call("run.drop", |_, s| resource.resource_drop(s));
+        if let Err(e) = result {
+            tracing::warn!(plugin = %self.plugin.name, "dropping a skill run failed: {e}");
+        }
     }
 }

@@ -1,29 +1,34 @@
 //! Sandboxed WebAssembly plugin runtime (wasmtime): triggers and skills.
 //!
-//! Plugins are components of the worlds `trigger` and `skill` of the WIT
-//! package `adaptask:mission@0.1.0` (`wit/`). This is the only crate that
-//! names wasmtime types; none appear in its public API.
+//! Plugins are components of the worlds of the WIT package
+//! `adaptask:mission@0.2.0` (`wit/`): `trigger` / `skill` (domain-neutral)
+//! and `hospital-trigger` / `hospital-skill` (the same plus the hospital
+//! interfaces). A host of 0.2.x loads plugins built for 0.2.y, y ≤ x. This
+//! is the only crate that names wasmtime types; none appear in its public API.
 //!
 //! - One engine per [`PluginHost`]; compiled code cached on disk (AOT),
 //!   keyed by content hash and engine settings, verified before use.
 //! - Instances from `InstancePre` with the pooling allocator.
 //! - Every call runs under a deadline (fuel) and a memory cap ([`Limits`]),
 //!   with no ambient authority (empty WASI context: no files, network,
-//!   environment or arguments; stdio goes to `tracing`). A fault fails only
-//!   its own call ([`PluginError`]); the instance is replaced.
+//!   environment or arguments; WASI clocks show simulation time; stdio goes
+//!   to `tracing`). A fault fails only its own call ([`CallError`]); the
+//!   instance is replaced.
 //! - A versioned [`Registry`] with atomic hot swap, rollback and a directory watcher.
 //!
 //! # Layout
 //!
-//! - [`error`] — [`PluginError`].
-//! - [`world`] — the two worlds and the conformance check of imports/exports.
+//! - [`error`] — one error type per operation: [`HostError`], [`LoadError`],
+//!   [`CallError`], [`DeployError`], [`RollbackError`], [`WatchError`].
+//! - [`world`] — [`PluginKind`], the served [`world::VERSION`] and its semver
+//!   rule, the conformance check of imports/exports.
 //! - [`services`] — the plain traits (`Knowledge`, `Perception`, `Motion`,
-//!   `Fleet`, `Clock`) the host calls for the WIT imports.
+//!   `Fleet`, `Clock`) the host calls for the WIT imports, and the plain
+//!   types of a call ([`TriggerContext`], [`Verdict`], [`Status`]).
 //! - [`memory`] — an in-memory implementation of them (tests, bench, `plugin check`).
-//! - [`native`] — the in-memory services as the native plugin logic's environment.
 //! - `host` — [`PluginHost`], [`HostConfig`], [`Limits`], loading.
 //! - `plugin` — [`Plugin`], one loaded version.
-//! - `instance` — [`TriggerInstance`], [`SkillInstance`]: calls under limits.
+//! - `instance` — [`TriggerInstance`], [`SkillInstance`] (its runs): calls under limits.
 //! - `registry` — [`Registry`], versions, swap, rollback.
 //! - `watch` — [`DirectoryWatcher`], hot deploy from a directory.
 //! - `cache`, `bindings`, `state`, `stdio` — private: the AOT cache, the
@@ -35,7 +40,6 @@ pub mod error;
 mod host;
 mod instance;
 pub mod memory;
-pub mod native;
 mod plugin;
 mod registry;
 pub mod services;
@@ -44,14 +48,14 @@ mod stdio;
 mod watch;
 pub mod world;
 
-pub use error::PluginError;
+pub use error::{CallError, DeployError, HostError, LoadError, RollbackError, WatchError};
 pub use host::{HostConfig, Limits, LoadSource, MAX_MEMORY_BYTES, PluginHost};
-pub use instance::{SkillInstance, TriggerInstance};
+pub use instance::{RunId, SkillInstance, TriggerInstance};
 pub use plugin::Plugin;
 pub use registry::{
     Deployed, PluginInfo, RESIDENT_VERSIONS, Registry, RegistryEvent, RegistrySkill,
     RegistryTrigger, VersionInfo,
 };
-pub use services::{NodeStatus, Param, Services};
+pub use services::{Param, Services, Status, TriggerContext, Verdict};
 pub use watch::{DEBOUNCE, DirectoryWatcher};
-pub use world::World;
+pub use world::PluginKind;

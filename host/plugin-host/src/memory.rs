@@ -1,14 +1,15 @@
 //! An in-memory implementation of the host services: a key-value knowledge
 //! base and a settable world snapshot whose commands update it. Used by the
-//! tests, the benchmark and `adaptask plugin check`; the robot runtime uses
+//! tests, the benchmark and `adaptask plugin check` (over a
+//! sample world or a mission's); the robot runtime uses
 //! the simulation instead.
 
 use std::collections::BTreeMap;
 use std::sync::{Arc, PoisonError, RwLock};
 
 use crate::services::{
-    ActionStatus, Clock, CommandOutcome, Fleet, Human, HumanKind, Knowledge, Motion,
-    NavigationStatus, ObjectInfo, Perception, Pose, Position, Posture, Services,
+    ActionStatus, Clock, CommandOutcome, Fleet, Human, Knowledge, Motion, NavigationStatus,
+    ObjectInfo, Perception, Pose, Position, Services,
 };
 
 /// A key-value knowledge base.
@@ -278,6 +279,19 @@ impl Perception for MemoryWorld {
             .cloned()
             .collect())
     }
+    fn count_in_room(&self, room: &str, except: Option<&str>) -> Result<u32, String> {
+        let s = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        let bounds = s
+            .rooms
+            .get(room)
+            .ok_or_else(|| format!("the map has no room `{room}`"))?;
+        let n = s
+            .humans
+            .iter()
+            .filter(|h| bounds.contains(h.position) && Some(h.id.as_str()) != except)
+            .count();
+        Ok(u32::try_from(n).unwrap_or(u32::MAX))
+    }
     fn humans_within(&self, center: Position, radius: f64) -> Vec<Human> {
         let s = self.state.read().unwrap_or_else(PoisonError::into_inner);
         s.humans
@@ -386,74 +400,75 @@ impl Clock for MemoryWorld {
     }
 }
 
-/// The food-delivery situation of the paper: `inpatient` alone in
-/// `patient_room` with the given mobility (`self-sufficient`, `needs-help`,
-/// `bedridden`), a `meal` on the tray of robot `carrier-1`, a folded `bed_table`.
-pub fn food_delivery(mobility: &str) -> (Arc<MemoryWorld>, Arc<MemoryKnowledge>) {
-    let mut s = Snapshot::new("carrier-1");
-    let at = |x, y| Position { x, y };
-    s.places = BTreeMap::from([
-        ("kitchen".to_string(), at(1.0, 1.0)),
-        ("patient_room_door".to_string(), at(10.0, 4.0)),
-        ("patient_table".to_string(), at(12.0, 6.0)),
-        ("bed_side".to_string(), at(13.0, 7.0)),
-    ]);
-    s.rooms.insert(
-        "patient_room".to_string(),
-        RoomBounds {
-            min: at(9.0, 4.0),
-            max: at(15.0, 9.0),
-        },
-    );
-    s.humans.push(Human {
-        id: "inpatient".into(),
-        kind: HumanKind::Patient,
-        posture: if mobility == "bedridden" {
-            Posture::Lying
-        } else {
-            Posture::Sitting
-        },
-        position: at(13.0, 7.5),
-    });
-    s.objects.insert(
-        "meal".into(),
-        ObjectInfo {
-            name: "meal".into(),
-            state: "on-tray".into(),
-            holder: Some("carrier-1".into()),
-            position: at(0.0, 0.0),
-        },
-    );
-    s.objects.insert(
-        "bed_table".into(),
-        ObjectInfo {
-            name: "bed_table".into(),
-            state: "folded".into(),
-            holder: Some("bed_side".into()),
-            position: at(13.0, 7.0),
-        },
-    );
-    s.callable_roles.push("assistant_robot".into());
-    let knowledge = MemoryKnowledge::with_facts([
-        ("inpatient.mobility", mobility),
-        ("mission.patient", "inpatient"),
-    ]);
-    (Arc::new(MemoryWorld::new(s)), Arc::new(knowledge))
-}
-
-/// A human standing at a point.
-pub fn human(id: &str, kind: HumanKind, x: f64, y: f64) -> Human {
-    Human {
-        id: id.into(),
-        kind,
-        posture: Posture::Standing,
-        position: Position { x, y },
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::services::{HumanKind, Posture};
+
+    /// The food-delivery situation of the paper: `inpatient` alone in
+    /// `patient_room` with the given mobility (`self-sufficient`, `needs-help`,
+    /// `bedridden`), a `meal` on the tray of robot `carrier-1`, a folded `bed_table`.
+    fn food_delivery(mobility: &str) -> (Arc<MemoryWorld>, Arc<MemoryKnowledge>) {
+        let mut s = Snapshot::new("carrier-1");
+        let at = |x, y| Position { x, y };
+        s.places = BTreeMap::from([
+            ("kitchen".to_string(), at(1.0, 1.0)),
+            ("patient_room_door".to_string(), at(10.0, 4.0)),
+            ("patient_table".to_string(), at(12.0, 6.0)),
+            ("bed_side".to_string(), at(13.0, 7.0)),
+        ]);
+        s.rooms.insert(
+            "patient_room".to_string(),
+            RoomBounds {
+                min: at(9.0, 4.0),
+                max: at(15.0, 9.0),
+            },
+        );
+        s.humans.push(Human {
+            id: "inpatient".into(),
+            kind: HumanKind::Patient,
+            posture: if mobility == "bedridden" {
+                Posture::Lying
+            } else {
+                Posture::Sitting
+            },
+            position: at(13.0, 7.5),
+        });
+        s.objects.insert(
+            "meal".into(),
+            ObjectInfo {
+                name: "meal".into(),
+                state: "on-tray".into(),
+                holder: Some("carrier-1".into()),
+                position: at(0.0, 0.0),
+            },
+        );
+        s.objects.insert(
+            "bed_table".into(),
+            ObjectInfo {
+                name: "bed_table".into(),
+                state: "folded".into(),
+                holder: Some("bed_side".into()),
+                position: at(13.0, 7.0),
+            },
+        );
+        s.callable_roles.push("assistant_robot".into());
+        let knowledge = MemoryKnowledge::with_facts([
+            ("inpatient.mobility", mobility),
+            ("mission.patient", "inpatient"),
+        ]);
+        (Arc::new(MemoryWorld::new(s)), Arc::new(knowledge))
+    }
+
+    /// A human standing at a point.
+    fn human(id: &str, kind: HumanKind, x: f64, y: f64) -> Human {
+        Human {
+            id: id.into(),
+            kind,
+            posture: Posture::Standing,
+            position: Position { x, y },
+        }
+    }
 
     #[test]
     fn room_membership_and_unknown_room() {

@@ -5,24 +5,24 @@ use std::sync::Arc;
 use wasmtime::{Engine, Store, Trap};
 
 use crate::bindings::{skill, trigger};
-use crate::error::PluginError;
+use crate::error::CallError;
 use crate::host::{Limits, LoadSource};
 use crate::instance::{SkillInstance, TriggerInstance};
 use crate::services::Services;
 use crate::state::StoreState;
-use crate::world::World;
+use crate::world::PluginKind;
 
 /// The prepared instantiation of either world.
 pub(crate) enum Pre {
-    Trigger(trigger::TriggerPre<StoreState>),
-    Skill(skill::SkillPre<StoreState>),
+    Trigger(trigger::HospitalTriggerPre<StoreState>),
+    Skill(skill::HospitalSkillPre<StoreState>),
 }
 
 /// A loaded plugin version: compiled, checked against its world, linked.
 /// Instances made from it share its code; each has its own memory and store.
 pub struct Plugin {
     pub(crate) name: Arc<str>,
-    pub(crate) world: World,
+    pub(crate) kind: PluginKind,
     pub(crate) hash: String,
     pub(crate) size_bytes: usize,
     pub(crate) source: LoadSource,
@@ -38,7 +38,7 @@ impl std::fmt::Debug for Plugin {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Plugin")
             .field("name", &self.name)
-            .field("world", &self.world)
+            .field("kind", &self.kind)
             .field("hash", &self.hash)
             .field("source", &self.source)
             .field("limits", &self.limits)
@@ -51,9 +51,9 @@ impl Plugin {
     pub fn name(&self) -> &str {
         &self.name
     }
-    /// The plugin's world.
-    pub fn world(&self) -> World {
-        self.world
+    /// The plugin's kind (its world).
+    pub fn kind(&self) -> PluginKind {
+        self.kind
     }
     /// SHA-256 of the component bytes, hex.
     pub fn hash(&self) -> &str {
@@ -76,7 +76,7 @@ impl Plugin {
     pub fn instantiate_trigger(
         self: &Arc<Self>,
         services: Services,
-    ) -> Result<TriggerInstance, PluginError> {
+    ) -> Result<TriggerInstance, CallError> {
         TriggerInstance::new(self.clone(), services)
     }
 
@@ -84,15 +84,15 @@ impl Plugin {
     pub fn instantiate_skill(
         self: &Arc<Self>,
         services: Services,
-    ) -> Result<SkillInstance, PluginError> {
+    ) -> Result<SkillInstance, CallError> {
         SkillInstance::new(self.clone(), services)
     }
 
-    pub(crate) fn wrong_kind(&self, expected: World) -> PluginError {
-        PluginError::WrongKind {
+    pub(crate) fn wrong_kind(&self, expected: PluginKind) -> CallError {
+        CallError::WrongKind {
             plugin: self.name.to_string(),
             expected,
-            actual: self.world,
+            actual: self.kind,
         }
     }
 
@@ -126,11 +126,11 @@ impl Plugin {
         store: &mut Store<StoreState>,
         function: &str,
         err: wasmtime::Error,
-    ) -> PluginError {
+    ) -> CallError {
         let plugin = self.name.to_string();
         let function = function.to_string();
         if let Some(requested_bytes) = store.data_mut().cap.refused.take() {
-            return PluginError::MemoryLimit {
+            return CallError::MemoryLimit {
                 plugin,
                 function,
                 limit_bytes: self.limits.memory_bytes,
@@ -138,7 +138,7 @@ impl Plugin {
             };
         }
         match err.downcast_ref::<Trap>() {
-            Some(Trap::OutOfFuel) | Some(Trap::Interrupt) => PluginError::DeadlineExceeded {
+            Some(Trap::OutOfFuel) | Some(Trap::Interrupt) => CallError::DeadlineExceeded {
                 plugin,
                 function,
                 fuel: self.limits.fuel,
@@ -153,7 +153,7 @@ impl Plugin {
                     message.push_str("; guest stderr: ");
                     message.push_str(&stderr);
                 }
-                PluginError::Trap {
+                CallError::Trap {
                     plugin,
                     function,
                     message,

@@ -10,12 +10,12 @@ use std::collections::BTreeMap;
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Mutex, PoisonError, RwLock};
 
-use crate::error::PluginError;
+use crate::error::{CallError, DeployError, RollbackError};
 use crate::host::{Limits, LoadSource, PluginHost};
-use crate::instance::{SkillInstance, TriggerInstance};
+use crate::instance::{RunId, SkillInstance, TriggerInstance};
 use crate::plugin::Plugin;
-use crate::services::{NodeStatus, Param, Services};
-use crate::world::World;
+use crate::services::{Param, Services, Status, TriggerContext, Verdict};
+use crate::world::PluginKind;
 
 /// How many versions of a plugin stay resident (the current one included).
 pub const RESIDENT_VERSIONS: usize = 4;
@@ -27,8 +27,8 @@ pub struct VersionInfo {
     pub version: u32,
     /// SHA-256 of the component, hex.
     pub hash: String,
-    /// The plugin's world.
-    pub world: World,
+    /// The plugin's kind.
+    pub kind: PluginKind,
     /// Whether this is the version calls run on.
     pub current: bool,
 }
@@ -67,7 +67,7 @@ pub enum RegistryEvent {
         /// Plugin name.
         name: String,
         /// Why.
-        error: PluginError,
+        error: DeployError,
     },
     /// A plugin was rolled back to an earlier version.
     RolledBack {
@@ -141,7 +141,7 @@ impl Registry {
     /// the world of the current version when the name is known, else the
     /// world its exports match — then makes it the current version of `name`.
     /// On error nothing changes.
-    pub fn deploy(&self, name: &str, bytes: &[u8]) -> Result<Deployed, PluginError> {
+    pub fn deploy(&self, name: &str, bytes: &[u8]) -> Result<Deployed, DeployError> {
         let result = self.try_deploy(name, bytes, None);
         self.report(name, &result);
         result
@@ -153,13 +153,13 @@ impl Registry {
         name: &str,
         bytes: &[u8],
         limits: Limits,
-    ) -> Result<Deployed, PluginError> {
+    ) -> Result<Deployed, DeployError> {
         let result = self.try_deploy(name, bytes, Some(limits));
         self.report(name, &result);
         result
     }
 
-    fn report(&self, name: &str, result: &Result<Deployed, PluginError>) {
+    fn report(&self, name: &str, result: &Result<Deployed, DeployError>) {
         match result {
             Ok(d) => {
                 tracing::info!(plugin = name, version = d.version, hash = %d.hash, changed = d.changed, "deployed");
@@ -180,9 +180,15 @@ impl Registry {
         name: &str,
         bytes: &[u8],
         limits: Option<Limits>,
-    ) -> Result<Deployed, PluginError> {
-        let world = self.current(name).map(|p| p.world());
-        let plugin = self.host.load_with_limits(name, bytes, world, limits)?;
+    ) -> Result<Deployed, DeployError> {
+        let kind = self.current(name).map(|p| p.kind());
+        let plugin = self
+            .host
+            .load_with_limits(name, bytes, kind, limits)
+            .map_err(|source| DeployError::Load {
+                name: name.to_string(),
+                source: Box::new(source),
+            })?;
         let mut entries = self.entries.write().unwrap_or_else(PoisonError::into_inner);
         let entry = entries.entry(name.to_string()).or_insert(Entry {
             versions: Vec::new(),
@@ -218,14 +224,14 @@ impl Registry {
 
     /// Makes the previous resident version current again (the current one is
     /// unloaded once no call uses it). Returns the version now current.
-    pub fn rollback(&self, name: &str) -> Result<u32, PluginError> {
+    pub fn rollback(&self, name: &str) -> Result<u32, RollbackError> {
         let version = {
             let mut entries = self.entries.write().unwrap_or_else(PoisonError::into_inner);
             let entry = entries
                 .get_mut(name)
-                .ok_or_else(|| PluginError::UnknownPlugin(name.to_string()))?;
+                .ok_or_else(|| RollbackError::UnknownPlugin(name.to_string()))?;
             if entry.versions.len() < 2 {
-                return Err(PluginError::NothingToRollBack(name.to_string()));
+                return Err(RollbackError::NothingToRollBack(name.to_string()));
             }
             entry.versions.pop();
             entry.current().map(|(v, _)| *v).unwrap_or_default()
@@ -267,7 +273,7 @@ impl Registry {
                     .map(|(i, (version, p))| VersionInfo {
                         version: *version,
                         hash: p.hash().to_string(),
-                        world: p.world(),
+                        kind: p.kind(),
                         current: i + 1 == entry.versions.len(),
                     })
                     .collect(),
@@ -292,12 +298,13 @@ impl Registry {
             name: name.to_string(),
             services,
             instance: None,
+            run: None,
         }
     }
 
-    fn require(&self, name: &str) -> Result<Arc<Plugin>, PluginError> {
+    fn require(&self, name: &str) -> Result<Arc<Plugin>, CallError> {
         self.current(name)
-            .ok_or_else(|| PluginError::UnknownPlugin(name.to_string()))
+            .ok_or_else(|| CallError::UnknownPlugin(name.to_string()))
     }
 }
 
@@ -312,14 +319,14 @@ pub struct RegistryTrigger {
 }
 
 impl RegistryTrigger {
-    /// Evaluates the current version.
-    pub fn evaluate(&mut self, params: &[Param]) -> Result<bool, PluginError> {
+    /// Evaluates the current version in `ctx`.
+    pub fn evaluate(&mut self, ctx: &TriggerContext) -> Result<Verdict, CallError> {
         let current = self.registry.require(&self.name)?;
         let instance = match self.instance.take() {
             Some(instance) if Arc::ptr_eq(instance.plugin(), &current) => instance,
             _ => current.instantiate_trigger(self.services.clone())?,
         };
-        self.instance.insert(instance).evaluate(params)
+        self.instance.insert(instance).evaluate(ctx)
     }
 
     /// The version the last call ran on.
@@ -328,43 +335,53 @@ impl RegistryTrigger {
     }
 }
 
-/// Runs a registered skill: `start` takes the current version, which the
-/// following ticks and halt keep using (a skill never changes version mid-run).
+/// Runs a registered skill, one run at a time: `start` takes the current
+/// version, which the run's ticks and halt keep using (a run never changes
+/// version); the next `start` runs the version current then.
 #[derive(Debug)]
 pub struct RegistrySkill {
     registry: Arc<Registry>,
     name: String,
     services: Services,
     instance: Option<SkillInstance>,
+    run: Option<RunId>,
 }
 
 impl RegistrySkill {
-    /// Starts the current version.
-    pub fn start(&mut self, params: &[Param]) -> Result<NodeStatus, PluginError> {
+    /// Starts a run of the current version and ticks it once (halting a run
+    /// still under way first).
+    pub fn start(&mut self, params: &[Param]) -> Result<Status, CallError> {
+        self.halt()?;
         let current = self.registry.require(&self.name)?;
         let instance = match self.instance.take() {
             Some(instance) if Arc::ptr_eq(instance.plugin(), &current) => instance,
             _ => current.instantiate_skill(self.services.clone())?,
         };
-        self.instance.insert(instance).start(params)
+        let instance = self.instance.insert(instance);
+        let run = instance.start(params)?;
+        self.run = Some(run);
+        self.tick()
     }
 
-    /// Ticks the started skill.
-    pub fn tick(&mut self) -> Result<NodeStatus, PluginError> {
-        match &mut self.instance {
-            Some(instance) => instance.tick(),
-            None => Err(PluginError::Runtime(format!(
-                "skill `{}` ticked before start",
-                self.name
-            ))),
+    /// Ticks the run under way.
+    pub fn tick(&mut self) -> Result<Status, CallError> {
+        let (Some(instance), Some(run)) = (&mut self.instance, self.run) else {
+            return Err(CallError::NoRun {
+                plugin: self.name.clone(),
+            });
+        };
+        let status = instance.tick(run);
+        if !matches!(status, Ok(Status::Running)) {
+            self.run = None;
         }
+        status
     }
 
-    /// Halts the started skill (nothing to do if it never started).
-    pub fn halt(&mut self) -> Result<(), PluginError> {
-        match &mut self.instance {
-            Some(instance) => instance.halt(),
-            None => Ok(()),
+    /// Halts the run under way (nothing to do if there is none).
+    pub fn halt(&mut self) -> Result<(), CallError> {
+        match (&mut self.instance, self.run.take()) {
+            (Some(instance), Some(run)) => instance.halt(run),
+            _ => Ok(()),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! What the host offers plugins, as plain Rust traits with plain types that
-//! mirror the WIT interfaces. The runtime calls these from the generated
+//! mirror the WIT interfaces (`hospital` is answered from `Perception` and
+//! `Knowledge`). The runtime calls these from the generated
 //! bindings; the robot runtime implements them over the simulation (and
 //! [`crate::memory`] over plain in-memory data).
 
@@ -119,15 +120,39 @@ pub enum CommandOutcome {
     Refused(String),
 }
 
-/// Behaviour-tree status returned by a skill.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum NodeStatus {
+/// Behaviour-tree status returned by a skill run.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Status {
     /// Needs more ticks.
     Running,
     /// Goal achieved.
     Success,
-    /// Goal cannot be achieved.
-    Failure,
+    /// Goal cannot be achieved, with the skill's reason.
+    Failure(String),
+}
+
+/// Where a trigger is evaluated (the WIT `context` record).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct TriggerContext {
+    /// The mission's name.
+    pub mission: String,
+    /// The adaptable task being decided.
+    pub adaptable_task: String,
+    /// The alternative the trigger guards.
+    pub alternative: String,
+    /// The deciding robot's id.
+    pub robot: String,
+    /// The parameters of the alternative's `trigger` block.
+    pub params: Vec<Param>,
+}
+
+/// A trigger's answer: whether the alternative applies, and why.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Verdict {
+    /// True when the alternative applies.
+    pub holds: bool,
+    /// The trigger's short reason (e.g. "2 people in patient_room").
+    pub reason: String,
 }
 
 /// The robot's knowledge base (`knowledge` and, for skills, `knowledge-write`).
@@ -146,6 +171,16 @@ pub trait Perception: Send + Sync {
     fn own_pose(&self) -> Pose;
     /// The humans in a room; `Err` naming the room when the map has none of that name.
     fn humans_in_room(&self, room: &str) -> Result<Vec<Human>, String>;
+    /// How many humans are in a room, not counting `except`; `Err` naming
+    /// the room when the map has none of that name.
+    fn count_in_room(&self, room: &str, except: Option<&str>) -> Result<u32, String> {
+        let humans = self.humans_in_room(room)?;
+        let n = humans
+            .iter()
+            .filter(|h| Some(h.id.as_str()) != except)
+            .count();
+        Ok(u32::try_from(n).unwrap_or(u32::MAX))
+    }
     /// The humans within `radius` metres of `center`.
     fn humans_within(&self, center: Position, radius: f64) -> Vec<Human>;
     /// The state of a named object.
@@ -156,7 +191,8 @@ pub trait Perception: Send + Sync {
     fn action(&self) -> ActionStatus;
 }
 
-/// The robot's motion and manipulation commands (`motion`).
+/// The robot's motion and manipulation commands (`motion`, and
+/// `hospital-actions` for `unfold`).
 pub trait Motion: Send + Sync {
     /// Navigate to a named place.
     fn go_to_place(&self, place: &str) -> CommandOutcome;
@@ -180,7 +216,7 @@ pub trait Fleet: Send + Sync {
     fn call_robot(&self, role: &str, reason: &str) -> CommandOutcome;
 }
 
-/// The simulation clock (`clock`).
+/// The simulation clock, which WASI's clocks show plugins.
 pub trait Clock: Send + Sync {
     /// Simulation seconds since the start.
     fn now(&self) -> f64;

@@ -12,9 +12,13 @@ use wasmtime_wasi::{
     WasiView,
 };
 
-use crate::bindings::skill::adaptask::mission::{fleet, knowledge_write, motion};
-use crate::bindings::trigger::adaptask::mission::{clock, knowledge, logging, perception, types};
-use crate::bindings::wit;
+use adaptask_plugin_logic::clinical::{self, Mobility};
+
+use crate::bindings::skill::adaptask::mission::{fleet, hospital_actions, knowledge_write, motion};
+use crate::bindings::trigger::adaptask::mission::{
+    hospital, knowledge, logging, perception, types,
+};
+use crate::bindings::{wit, wit_hospital};
 use crate::services::{self, Services};
 use crate::stdio::{Stream, TracingPipe};
 
@@ -156,22 +160,29 @@ fn position(p: services::Position) -> wit::Position {
     wit::Position { x: p.x, y: p.y }
 }
 
-fn human(h: services::Human) -> wit::Human {
-    wit::Human {
+fn entity(h: services::Human) -> wit::Entity {
+    wit::Entity {
+        id: h.id,
+        position: position(h.position),
+    }
+}
+
+fn person(h: services::Human) -> wit_hospital::Person {
+    wit_hospital::Person {
         id: h.id,
         kind: match h.kind {
-            services::HumanKind::Patient => wit::HumanKind::Patient,
-            services::HumanKind::Nurse => wit::HumanKind::Nurse,
-            services::HumanKind::Visitor => wit::HumanKind::Visitor,
-            services::HumanKind::Staff => wit::HumanKind::Staff,
-            services::HumanKind::Other => wit::HumanKind::Other,
+            services::HumanKind::Patient => wit_hospital::PersonKind::Patient,
+            services::HumanKind::Nurse => wit_hospital::PersonKind::Nurse,
+            services::HumanKind::Visitor => wit_hospital::PersonKind::Visitor,
+            services::HumanKind::Staff => wit_hospital::PersonKind::Staff,
+            services::HumanKind::Other => wit_hospital::PersonKind::Other,
         },
         posture: match h.posture {
-            services::Posture::Standing => wit::Posture::Standing,
-            services::Posture::Sitting => wit::Posture::Sitting,
-            services::Posture::Lying => wit::Posture::Lying,
-            services::Posture::Walking => wit::Posture::Walking,
-            services::Posture::Unknown => wit::Posture::Unknown,
+            services::Posture::Standing => wit_hospital::Posture::Standing,
+            services::Posture::Sitting => wit_hospital::Posture::Sitting,
+            services::Posture::Lying => wit_hospital::Posture::Lying,
+            services::Posture::Walking => wit_hospital::Posture::Walking,
+            services::Posture::Unknown => wit_hospital::Posture::Unknown,
         },
         position: position(h.position),
     }
@@ -213,16 +224,21 @@ impl perception::Host for StoreState {
             theta: p.theta,
         }
     }
-    fn humans_in_room(&mut self, room: String) -> Result<Vec<wit::Human>, String> {
+    fn count_in_room(&mut self, room: String, except: Option<String>) -> Result<u32, String> {
+        self.services
+            .perception
+            .count_in_room(&room, except.as_deref())
+    }
+    fn entities_in_room(&mut self, room: String) -> Result<Vec<wit::Entity>, String> {
         Ok(self
             .services
             .perception
             .humans_in_room(&room)?
             .into_iter()
-            .map(human)
+            .map(entity)
             .collect())
     }
-    fn humans_within(&mut self, center: wit::Position, radius: f64) -> Vec<wit::Human> {
+    fn entities_within(&mut self, center: wit::Position, radius: f64) -> Vec<wit::Entity> {
         let c = services::Position {
             x: center.x,
             y: center.y,
@@ -231,7 +247,7 @@ impl perception::Host for StoreState {
             .perception
             .humans_within(c, radius)
             .into_iter()
-            .map(human)
+            .map(entity)
             .collect()
     }
     fn object_state(&mut self, name: String) -> Option<wit::ObjectInfo> {
@@ -285,23 +301,39 @@ impl motion::Host for StoreState {
     fn place(&mut self, object: String, place: String) -> wit::CommandOutcome {
         outcome(self.services.motion.place(&object, &place))
     }
-    fn unfold(&mut self, object: String, place: String) -> wit::CommandOutcome {
-        outcome(self.services.motion.unfold(&object, &place))
+}
+
+impl hospital_actions::Host for StoreState {
+    fn unfold_bed_table(&mut self, table: String, place: String) -> wit::CommandOutcome {
+        outcome(self.services.motion.unfold(&table, &place))
+    }
+}
+
+impl hospital::Host for StoreState {
+    fn people_in_room(&mut self, room: String) -> Result<Vec<wit_hospital::Person>, String> {
+        Ok(self
+            .services
+            .perception
+            .humans_in_room(&room)?
+            .into_iter()
+            .map(person)
+            .collect())
+    }
+    fn patient_mobility(&mut self, patient: String) -> Result<wit_hospital::Mobility, String> {
+        let knowledge = &self.services.knowledge;
+        Ok(
+            match clinical::mobility(|key| knowledge.get(key), &patient)? {
+                Mobility::SelfSufficient => wit_hospital::Mobility::SelfSufficient,
+                Mobility::NeedsHelp => wit_hospital::Mobility::NeedsHelp,
+                Mobility::Bedridden => wit_hospital::Mobility::Bedridden,
+            },
+        )
     }
 }
 
 impl fleet::Host for StoreState {
     fn call_robot(&mut self, role: String, reason: String) -> wit::CommandOutcome {
         outcome(self.services.fleet.call_robot(&role, &cut(reason)))
-    }
-}
-
-impl clock::Host for StoreState {
-    fn now(&mut self) -> f64 {
-        self.services.clock.now()
-    }
-    fn step(&mut self) -> u64 {
-        self.services.clock.step()
     }
 }
 

@@ -10,7 +10,7 @@ use std::time::Duration;
 use notify_debouncer_full::notify::{EventKind, RecommendedWatcher, RecursiveMode};
 use notify_debouncer_full::{DebounceEventResult, Debouncer, RecommendedCache, new_debouncer};
 
-use crate::error::PluginError;
+use crate::error::WatchError;
 use crate::registry::Registry;
 
 /// Debounce window of file events.
@@ -54,9 +54,10 @@ fn deploy_file(registry: &Registry, path: &Path) {
 impl Registry {
     /// Deploys every `*.wasm` already in `dir`, then every one published later,
     /// until the returned watcher is dropped.
-    pub fn watch(self: &Arc<Self>, dir: &Path) -> Result<DirectoryWatcher, PluginError> {
-        let io = |e: &dyn std::fmt::Display| {
-            PluginError::Io(format!("cannot watch {}: {e}", dir.display()))
+    pub fn watch(self: &Arc<Self>, dir: &Path) -> Result<DirectoryWatcher, WatchError> {
+        let watch = |source| WatchError::Watch {
+            dir: dir.to_path_buf(),
+            source,
         };
         let registry = self.clone();
         let mut debouncer =
@@ -82,12 +83,15 @@ impl Registry {
                     }
                 },
             )
-            .map_err(|e| io(&e))?;
+            .map_err(watch)?;
         debouncer
             .watch(dir, RecursiveMode::NonRecursive)
-            .map_err(|e| io(&e))?;
+            .map_err(watch)?;
         let mut existing: Vec<PathBuf> = std::fs::read_dir(dir)
-            .map_err(|e| io(&e))?
+            .map_err(|source| WatchError::Read {
+                dir: dir.to_path_buf(),
+                source,
+            })?
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| plugin_name(p).is_some())
             .collect();

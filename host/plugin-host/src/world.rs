@@ -1,5 +1,6 @@
-//! The two worlds of `wit/` and the conformance check of a component's
-//! imports and exports against them.
+//! The two kinds of plugin (the worlds of `wit/`), the package version this
+//! host serves, and the conformance check of a component's imports and
+//! exports against them.
 
 use std::fmt;
 
@@ -7,35 +8,110 @@ use wasmtime::Engine;
 use wasmtime::component::Component;
 use wasmtime::component::types::ComponentItem;
 
-use crate::error::PluginError;
+use crate::error::LoadError;
 
-/// The WIT package (and version) this host serves.
-pub const PACKAGE: &str = "adaptask:mission@0.1.0";
+/// The WIT package this host serves.
+pub const PACKAGE: &str = "adaptask:mission";
+/// The package version this host serves. It loads plugins built for any
+/// `0.2.y` with `y` ≤ its own patch (see [`accepts`]).
+pub const VERSION: Version = Version {
+    major: 0,
+    minor: 2,
+    patch: 0,
+};
 
-/// A world of the `adaptask:mission` package.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum World {
-    /// Exports `evaluate`; imports knowledge (read), perception, clock, logging.
-    Trigger,
-    /// Exports `start`, `tick`, `halt`; also imports knowledge-write, motion, fleet.
-    Skill,
+/// The exported interface of a skill (its `run` resource).
+const SKILL_EXPORT: &str = "skill-run";
+
+/// A `major.minor.patch` package version.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Version {
+    /// Major.
+    pub major: u32,
+    /// Minor.
+    pub minor: u32,
+    /// Patch.
+    pub patch: u32,
 }
 
-impl fmt::Display for World {
+impl fmt::Display for Version {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            World::Trigger => "trigger",
-            World::Skill => "skill",
+        write!(f, "{}.{}.{}", self.major, self.minor, self.patch)
+    }
+}
+
+impl std::str::FromStr for Version {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let parts: Vec<&str> = s.split('.').collect();
+        let [major, minor, patch] = parts[..] else {
+            return Err(format!("`{s}` is not a major.minor.patch version"));
+        };
+        let num = |p: &str| {
+            p.parse::<u32>()
+                .map_err(|_| format!("`{s}` is not a major.minor.patch version"))
+        };
+        Ok(Version {
+            major: num(major)?,
+            minor: num(minor)?,
+            patch: num(patch)?,
         })
     }
 }
 
-impl std::str::FromStr for World {
+/// Whether a host serving `host` loads a plugin built for `plugin`, by
+/// semver: the same major version and, within it, nothing newer than the
+/// host — for `0.x` the minor is the breaking level, so the same minor and a
+/// patch no newer than the host's.
+pub fn accepts(host: Version, plugin: Version) -> bool {
+    if host.major == 0 {
+        plugin.major == 0 && plugin.minor == host.minor && plugin.patch <= host.patch
+    } else {
+        plugin.major == host.major && (plugin.minor, plugin.patch) <= (host.minor, host.patch)
+    }
+}
+
+/// The versions `host` accepts, for messages: e.g. `0.2.0 to 0.2.3`.
+fn accepted_range(host: Version) -> String {
+    let lowest = if host.major == 0 {
+        Version { patch: 0, ..host }
+    } else {
+        Version {
+            major: host.major,
+            minor: 0,
+            patch: 0,
+        }
+    };
+    format!("{lowest} to {host}")
+}
+
+/// What a plugin is: the world of `wit/` it was built for (the hospital
+/// worlds `hospital-trigger` / `hospital-skill` are these plus the hospital
+/// interfaces).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PluginKind {
+    /// Exports `evaluate`; imports knowledge (read), perception, logging, hospital.
+    Trigger,
+    /// Exports `skill-run` (the `run` resource); also imports
+    /// knowledge-write, motion, fleet, hospital-actions.
+    Skill,
+}
+
+impl fmt::Display for PluginKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            PluginKind::Trigger => "trigger",
+            PluginKind::Skill => "skill",
+        })
+    }
+}
+
+impl std::str::FromStr for PluginKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
         match s {
-            "trigger" => Ok(World::Trigger),
-            "skill" => Ok(World::Skill),
+            "trigger" | "hospital-trigger" => Ok(PluginKind::Trigger),
+            "skill" | "hospital-skill" => Ok(PluginKind::Skill),
             other => Err(format!(
                 "unknown world `{other}` (expected trigger or skill)"
             )),
@@ -43,91 +119,101 @@ impl std::str::FromStr for World {
     }
 }
 
-impl World {
-    /// The `adaptask:mission` interfaces the world offers.
+/// An `adaptask:mission/<interface>@<version>` name, split.
+fn split_name(name: &str) -> Option<(&str, &str)> {
+    let rest = name.strip_prefix("adaptask:mission/")?;
+    Some(rest.split_once('@').unwrap_or((rest, "")))
+}
+
+impl PluginKind {
+    /// The `adaptask:mission` interfaces plugins of this kind may import.
     pub fn interfaces(self) -> &'static [&'static str] {
         match self {
-            World::Trigger => &["types", "knowledge", "perception", "clock", "logging"],
-            World::Skill => &[
+            PluginKind::Trigger => &["types", "knowledge", "perception", "logging", "hospital"],
+            PluginKind::Skill => &[
                 "types",
                 "knowledge",
                 "knowledge-write",
                 "perception",
                 "motion",
                 "fleet",
-                "clock",
                 "logging",
+                "hospital",
+                "hospital-actions",
             ],
         }
     }
 
-    /// The functions the world's plugins must export.
-    pub fn exports(self) -> &'static [&'static str] {
+    /// What plugins of this kind must export.
+    pub fn exports(self) -> &'static str {
         match self {
-            World::Trigger => &["evaluate"],
-            World::Skill => &["start", "tick", "halt"],
+            PluginKind::Trigger => "the function `evaluate`",
+            PluginKind::Skill => "the interface `adaptask:mission/skill-run` (resource `run`)",
         }
     }
 
-    /// The world whose exports the component has, if any.
-    pub fn detect(engine: &Engine, component: &Component) -> Option<World> {
+    /// The kind whose exports the component has, if any.
+    pub fn detect(engine: &Engine, component: &Component) -> Option<PluginKind> {
         let ty = component.component_type();
-        let has = |name: &str| {
-            ty.exports(engine)
-                .any(|(n, item)| n == name && matches!(item.ty, ComponentItem::ComponentFunc(_)))
-        };
-        if has("evaluate") {
-            Some(World::Trigger)
-        } else if has("start") && has("tick") && has("halt") {
-            Some(World::Skill)
-        } else {
-            None
+        let mut found = None;
+        for (name, item) in ty.exports(engine) {
+            match (name, item.ty) {
+                ("evaluate", ComponentItem::ComponentFunc(_)) => found = Some(PluginKind::Trigger),
+                (n, ComponentItem::ComponentInstance(_))
+                    if split_name(n).is_some_and(|(i, _)| i == SKILL_EXPORT) =>
+                {
+                    found = Some(PluginKind::Skill)
+                }
+                _ => {}
+            }
         }
+        found
     }
 
-    /// Checks the component's imports and exports by name against the world;
-    /// the types are checked afterwards when wasmtime links it.
+    /// Checks the package version of every `adaptask:mission` import and
+    /// export, then the imports and exports by name against this kind's
+    /// world; the types are checked afterwards when wasmtime links it.
     pub fn check(
         self,
         plugin: &str,
         engine: &Engine,
         component: &Component,
-    ) -> Result<(), PluginError> {
-        let mismatch = |item: String, reason: String| PluginError::WorldMismatch {
+    ) -> Result<(), LoadError> {
+        let ty = component.component_type();
+        let names: Vec<(String, bool)> = ty
+            .imports(engine)
+            .map(|(n, _)| (n.to_string(), true))
+            .chain(ty.exports(engine).map(|(n, _)| (n.to_string(), false)))
+            .collect();
+        for (name, import) in &names {
+            version_problem(plugin, name, *import)?;
+        }
+        let mismatch = |item: String, reason: String| LoadError::WorldMismatch {
             plugin: plugin.to_string(),
             world: self.to_string(),
             item,
             reason,
         };
-        let ty = component.component_type();
-        for export in self.exports() {
-            match ty.get_export(engine, export).map(|e| e.ty) {
-                Some(ComponentItem::ComponentFunc(_)) => {}
-                Some(_) => {
-                    return Err(mismatch(
-                        format!("export `{export}`"),
-                        "is not a function".into(),
-                    ));
-                }
-                None => {
-                    let found: Vec<String> =
-                        ty.exports(engine).map(|(n, _)| n.to_string()).collect();
-                    return Err(mismatch(
-                        format!("export `{export}`"),
-                        format!(
-                            "is missing (the {self} world exports {}; the component exports {})",
-                            self.exports().join(", "),
-                            if found.is_empty() {
-                                "nothing".into()
-                            } else {
-                                found.join(", ")
-                            }
-                        ),
-                    ));
-                }
-            }
+        if Self::detect(engine, component) != Some(self) {
+            let found: Vec<&str> = names
+                .iter()
+                .filter(|(_, import)| !import)
+                .map(|(n, _)| n.as_str())
+                .collect();
+            return Err(mismatch(
+                "exports".into(),
+                format!(
+                    "a {self} plugin exports {}; the component exports {}",
+                    self.exports(),
+                    if found.is_empty() {
+                        "nothing".into()
+                    } else {
+                        found.join(", ")
+                    }
+                ),
+            ));
         }
-        for (name, _) in ty.imports(engine) {
+        for (name, _) in names.iter().filter(|(_, import)| *import) {
             if let Some(reason) = self.import_problem(name) {
                 return Err(mismatch(format!("import `{name}`"), reason));
             }
@@ -135,34 +221,23 @@ impl World {
         Ok(())
     }
 
-    /// Why an import name is not offered by this world, if it is not.
+    /// Why an import name is not offered to this kind, if it is not.
     fn import_problem(self, name: &str) -> Option<String> {
         if name.starts_with("wasi:") {
             // Linked from wasmtime-wasi with an empty context; versions are
             // checked when linking.
             return None;
         }
-        let Some(rest) = name.strip_prefix("adaptask:mission/") else {
+        let Some((interface, _)) = split_name(name) else {
             return Some(format!(
-                "is not part of {PACKAGE} nor WASI; the {self} world imports only adaptask:mission/{{{}}}@0.1.0",
+                "is not part of {PACKAGE} nor WASI; the {self} world imports only {PACKAGE}/{{{}}}",
                 self.interfaces().join(",")
             ));
         };
-        let (interface, version) = rest.split_once('@').unwrap_or((rest, ""));
-        if version != "0.1.0" {
-            return Some(format!(
-                "was built against package version {}, but this host serves {PACKAGE}: rebuild the plugin against wit/ of this release",
-                if version.is_empty() {
-                    "(none)"
-                } else {
-                    version
-                }
-            ));
-        }
         if !self.interfaces().contains(&interface) {
             let other = match self {
-                World::Trigger => " (it belongs to the skill world: triggers may only read)",
-                World::Skill => "",
+                PluginKind::Trigger => " (it belongs to the skill world: triggers may only read)",
+                PluginKind::Skill => "",
             };
             return Some(format!(
                 "is not offered to {self} plugins{other}; the {self} world imports {}",
@@ -173,41 +248,89 @@ impl World {
     }
 }
 
+/// Refuses an `adaptask:mission` name whose version this host does not load.
+fn version_problem(plugin: &str, name: &str, import: bool) -> Result<(), LoadError> {
+    let Some((_, version)) = split_name(name) else {
+        return Ok(());
+    };
+    let refuse = |found: String| LoadError::Version {
+        plugin: plugin.to_string(),
+        item: format!("{} `{name}`", if import { "import" } else { "export" }),
+        found,
+        served: VERSION.to_string(),
+        accepted: accepted_range(VERSION),
+    };
+    match version.parse::<Version>() {
+        Ok(v) if accepts(VERSION, v) => Ok(()),
+        Ok(v) => Err(refuse(v.to_string())),
+        Err(_) if version.is_empty() => Err(refuse("(no version)".into())),
+        Err(_) => Err(refuse(version.to_string())),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn v(s: &str) -> Version {
+        s.parse().expect("a version")
+    }
+
+    #[test]
+    fn semver_acceptance_of_a_0_2_host() {
+        let host = v("0.2.3");
+        for ok in ["0.2.0", "0.2.2", "0.2.3"] {
+            assert!(accepts(host, v(ok)), "{ok}");
+        }
+        for refused in ["0.2.4", "0.1.0", "0.1.9", "0.3.0", "1.2.0"] {
+            assert!(!accepts(host, v(refused)), "{refused}");
+        }
+        assert!(accepts(v("1.4.0"), v("1.3.7")));
+        assert!(!accepts(v("1.4.0"), v("1.4.1")));
+        assert_eq!(accepted_range(host), "0.2.0 to 0.2.3");
+        assert!("0.2".parse::<Version>().is_err());
+    }
+
+    #[test]
+    fn a_0_1_name_is_refused_naming_both_versions() {
+        let err = version_problem("p", "adaptask:mission/knowledge@0.1.0", true)
+            .expect_err("0.1 is refused");
+        let text = err.to_string();
+        assert!(
+            text.contains("adaptask:mission@0.1.0") && text.contains("adaptask:mission@0.2.0"),
+            "{text}"
+        );
+        assert!(version_problem("p", "adaptask:mission/knowledge@0.2.0", true).is_ok());
+        assert!(version_problem("p", "wasi:cli/stderr@0.2.6", true).is_ok());
+    }
+
     #[test]
     fn import_names_are_checked_against_the_world() {
-        assert_eq!(
-            World::Trigger.import_problem("adaptask:mission/knowledge@0.1.0"),
-            None
-        );
-        assert_eq!(World::Trigger.import_problem("wasi:cli/stderr@0.2.6"), None);
-        let motion = World::Trigger
-            .import_problem("adaptask:mission/motion@0.1.0")
+        let t = PluginKind::Trigger;
+        assert_eq!(t.import_problem("adaptask:mission/knowledge@0.2.0"), None);
+        assert_eq!(t.import_problem("adaptask:mission/hospital@0.2.0"), None);
+        assert_eq!(t.import_problem("wasi:cli/stderr@0.2.6"), None);
+        let motion = t
+            .import_problem("adaptask:mission/motion@0.2.0")
             .expect("triggers may not move the robot");
         assert!(motion.contains("skill world"), "{motion}");
         assert_eq!(
-            World::Skill.import_problem("adaptask:mission/motion@0.1.0"),
+            PluginKind::Skill.import_problem("adaptask:mission/hospital-actions@0.2.0"),
             None
         );
-        let version = World::Skill
-            .import_problem("adaptask:mission/clock@0.2.0")
-            .expect("another package version");
-        assert!(
-            version.contains("0.2.0") && version.contains(PACKAGE),
-            "{version}"
-        );
-        let foreign = World::Skill
+        let foreign = PluginKind::Skill
             .import_problem("acme:robots/arm")
             .expect("unknown package");
         assert!(foreign.contains("nor WASI"), "{foreign}");
     }
 
     #[test]
-    fn worlds_parse_from_their_names() {
-        assert_eq!("skill".parse::<World>(), Ok(World::Skill));
-        assert!("effect".parse::<World>().is_err());
+    fn kinds_parse_from_world_names() {
+        assert_eq!("skill".parse::<PluginKind>(), Ok(PluginKind::Skill));
+        assert_eq!(
+            "hospital-trigger".parse::<PluginKind>(),
+            Ok(PluginKind::Trigger)
+        );
+        assert!("effect".parse::<PluginKind>().is_err());
     }
 }

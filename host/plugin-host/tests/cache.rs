@@ -3,8 +3,7 @@
 
 mod common;
 
-use adaptask_plugin_host::memory;
-use adaptask_plugin_host::{HostConfig, LoadSource, PluginHost, World};
+use adaptask_plugin_host::{HostConfig, LoadSource, PluginHost, PluginKind};
 use common::{bytes, trigger_params};
 
 fn host_in(dir: &std::path::Path, fuel: bool) -> PluginHost {
@@ -17,11 +16,14 @@ fn host_in(dir: &std::path::Path, fuel: bool) -> PluginHost {
 }
 
 fn evaluates(plugin: &std::sync::Arc<adaptask_plugin_host::Plugin>) {
-    let (world, knowledge) = memory::food_delivery("bedridden");
+    let (world, knowledge) = common::food_delivery("bedridden");
     let mut i = plugin
         .instantiate_trigger(world.services(knowledge))
         .expect("instantiates");
-    assert_eq!(i.evaluate(&trigger_params()), Ok(true));
+    assert_eq!(
+        i.evaluate(&common::ctx(trigger_params())).map(|v| v.holds),
+        Ok(true)
+    );
 }
 
 #[test]
@@ -29,11 +31,11 @@ fn second_load_comes_from_the_cache_and_works() {
     let dir = tempfile::tempdir().expect("temp dir");
     let wasm = bytes("trigger-bedridden-alone");
     let first = host_in(dir.path(), true)
-        .load("t", &wasm, Some(World::Trigger))
+        .load("t", &wasm, Some(PluginKind::Trigger))
         .expect("loads");
     assert_eq!(first.source(), LoadSource::Compiled);
     let second = host_in(dir.path(), true)
-        .load("t", &wasm, Some(World::Trigger))
+        .load("t", &wasm, Some(PluginKind::Trigger))
         .expect("loads");
     assert_eq!(second.source(), LoadSource::Cache);
     assert_eq!(first.hash(), second.hash());

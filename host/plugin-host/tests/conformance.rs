@@ -6,15 +6,14 @@ mod common;
 
 use std::sync::Arc;
 
-use adaptask_plugin_host::memory::{self, MemoryKnowledge, MemoryWorld};
-use adaptask_plugin_host::native::NativeTrigger;
+use adaptask_plugin_host::memory::{MemoryKnowledge, MemoryWorld};
 use adaptask_plugin_host::services::HumanKind;
 use adaptask_plugin_host::services::Knowledge;
-use adaptask_plugin_host::{NodeStatus, PluginError, World};
-use adaptask_plugin_logic::env::{Param, TriggerEnv};
+use adaptask_plugin_host::{CallError, LoadError, PluginKind};
+use adaptask_plugin_logic::env::{Param, TriggerEnv, Verdict};
 
 use adaptask_plugin_logic::triggers;
-use common::{load, params, trigger_params};
+use common::{NativeTrigger, Skill, St, ctx, food_delivery, load, params, trigger_params};
 
 macro_rules! assert_test_exists {
     ($ident:ident, $name:literal) => {
@@ -25,12 +24,12 @@ macro_rules! assert_test_exists {
 adaptask_plugin_artifacts::foreach_trigger!(assert_test_exists);
 adaptask_plugin_artifacts::foreach_skill!(assert_test_exists);
 
-type Logic = fn(&dyn TriggerEnv, &[Param]) -> Result<bool, String>;
+type Logic = fn(&dyn TriggerEnv, &[Param]) -> Result<Verdict, String>;
 
 /// Runs the trigger component over every food-delivery situation and checks
 /// it against `expected` and against the native logic.
 fn check_trigger(name: &str, logic: Logic, expected: [bool; 6]) {
-    let plugin = load(name, World::Trigger);
+    let plugin = load(name, PluginKind::Trigger);
     let situations = [
         ("self-sufficient", false),
         ("self-sufficient", true),
@@ -40,18 +39,21 @@ fn check_trigger(name: &str, logic: Logic, expected: [bool; 6]) {
         ("bedridden", true),
     ];
     for ((mobility, company), want) in situations.into_iter().zip(expected) {
-        let (world, knowledge) = memory::food_delivery(mobility);
+        let (world, knowledge) = food_delivery(mobility);
         if company {
             world.update(|s| {
                 s.humans
-                    .push(memory::human("visitor-1", HumanKind::Visitor, 10.0, 5.0))
+                    .push(common::human("visitor-1", HumanKind::Visitor, 10.0, 5.0))
             });
         }
         let mut instance = plugin
             .instantiate_trigger(world.services(knowledge.clone()))
             .expect("instantiates");
-        let got = instance.evaluate(&trigger_params()).expect("evaluates");
-        assert_eq!(got, want, "{name}: {mobility}, company {company}");
+        let got = instance
+            .evaluate(&ctx(trigger_params()))
+            .expect("evaluates");
+        assert_eq!(got.holds, want, "{name}: {mobility}, company {company}");
+        assert!(got.reason.contains(mobility), "{name}: {}", got.reason);
         let native = logic(
             &NativeTrigger {
                 world: &world,
@@ -61,18 +63,21 @@ fn check_trigger(name: &str, logic: Logic, expected: [bool; 6]) {
         );
         assert_eq!(
             native,
-            Ok(got),
+            Ok(Verdict {
+                holds: got.holds,
+                reason: got.reason
+            }),
             "{name}: component and native logic disagree"
         );
     }
     // Without the clinical record the trigger cannot decide, and says why.
-    let (world, _) = memory::food_delivery("bedridden");
+    let (world, _) = food_delivery("bedridden");
     let empty = Arc::new(MemoryKnowledge::default());
     let mut instance = plugin
         .instantiate_trigger(world.services(empty))
         .expect("instantiates");
-    match instance.evaluate(&trigger_params()) {
-        Err(PluginError::TriggerFailed { reason, .. }) => {
+    match instance.evaluate(&ctx(trigger_params())) {
+        Err(CallError::TriggerFailed { reason, .. }) => {
             assert!(reason.contains("inpatient.mobility"), "{reason}")
         }
         other => panic!("{name}: expected TriggerFailed, got {other:?}"),
@@ -80,8 +85,8 @@ fn check_trigger(name: &str, logic: Logic, expected: [bool; 6]) {
     // An unknown room is reported, and the instance keeps working.
     let bad = params(&[("patient", "inpatient"), ("room", "attic")]);
     assert!(matches!(
-        instance.evaluate(&bad),
-        Err(PluginError::TriggerFailed { .. })
+        instance.evaluate(&ctx(bad)),
+        Err(CallError::TriggerFailed { .. })
     ));
 }
 
@@ -112,42 +117,37 @@ fn trigger_bedridden_alone() {
     );
 }
 
-fn skill(
-    name: &str,
-) -> (
-    adaptask_plugin_host::SkillInstance,
-    Arc<MemoryWorld>,
-    Arc<MemoryKnowledge>,
-) {
-    let plugin = load(name, World::Skill);
-    let (world, knowledge) = memory::food_delivery("bedridden");
+fn skill(name: &str) -> (Skill, Arc<MemoryWorld>, Arc<MemoryKnowledge>) {
+    let plugin = load(name, PluginKind::Skill);
+    let (world, knowledge) = food_delivery("bedridden");
     let instance = plugin
         .instantiate_skill(world.services(knowledge.clone()))
         .expect("instantiates");
-    (instance, world, knowledge)
+    (Skill::new(instance), world, knowledge)
 }
 
 #[test]
 fn skill_navigate() {
     let (mut s, world, _) = skill("skill-navigate");
-    assert_eq!(
-        s.tick().expect("tick"),
-        NodeStatus::Failure,
+    assert!(
+        matches!(s.tick(), Err(CallError::NoRun { .. })),
         "tick before start"
     );
     assert_eq!(
         s.start(&params(&[("place", "patient_room_door")]))
             .expect("start"),
-        NodeStatus::Running
+        St::Running
     );
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
+    assert_eq!(s.tick().expect("tick"), St::Running);
     world.settle(0.1);
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
+    assert_eq!(s.tick().expect("tick"), St::Success);
     assert_eq!(world.snapshot().pose.x, 10.0);
     assert_eq!(
         s.start(&params(&[("place", "mars")])).expect("start"),
-        NodeStatus::Failure
+        St::Failure
     );
+    let reason = s.reason.clone().expect("a failure carries its reason");
+    assert!(reason.contains("mars"), "{reason}");
     s.start(&params(&[("place", "kitchen")])).expect("start");
     s.halt().expect("halt");
     assert_eq!(world.snapshot().goal, None, "halt stops the robot");
@@ -159,20 +159,20 @@ fn skill_wait_tray() {
     let loaded = params(&[("object", "meal"), ("skill", "wait_tray_loaded")]);
     assert_eq!(
         s.start(&loaded).expect("start"),
-        NodeStatus::Success,
+        St::Success,
         "the meal is on the tray"
     );
     let empty = params(&[("object", "meal"), ("skill", "wait_tray_empty")]);
-    assert_eq!(s.start(&empty).expect("start"), NodeStatus::Running);
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
+    assert_eq!(s.start(&empty).expect("start"), St::Running);
+    assert_eq!(s.tick().expect("tick"), St::Running);
     world.update(|w| {
         let meal = w.objects.get_mut("meal").expect("meal");
         meal.state = "held".into();
         meal.holder = Some("assistant-1".into());
     });
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
+    assert_eq!(s.tick().expect("tick"), St::Success);
     let unknown = params(&[("object", "meal"), ("until", "sunset")]);
-    assert_eq!(s.start(&unknown).expect("start"), NodeStatus::Failure);
+    assert_eq!(s.start(&unknown).expect("start"), St::Failure);
 }
 
 #[test]
@@ -181,7 +181,7 @@ fn skill_call_robot() {
     assert_eq!(
         s.start(&params(&[("role", "assistant_robot")]))
             .expect("start"),
-        NodeStatus::Success
+        St::Success
     );
     assert_eq!(world.snapshot().calls.len(), 1);
     assert_eq!(
@@ -190,7 +190,7 @@ fn skill_call_robot() {
     );
     assert_eq!(
         s.start(&params(&[("role", "pilot")])).expect("start"),
-        NodeStatus::Failure
+        St::Failure
     );
 }
 
@@ -198,21 +198,21 @@ fn skill_call_robot() {
 fn skill_pick_place() {
     let (mut s, world, _) = skill("skill-pick-place");
     let pick = params(&[("object", "meal"), ("skill", "pick_from_tray")]);
-    assert_eq!(s.start(&pick).expect("start"), NodeStatus::Running);
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
+    assert_eq!(s.start(&pick).expect("start"), St::Running);
+    assert_eq!(s.tick().expect("tick"), St::Running);
     world.settle(0.1);
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
+    assert_eq!(s.tick().expect("tick"), St::Success);
     let place = params(&[
         ("object", "meal"),
         ("skill", "place_on_table"),
         ("place", "patient_table"),
     ]);
     // Drives to the table first, places on arrival.
-    assert_eq!(s.start(&place).expect("start"), NodeStatus::Running);
+    assert_eq!(s.start(&place).expect("start"), St::Running);
     world.settle(0.1);
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
+    assert_eq!(s.tick().expect("tick"), St::Running);
     world.settle(0.1);
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
+    assert_eq!(s.tick().expect("tick"), St::Success);
     let table = world.snapshot().places["patient_table"];
     let pose = world.snapshot().pose;
     assert_eq!((pose.x, pose.y), (table.x, table.y));
@@ -228,16 +228,16 @@ fn skill_unfold_bed_table() {
     let (mut s, world, _) = skill("skill-unfold-bed-table");
     let p = params(&[("object", "bed_table"), ("place", "bed_side")]);
     // Drives to the bed first, unfolds on arrival.
-    assert_eq!(s.start(&p).expect("start"), NodeStatus::Running);
+    assert_eq!(s.start(&p).expect("start"), St::Running);
     world.settle(0.1);
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Running);
+    assert_eq!(s.tick().expect("tick"), St::Running);
     assert_eq!(world.snapshot().objects["bed_table"].state, "folded");
     world.settle(0.1);
-    assert_eq!(s.tick().expect("tick"), NodeStatus::Success);
+    assert_eq!(s.tick().expect("tick"), St::Success);
     assert_eq!(world.snapshot().objects["bed_table"].state, "unfolded");
     assert_eq!(
         s.start(&params(&[("object", "bed_table")])).expect("start"),
-        NodeStatus::Failure
+        St::Failure
     );
 }
 
@@ -247,15 +247,49 @@ fn a_skill_is_not_a_trigger_and_a_trigger_is_not_a_skill() {
     match host.load(
         "skill-navigate",
         &common::bytes("skill-navigate"),
-        Some(World::Trigger),
+        Some(PluginKind::Trigger),
     ) {
-        Err(PluginError::WorldMismatch { item, .. }) => assert_eq!(item, "export `evaluate`"),
+        Err(LoadError::WorldMismatch { item, reason, .. }) => {
+            assert_eq!(item, "exports");
+            assert!(reason.contains("`evaluate`"), "{reason}");
+        }
         other => panic!("expected WorldMismatch, got {other:?}"),
     }
-    let trigger = load("trigger-bedridden-alone", World::Trigger);
-    let (world, knowledge) = memory::food_delivery("bedridden");
+    let trigger = load("trigger-bedridden-alone", PluginKind::Trigger);
+    let (world, knowledge) = food_delivery("bedridden");
     assert!(matches!(
         trigger.instantiate_skill(world.services(knowledge)),
-        Err(PluginError::WrongKind { .. })
+        Err(CallError::WrongKind { .. })
     ));
+}
+
+#[test]
+fn one_skill_instance_serves_several_runs() {
+    let (s, world, _) = skill("skill-navigate");
+    let mut instance = s.instance;
+    let to_door = instance
+        .start(&params(&[("place", "patient_room_door")]))
+        .expect("first run");
+    let to_mars = instance
+        .start(&params(&[("place", "mars")]))
+        .expect("second run");
+    assert_eq!(instance.runs(), 2);
+    assert_eq!(
+        instance.tick(to_door).expect("tick"),
+        adaptask_plugin_host::Status::Running
+    );
+    match instance.tick(to_mars).expect("tick") {
+        adaptask_plugin_host::Status::Failure(reason) => {
+            assert!(reason.contains("mars"), "{reason}")
+        }
+        other => panic!("expected a failure, got {other:?}"),
+    }
+    assert_eq!(instance.runs(), 1, "a finished run is dropped");
+    world.settle(0.1);
+    // The first run reaches its own goal; the failed run did not disturb it.
+    assert_eq!(
+        instance.tick(to_door).expect("tick"),
+        adaptask_plugin_host::Status::Success
+    );
+    assert_eq!(instance.runs(), 0);
 }

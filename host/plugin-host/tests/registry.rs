@@ -8,8 +8,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 use std::time::Duration;
 
-use adaptask_plugin_host::memory;
-use adaptask_plugin_host::{PluginError, RESIDENT_VERSIONS, Registry, RegistryEvent, World};
+use adaptask_plugin_host::{
+    CallError, LoadError, PluginKind, RESIDENT_VERSIONS, Registry, RegistryEvent, RollbackError,
+};
 use common::{bytes, host, trigger_params};
 
 /// Watchdog for waits on other threads (never a measure of speed).
@@ -31,7 +32,7 @@ fn hot_swap_while_another_thread_calls_never_fails_a_call() {
     let v1 = registry
         .deploy("alt", &bytes("trigger-needs-help-alone"))
         .expect("v1 deploys");
-    let (world, knowledge) = memory::food_delivery("needs-help");
+    let (world, knowledge) = common::food_delivery("needs-help");
     let mut handle = registry.trigger("alt", world.services(knowledge));
     let stop = Arc::new(AtomicBool::new(false));
     let (progress_tx, progress) = channel::<&'static str>();
@@ -42,7 +43,8 @@ fn hot_swap_while_another_thread_calls_never_fails_a_call() {
             let mut run = 0usize;
             while !stop.load(Ordering::SeqCst) {
                 let verdict = handle
-                    .evaluate(&trigger_params())
+                    .evaluate(&common::ctx(trigger_params()))
+                    .map(|v| v.holds)
                     .expect("no call ever fails");
                 run = if verdicts.last() == Some(&verdict) {
                     run + 1
@@ -106,21 +108,21 @@ fn a_failed_deploy_changes_nothing() {
         .deploy("alt", b"not wasm at all")
         .expect_err("garbage is rejected");
     assert!(
-        matches!(garbage, PluginError::NotAComponent { .. }),
+        matches!(garbage.load_error(), LoadError::NotAComponent { .. }),
         "{garbage:?}"
     );
     let wrong = registry
         .deploy("alt", &bytes("fault-wrong-world"))
-        .expect_err("wrong package version");
+        .expect_err("a trigger importing motion");
     assert!(
-        matches!(wrong, PluginError::WorldMismatch { .. }),
+        matches!(wrong.load_error(), LoadError::WorldMismatch { .. }),
         "{wrong:?}"
     );
     let skill = registry
         .deploy("alt", &bytes("skill-navigate"))
         .expect_err("a skill cannot replace a trigger");
     assert!(
-        matches!(&skill, PluginError::WorldMismatch { world, .. } if world == "trigger"),
+        matches!(skill.load_error(), LoadError::WorldMismatch { world, .. } if world == "trigger"),
         "{skill:?}"
     );
     assert_eq!(registry.list(), before);
@@ -128,11 +130,12 @@ fn a_failed_deploy_changes_nothing() {
         registry.current("alt").map(|p| p.hash().to_string()),
         Some(v1.hash)
     );
-    let (world, knowledge) = memory::food_delivery("bedridden");
+    let (world, knowledge) = common::food_delivery("bedridden");
     assert_eq!(
         registry
             .trigger("alt", world.services(knowledge))
-            .evaluate(&trigger_params()),
+            .evaluate(&common::ctx(trigger_params()))
+            .map(|v| v.holds),
         Ok(true)
     );
 }
@@ -142,7 +145,7 @@ fn redeploying_the_same_bytes_is_a_no_op_and_rollback_needs_a_previous_version()
     let registry = registry();
     assert_eq!(
         registry.rollback("alt"),
-        Err(PluginError::UnknownPlugin("alt".into()))
+        Err(RollbackError::UnknownPlugin("alt".into()))
     );
     registry
         .deploy("alt", &bytes("trigger-bedridden-alone"))
@@ -153,7 +156,7 @@ fn redeploying_the_same_bytes_is_a_no_op_and_rollback_needs_a_previous_version()
     assert_eq!((again.version, again.changed), (1, false));
     assert_eq!(
         registry.rollback("alt"),
-        Err(PluginError::NothingToRollBack("alt".into()))
+        Err(RollbackError::NothingToRollBack("alt".into()))
     );
 }
 
@@ -178,8 +181,8 @@ fn only_the_latest_versions_stay_resident() {
     assert_eq!(versions.len(), RESIDENT_VERSIONS);
     assert_eq!(versions, [2, 3, 4, 5]);
     assert_eq!(
-        registry.current("alt").map(|p| p.world()),
-        Some(World::Trigger)
+        registry.current("alt").map(|p| p.kind()),
+        Some(PluginKind::Trigger)
     );
 }
 
@@ -189,15 +192,15 @@ fn skills_run_on_the_version_they_started_with() {
     registry
         .deploy("nav", &bytes("skill-navigate"))
         .expect("deploys");
-    let (world, knowledge) = memory::food_delivery("bedridden");
+    let (world, knowledge) = common::food_delivery("bedridden");
     let mut skill = registry.skill("nav", world.services(knowledge));
     let place = common::params(&[("place", "kitchen")]);
     assert_eq!(
         skill.start(&place),
-        Ok(adaptask_plugin_host::NodeStatus::Running)
+        Ok(adaptask_plugin_host::Status::Running)
     );
     world.settle(0.1);
-    assert_eq!(skill.tick(), Ok(adaptask_plugin_host::NodeStatus::Success));
+    assert_eq!(skill.tick(), Ok(adaptask_plugin_host::Status::Success));
 }
 
 fn publish(dir: &std::path::Path, name: &str, contents: &[u8]) {
@@ -235,8 +238,8 @@ fn a_watched_directory_hot_deploys_and_garbage_keeps_the_old_version() {
             assert_eq!(name, "alt");
             assert!(
                 matches!(
-                    error,
-                    PluginError::NotAComponent { .. } | PluginError::Compile { .. }
+                    error.load_error(),
+                    LoadError::NotAComponent { .. } | LoadError::Compile { .. }
                 ),
                 "{error:?}"
             );
@@ -255,11 +258,12 @@ fn a_watched_directory_hot_deploys_and_garbage_keeps_the_old_version() {
         matches!(&v2, RegistryEvent::Deployed(d) if d.version == 2 && d.name == "alt"),
         "{v2:?}"
     );
-    let (world, knowledge) = memory::food_delivery("needs-help");
+    let (world, knowledge) = common::food_delivery("needs-help");
     assert_eq!(
         registry
             .trigger("alt", world.services(knowledge))
-            .evaluate(&trigger_params()),
+            .evaluate(&common::ctx(trigger_params()))
+            .map(|v| v.holds),
         Ok(false)
     );
 }
@@ -277,12 +281,19 @@ fn limits_are_per_plugin_version() {
         .deploy_with_limits("alt", &wasm, tight)
         .expect("deploys");
     assert!(v2.changed, "same bytes with other limits are a new version");
-    let (world, knowledge) = memory::food_delivery("bedridden");
+    let (world, knowledge) = common::food_delivery("bedridden");
     let mut handle = registry.trigger("alt", world.services(knowledge));
     assert!(matches!(
-        handle.evaluate(&trigger_params()),
-        Err(PluginError::DeadlineExceeded { fuel: 100, .. })
+        handle
+            .evaluate(&common::ctx(trigger_params()))
+            .map(|v| v.holds),
+        Err(CallError::DeadlineExceeded { fuel: 100, .. })
     ));
     registry.rollback("alt").expect("rolls back");
-    assert_eq!(handle.evaluate(&trigger_params()), Ok(true));
+    assert_eq!(
+        handle
+            .evaluate(&common::ctx(trigger_params()))
+            .map(|v| v.holds),
+        Ok(true)
+    );
 }

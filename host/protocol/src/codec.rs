@@ -12,7 +12,7 @@
 use crate::message::Message;
 
 /// The protocol version this build speaks.
-pub const PROTOCOL_VERSION: u32 = 1;
+pub const PROTOCOL_VERSION: u32 = 2;
 
 /// The first two bytes of every encoded message.
 pub const MAGIC: [u8; 2] = *b"AT";
@@ -341,18 +341,22 @@ mod tests {
                     TriggerAnswer {
                         alternative: "a".into(),
                         outcome: TriggerOutcome::Holds,
+                        reason: "2 people in patient_room".into(),
                     },
                     TriggerAnswer {
                         alternative: "b".into(),
                         outcome: TriggerOutcome::DoesNotHold,
+                        reason: String::new(),
                     },
                     TriggerAnswer {
                         alternative: "c".into(),
                         outcome: TriggerOutcome::Error("out of fuel".into()),
+                        reason: String::new(),
                     },
                     TriggerAnswer {
                         alternative: "d".into(),
                         outcome: TriggerOutcome::NotEvaluated,
+                        reason: String::new(),
                     },
                 ],
             },

@@ -41,6 +41,9 @@ pub struct TriggerAnswer {
     pub alternative: String,
     /// What its trigger said.
     pub outcome: TriggerOutcome,
+    /// The trigger's own reason for its verdict (e.g. "inpatient bedridden,
+    /// alone in patient_room"); empty when it erred or was not evaluated.
+    pub reason: String,
 }
 
 /// Where a robot is in its plans (for heartbeats and `adaptask status`).

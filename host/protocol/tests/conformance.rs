@@ -235,18 +235,22 @@ fn robot_messages() -> Vec<Message> {
                     TriggerAnswer {
                         alternative: "help".into(),
                         outcome: TriggerOutcome::Holds,
+                        reason: "1 other person in patient_room".into(),
                     },
                     TriggerAnswer {
                         alternative: "leave".into(),
                         outcome: TriggerOutcome::NotEvaluated,
+                        reason: String::new(),
                     },
                     TriggerAnswer {
                         alternative: "x".into(),
                         outcome: TriggerOutcome::DoesNotHold,
+                        reason: "alone".into(),
                     },
                     TriggerAnswer {
                         alternative: "y".into(),
                         outcome: TriggerOutcome::Error("trap".into()),
+                        reason: String::new(),
                     },
                 ],
             },

@@ -10,7 +10,7 @@ use std::sync::Arc;
 use adaptask_mission::plan::ENVIRONMENT;
 use adaptask_mission::{Step, StepKind};
 use adaptask_plugin_host::services::{ActionStatus, NavigationStatus, Perception};
-use adaptask_plugin_host::{NodeStatus, Param, PluginHost, RegistrySkill, Services};
+use adaptask_plugin_host::{Param, PluginHost, RegistrySkill, Services, Status};
 use adaptask_protocol::{
     Address, Assignment, BusError, CoordinatorToRobot, Endpoint, Hello, Message, PROTOCOL_VERSION,
     PlanRevision, RobotReport, RobotToCoordinator, RobotToRobot, SyncKey, Tree, TriggerRef,
@@ -18,7 +18,7 @@ use adaptask_protocol::{
 use adaptask_sim_ipc::{RobotLink, SimEvent};
 
 use crate::config::RobotConfig;
-use crate::decision::decide;
+use crate::decision::{Where, decide};
 use crate::error::RobotError;
 use crate::happening::Happening;
 use crate::knowledge::KnowledgeBase;
@@ -492,7 +492,7 @@ impl RobotHost {
             let span = tracing::debug_span!("task", name = %task);
             let ticked = span.in_scope(|| skill.tick());
             match ticked {
-                Ok(NodeStatus::Running) => {
+                Ok(Status::Running) => {
                     self.running = Some((task, skill));
                     return Ok(());
                 }
@@ -615,13 +615,18 @@ impl RobotHost {
         let decision = decide(
             self.plugins.registry(),
             &self.services(),
+            &Where {
+                mission: &self.mission,
+                task: &task,
+                robot: &self.config.id,
+            },
             &self.triggers,
             &step.alternatives,
             step.default.as_deref(),
             self.config.explain,
         );
         for answer in &decision.answers {
-            tracing::debug!(task = %task, alternative = %answer.alternative, "trigger: {:?}", answer.outcome);
+            tracing::debug!(task = %task, alternative = %answer.alternative, reason = %answer.reason, "trigger: {:?}", answer.outcome);
         }
         self.happenings.push(Happening::Chose {
             step: self.view.step(),
@@ -689,7 +694,7 @@ impl RobotHost {
         let span = tracing::debug_span!("task", name = %step.name);
         let started = span.in_scope(|| skill.start(&params));
         match started {
-            Ok(NodeStatus::Running) => {
+            Ok(Status::Running) => {
                 self.running = Some((step.name.clone(), skill));
                 Ok(false)
             }
@@ -702,8 +707,8 @@ impl RobotHost {
     }
 
     /// Records a finished skill; `true` on success (the plan goes on).
-    fn finished(&mut self, task: &str, status: NodeStatus) -> Result<bool, RobotError> {
-        let success = status == NodeStatus::Success;
+    fn finished(&mut self, task: &str, status: Status) -> Result<bool, RobotError> {
+        let success = status == Status::Success;
         tracing::info!(task = %task, success, "finishes");
         self.happenings.push(Happening::Finished {
             step: self.view.step(),
@@ -714,6 +719,9 @@ impl RobotHost {
             return Ok(true);
         }
         let mut why = Vec::new();
+        if let Status::Failure(reason) = status {
+            why.push(reason);
+        }
         if let NavigationStatus::Failed(reason) = self.view.navigation() {
             why.push(format!("navigation: {reason}"));
         }

@@ -6,7 +6,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::Arc;
 
-use adaptask_plugin_host::{PluginHost, Registry, World};
+use adaptask_plugin_host::{PluginHost, PluginKind, Registry};
 use adaptask_protocol::{PluginOffer, PluginRef, PluginWorld};
 use sha2::{Digest, Sha256};
 
@@ -27,10 +27,10 @@ fn sha256_hex(bytes: &[u8]) -> String {
         .collect()
 }
 
-fn world(world: PluginWorld) -> World {
+fn world(world: PluginWorld) -> PluginKind {
     match world {
-        PluginWorld::Trigger => World::Trigger,
-        PluginWorld::Skill => World::Skill,
+        PluginWorld::Trigger => PluginKind::Trigger,
+        PluginWorld::Skill => PluginKind::Skill,
     }
 }
 
@@ -98,7 +98,7 @@ impl PluginStore {
         let loaded = self
             .registry
             .current(&plugin.name)
-            .map(|p| p.world())
+            .map(|p| p.kind())
             .unwrap_or(world(plugin.world));
         if loaded != world(plugin.world) {
             return Err(format!(

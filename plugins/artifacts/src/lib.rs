@@ -9,7 +9,7 @@
 //! # Layout
 //!
 //! - `build.rs` — builds the guests, copies `OUT_DIR/components/<name>.wasm`,
-//!   writes `OUT_DIR/plugins.rs`.
+//!   writes `OUT_DIR/plugins.rs`, which embeds every component's bytes.
 //! - this file — [`Plugin`], [`Kind`], [`PLUGINS`], [`by_name`] and the
 //!   generated `foreach_*!` macros.
 
@@ -33,8 +33,11 @@ pub struct Plugin {
     pub name: &'static str,
     /// What the plugin is for.
     pub kind: Kind,
-    /// Absolute path of the component file (`<name>.wasm`).
+    /// Absolute path of the component file (`<name>.wasm`) where it was
+    /// built; gone after `cargo install` or a `cargo clean`.
     pub path: &'static str,
+    /// The component's bytes, embedded in the binary at build time.
+    pub embedded: &'static [u8],
 }
 
 impl Plugin {
@@ -43,9 +46,10 @@ impl Plugin {
         Path::new(self.path)
     }
 
-    /// The component's bytes.
+    /// The component's bytes (embedded, so an installed binary has them
+    /// without the build directory).
     pub fn bytes(&self) -> std::io::Result<Vec<u8>> {
-        std::fs::read(self.path)
+        Ok(self.embedded.to_vec())
     }
 }
 
@@ -64,7 +68,7 @@ mod tests {
     fn every_plugin_is_a_component_file() {
         assert!(PLUGINS.len() >= 14, "{PLUGINS:?}");
         for plugin in PLUGINS {
-            let bytes = plugin.bytes().expect("component file exists");
+            let bytes = plugin.bytes().expect("component bytes are embedded");
             // A component (not a core module): magic, then version 0x0d, layer 0x01.
             assert_eq!(&bytes[..8], b"\0asm\x0d\0\x01\0", "{}", plugin.name);
         }

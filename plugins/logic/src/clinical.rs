@@ -1,7 +1,5 @@
 //! The clinical record in the knowledge base: key `<patient>.mobility`.
 
-use crate::env::TriggerEnv;
-
 /// How well a patient can move, from the clinical record.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mobility {
@@ -26,6 +24,15 @@ impl Mobility {
         }
     }
 
+    /// The knowledge-base value.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::SelfSufficient => "self-sufficient",
+            Self::NeedsHelp => "needs-help",
+            Self::Bedridden => "bedridden",
+        }
+    }
+
     /// Whether the patient can take the meal without help.
     pub fn can_self_care(self) -> bool {
         self == Self::SelfSufficient
@@ -37,11 +44,14 @@ pub fn mobility_key(patient: &str) -> String {
     format!("{patient}.mobility")
 }
 
-/// Reads the patient's mobility from the knowledge base.
-pub fn mobility(env: &dyn TriggerEnv, patient: &str) -> Result<Mobility, String> {
+/// Reads the patient's mobility from a knowledge-base lookup: an error
+/// naming the key when there is no record or its value is unknown.
+pub fn mobility(
+    knowledge: impl FnOnce(&str) -> Option<String>,
+    patient: &str,
+) -> Result<Mobility, String> {
     let key = mobility_key(patient);
-    let value = env
-        .knowledge(&key)
+    let value = knowledge(&key)
         .ok_or_else(|| format!("the knowledge base has no clinical record `{key}`"))?;
     Mobility::parse(&value).map_err(|e| format!("`{key}`: {e}"))
 }

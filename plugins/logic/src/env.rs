@@ -4,51 +4,6 @@
 /// A named parameter: `(name, value)`.
 pub type Param = (String, String);
 
-/// What kind of human.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum HumanKind {
-    /// A patient.
-    Patient,
-    /// A nurse.
-    Nurse,
-    /// A visitor.
-    Visitor,
-    /// Other hospital staff.
-    Staff,
-    /// Anyone else.
-    Other,
-}
-
-/// What a human's body is doing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Posture {
-    /// Standing still.
-    Standing,
-    /// Sitting.
-    Sitting,
-    /// Lying.
-    Lying,
-    /// Walking.
-    Walking,
-    /// Not known.
-    Unknown,
-}
-
-/// A perceived human.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Human {
-    /// Stable identifier (a trigger's `patient` parameter names one).
-    pub id: String,
-    /// What kind of human.
-    pub kind: HumanKind,
-    /// What the human's body is doing.
-    pub posture: Posture,
-    /// East coordinate in metres.
-    pub x: f64,
-    /// North coordinate in metres.
-    pub y: f64,
-}
-
 /// The perceived state of a named object.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ObjectInfo {
@@ -110,12 +65,23 @@ pub enum Status {
     Failure,
 }
 
+/// A trigger's answer: whether the alternative applies, and why.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Verdict {
+    /// True when the alternative applies.
+    pub holds: bool,
+    /// A short reason, e.g. `inpatient bedridden, alone in patient_room`.
+    pub reason: String,
+}
+
 /// What a trigger may read.
 pub trait TriggerEnv {
-    /// The knowledge-base value under `key`.
-    fn knowledge(&self, key: &str) -> Option<String>;
-    /// The humans inside the named room; `Err` when there is no such room.
-    fn humans_in_room(&self, room: &str) -> Result<Vec<Human>, String>;
+    /// The patient's mobility from the clinical record; `Err` naming the key
+    /// when there is no record or its value is unknown.
+    fn mobility(&self, patient: &str) -> Result<crate::clinical::Mobility, String>;
+    /// How many people are in the named room, not counting `except`; `Err`
+    /// when there is no such room.
+    fn count_in_room(&self, room: &str, except: Option<&str>) -> Result<u32, String>;
 }
 
 /// What a skill may read and command.

@@ -42,6 +42,17 @@ fn standing_at(world: &World, index: usize, place: &str) -> bool {
     r.status != NavStatus::Moving && r.v.abs() < 1e-3 && dist([r.x, r.y], [p.x, p.y]) <= SERVE_RANGE
 }
 
+/// Whether robot `index` drove to `place` on its own command (arrived at a
+/// goal within the serving range of it): a robot that merely stands there
+/// (it started there, or made way to there) is not served.
+fn came_to(world: &World, index: usize, place: &str) -> bool {
+    let r = &world.robots[index];
+    let Some(p) = world.map.places.get(place) else {
+        return false;
+    };
+    r.status == NavStatus::Arrived && dist(r.goal, [p.x, p.y]) <= SERVE_RANGE
+}
+
 /// Who would take the meal at the table: a self-sufficient inpatient out of
 /// bed and standing still, else a companion present in the patient room.
 fn taker(world: &World) -> Option<usize> {
@@ -92,7 +103,7 @@ pub(crate) fn run(world: &mut World) {
     for index in 0..count {
         let waiting = match world.meal {
             Meal::InKitchen if has_assistant && world.robots[index].model.has_tray => {
-                standing_at(world, index, KITCHEN_PLACE)
+                standing_at(world, index, KITCHEN_PLACE) && came_to(world, index, KITCHEN_PLACE)
             }
             Meal::OnTray(r) if r == index && standing_at(world, index, TABLE_PLACE) => {
                 if taker(world).is_none() {

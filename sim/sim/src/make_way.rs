@@ -58,7 +58,7 @@ struct Claim {
     /// From the current position along the remaining waypoints to the goal.
     points: Vec<[f64; 2]>,
     radius: f64,
-    /// Whether it is a move aside (robots already moving aside do not re-plan for these).
+    /// Whether it is a move aside (which no robot makes way for).
     aside: bool,
 }
 
@@ -153,7 +153,9 @@ pub(crate) fn run(world: &mut World) {
         let (at, radius) = ([r.x, r.y], r.model.radius);
         let moving_aside = r.aside.as_ref().is_some_and(|a| a.plan.is_some());
         let target = r.aside.as_ref().and_then(Aside::target);
-        let relevant = |c: &&Claim| c.robot != Some(j) && !(moving_aside && c.aside);
+        // Moves aside are planned around the other robots, so they never
+        // push another robot aside (two idle robots would take turns).
+        let relevant = |c: &&Claim| c.robot != Some(j) && !c.aside;
         let blocking = |p: [f64; 2], margin: f64| {
             claims
                 .iter()

@@ -1,65 +1,55 @@
 //! Macros that turn the plain logic of `adaptask-plugin-logic` into components.
 //!
 //! Each plugin crate calls one macro, which generates the WIT bindings of its
-//! world (from `wit/`, four levels up), implements the logic's environment
+//! world (from `wit/`, four levels up: `adaptask:mission@0.2.0`), implements the logic's environment
 //! trait over the WIT imports and exports the `Guest` impl. The plugin crate
 //! depends on `wit-bindgen` (the generated code names it).
 //!
 //! # Layout
 //!
-//! - [`trigger_plugin!`] — a trigger from `fn(&dyn TriggerEnv, &[Param]) -> Result<bool, String>`.
-//! - [`skill_plugin!`] — a skill from a type implementing `SkillLogic`.
+//! - [`trigger_plugin!`] — a `hospital-trigger` from `fn(&dyn TriggerEnv, &[Param]) -> Result<Verdict, String>`.
+//! - [`skill_plugin!`] — a `hospital-skill` from a type implementing `SkillLogic`:
+//!   one state machine per `run`; a failing run's reason is the last line the
+//!   logic logged (every failure path of the logic logs why).
 
 pub use adaptask_plugin_logic as logic;
 
-/// Defines a trigger component whose `evaluate` calls `$logic`.
+/// Defines a trigger component whose `evaluate` calls `$logic` with the
+/// context's parameters.
 #[macro_export]
 macro_rules! trigger_plugin {
     ($logic:path) => {
-        wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
+        wit_bindgen::generate!({ world: "hospital-trigger", path: "../../../../wit" });
 
-        use adaptask::mission::{knowledge, perception, types};
+        use adaptask::mission::{hospital, perception, types};
+        use $crate::logic::clinical::Mobility;
         use $crate::logic::env as logic_env;
 
         struct Env;
 
         impl logic_env::TriggerEnv for Env {
-            fn knowledge(&self, key: &str) -> Option<String> {
-                knowledge::get(key)
+            fn mobility(&self, patient: &str) -> Result<Mobility, String> {
+                Ok(match hospital::patient_mobility(patient)? {
+                    hospital::Mobility::SelfSufficient => Mobility::SelfSufficient,
+                    hospital::Mobility::NeedsHelp => Mobility::NeedsHelp,
+                    hospital::Mobility::Bedridden => Mobility::Bedridden,
+                })
             }
-            fn humans_in_room(&self, room: &str) -> Result<Vec<logic_env::Human>, String> {
-                Ok(perception::humans_in_room(room)?
-                    .into_iter()
-                    .map(|h| logic_env::Human {
-                        id: h.id,
-                        kind: match h.kind {
-                            types::HumanKind::Patient => logic_env::HumanKind::Patient,
-                            types::HumanKind::Nurse => logic_env::HumanKind::Nurse,
-                            types::HumanKind::Visitor => logic_env::HumanKind::Visitor,
-                            types::HumanKind::Staff => logic_env::HumanKind::Staff,
-                            types::HumanKind::Other => logic_env::HumanKind::Other,
-                        },
-                        posture: match h.posture {
-                            types::Posture::Standing => logic_env::Posture::Standing,
-                            types::Posture::Sitting => logic_env::Posture::Sitting,
-                            types::Posture::Lying => logic_env::Posture::Lying,
-                            types::Posture::Walking => logic_env::Posture::Walking,
-                            types::Posture::Unknown => logic_env::Posture::Unknown,
-                        },
-                        x: h.position.x,
-                        y: h.position.y,
-                    })
-                    .collect())
+            fn count_in_room(&self, room: &str, except: Option<&str>) -> Result<u32, String> {
+                perception::count_in_room(room, except)
             }
         }
 
         struct Plugin;
 
         impl Guest for Plugin {
-            fn evaluate(params: Vec<types::Param>) -> Result<bool, String> {
+            fn evaluate(ctx: types::Context) -> Result<types::Verdict, String> {
                 let params: Vec<logic_env::Param> =
-                    params.into_iter().map(|p| (p.name, p.value)).collect();
-                $logic(&Env, &params)
+                    ctx.params.into_iter().map(|p| (p.name, p.value)).collect();
+                $logic(&Env, &params).map(|v| types::Verdict {
+                    holds: v.holds,
+                    reason: v.reason,
+                })
             }
         }
 
@@ -67,19 +57,25 @@ macro_rules! trigger_plugin {
     };
 }
 
-/// Defines a skill component that runs the state machine `$skill`.
+/// Defines a skill component whose `run` resource runs the state machine `$skill`.
 #[macro_export]
 macro_rules! skill_plugin {
     ($skill:ty) => {
-        wit_bindgen::generate!({ world: "skill", path: "../../../../host/plugin-host/wit-0.1" });
+        wit_bindgen::generate!({ world: "hospital-skill", path: "../../../../wit" });
 
         use adaptask::mission::{
-            clock, fleet, knowledge_write, logging, motion, perception, types,
+            fleet, hospital_actions, knowledge_write, logging, motion, perception, types,
         };
+        use exports::adaptask::mission::skill_run;
         use $crate::logic::env as logic_env;
-        use $crate::logic::skills::slot::Slot;
+        use $crate::logic::skills::SkillLogic as _;
 
-        struct Env;
+        /// The WIT imports as the logic's environment; keeps the last line
+        /// logged, which is the reason of a failure.
+        #[derive(Default)]
+        struct Env {
+            last_log: Option<String>,
+        }
 
         fn outcome(o: types::CommandOutcome) -> logic_env::Outcome {
             match o {
@@ -118,7 +114,11 @@ macro_rules! skill_plugin {
                 }
             }
             fn now(&self) -> f64 {
-                clock::now()
+                // WASI's wall clock shows simulation time since the run began.
+                std::time::SystemTime::UNIX_EPOCH
+                    .elapsed()
+                    .map(|d| d.as_secs_f64())
+                    .unwrap_or_default()
             }
             fn go_to_place(&mut self, place: &str) -> logic_env::Outcome {
                 outcome(motion::go_to_place(place))
@@ -133,7 +133,7 @@ macro_rules! skill_plugin {
                 outcome(motion::place(object, place))
             }
             fn unfold(&mut self, object: &str, place: &str) -> logic_env::Outcome {
-                outcome(motion::unfold(object, place))
+                outcome(hospital_actions::unfold_bed_table(object, place))
             }
             fn call_robot(&mut self, role: &str, reason: &str) -> logic_env::Outcome {
                 outcome(fleet::call_robot(role, reason))
@@ -142,38 +142,81 @@ macro_rules! skill_plugin {
                 knowledge_write::set(key, value)
             }
             fn log(&mut self, message: &str) {
-                logging::log(types::Level::Info, message)
+                logging::log(types::Level::Info, message);
+                self.last_log = Some(message.to_string());
             }
         }
 
-        fn status(s: logic_env::Status) -> types::NodeStatus {
-            match s {
-                logic_env::Status::Running => types::NodeStatus::Running,
-                logic_env::Status::Success => types::NodeStatus::Success,
-                logic_env::Status::Failure => types::NodeStatus::Failure,
+        /// Where one run is.
+        enum State {
+            /// Constructed; the first tick starts the logic.
+            New(Vec<logic_env::Param>),
+            /// Started.
+            Started($skill),
+            /// Halted.
+            Halted,
+        }
+
+        struct Run {
+            state: std::cell::RefCell<State>,
+            env: std::cell::RefCell<Env>,
+        }
+
+        impl Run {
+            fn status(&self, s: logic_env::Status) -> types::Status {
+                match s {
+                    logic_env::Status::Running => types::Status::Running,
+                    logic_env::Status::Success => types::Status::Success,
+                    logic_env::Status::Failure => types::Status::Failure(
+                        self.env
+                            .borrow_mut()
+                            .last_log
+                            .take()
+                            .unwrap_or_else(|| "the skill failed".to_string()),
+                    ),
+                }
             }
         }
 
-        static SLOT: std::sync::Mutex<Slot<$skill>> = std::sync::Mutex::new(Slot::new());
-
-        fn slot() -> std::sync::MutexGuard<'static, Slot<$skill>> {
-            SLOT.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+        impl skill_run::GuestRun for Run {
+            fn new(params: Vec<types::Param>) -> Self {
+                Run {
+                    state: std::cell::RefCell::new(State::New(
+                        params.into_iter().map(|p| (p.name, p.value)).collect(),
+                    )),
+                    env: std::cell::RefCell::new(Env::default()),
+                }
+            }
+            fn tick(&self) -> types::Status {
+                let mut state = self.state.borrow_mut();
+                let status = match &mut *state {
+                    State::New(params) => {
+                        let (started, status) =
+                            <$skill>::start(&mut *self.env.borrow_mut(), params);
+                        *state = State::Started(started);
+                        status
+                    }
+                    State::Started(skill) => skill.tick(&mut *self.env.borrow_mut()),
+                    State::Halted => {
+                        return types::Status::Failure("the run was halted".to_string());
+                    }
+                };
+                drop(state);
+                self.status(status)
+            }
+            fn halt(&self) {
+                let mut state = self.state.borrow_mut();
+                if let State::Started(skill) = &mut *state {
+                    skill.halt(&mut *self.env.borrow_mut());
+                }
+                *state = State::Halted;
+            }
         }
 
         struct Plugin;
 
-        impl Guest for Plugin {
-            fn start(params: Vec<types::Param>) -> types::NodeStatus {
-                let params: Vec<logic_env::Param> =
-                    params.into_iter().map(|p| (p.name, p.value)).collect();
-                status(slot().start(&mut Env, &params))
-            }
-            fn tick() -> types::NodeStatus {
-                status(slot().tick(&mut Env))
-            }
-            fn halt() {
-                slot().halt(&mut Env)
-            }
+        impl skill_run::Guest for Plugin {
+            type Run = Run;
         }
 
         export!(Plugin);

@@ -8,13 +8,11 @@
 //! - [`pick_place`] — `skill-pick-place` (`pick_from_tray` / `place_on_table`)
 //! - [`unfold`] — `skill-unfold-bed-table`
 //! - [`call_robot`] — `skill-call-robot`
-//! - [`slot`] — holds the started skill between calls, as a guest does.
 
 pub mod at_place;
 pub mod call_robot;
 pub mod navigate;
 pub mod pick_place;
-pub mod slot;
 pub mod unfold;
 pub mod wait_tray;
 

@@ -20,10 +20,14 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use adaptask_plugin_host::memory;
-use adaptask_plugin_host::native::NativeTrigger;
-use adaptask_plugin_host::{HostConfig, Plugin, PluginHost, Registry, World};
+use adaptask_plugin_host::memory::{MemoryKnowledge, MemoryWorld};
+use adaptask_plugin_host::services::{Knowledge, Perception};
+use adaptask_plugin_host::{HostConfig, Plugin, PluginHost, PluginKind, Registry, TriggerContext};
+use adaptask_plugin_logic::clinical::{self, Mobility};
+use adaptask_plugin_logic::env::TriggerEnv;
 use anyhow::Context as _;
+
+use crate::commands::plugin::sample;
 
 use super::Common;
 use super::report::Figure;
@@ -69,6 +73,33 @@ fn params() -> Vec<(String, String)> {
     ]
 }
 
+/// The context the robot passes at the food-delivery decision.
+fn context() -> TriggerContext {
+    TriggerContext {
+        mission: "food-delivery".into(),
+        adaptable_task: "deliver_meal".into(),
+        alternative: "bed_table_service".into(),
+        robot: "carrier-1".into(),
+        params: params(),
+    }
+}
+
+/// The in-memory world as the native logic's environment: the very
+/// situation the component sees, through the same service calls.
+struct NativeTrigger<'a> {
+    world: &'a MemoryWorld,
+    knowledge: &'a MemoryKnowledge,
+}
+
+impl TriggerEnv for NativeTrigger<'_> {
+    fn mobility(&self, patient: &str) -> Result<Mobility, String> {
+        clinical::mobility(|key| self.knowledge.get(key), patient)
+    }
+    fn count_in_room(&self, room: &str, except: Option<&str>) -> Result<u32, String> {
+        self.world.count_in_room(room, except)
+    }
+}
+
 /// p50 of one call, timed in batches of [`BATCH`] calls.
 fn per_call(samples: usize, mut call: impl FnMut() -> anyhow::Result<bool>) -> anyhow::Result<f64> {
     for _ in 0..BATCH {
@@ -90,14 +121,14 @@ fn host(config: HostConfig) -> anyhow::Result<PluginHost> {
 }
 
 pub(super) fn trigger_call(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
-    let (world, knowledge) = memory::food_delivery("bedridden");
+    let (world, knowledge) = sample::food_delivery("bedridden");
     let mut instance = plugin.instantiate_trigger(world.services(knowledge))?;
-    let p = params();
-    per_call(samples, || Ok(instance.evaluate(&p)?))
+    let ctx = context();
+    per_call(samples, || Ok(instance.evaluate(&ctx)?.holds))
 }
 
 pub(super) fn instantiate(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
-    let (world, knowledge) = memory::food_delivery("bedridden");
+    let (world, knowledge) = sample::food_delivery("bedridden");
     let services = world.services(knowledge);
     let mut times = Vec::with_capacity(samples);
     for _ in 0..samples {
@@ -120,7 +151,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     let mut compile = Vec::new();
     for _ in 0..(samples / 5).max(3) {
         let start = Instant::now();
-        pooled.load(TRIGGER, &wasm, Some(World::Trigger))?;
+        pooled.load(TRIGGER, &wasm, Some(PluginKind::Trigger))?;
         compile.push(micros(start) / 1e3);
     }
     figures.push(Figure::new("compile_cold_ms", median(compile), "ms"));
@@ -132,7 +163,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     let (load_aot_ms, swap_us) = measured?;
     figures.push(Figure::new("load_aot_ms", load_aot_ms, "ms"));
 
-    let plugin = pooled.load(TRIGGER, &wasm, Some(World::Trigger))?;
+    let plugin = pooled.load(TRIGGER, &wasm, Some(PluginKind::Trigger))?;
     figures.push(Figure::new(
         "instantiate_pooled_us",
         instantiate(&plugin, samples)?,
@@ -142,7 +173,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
         pooling: false,
         ..HostConfig::default()
     })?;
-    let plugin_od = on_demand.load(TRIGGER, &wasm, Some(World::Trigger))?;
+    let plugin_od = on_demand.load(TRIGGER, &wasm, Some(PluginKind::Trigger))?;
     figures.push(Figure::new(
         "instantiate_ondemand_us",
         instantiate(&plugin_od, samples)?,
@@ -150,7 +181,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     ));
 
     let call_us = trigger_call(&plugin, samples)?;
-    let (world, knowledge) = memory::food_delivery("bedridden");
+    let (world, knowledge) = sample::food_delivery("bedridden");
     let native_env = NativeTrigger {
         world: &world,
         knowledge: &knowledge,
@@ -158,6 +189,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     let p = params();
     let native_us = per_call(samples, || {
         adaptask_plugin_logic::triggers::bedridden_alone(&native_env, &p)
+            .map(|v| v.holds)
             .map_err(anyhow::Error::msg)
     })?;
     figures.push(Figure::with_baseline(
@@ -173,7 +205,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
         fuel: false,
         ..HostConfig::default()
     })?;
-    let plugin_unmetered = unmetered.load(TRIGGER, &wasm, Some(World::Trigger))?;
+    let plugin_unmetered = unmetered.load(TRIGGER, &wasm, Some(PluginKind::Trigger))?;
     let unmetered_us = trigger_call(&plugin_unmetered, samples)?;
     figures.push(Figure::new("trigger_call_unmetered_us", unmetered_us, "us"));
     figures.push(Figure::new(
@@ -196,12 +228,12 @@ fn measure_cached(
         cache_dir: Some(dir.to_path_buf()),
         ..HostConfig::default()
     })?);
-    cached.load(TRIGGER, wasm, Some(World::Trigger))?;
-    cached.load(OTHER, other, Some(World::Trigger))?;
+    cached.load(TRIGGER, wasm, Some(PluginKind::Trigger))?;
+    cached.load(OTHER, other, Some(PluginKind::Trigger))?;
     let mut loads = Vec::with_capacity(samples);
     for _ in 0..samples {
         let start = Instant::now();
-        let plugin = cached.load(TRIGGER, wasm, Some(World::Trigger))?;
+        let plugin = cached.load(TRIGGER, wasm, Some(PluginKind::Trigger))?;
         loads.push(micros(start) / 1e3);
         anyhow::ensure!(
             plugin.source() == adaptask_plugin_host::LoadSource::Cache,
@@ -212,9 +244,9 @@ fn measure_cached(
 
     // A needs-help patient alone: TRIGGER (bedridden-alone) says false, OTHER says true.
     let registry = Arc::new(Registry::new(cached));
-    let (world, knowledge) = memory::food_delivery("needs-help");
+    let (world, knowledge) = sample::food_delivery("needs-help");
     let mut handle = registry.trigger("alt", world.services(knowledge));
-    let p = params();
+    let ctx = context();
     let mut swaps = Vec::with_capacity(samples);
     for i in 0..samples {
         let (bytes, expected) = if i % 2 == 0 {
@@ -224,7 +256,7 @@ fn measure_cached(
         };
         let start = Instant::now();
         registry.deploy("alt", bytes)?;
-        let verdict = handle.evaluate(&p)?;
+        let verdict = handle.evaluate(&ctx)?.holds;
         swaps.push(micros(start));
         anyhow::ensure!(
             verdict == expected,

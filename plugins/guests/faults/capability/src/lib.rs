@@ -5,12 +5,12 @@
 //! It returns `ok(true)` if any of them worked (the sandbox leaked) and
 //! otherwise `err(report)` listing what each attempt saw.
 
-wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
+wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
 
 struct Plugin;
 
 impl Guest for Plugin {
-    fn evaluate(_params: Vec<adaptask::mission::types::Param>) -> Result<bool, String> {
+    fn evaluate(_ctx: Context) -> Result<Verdict, String> {
         let mut leaked = false;
         let fs = match std::fs::read_dir("/") {
             Ok(entries) => {
@@ -46,7 +46,10 @@ impl Guest for Plugin {
             "fs: {fs}; file: {file}; net: {net}; env: {vars} vars; args: {args}; clock: {clock} s"
         );
         if leaked {
-            Ok(true)
+            Ok(Verdict {
+                holds: true,
+                reason: format!("sandbox leaked: {report}"),
+            })
         } else {
             Err(format!("sandbox held: {report}"))
         }

@@ -1,12 +1,15 @@
 //! `fault-trap`: `evaluate` panics, which traps the instance.
 
-wit_bindgen::generate!({ world: "trigger", path: "../../../../host/plugin-host/wit-0.1" });
+wit_bindgen::generate!({ world: "trigger", path: "../../../../wit" });
 
 struct Plugin;
 
 impl Guest for Plugin {
-    fn evaluate(params: Vec<adaptask::mission::types::Param>) -> Result<bool, String> {
-        panic!("fault-trap panics on purpose ({} params)", params.len())
+    fn evaluate(ctx: Context) -> Result<Verdict, String> {
+        panic!(
+            "fault-trap panics on purpose ({} params)",
+            ctx.params.len()
+        )
     }
 }
 

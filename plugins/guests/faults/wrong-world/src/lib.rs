@@ -1,14 +1,29 @@
-//! `fault-wrong-world`: a trigger built against `adaptask:mission@0.2.0`
-//! (a copy of the package with another version in `wit/`), which the host,
-//! serving `@0.1.0`, must reject at deploy time naming the mismatching import.
+//! `fault-wrong-world`: a trigger that also imports `motion`, which only the
+//! skill world offers. Its world is generated from `wit/` (the trigger world
+//! plus one import); the host must reject it at deploy time naming the import.
 
-wit_bindgen::generate!({ world: "trigger", path: "wit" });
+wit_bindgen::generate!({
+    inline: r#"
+        package fault:wrong-world;
+        world trigger-that-moves {
+            include adaptask:mission/trigger@0.2.0;
+            import adaptask:mission/motion@0.2.0;
+        }
+    "#,
+    path: "../../../../wit",
+    world: "fault:wrong-world/trigger-that-moves",
+    generate_all,
+});
 
 struct Plugin;
 
 impl Guest for Plugin {
-    fn evaluate(_params: Vec<adaptask::mission::types::Param>) -> Result<bool, String> {
-        Ok(adaptask::mission::knowledge::get("anything").is_some())
+    fn evaluate(_ctx: Context) -> Result<Verdict, String> {
+        adaptask::mission::motion::stop();
+        Ok(Verdict {
+            holds: true,
+            reason: "moved the robot".into(),
+        })
     }
 }
 
