@@ -19,6 +19,11 @@ use crate::world::{HUMAN_RADIUS, Robot, World};
 const IN_WAY: f64 = 0.05;
 /// An aside spot keeps this margin (beyond the two footprints) from every path, metres.
 const CLEAR: f64 = 0.25;
+/// Extra margin around the path of a robot that has made no progress for
+/// [`STALLED_STEPS`]: it stops for what is near its course, not only on it, metres.
+const STALLED_EXTRA: f64 = 0.35;
+/// Steps without progress after which a navigating robot's path claims [`STALLED_EXTRA`] more.
+const STALLED_STEPS: u32 = 30;
 /// How far (path length) an idle robot looks for an aside spot, metres.
 const ASIDE_REACH: f64 = 5.0;
 /// Steps a robot's former spot must stay clear before it goes back.
@@ -60,6 +65,8 @@ struct Claim {
     radius: f64,
     /// Whether it is a move aside (which no robot makes way for).
     aside: bool,
+    /// Margin added to the footprints: [`STALLED_EXTRA`] for a stalled robot.
+    extra: f64,
 }
 
 impl Claim {
@@ -94,11 +101,13 @@ fn claims(world: &World) -> Vec<Claim> {
             ) => (plan, true),
             _ => continue,
         };
+        let stalled = !aside && plan.stalled >= STALLED_STEPS;
         out.push(Claim {
             robot: Some(i),
             points: remaining([r.x, r.y], plan),
             radius: r.model.radius,
             aside,
+            extra: if stalled { STALLED_EXTRA } else { 0.0 },
         });
     }
     let now = world.time();
@@ -113,6 +122,7 @@ fn claims(world: &World) -> Vec<Claim> {
             points,
             radius: HUMAN_RADIUS,
             aside: false,
+            extra: 0.0,
         });
     }
     out
@@ -167,7 +177,7 @@ pub(crate) fn run(world: &mut World) {
             target.is_some_and(|t| blocking(t, IN_WAY))
         } else {
             claims.iter().filter(relevant).any(|c| {
-                c.distance(at) < c.radius + radius + IN_WAY
+                c.distance(at) < c.radius + radius + IN_WAY + c.extra
                     && !c.robot.is_some_and(|i| holds_goal_of(world, j, i))
             })
         };
@@ -229,7 +239,7 @@ fn move_aside(world: &mut World, j: usize, claims: &[Claim]) {
         claims
             .iter()
             .filter(|c| c.robot != Some(j))
-            .all(|c| c.distance(p) >= c.radius + radius + CLEAR)
+            .all(|c| c.distance(p) >= c.radius + radius + CLEAR + c.extra)
             && others
                 .iter()
                 .all(|(o, r)| nav::dist(p, *o) >= r + radius + IN_WAY)
