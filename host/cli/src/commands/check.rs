@@ -89,7 +89,7 @@ mod tests {
 
     #[test]
     fn a_mission_naming_plugins_that_do_not_exist_is_refused() {
-        let folder = adaptask_mission::load(&dir("missions/welcoming-visitors")).expect("loads");
+        let folder = adaptask_mission::load(dir("missions/welcoming-visitors")).expect("loads");
         let errors = adaptask_run::check_mission_plugins(&folder).expect_err("plugins are missing");
         let text = errors.to_string();
         assert!(text.contains("unknown plugin `"), "{text}");
