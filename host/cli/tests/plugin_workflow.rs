@@ -164,6 +164,15 @@ fn scaffold_and_build(home: &Path, name: &str, lang: &str) -> PathBuf {
     );
     assert!(built.contains("OK:"), "the check passed:\n{built}");
     let component = dir.join("build").join(format!("{name}.wasm"));
+    // The check compiled it into the run's AOT cache: runs load it from there.
+    let host = adaptask_plugin_host::PluginHost::new(adaptask_plugin_host::HostConfig {
+        cache_dir: Some(home.join("cache/adaptask/aot")),
+        ..Default::default()
+    })
+    .expect("plugin host");
+    let bytes = std::fs::read(&component).expect("component");
+    let entry = host.cache_entry(&bytes).expect("a cache entry path");
+    assert!(entry.is_file(), "{} was not cached", entry.display());
     assert_eq!(
         built.lines().last().map(str::trim),
         Some(component.to_str().expect("utf-8 path")),
