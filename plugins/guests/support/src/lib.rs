@@ -8,9 +8,13 @@
 //! # Layout
 //!
 //! - [`trigger_plugin!`] — a `hospital-trigger` from `fn(&dyn TriggerEnv, &[Param]) -> Result<Verdict, String>`.
+//! - [`arena`] — the bump allocator trigger components use (their calls free
+//!   everything they allocate).
 //! - [`skill_plugin!`] — a `hospital-skill` from a type implementing `SkillLogic`:
 //!   one state machine per `run`; a failing run's reason is the last line the
 //!   logic logged (every failure path of the logic logs why).
+
+pub mod arena;
 
 pub use adaptask_plugin_logic as logic;
 
@@ -20,6 +24,9 @@ pub use adaptask_plugin_logic as logic;
 macro_rules! trigger_plugin {
     ($logic:path) => {
         wit_bindgen::generate!({ world: "hospital-trigger", path: "../../../../wit" });
+
+        #[global_allocator]
+        static ALLOCATOR: $crate::arena::Arena = $crate::arena::Arena::new();
 
         use adaptask::mission::{hospital, perception, types};
         use $crate::logic::clinical::Mobility;
