@@ -374,26 +374,45 @@ fn a_python_trigger_scaffolded_out_of_tree_chooses_like_the_shipped_ones_and_dep
 }
 
 #[test]
-fn the_shipped_python_triggers_build_and_pass_the_check() {
+fn the_shipped_python_triggers_build_and_decide_as_the_rust_ones_in_the_check() {
+    // The check's smoke calls: the patient alone, for each mobility.
+    let expected = [
+        ("trigger-self-care-or-company", [true, false, false]),
+        ("trigger-needs-help-alone", [false, true, true]),
+        ("trigger-bedridden-alone", [false, false, true]),
+    ];
     let home = tempfile::tempdir().expect("temp dir");
     let copy = home.path().join("python");
-    for dir in ["common", "trigger-bedridden-alone"] {
-        std::fs::create_dir_all(copy.join(dir)).expect("mkdir");
-        for entry in std::fs::read_dir(repo().join("plugins/python").join(dir)).expect("dir") {
-            let path = entry.expect("entry").path();
-            if path.is_file() {
-                std::fs::copy(&path, copy.join(dir).join(path.file_name().expect("name")))
-                    .expect("copy");
+    for (dir, _) in &expected {
+        for sub in ["common", dir] {
+            std::fs::create_dir_all(copy.join(sub)).expect("mkdir");
+            for entry in std::fs::read_dir(repo().join("plugins/python").join(sub)).expect("dir") {
+                let path = entry.expect("entry").path();
+                if path.is_file() {
+                    std::fs::copy(&path, copy.join(sub).join(path.file_name().expect("name")))
+                        .expect("copy");
+                }
             }
         }
     }
-    let built = succeed(
-        adaptask(home.path())
-            .args(["plugin", "build"])
-            .arg(copy.join("trigger-bedridden-alone")),
-        "adaptask plugin build",
-    );
-    assert!(built.contains("OK:"), "{built}");
+    for (dir, verdicts) in expected {
+        let built = succeed(
+            adaptask(home.path())
+                .args(["plugin", "build"])
+                .arg(copy.join(dir)),
+            "adaptask plugin build",
+        );
+        assert!(built.contains("OK:"), "{dir}: {built}");
+        for (mobility, holds) in ["self-sufficient", "needs-help", "bedridden"]
+            .iter()
+            .zip(verdicts)
+        {
+            assert!(
+                built.contains(&format!("with {mobility} patient alone → {holds}")),
+                "{dir}, {mobility}: {built}"
+            );
+        }
+    }
 }
 
 #[test]
