@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 
 use adaptask_coordinator::DeployRequest;
 use adaptask_plugin_host::{HostConfig, PluginHost};
-use adaptask_protocol::TriggerOutcome;
+use adaptask_protocol::{TriggerAnswer, TriggerOutcome};
 use adaptask_robot::Happening;
 use adaptask_run::{EmbeddedRun, RunConfig, RunReport};
 
@@ -134,8 +134,8 @@ pub struct CaseResult {
     pub decided: bool,
     /// The alternative chosen, if one was.
     pub selected: Option<String>,
-    /// Every trigger's answer, in selection order.
-    pub answers: Vec<(String, TriggerOutcome)>,
+    /// Every trigger's answer and its reason, in selection order.
+    pub answers: Vec<TriggerAnswer>,
     /// Whether the mission completed.
     pub completed: bool,
     /// How the case ended.
@@ -418,12 +418,7 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
     let decided = chose.is_some();
     let selected = chose.and_then(|(_, a)| a.clone());
     let answers = chose
-        .map(|(answers, _)| {
-            answers
-                .iter()
-                .map(|a| (a.alternative.clone(), a.outcome.clone()))
-                .collect()
-        })
+        .map(|(answers, _)| answers.clone())
         .unwrap_or_default();
     let right = selected.as_deref() == case.expected_alternative();
     let (outcome, failure_kind) = match (report.completed, decided) {

@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 use std::time::Duration;
 
-use adaptask_protocol::TriggerOutcome;
+use adaptask_protocol::{TriggerAnswer, TriggerOutcome};
 
 use crate::experiment::{CaseOutcome, CaseResult, FailureKind};
 
@@ -100,8 +100,8 @@ impl ExperimentTable {
             let mut holding = case
                 .answers
                 .iter()
-                .filter(|(_, o)| *o == TriggerOutcome::Holds)
-                .map(|(a, _)| a.as_str());
+                .filter(|a| a.outcome == TriggerOutcome::Holds)
+                .map(|a| a.alternative.as_str());
             let Some(first) = holding.next() else {
                 continue;
             };
@@ -254,8 +254,8 @@ impl ExperimentTable {
                 let answer = c
                     .answers
                     .iter()
-                    .find(|(a, _)| a == alt)
-                    .map(|(_, o)| answer_str(o))
+                    .find(|a| a.alternative == *alt)
+                    .map(answer_str)
                     .unwrap_or_default();
                 let _ = write!(out, ",{}", quote(&answer));
             }
@@ -289,12 +289,19 @@ impl ExperimentTable {
     }
 }
 
-fn answer_str(o: &TriggerOutcome) -> String {
-    match o {
-        TriggerOutcome::Holds => "holds".into(),
+/// A trigger's answer with the trigger's own reason: `holds: inpatient
+/// bedridden, alone in patient_room`.
+fn answer_str(a: &TriggerAnswer) -> String {
+    let verdict = match &a.outcome {
+        TriggerOutcome::Holds => "holds".to_string(),
         TriggerOutcome::DoesNotHold => "does not hold".into(),
         TriggerOutcome::Error(e) => format!("error: {e}"),
         TriggerOutcome::NotEvaluated => "not evaluated".into(),
+    };
+    if a.reason.is_empty() {
+        verdict
+    } else {
+        format!("{verdict}: {}", a.reason)
     }
 }
 

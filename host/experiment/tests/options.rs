@@ -72,7 +72,9 @@ fn a_subset_of_alternatives_is_loaded_and_the_expectation_follows_it() {
     for case in &subset.cases {
         assert_eq!(case.outcome, CaseOutcome::Success, "{case:?}");
         assert!(
-            case.answers.iter().all(|(a, _)| a != "bed_table_service"),
+            case.answers
+                .iter()
+                .all(|a| a.alternative != "bed_table_service"),
             "an alternative not loaded has no trigger: {case:?}"
         );
     }

@@ -34,4 +34,12 @@ fn table_1_with_40_cases() {
         "{}",
         table.csv()
     );
+    // Each trigger column carries the trigger's verdict and its own reason.
+    let csv = table.csv();
+    assert!(
+        csv.lines()
+            .skip(1)
+            .all(|row| row.contains("holds: ") && row.contains("patient_room")),
+        "{csv}"
+    );
 }

@@ -106,7 +106,11 @@ impl Cache {
         let mut data = Sha256::digest(&code).to_vec();
         data.extend_from_slice(&code);
         let path = self.entry(hash);
-        let tmp = path.with_extension(format!("tmp{}", std::process::id()));
+        // Unique per process and per write: two threads of one process (the
+        // experiment's workers) may store the same entry at once.
+        static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        let write = WRITES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let tmp = path.with_extension(format!("tmp{}-{write}", std::process::id()));
         fs::write(&tmp, &data)
             .and_then(|()| fs::rename(&tmp, &path))
             .map_err(|e| {
