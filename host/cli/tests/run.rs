@@ -165,7 +165,9 @@ fn a_killed_robot_process_fails_the_mission_by_heartbeat_timeout() {
         .arg("run")
         .arg(mission())
         .arg("--processes")
-        .args(["--speed", "10", "--heartbeat-timeout-s", "2"])
+        // The default 5 wall seconds: a shorter timeout can name a robot
+        // that a loaded machine (CI on 2 cores) merely starved.
+        .args(["--speed", "10", "--heartbeat-timeout-s", "5"])
         .arg("--scenario")
         .arg(scenario("needs-help-alone.yaml"));
     let mut run = Running::start(command);
