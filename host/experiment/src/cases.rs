@@ -151,6 +151,43 @@ impl CaseSpec {
         (!self.expected.is_empty()).then_some(self.expected.as_str())
     }
 
+    /// The case as the world is at the moment of the decision: `in_room`
+    /// are the people perceived in the decision table's room then (with
+    /// perfect sensing); company and the expected alternative (among the
+    /// alternatives `loaded` then) follow from them. The clinical state is
+    /// the scenario's.
+    pub fn at_decision(
+        &self,
+        table: &DecisionTable,
+        in_room: &[adaptask_sim::perception::PerceivedHuman],
+        loaded: &dyn Fn(&str) -> bool,
+    ) -> Self {
+        let mut present: Vec<&str> = in_room
+            .iter()
+            .filter(|h| matches!(h.kind, HumanKind::Visitor | HumanKind::Nurse))
+            .map(|h| h.kind.as_str())
+            .collect();
+        present.sort_unstable();
+        present.dedup();
+        let company = if present.is_empty() {
+            Company::Alone
+        } else {
+            Company::Accompanied
+        };
+        let mut case = self.clone();
+        case.companions = if present.is_empty() {
+            "none".into()
+        } else {
+            present.join("+")
+        };
+        case.company = company;
+        case.expected = table
+            .expect_among(self.mobility, company, loaded)
+            .unwrap_or_default()
+            .to_string();
+        case
+    }
+
     /// One line of `cases.csv`.
     pub fn csv_conditions(&self) -> String {
         format!(

@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 
 use adaptask_coordinator::DeployRequest;
 use adaptask_plugin_host::{HostConfig, PluginHost};
-use adaptask_protocol::{TriggerAnswer, TriggerOutcome};
+use adaptask_protocol::TriggerAnswer;
 use adaptask_robot::Happening;
 use adaptask_run::{EmbeddedRun, RunConfig, RunReport};
 
@@ -164,6 +164,10 @@ impl CaseResult {
 
 /// What every case of one experiment shares.
 struct Setup {
+    /// The decision table, for the conditions at the moment of the decision.
+    table: DecisionTable,
+    /// The alternatives the mission has at the decision (loaded or hot-deployed).
+    available: Vec<String>,
     /// Alternatives removed from the mission as loaded.
     without: Vec<String>,
     /// The hot deployment, if any.
@@ -258,6 +262,12 @@ pub fn run_experiment(
         .or(folder.mission.limits.time_bound_s.map(|t| t + 60.0))
         .unwrap_or(3600.0);
     let setup = Setup {
+        available: loaded
+            .iter()
+            .cloned()
+            .chain(options.hot_deploy.clone())
+            .collect(),
+        table: table.clone(),
         without: alternatives
             .iter()
             .filter(|a| !loaded.contains(a))
@@ -385,8 +395,30 @@ fn run_case(
         Some(request) => deploy_when_under_way(&mut run, request, setup.watchdog).map_err(error)?,
         None => None,
     };
+    // Step as `run` does, looking at the world when the adaptable task's
+    // robot reports that it is deciding: the conditions that count are
+    // those of that moment (people may have come or gone).
+    let mut in_room = None;
+    while run.outcome().is_none() && run.steps() < setup.watchdog {
+        run.step().map_err(error)?;
+        if in_room.is_none() && run.coordinator().decision(&setup.table.task).0 {
+            let state = run.world().state();
+            in_room = adaptask_sim::perception::humans_in_room(
+                &state,
+                run.world().map(),
+                &setup.table.room,
+            )
+            .ok();
+        }
+    }
     let report = run.run(setup.watchdog).map_err(error)?;
-    let mut result = tabulate(case, &report);
+    let case = match &in_room {
+        Some(people) => case.at_decision(&setup.table, people, &|n| {
+            setup.available.iter().any(|a| a == n)
+        }),
+        None => case.clone(),
+    };
+    let mut result = tabulate(&case, &report);
     if setup.deploy.is_some() {
         with_deploy(&mut result, deploy);
     }

@@ -6,10 +6,7 @@ struct Plugin;
 
 impl Guest for Plugin {
     fn evaluate(ctx: Context) -> Result<Verdict, String> {
-        panic!(
-            "fault-trap panics on purpose ({} params)",
-            ctx.params.len()
-        )
+        panic!("fault-trap panics on purpose ({} params)", ctx.params.len())
     }
 }
 
