@@ -1,0 +1,61 @@
+//! The expected alternative is the decision table's answer for the world at
+//! the moment of the decision, not for the scenario's people once all their
+//! moves are made.
+
+use std::path::{Path, PathBuf};
+
+use adaptask_experiment::{CaseOutcome, ExperimentOptions, read_cases_dir, run_experiment};
+
+fn mission() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery")
+}
+
+/// A patient who needs help, alone when the carrier decides; a visitor walks
+/// in long after (at 2,000 s, past the mission's end).
+const LATE_VISITOR: &str = "\
+description: Needs help, alone at the decision; a visitor comes much later.
+seed: 14
+robots:
+  turtlebot1: { place: home }
+  turtlebot2: { place: assistant_dock, theta: 3.14 }
+  turtlebot3: { x: 1.8, y: -5.8, theta: 0.0 }
+  turtlebot4: { x: -1.0, y: -2.3, theta: 0.0 }
+people:
+  - id: kitchen_assistant
+    kind: kitchen_assistant
+    position: { x: -1.45, y: -7.72 }
+  - id: inpatient
+    kind: inpatient
+    state: needs-help
+    posture: by-table
+    position: { x: 0.05, y: 6.04 }
+  - id: visitor
+    kind: visitor
+    place: patient_room_door
+    schedule:
+      - { at_s: 2000, enter: true }
+";
+
+#[test]
+fn a_visitor_who_comes_after_the_decision_does_not_count() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("late-visitor.yaml"), LATE_VISITOR).expect("written");
+    let cases = read_cases_dir(&mission(), dir.path()).expect("read");
+    // Counted once every move is made, the visitor is there: accompanied.
+    assert_eq!(cases[0].expected, "tray_handover");
+    let options = ExperimentOptions {
+        progress: false,
+        ..ExperimentOptions::default()
+    };
+    let table = run_experiment(&mission(), &cases, &options).expect("runs");
+    let case = &table.cases[0];
+    assert_eq!(case.case.company.as_str(), "alone", "{}", table.csv());
+    assert_eq!(
+        case.case.expected,
+        "assistant_places_meal",
+        "{}",
+        table.csv()
+    );
+    assert_eq!(case.selected.as_deref(), Some("assistant_places_meal"));
+    assert_eq!(case.outcome, CaseOutcome::Success, "{}", table.csv());
+}
