@@ -403,7 +403,7 @@ mod tests {
     fn every_variant_round_trips() {
         for message in every_message() {
             let bytes = encode(&message);
-            assert_eq!(&bytes[..4], b"AT\x01\x00");
+            assert_eq!(bytes[..4], header()[..]);
             assert_eq!(decode(&bytes), Ok(message));
         }
     }
@@ -416,21 +416,27 @@ mod tests {
             decode(b"XY\x01\x00\x00"),
             Err(CodecError::BadMagic { found: *b"XY" })
         );
+        let ours = PROTOCOL_VERSION;
+        let theirs = ours + 1;
         let mut bytes = encode(&every_message()[0]);
-        bytes[2] = 2;
-        let err = decode(&bytes).expect_err("version 2");
-        assert_eq!(err, CodecError::Version { ours: 1, theirs: 2 });
+        bytes[2..4].copy_from_slice(&(theirs as u16).to_le_bytes());
+        let err = decode(&bytes).expect_err("another version");
+        assert_eq!(err, CodecError::Version { ours, theirs });
         assert_eq!(
             err.to_string(),
-            "the sender speaks protocol version 2, this build speaks 1"
+            format!("the sender speaks protocol version {theirs}, this build speaks {ours}")
         );
         let mut bytes = encode(&every_message()[0]);
         bytes.push(0);
         assert!(matches!(decode(&bytes), Err(CodecError::Malformed(m)) if m.contains("left over")));
-        assert!(matches!(
-            decode(b"AT\x01\x00"),
-            Err(CodecError::Malformed(_))
-        ));
+        assert!(matches!(decode(&header()), Err(CodecError::Malformed(_))));
+    }
+
+    /// The 4-byte header this build writes: `AT` and the protocol version.
+    fn header() -> Vec<u8> {
+        let mut bytes = b"AT".to_vec();
+        bytes.extend_from_slice(&(PROTOCOL_VERSION as u16).to_le_bytes());
+        bytes
     }
 
     /// The prefix of a PluginOffer up to (not including) the length of its bytes.
@@ -472,7 +478,7 @@ mod tests {
                 "{claimed}"
             );
             // a string (the robot id of a Done)
-            let mut bytes = b"AT\x01\x00".to_vec();
+            let mut bytes = header();
             bytes.extend_from_slice(&[1, 6]); // RobotToCoordinator::Done
             varint(claimed, &mut bytes);
             bytes.extend_from_slice(b"r1");
@@ -481,7 +487,7 @@ mod tests {
                 "{claimed}"
             );
             // a sequence of steps (an Assign's main plan): mission, revision, role, then main
-            let mut bytes = b"AT\x01\x00".to_vec();
+            let mut bytes = header();
             bytes.extend_from_slice(&[0, 1, 0, 7, 0]); // CoordinatorToRobot::Assign, "", 7, ""
             varint(claimed, &mut bytes);
             bytes.extend_from_slice(&[0, 0, 0, 0, 0, 0, 0, 0, 0, 0]);
@@ -504,7 +510,7 @@ mod tests {
 
         #[test]
         fn decode_never_panics_after_a_valid_header(body in proptest::collection::vec(any::<u8>(), 0..512)) {
-            let mut bytes = b"AT\x01\x00".to_vec();
+            let mut bytes = header();
             bytes.extend_from_slice(&body);
             if let Ok(message) = decode(&bytes) {
                 // whatever decodes re-encodes to a message that decodes the same

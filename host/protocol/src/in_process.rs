@@ -208,11 +208,20 @@ mod tests {
             .get(&Address::Coordinator)
             .cloned()
             .expect("inbox");
-        inbox.lock().queue.push_back(b"AT\x02\x00".to_vec());
+        let theirs = codec::PROTOCOL_VERSION + 1;
+        let mut foreign = b"AT".to_vec();
+        foreign.extend_from_slice(&(theirs as u16).to_le_bytes());
+        inbox.lock().queue.push_back(foreign);
         match rx.try_receive() {
             Err(BusError::Decode { address, source }) => {
                 assert_eq!(address, Address::Coordinator);
-                assert_eq!(source, codec::CodecError::Version { ours: 1, theirs: 2 });
+                assert_eq!(
+                    source,
+                    codec::CodecError::Version {
+                        ours: codec::PROTOCOL_VERSION,
+                        theirs
+                    }
+                );
             }
             other => panic!("expected a decode error, got {other:?}"),
         }
