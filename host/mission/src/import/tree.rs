@@ -155,7 +155,7 @@ struct Builder<'a> {
     role_agents: HashMap<String, String>,
     skills: BTreeMap<String, Skill>,
     places: BTreeMap<String, String>,
-    /// Placeholder events handed out so far, in tree order.
+    /// Derived events (`<task>-done`) handed out so far, in tree order.
     events: Vec<String>,
 }
 
