@@ -63,6 +63,22 @@ pub struct CaseSpec {
     pub expected: String,
 }
 
+/// The companions among the kinds of people in the room (`none`,
+/// `visitor`, `nurse+visitor`) and whether the patient has company.
+fn company_of(in_room: impl Iterator<Item = HumanKind>) -> (String, Company) {
+    let mut present: Vec<&str> = in_room
+        .filter(|k| matches!(k, HumanKind::Visitor | HumanKind::Nurse))
+        .map(|k| k.as_str())
+        .collect();
+    present.sort_unstable();
+    present.dedup();
+    if present.is_empty() {
+        ("none".into(), Company::Alone)
+    } else {
+        (present.join("+"), Company::Accompanied)
+    }
+}
+
 /// The header of `cases.csv`.
 pub fn conditions_header() -> String {
     "case,mobility,posture,companions,company,expected".to_string()
@@ -85,30 +101,19 @@ impl CaseSpec {
             _ => return None,
         };
         let room = map.rooms.get(&table.room)?;
-        let mut present: Vec<&str> = humans
-            .iter()
-            .filter(|h| matches!(h.kind, HumanKind::Visitor | HumanKind::Nurse))
-            .filter(|h| room.contains(h.x, h.y))
-            .map(|h| h.kind.as_str())
-            .collect();
-        present.sort_unstable();
-        present.dedup();
-        let company = if present.is_empty() {
-            Company::Alone
-        } else {
-            Company::Accompanied
-        };
+        let (companions, company) = company_of(
+            humans
+                .iter()
+                .filter(|h| room.contains(h.x, h.y))
+                .map(|h| h.kind),
+        );
         let expected = table.expect(mobility, company)?.to_string();
         Some(Self {
             name,
             path: PathBuf::new(),
             mobility,
             posture: patient.posture,
-            companions: if present.is_empty() {
-                "none".into()
-            } else {
-                present.join("+")
-            },
+            companions,
             company,
             expected,
         })
@@ -162,24 +167,9 @@ impl CaseSpec {
         in_room: &[adaptask_sim::perception::PerceivedHuman],
         loaded: &dyn Fn(&str) -> bool,
     ) -> Self {
-        let mut present: Vec<&str> = in_room
-            .iter()
-            .filter(|h| matches!(h.kind, HumanKind::Visitor | HumanKind::Nurse))
-            .map(|h| h.kind.as_str())
-            .collect();
-        present.sort_unstable();
-        present.dedup();
-        let company = if present.is_empty() {
-            Company::Alone
-        } else {
-            Company::Accompanied
-        };
+        let (companions, company) = company_of(in_room.iter().map(|h| h.kind));
         let mut case = self.clone();
-        case.companions = if present.is_empty() {
-            "none".into()
-        } else {
-            present.join("+")
-        };
+        case.companions = companions;
         case.company = company;
         case.expected = table
             .expect_among(self.mobility, company, loaded)

@@ -34,6 +34,10 @@
 //! - `cache`, `bindings`, `state`, `stdio` — private: the AOT cache, the
 //!   generated bindings, the store data and host impls, stdio capture.
 
+// The tests' shared sample world (tests/common) names the crate by its name.
+#[cfg(test)]
+extern crate self as adaptask_plugin_host;
+
 mod bindings;
 mod cache;
 pub mod error;

@@ -4,19 +4,19 @@
 
 #![allow(dead_code)]
 
-use std::collections::BTreeMap;
 use std::sync::{Arc, OnceLock};
 
-use adaptask_plugin_host::memory::{MemoryKnowledge, MemoryWorld, RoomBounds, Snapshot};
-use adaptask_plugin_host::services::{
-    Human, HumanKind, Knowledge, ObjectInfo, Perception, Position, Posture,
-};
+use adaptask_plugin_host::memory::{MemoryKnowledge, MemoryWorld};
+use adaptask_plugin_host::services::{Human, HumanKind, Knowledge, Perception, Position, Posture};
 use adaptask_plugin_host::{
     CallError, HostConfig, Plugin, PluginHost, PluginKind, RunId, SkillInstance, Status,
     TriggerContext,
 };
 use adaptask_plugin_logic::clinical::{self, Mobility};
 use adaptask_plugin_logic::env::TriggerEnv;
+
+mod food_delivery;
+pub use food_delivery::food_delivery;
 
 /// The process's host (pooling, fuel, no disk cache).
 pub fn host() -> Arc<PluginHost> {
@@ -156,61 +156,6 @@ impl Skill {
             None => Ok(()),
         }
     }
-}
-
-/// The food-delivery situation of the paper: `inpatient` alone in
-/// `patient_room` with the given mobility (`self-sufficient`, `needs-help`,
-/// `bedridden`), a `meal` on the tray of robot `carrier-1`, a folded `bed_table`.
-pub fn food_delivery(mobility: &str) -> (Arc<MemoryWorld>, Arc<MemoryKnowledge>) {
-    let mut s = Snapshot::new("carrier-1");
-    let at = |x, y| Position { x, y };
-    s.places = BTreeMap::from([
-        ("kitchen".to_string(), at(1.0, 1.0)),
-        ("patient_room_door".to_string(), at(10.0, 4.0)),
-        ("patient_table".to_string(), at(12.0, 6.0)),
-        ("bed_side".to_string(), at(13.0, 7.0)),
-    ]);
-    s.rooms.insert(
-        "patient_room".to_string(),
-        RoomBounds {
-            min: at(9.0, 4.0),
-            max: at(15.0, 9.0),
-        },
-    );
-    s.humans.push(Human {
-        id: "inpatient".into(),
-        kind: HumanKind::Patient,
-        posture: if mobility == "bedridden" {
-            Posture::Lying
-        } else {
-            Posture::Sitting
-        },
-        position: at(13.0, 7.5),
-    });
-    s.objects.insert(
-        "meal".into(),
-        ObjectInfo {
-            name: "meal".into(),
-            state: "on-tray".into(),
-            holder: Some("carrier-1".into()),
-            position: at(0.0, 0.0),
-        },
-    );
-    s.objects.insert(
-        "bed_table".into(),
-        ObjectInfo {
-            name: "bed_table".into(),
-            state: "folded".into(),
-            holder: Some("bed_side".into()),
-            position: at(13.0, 7.0),
-        },
-    );
-    s.callable_roles.push("assistant_robot".into());
-    let knowledge = MemoryKnowledge::with_facts([
-        ("inpatient.mobility", mobility),
-        ("mission.patient", "inpatient"),
-    ]);
-    (Arc::new(MemoryWorld::new(s)), Arc::new(knowledge))
 }
 
 /// A human standing at a point.
