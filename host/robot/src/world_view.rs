@@ -191,7 +191,14 @@ fn human(h: perception::PerceivedHuman) -> Human {
             HumanKind::Inpatient => PluginHumanKind::Patient,
             HumanKind::Visitor => PluginHumanKind::Visitor,
             HumanKind::Nurse => PluginHumanKind::Nurse,
-            HumanKind::KitchenAssistant => PluginHumanKind::Staff,
+            HumanKind::Resident => PluginHumanKind::Patient,
+            HumanKind::KitchenAssistant
+            | HumanKind::Technician
+            | HumanKind::Caregiver
+            | HumanKind::Receptionist
+            | HumanKind::EntranceManager
+            | HumanKind::HealthcareOperator
+            | HumanKind::Pharmacist => PluginHumanKind::Staff,
         },
         posture: match h.posture {
             HumanPosture::Standing => Posture::Standing,

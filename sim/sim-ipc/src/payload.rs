@@ -12,7 +12,7 @@ pub const MAX_ROBOTS: usize = 128;
 /// Most people a world state can carry.
 pub const MAX_HUMANS: usize = 16;
 /// Most objects a world state can carry.
-pub const MAX_OBJECTS: usize = 8;
+pub const MAX_OBJECTS: usize = 32;
 
 macro_rules! codes {
     ($(#[$meta:meta])* $name:ident { $($(#[$vmeta:meta])* $variant:ident = $code:expr, $text:expr;)+ }) => {
@@ -93,6 +93,20 @@ codes! {
         Nurse = 2, "nurse";
         /// The kitchen staff member who loads trays.
         KitchenAssistant = 3, "kitchen_assistant";
+        /// Authorised laboratory personnel.
+        Technician = 4, "technician";
+        /// A resident of a nursing home.
+        Resident = 5, "resident";
+        /// A caregiver of a nursing home.
+        Caregiver = 6, "caregiver";
+        /// A receptionist.
+        Receptionist = 7, "receptionist";
+        /// The professional managing the hospital entrance.
+        EntranceManager = 8, "entrance_manager";
+        /// The healthcare operator in a ward who receives a person.
+        HealthcareOperator = 9, "healthcare_operator";
+        /// A pharmacist.
+        Pharmacist = 10, "pharmacist";
     }
 }
 
@@ -129,6 +143,9 @@ codes! {
         Meal = 0, "meal";
         /// The bed table.
         BedTable = 1, "bed_table";
+        /// An object declared in the mission's data (map.yaml `objects:`);
+        /// its state is the text in [`ObjectState::state`].
+        Data = 2, "data";
     }
 }
 
@@ -177,6 +194,9 @@ codes! {
         /// state of step `seq` (see [`RobotCommand::step_done`]). Never applied
         /// to the world and answered with no event.
         StepDone = 8, "step-done";
+        /// Take the data action named `target` on the object named
+        /// [`RobotCommand::object`] (see [`RobotCommand::act`]).
+        Act = 9, "act";
     }
 }
 
@@ -199,6 +219,9 @@ codes! {
         Hello = 6, "hello";
         /// A command was rejected (unknown robot, bad kind).
         Rejected = 7, "rejected";
+        /// A world event declared by a data action (`event:`): `detail` is the
+        /// event's name (e.g. `sample-deposited`), `robot` the robot at hand.
+        Happened = 8, "happened";
     }
 }
 
@@ -269,10 +292,17 @@ pub struct ObjectState {
     pub holder: Name,
     /// [`ObjectKind`] code.
     pub kind: u8,
-    /// [`ObjectStatus`] code.
+    /// [`ObjectStatus`] code (meal and bed table; 0 for data objects).
     pub status: u8,
     /// Padding.
     pub reserved: [u8; 6],
+    /// The state as text: the [`ObjectStatus`] name for the meal and bed
+    /// table, the data state (e.g. `in-drawer`) for data objects.
+    pub state: Name,
+    /// Where the object is (its holder's position), x in metres.
+    pub x: f64,
+    /// y in metres.
+    pub y: f64,
 }
 
 /// The whole world, published every tick.
@@ -355,6 +385,8 @@ pub struct RobotCommand {
     pub kind: u8,
     /// Padding.
     pub reserved: [u8; 7],
+    /// The object of an [`CommandKind::Act`] command (empty otherwise).
+    pub object: Name,
 }
 
 impl RobotCommand {
@@ -368,6 +400,16 @@ impl RobotCommand {
             y,
             kind: kind.code(),
             reserved: [0; 7],
+            object: Name::EMPTY,
+        }
+    }
+
+    /// An [`CommandKind::Act`] command: `robot` takes the data action `action`
+    /// on `object` (truncated names are rejected by the simulator as unknown).
+    pub fn act(seq: u64, robot: &str, action: &str, object: &str) -> Self {
+        Self {
+            object: Name::new(object).unwrap_or_default(),
+            ..Self::new(seq, robot, CommandKind::Act, action, 0.0, 0.0)
         }
     }
 

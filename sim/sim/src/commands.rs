@@ -89,6 +89,16 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
                 kind.as_str(),
             );
         }
+        // Data actions (map.yaml `actions:`): none are declared in this world yet.
+        CommandKind::Act => {
+            world.event(
+                EventKind::ActionFailed,
+                index,
+                seq,
+                world.robots[index].status,
+                "unknown action",
+            );
+        }
         CommandKind::Pick | CommandKind::Place | CommandKind::Unfold => {
             match action(world, index, kind, command.target.as_str()) {
                 Ok(()) => world.event(

@@ -110,6 +110,13 @@ pub fn render(world: &World, title: &str) -> String {
             HumanKind::Visitor => "#17becf",
             HumanKind::Nurse => "#bcbd22",
             HumanKind::KitchenAssistant => "#ff9896",
+            HumanKind::Resident => "#e377c2",
+            HumanKind::Technician
+            | HumanKind::Caregiver
+            | HumanKind::Receptionist
+            | HumanKind::EntranceManager
+            | HumanKind::HealthcareOperator
+            | HumanKind::Pharmacist => "#9edae5",
         };
         let label = if h.kind == HumanKind::Inpatient {
             format!("{} ({}, {})", h.id, h.status, h.posture)

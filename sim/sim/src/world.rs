@@ -729,6 +729,10 @@ impl World {
             ObjectStatus::Folded.code()
         };
         out.objects[1].holder = Name::EMPTY;
+        for object in &mut out.objects[..2] {
+            let status = ObjectStatus::from_code(object.status).unwrap_or(ObjectStatus::InKitchen);
+            object.state = name(status.as_str());
+        }
     }
 
     /// The world state as a fresh value.
