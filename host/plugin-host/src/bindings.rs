@@ -1,7 +1,10 @@
-//! wasmtime bindings of the two hospital worlds, generated from `wit/`. The
-//! core `trigger` and `skill` worlds import a subset of them, so the same
-//! linkers serve both. The skill world reuses the trigger world's interface
-//! modules so one set of host impls (in [`crate::state`]) serves both.
+//! wasmtime bindings of the two hospital worlds, generated from `wit/`
+//! (`adaptask:mission@0.2.1`). The core `trigger` and `skill` worlds import
+//! a subset of them, so the same linkers serve both; plugins built for 0.2.0
+//! link against them by wasmtime's semver matching (0.2.0 names resolve to
+//! the 0.2.1 definitions, which only add functions and `actions`). The skill
+//! world reuses the trigger world's interface modules so one set of host
+//! impls (in [`crate::state`]) serves both.
 
 pub(crate) mod trigger {
     wasmtime::component::bindgen!({

@@ -75,7 +75,7 @@ pub enum LoadError {
         found: String,
         /// The version this host serves.
         served: String,
-        /// The versions it accepts, e.g. `0.2.0 to 0.2.0`.
+        /// The versions it accepts, e.g. `0.2.0 to 0.2.1`.
         accepted: String,
     },
     /// The component's imports or exports do not match the world.

@@ -1,7 +1,7 @@
 //! Sandboxed WebAssembly plugin runtime (wasmtime): triggers and skills.
 //!
 //! Plugins are components of the worlds of the WIT package
-//! `adaptask:mission@0.2.0` (`wit/`): `trigger` / `skill` (domain-neutral)
+//! `adaptask:mission@0.2.1` (`wit/`): `trigger` / `skill` (domain-neutral)
 //! and `hospital-trigger` / `hospital-skill` (the same plus the hospital
 //! interfaces). A host of 0.2.x loads plugins built for 0.2.y, y ≤ x. This
 //! is the only crate that names wasmtime types; none appear in its public API.

@@ -8,8 +8,8 @@ use std::collections::BTreeMap;
 use std::sync::{Arc, PoisonError, RwLock};
 
 use crate::services::{
-    ActionStatus, Clock, CommandOutcome, Fleet, Human, Knowledge, Motion, NavigationStatus,
-    ObjectInfo, Perception, Pose, Position, Services,
+    ActionStatus, Clock, CommandOutcome, Fleet, Human, HumanKind, Knowledge, Motion,
+    NavigationStatus, ObjectInfo, Perception, Pose, Position, Services,
 };
 
 /// A key-value knowledge base.
@@ -82,6 +82,23 @@ pub enum PendingAction {
     Place(String, String),
     /// Unfolding the object at a place.
     Unfold(String, String),
+    /// Taking the data action `.0` on the object `.1`.
+    Act(String, String),
+}
+
+/// A data action `act` may take in the in-memory world (the robot side of a
+/// map.yaml `actions:` entry): on `object`, from one of the states `from`
+/// (empty: any), leaving it in state `to`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DataAction {
+    /// The verb, e.g. `open`.
+    pub name: String,
+    /// The object it acts on, e.g. `locked_drawer`.
+    pub object: String,
+    /// The states the object must be in (empty: any).
+    pub from: Vec<String>,
+    /// The state afterwards.
+    pub to: String,
 }
 
 /// The state of the world as one robot sees it.
@@ -97,6 +114,10 @@ pub struct Snapshot {
     pub rooms: BTreeMap<String, RoomBounds>,
     /// Humans.
     pub humans: Vec<Human>,
+    /// The simulation's kind name of a human by id (`technician`,
+    /// `resident`, ...), for `count_kind_*`; a human not listed has the name
+    /// of their [`HumanKind`] (see [`Snapshot::kind_name`]).
+    pub kinds: BTreeMap<String, String>,
     /// Objects by name.
     pub objects: BTreeMap<String, ObjectInfo>,
     /// The navigation goal, if any.
@@ -105,6 +126,8 @@ pub struct Snapshot {
     pub navigation: NavigationStatus,
     /// The object action under way, if any.
     pub pending: Option<PendingAction>,
+    /// The data actions `act` may take.
+    pub actions: Vec<DataAction>,
     /// Progress of the object action.
     pub action: ActionStatus,
     /// The last velocity command `(linear, angular)`.
@@ -128,10 +151,12 @@ impl Snapshot {
             places: BTreeMap::new(),
             rooms: BTreeMap::new(),
             humans: Vec::new(),
+            kinds: BTreeMap::new(),
             objects: BTreeMap::new(),
             goal: None,
             navigation: NavigationStatus::Idle,
             pending: None,
+            actions: Vec::new(),
             action: ActionStatus::Idle,
             velocity: (0.0, 0.0),
             calls: Vec::new(),
@@ -139,6 +164,44 @@ impl Snapshot {
             time: 0.0,
             step: 0,
         }
+    }
+
+    /// The simulation's kind name of `human`: its entry in [`Snapshot::kinds`],
+    /// else `inpatient` for a patient, `nurse`, `visitor`, `staff` or `other`.
+    pub fn kind_name<'a>(&'a self, human: &'a Human) -> &'a str {
+        if let Some(kind) = self.kinds.get(&human.id) {
+            return kind;
+        }
+        match human.kind {
+            HumanKind::Patient => "inpatient",
+            HumanKind::Nurse => "nurse",
+            HumanKind::Visitor => "visitor",
+            HumanKind::Staff => "staff",
+            HumanKind::Other => "other",
+        }
+    }
+
+    /// Applies the data action `action` on `object`: its new state, or why not.
+    fn apply_act(&mut self, action: &str, object: &str) -> ActionStatus {
+        let Some(rule) = self
+            .actions
+            .iter()
+            .find(|a| a.name == action && a.object == object)
+        else {
+            return ActionStatus::Failed(format!("no action `{action}` on `{object}`"));
+        };
+        let Some(obj) = self.objects.get_mut(object) else {
+            return ActionStatus::Failed(format!("object `{object}` vanished"));
+        };
+        if !rule.from.is_empty() && !rule.from.contains(&obj.state) {
+            return ActionStatus::Failed(format!(
+                "{object} is {}, not {}",
+                obj.state,
+                rule.from.join(" or ")
+            ));
+        }
+        obj.state = rule.to.clone();
+        ActionStatus::Done
     }
 }
 
@@ -184,6 +247,10 @@ impl MemoryWorld {
             let Some(pending) = s.pending.take() else {
                 return;
             };
+            if let PendingAction::Act(action, object) = &pending {
+                s.action = s.apply_act(action, object);
+                return;
+            }
             let robot = s.robot_id.clone();
             let pose = s.pose;
             let (name, state, holder, at) = match &pending {
@@ -208,6 +275,7 @@ impl MemoryWorld {
                     };
                     (o, state, Some(p.clone()), at)
                 }
+                PendingAction::Act(..) => return,
             };
             if let Some(obj) = s.objects.get_mut(name) {
                 obj.state = state.to_string();
@@ -300,6 +368,28 @@ impl Perception for MemoryWorld {
             .cloned()
             .collect()
     }
+    fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String> {
+        let s = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        let bounds = s
+            .rooms
+            .get(room)
+            .ok_or_else(|| format!("the map has no room `{room}`"))?;
+        let n = s
+            .humans
+            .iter()
+            .filter(|h| bounds.contains(h.position) && s.kind_name(h) == kind)
+            .count();
+        Ok(u32::try_from(n).unwrap_or(u32::MAX))
+    }
+    fn count_kind_within(&self, center: Position, radius: f64, kind: &str) -> u32 {
+        let s = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        let n = s
+            .humans
+            .iter()
+            .filter(|h| in_radius(h, center, radius) && s.kind_name(h) == kind)
+            .count();
+        u32::try_from(n).unwrap_or(u32::MAX)
+    }
     fn object_state(&self, name: &str) -> Option<ObjectInfo> {
         self.state
             .read()
@@ -370,6 +460,12 @@ impl Motion for MemoryWorld {
             PendingAction::Unfold(object.to_string(), place.to_string()),
         )
     }
+    fn act(&self, action: &str, object: &str) -> CommandOutcome {
+        self.start_action(
+            object,
+            PendingAction::Act(action.to_string(), object.to_string()),
+        )
+    }
 }
 
 impl Fleet for MemoryWorld {
@@ -409,7 +505,7 @@ mod food_delivery_sample;
 mod tests {
     use super::food_delivery_sample::food_delivery;
     use super::*;
-    use crate::services::{HumanKind, Posture};
+    use crate::services::Posture;
 
     /// A human standing at a point.
     fn human(id: &str, kind: HumanKind, x: f64, y: f64) -> Human {

@@ -183,6 +183,15 @@ pub trait Perception: Send + Sync {
     }
     /// The humans within `radius` metres of `center`.
     fn humans_within(&self, center: Position, radius: f64) -> Vec<Human>;
+    /// How many people of `kind` are in a room; `Err` naming the room when
+    /// the map has none of that name. `kind` is the simulation's name of a
+    /// kind of person (`inpatient`, `nurse`, `technician`, `resident`, ...;
+    /// see `adaptask_sim_ipc::HumanKind`), finer than [`HumanKind`]; an
+    /// unknown kind counts nobody.
+    fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String>;
+    /// How many people of `kind` (as in [`Perception::count_kind_in_room`])
+    /// are within `radius` metres of `center`.
+    fn count_kind_within(&self, center: Position, radius: f64, kind: &str) -> u32;
     /// The state of a named object.
     fn object_state(&self, name: &str) -> Option<ObjectInfo>;
     /// Progress of the navigation goal.
@@ -191,8 +200,8 @@ pub trait Perception: Send + Sync {
     fn action(&self) -> ActionStatus;
 }
 
-/// The robot's motion and manipulation commands (`motion`, and
-/// `hospital-actions` for `unfold`).
+/// The robot's motion and manipulation commands (`motion`,
+/// `hospital-actions` for `unfold`, `actions` for `act`).
 pub trait Motion: Send + Sync {
     /// Navigate to a named place.
     fn go_to_place(&self, place: &str) -> CommandOutcome;
@@ -208,6 +217,9 @@ pub trait Motion: Send + Sync {
     fn place(&self, object: &str, place: &str) -> CommandOutcome;
     /// Unfold an object at a place.
     fn unfold(&self, object: &str, place: &str) -> CommandOutcome;
+    /// Take the data action `action` (map.yaml `actions:`) on `object`;
+    /// progress through [`Perception::action`].
+    fn act(&self, action: &str, object: &str) -> CommandOutcome;
 }
 
 /// Requests to the rest of the fleet (`fleet`).
@@ -225,7 +237,8 @@ pub trait Clock: Send + Sync {
 }
 
 /// Everything one plugin instance may use. Triggers only reach the read-only
-/// parts: their world does not import `knowledge-write`, `motion` or `fleet`.
+/// parts: their world does not import `knowledge-write`, `motion`, `actions`
+/// or `fleet`.
 #[derive(Clone)]
 pub struct Services {
     /// The knowledge base.

@@ -14,7 +14,9 @@ use wasmtime_wasi::{
 
 use adaptask_plugin_logic::clinical::{self, Mobility};
 
-use crate::bindings::skill::adaptask::mission::{fleet, hospital_actions, knowledge_write, motion};
+use crate::bindings::skill::adaptask::mission::{
+    actions, fleet, hospital_actions, knowledge_write, motion,
+};
 use crate::bindings::trigger::adaptask::mission::{
     hospital, knowledge, logging, perception, types,
 };
@@ -250,6 +252,16 @@ impl perception::Host for StoreState {
             .map(entity)
             .collect()
     }
+    fn count_kind_in_room(&mut self, room: String, kind: String) -> Result<u32, String> {
+        self.services.perception.count_kind_in_room(&room, &kind)
+    }
+    fn count_kind_within(&mut self, center: wit::Position, radius: f64, kind: String) -> u32 {
+        let c = services::Position {
+            x: center.x,
+            y: center.y,
+        };
+        self.services.perception.count_kind_within(c, radius, &kind)
+    }
     fn object_state(&mut self, name: String) -> Option<wit::ObjectInfo> {
         self.services
             .perception
@@ -306,6 +318,12 @@ impl motion::Host for StoreState {
 impl hospital_actions::Host for StoreState {
     fn unfold_bed_table(&mut self, table: String, place: String) -> wit::CommandOutcome {
         outcome(self.services.motion.unfold(&table, &place))
+    }
+}
+
+impl actions::Host for StoreState {
+    fn act(&mut self, action: String, object: String) -> wit::CommandOutcome {
+        outcome(self.services.motion.act(&action, &object))
     }
 }
 

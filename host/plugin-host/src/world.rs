@@ -17,7 +17,7 @@ pub const PACKAGE: &str = "adaptask:mission";
 pub const VERSION: Version = Version {
     major: 0,
     minor: 2,
-    patch: 0,
+    patch: 1,
 };
 
 /// The exported interface of a skill (its `run` resource).
@@ -93,7 +93,7 @@ pub enum PluginKind {
     /// Exports `evaluate`; imports knowledge (read), perception, logging, hospital.
     Trigger,
     /// Exports `skill-run` (the `run` resource); also imports
-    /// knowledge-write, motion, fleet, hospital-actions.
+    /// knowledge-write, motion, actions, fleet, hospital-actions.
     Skill,
 }
 
@@ -136,6 +136,7 @@ impl PluginKind {
                 "knowledge-write",
                 "perception",
                 "motion",
+                "actions",
                 "fleet",
                 "logging",
                 "hospital",
@@ -297,10 +298,14 @@ mod tests {
             .expect_err("0.1 is refused");
         let text = err.to_string();
         assert!(
-            text.contains("adaptask:mission@0.1.0") && text.contains("adaptask:mission@0.2.0"),
+            text.contains("adaptask:mission@0.1.0") && text.contains("adaptask:mission@0.2.1"),
             "{text}"
         );
+        assert!(text.contains("0.2.0 to 0.2.1"), "{text}");
+        // 0.2.0 plugins keep loading on a 0.2.1 host; 0.2.2 ones do not.
         assert!(version_problem("p", "adaptask:mission/knowledge@0.2.0", true).is_ok());
+        assert!(version_problem("p", "adaptask:mission/knowledge@0.2.1", true).is_ok());
+        assert!(version_problem("p", "adaptask:mission/knowledge@0.2.2", true).is_err());
         assert!(version_problem("p", "wasi:cli/stderr@0.2.6", true).is_ok());
     }
 
@@ -318,6 +323,14 @@ mod tests {
             PluginKind::Skill.import_problem("adaptask:mission/hospital-actions@0.2.0"),
             None
         );
+        assert_eq!(
+            PluginKind::Skill.import_problem("adaptask:mission/actions@0.2.1"),
+            None
+        );
+        let act = t
+            .import_problem("adaptask:mission/actions@0.2.1")
+            .expect("triggers may not act");
+        assert!(act.contains("skill world"), "{act}");
         let foreign = PluginKind::Skill
             .import_problem("acme:robots/arm")
             .expect("unknown package");

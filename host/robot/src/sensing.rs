@@ -85,6 +85,34 @@ impl SensingNoise {
         seen
     }
 
+    /// How many people of `kind` (a simulation kind name) `robot` perceives
+    /// in `room` at `step`, given the ids of those of that kind truly there:
+    /// each is missed on the very draw [`SensingNoise::people_in_room`] makes
+    /// for them, and when none is there one phantom is reported with
+    /// probability `P` (the draw of a phantom of that kind's name).
+    pub(crate) fn count_kind_in_room(
+        &self,
+        robot: &str,
+        room: &str,
+        step: u64,
+        kind: &str,
+        present: &[String],
+    ) -> u32 {
+        let n = |k: usize| u32::try_from(k).unwrap_or(u32::MAX);
+        if self.is_perfect() {
+            return n(present.len());
+        }
+        let query = format!("humans_in_room/{room}");
+        let draw = |item: &str| self.draw(&[robot, &query, item], step);
+        if present.is_empty() {
+            return u32::from(draw(&format!("phantom/{kind}")));
+        }
+        n(present
+            .iter()
+            .filter(|id| !draw(&format!("miss/{id}")))
+            .count())
+    }
+
     /// One Bernoulli(`probability`) draw keyed by `parts` and `step`.
     fn draw(&self, parts: &[&str], step: u64) -> bool {
         let mut h = fnv1a(0xcbf2_9ce4_8422_2325, &self.seed.to_le_bytes());
@@ -176,6 +204,31 @@ mod tests {
                 != other_seed.people_in_room("r", "room", step, present.clone(), &map())
         });
         assert!(differs, "another seed draws otherwise");
+    }
+
+    #[test]
+    fn counts_of_a_kind_miss_like_the_people_in_the_room() {
+        let present = vec![person("nurse-1", HumanKind::Nurse)];
+        let ids = vec!["nurse-1".to_string()];
+        let perfect = SensingNoise::new(0.0, 3).expect("valid");
+        assert_eq!(perfect.count_kind_in_room("r", "room", 1, "nurse", &ids), 1);
+        assert_eq!(perfect.count_kind_in_room("r", "room", 1, "nurse", &[]), 0);
+        let certain = SensingNoise::new(1.0, 3).expect("valid");
+        assert_eq!(certain.count_kind_in_room("r", "room", 1, "nurse", &ids), 0);
+        assert_eq!(
+            certain.count_kind_in_room("r", "room", 1, "technician", &[]),
+            1
+        );
+        let noise = SensingNoise::new(0.5, 7).expect("valid");
+        for step in 0..200 {
+            let seen = noise.people_in_room("r", "room", step, present.clone(), &map());
+            let nurse_seen = seen.iter().any(|h| h.id == "nurse-1");
+            assert_eq!(
+                noise.count_kind_in_room("r", "room", step, "nurse", &ids),
+                u32::from(nurse_seen),
+                "step {step}"
+            );
+        }
     }
 
     #[test]

@@ -18,7 +18,8 @@ use adaptask_plugin_host::services::{
 };
 use adaptask_sim::{BED_PLACE, TABLE_PLACE, perception};
 use adaptask_sim_ipc::{
-    CommandKind, EventKind, HumanKind, HumanPosture, NavStatus, RobotCommand, SimEvent, WorldState,
+    CommandKind, EventKind, HumanKind, HumanPosture, NavStatus, ObjectKind, RobotCommand, SimEvent,
+    WorldState,
 };
 
 /// A command whose answer is awaited, or the last answer.
@@ -99,7 +100,9 @@ impl WorldView {
     }
 
     /// Matches the simulator's answers to this robot's commands; returns the
-    /// names of the other events (people acting: `meal-loaded`, ...).
+    /// names of the other events (people acting: `meal-loaded`, ...; a data
+    /// action's world event by its own name, e.g. `sample-deposited`, whichever
+    /// robot was at hand).
     pub(crate) fn absorb(&self, events: &[SimEvent]) -> Vec<String> {
         let mut environment = Vec::new();
         for event in events {
@@ -144,6 +147,7 @@ impl WorldView {
                 | EventKind::ActionFailed
                 | EventKind::Rejected
                 | EventKind::Hello => {}
+                EventKind::Happened => environment.push(event.detail.as_str().to_string()),
                 other => environment.push(other.as_str().to_string()),
             }
         }
@@ -172,8 +176,13 @@ impl WorldView {
         CommandOutcome::Accepted
     }
 
-    fn act(&self, kind: CommandKind, target: &str) -> CommandOutcome {
+    fn object_action(&self, kind: CommandKind, target: &str) -> CommandOutcome {
         let seq = self.command(kind, target, 0.0, 0.0);
+        self.track_action(seq)
+    }
+
+    /// Awaits the simulator's answer to the object action `seq`.
+    fn track_action(&self, seq: u64) -> CommandOutcome {
         *lock(&self.action) = Track::Pending(seq);
         CommandOutcome::Accepted
     }
@@ -240,18 +249,44 @@ impl Perception for WorldView {
             .collect()
     }
 
+    fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String> {
+        let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        let map = self.map.read().unwrap_or_else(PoisonError::into_inner);
+        let present: Vec<String> = perception::humans_in_room(&state, &map, room)
+            .map_err(|e| e.to_string())?
+            .into_iter()
+            .filter(|h| h.kind.as_str() == kind)
+            .map(|h| h.id)
+            .collect();
+        Ok(self
+            .sensing
+            .count_kind_in_room(&self.id, room, state.step, kind, &present))
+    }
+
+    fn count_kind_within(&self, center: Position, radius: f64, kind: &str) -> u32 {
+        let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        perception::count_kind_within(&state, center.x, center.y, radius, kind)
+    }
+
     fn object_state(&self, name: &str) -> Option<ObjectInfo> {
         let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
-        let object = perception::object_state(&state, name).ok()?;
-        let position = object
-            .holder
-            .as_deref()
-            .and_then(|holder| perception::own_pose(&state, holder).ok())
-            .map(|p| Position { x: p.x, y: p.y })
-            .unwrap_or_default();
+        let object = perception::object_state_for(&state, &self.id, name).ok()?;
+        let position = if object.kind == ObjectKind::Data {
+            Position {
+                x: object.x,
+                y: object.y,
+            }
+        } else {
+            object
+                .holder
+                .as_deref()
+                .and_then(|holder| perception::own_pose(&state, holder).ok())
+                .map(|p| Position { x: p.x, y: p.y })
+                .unwrap_or_default()
+        };
         Some(ObjectInfo {
             name: object.name,
-            state: object.status.as_str().to_string(),
+            state: object.state,
             holder: object.holder,
             position,
         })
@@ -306,7 +341,7 @@ impl Motion for WorldView {
     fn pick(&self, object: &str) -> CommandOutcome {
         // The simulator picks from the tray of the robot holding the object.
         match self.object_state(object).and_then(|o| o.holder) {
-            Some(holder) => self.act(CommandKind::Pick, &holder),
+            Some(holder) => self.object_action(CommandKind::Pick, &holder),
             None => CommandOutcome::Refused(format!("`{object}` is on no robot's tray")),
         }
     }
@@ -321,7 +356,7 @@ impl Motion for WorldView {
                 ));
             }
         };
-        self.act(CommandKind::Place, surface)
+        self.object_action(CommandKind::Place, surface)
     }
 
     fn unfold(&self, _object: &str, place: &str) -> CommandOutcome {
@@ -330,7 +365,15 @@ impl Motion for WorldView {
                 "the bed table unfolds at `{BED_PLACE}`, not `{place}`"
             ));
         }
-        self.act(CommandKind::Unfold, "bed_table")
+        self.object_action(CommandKind::Unfold, "bed_table")
+    }
+
+    fn act(&self, action: &str, object: &str) -> CommandOutcome {
+        // The simulator checks the action against the map's `actions:` and
+        // answers ActionDone / ActionFailed (with its reason) to this seq.
+        let seq = self.seq.fetch_add(1, Ordering::Relaxed);
+        lock(&self.outbox).push(RobotCommand::act(seq, &self.id, action, object));
+        self.track_action(seq)
     }
 }
 

@@ -82,6 +82,14 @@ pub trait TriggerEnv {
     /// How many people are in the named room, not counting `except`; `Err`
     /// when there is no such room.
     fn count_in_room(&self, room: &str, except: Option<&str>) -> Result<u32, String>;
+    /// The fact stored under `key` in the knowledge base, if any.
+    fn knowledge(&self, key: &str) -> Option<String>;
+    /// How many people of `kind` (the simulation's kind names: `nurse`,
+    /// `technician`, `resident`, ...) are in the named room; `Err` when there
+    /// is no such room.
+    fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String>;
+    /// The perceived state of the named object, none when it is not perceived.
+    fn object_state(&self, name: &str) -> Option<ObjectInfo>;
 }
 
 /// What a skill may read and command.
@@ -106,6 +114,17 @@ pub trait SkillEnv {
     fn place(&mut self, object: &str, place: &str) -> Outcome;
     /// Unfold a foldable object at a place.
     fn unfold(&mut self, object: &str, place: &str) -> Outcome;
+    /// Take the data action `action` (a `by: robot` action of the map) on
+    /// `object`; progress through [`SkillEnv::action`].
+    fn act(&mut self, action: &str, object: &str) -> Outcome;
+    /// The fact stored under `key` in the knowledge base, if any.
+    fn knowledge(&self, key: &str) -> Option<String>;
+    /// How many people of `kind` (the simulation's kind names) are within
+    /// `radius` metres of this robot.
+    fn count_kind_within(&self, radius: f64, kind: &str) -> u32;
+    /// How many people of `kind` are in the named room; `Err` when there is
+    /// no such room.
+    fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String>;
     /// Call the robot playing `role`.
     fn call_robot(&mut self, role: &str, reason: &str) -> Outcome;
     /// Store a fact in the knowledge base.

@@ -102,9 +102,12 @@ mod tests {
     use crate::clinical;
     use std::collections::BTreeMap;
 
+    /// The facts, the people in `patient_room` by id (a person's kind is
+    /// the id up to its first `-`: `nurse-1` is a nurse) and the objects.
     struct World {
         facts: BTreeMap<String, String>,
         room: Vec<&'static str>,
+        objects: BTreeMap<String, crate::env::ObjectInfo>,
     }
 
     impl TriggerEnv for World {
@@ -118,6 +121,20 @@ mod tests {
                 Err(format!("no room `{room}`"))
             }
         }
+        fn knowledge(&self, key: &str) -> Option<String> {
+            self.facts.get(key).cloned()
+        }
+        fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String> {
+            if room == "patient_room" {
+                let of_kind = |id: &&&str| id.split('-').next() == Some(kind);
+                Ok(self.room.iter().filter(of_kind).count() as u32)
+            } else {
+                Err(format!("no room `{room}`"))
+            }
+        }
+        fn object_state(&self, name: &str) -> Option<crate::env::ObjectInfo> {
+            self.objects.get(name).cloned()
+        }
     }
 
     fn world(mobility: &str, others: &[&'static str]) -> World {
@@ -126,6 +143,7 @@ mod tests {
         World {
             facts: BTreeMap::from([("inpatient.mobility".to_string(), mobility.to_string())]),
             room,
+            objects: BTreeMap::new(),
         }
     }
 

@@ -1,11 +1,13 @@
 //! Perception for plugins: plain-Rust answers computed from a [`WorldState`]
 //! (the IPC payload, so robot hosts in other processes answer the same way)
-//! and the map's rooms.
+//! and the map's rooms: people (all, or of one kind by the kind's name), the
+//! objects (the meal, the bed table and the mission's data objects, a
+//! per-robot object as the perceiving robot's own instance), poses.
 
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::{
-    HumanKind, HumanPosture, HumanState, HumanStatus, NavStatus, ObjectKind, ObjectStatus,
-    WorldState,
+    HumanKind, HumanPosture, HumanState, HumanStatus, NavStatus, ObjectKind, ObjectState,
+    ObjectStatus, WorldState,
 };
 
 /// A robot's pose.
@@ -39,14 +41,23 @@ pub struct PerceivedHuman {
 /// An object as perceived.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PerceivedObject {
-    /// Name (`meal`, `bed_table`).
+    /// Name (`meal`, `bed_table`, or a data object's, e.g. `locked_drawer`).
     pub name: String,
     /// Kind.
     pub kind: ObjectKind,
-    /// State.
+    /// The meal's or bed table's state ([`ObjectStatus::InKitchen`], code 0,
+    /// for data objects: read [`PerceivedObject::state`]).
     pub status: ObjectStatus,
-    /// Robot or person holding it, if any.
+    /// The state as text: the data state (e.g. `in-drawer`) of a data
+    /// object, the [`ObjectStatus`] name of the meal and bed table.
+    pub state: String,
+    /// Robot, person or place holding it, if any.
     pub holder: Option<String>,
+    /// Where the payload puts it (a data object: its holder's position or
+    /// its place's coordinates), x in metres.
+    pub x: f64,
+    /// y in metres.
+    pub y: f64,
 }
 
 /// Errors of perception queries.
@@ -114,19 +125,90 @@ pub fn humans_within(world: &WorldState, x: f64, y: f64, radius: f64) -> Vec<Per
         .collect()
 }
 
-/// The state of object `name`.
+/// How many people of the kind named `kind` (e.g. `nurse`, see
+/// [`HumanKind::as_str`]) are inside room `room`; an unknown kind counts nobody.
+pub fn count_kind_in_room(
+    world: &WorldState,
+    map: &Map,
+    room: &str,
+    kind: &str,
+) -> Result<u32, PerceptionError> {
+    let area = map
+        .rooms
+        .get(room)
+        .ok_or_else(|| PerceptionError::UnknownRoom(room.to_string()))?;
+    Ok(count(
+        world
+            .humans()
+            .iter()
+            .filter(|h| area.contains(h.x, h.y) && of_kind(h, kind)),
+    ))
+}
+
+/// How many people of the kind named `kind` are within `radius` metres of
+/// (x, y); an unknown kind counts nobody.
+pub fn count_kind_within(world: &WorldState, x: f64, y: f64, radius: f64, kind: &str) -> u32 {
+    count(
+        world.humans().iter().filter(|h| {
+            ((h.x - x).powi(2) + (h.y - y).powi(2)).sqrt() <= radius && of_kind(h, kind)
+        }),
+    )
+}
+
+fn of_kind(h: &HumanState, kind: &str) -> bool {
+    HumanKind::parse(kind).is_some_and(|k| k.code() == h.kind)
+}
+
+fn count<'a>(people: impl Iterator<Item = &'a HumanState>) -> u32 {
+    u32::try_from(people.count()).unwrap_or(u32::MAX)
+}
+
+/// The state of object `name`: its first entry in the world state (for a
+/// per-robot object, whichever robot's instance comes first; robots perceive
+/// their own with [`object_state_for`]).
 pub fn object_state(world: &WorldState, name: &str) -> Result<PerceivedObject, PerceptionError> {
     let o = world
         .objects()
         .iter()
         .find(|o| o.name.as_str() == name)
         .ok_or_else(|| PerceptionError::UnknownObject(name.to_string()))?;
-    Ok(PerceivedObject {
-        name: name.to_string(),
+    Ok(perceived_object(o))
+}
+
+/// The state of object `name` as robot `robot` perceives it: when several
+/// entries share the name (a `per_robot` object has one instance per robot,
+/// held by that robot), the one `robot` holds; otherwise the only one.
+pub fn object_state_for(
+    world: &WorldState,
+    robot: &str,
+    name: &str,
+) -> Result<PerceivedObject, PerceptionError> {
+    let mut named = world.objects().iter().filter(|o| o.name.as_str() == name);
+    let first = named
+        .next()
+        .ok_or_else(|| PerceptionError::UnknownObject(name.to_string()))?;
+    let own = std::iter::once(first)
+        .chain(named)
+        .find(|o| o.holder.as_str() == robot)
+        .unwrap_or(first);
+    Ok(perceived_object(own))
+}
+
+fn perceived_object(o: &ObjectState) -> PerceivedObject {
+    let status = ObjectStatus::from_code(o.status).unwrap_or(ObjectStatus::InKitchen);
+    PerceivedObject {
+        name: o.name.as_str().to_string(),
         kind: ObjectKind::from_code(o.kind).unwrap_or(ObjectKind::Meal),
-        status: ObjectStatus::from_code(o.status).unwrap_or(ObjectStatus::InKitchen),
+        status,
+        state: if o.state.is_empty() {
+            status.as_str().to_string()
+        } else {
+            o.state.as_str().to_string()
+        },
         holder: (!o.holder.is_empty()).then(|| o.holder.as_str().to_string()),
-    })
+        x: o.x,
+        y: o.y,
+    }
 }
 
 /// The navigation status of robot `robot` (idle, moving, arrived, or a failure with its reason).

@@ -83,6 +83,23 @@ impl TriggerEnv for NativeTrigger<'_> {
     fn count_in_room(&self, room: &str, except: Option<&str>) -> Result<u32, String> {
         self.world.count_in_room(room, except)
     }
+    fn knowledge(&self, key: &str) -> Option<String> {
+        self.knowledge.get(key)
+    }
+    fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String> {
+        self.world.count_kind_in_room(room, kind)
+    }
+    fn object_state(&self, name: &str) -> Option<adaptask_plugin_logic::env::ObjectInfo> {
+        self.world
+            .object_state(name)
+            .map(|o| adaptask_plugin_logic::env::ObjectInfo {
+                name: o.name,
+                state: o.state,
+                holder: o.holder,
+                x: o.position.x,
+                y: o.position.y,
+            })
+    }
 }
 
 /// A skill status without its reason, for comparisons.

@@ -1,7 +1,7 @@
 //! Macros that turn the plain logic of `adaptask-plugin-logic` into components.
 //!
 //! Each plugin crate calls one macro, which generates the WIT bindings of its
-//! world (from `wit/`, four levels up: `adaptask:mission@0.2.0`), implements the logic's environment
+//! world (from `wit/`, four levels up: `adaptask:mission@0.2.1`), implements the logic's environment
 //! trait over the WIT imports and exports the `Guest` impl. The plugin crate
 //! depends on `wit-bindgen` (the generated code names it).
 //!
@@ -28,7 +28,7 @@ macro_rules! trigger_plugin {
         #[global_allocator]
         static ALLOCATOR: $crate::arena::Arena = $crate::arena::Arena::new();
 
-        use adaptask::mission::{hospital, perception, types};
+        use adaptask::mission::{hospital, knowledge, perception, types};
         use $crate::logic::clinical::Mobility;
         use $crate::logic::env as logic_env;
 
@@ -44,6 +44,21 @@ macro_rules! trigger_plugin {
             }
             fn count_in_room(&self, room: &str, except: Option<&str>) -> Result<u32, String> {
                 perception::count_in_room(room, except)
+            }
+            fn knowledge(&self, key: &str) -> Option<String> {
+                knowledge::get(key)
+            }
+            fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String> {
+                perception::count_kind_in_room(room, kind)
+            }
+            fn object_state(&self, name: &str) -> Option<logic_env::ObjectInfo> {
+                perception::object_state(name).map(|o| logic_env::ObjectInfo {
+                    name: o.name,
+                    state: o.state,
+                    holder: o.holder,
+                    x: o.position.x,
+                    y: o.position.y,
+                })
             }
         }
 
@@ -71,7 +86,8 @@ macro_rules! skill_plugin {
         wit_bindgen::generate!({ world: "hospital-skill", path: "../../../../wit" });
 
         use adaptask::mission::{
-            fleet, hospital_actions, knowledge_write, logging, motion, perception, types,
+            actions, fleet, hospital_actions, knowledge, knowledge_write, logging, motion,
+            perception, types,
         };
         use exports::adaptask::mission::skill_run;
         use $crate::logic::env as logic_env;
@@ -141,6 +157,23 @@ macro_rules! skill_plugin {
             }
             fn unfold(&mut self, object: &str, place: &str) -> logic_env::Outcome {
                 outcome(hospital_actions::unfold_bed_table(object, place))
+            }
+            fn act(&mut self, action: &str, object: &str) -> logic_env::Outcome {
+                outcome(actions::act(action, object))
+            }
+            fn knowledge(&self, key: &str) -> Option<String> {
+                knowledge::get(key)
+            }
+            fn count_kind_within(&self, radius: f64, kind: &str) -> u32 {
+                let pose = perception::own_pose();
+                let center = types::Position {
+                    x: pose.x,
+                    y: pose.y,
+                };
+                perception::count_kind_within(center, radius, kind)
+            }
+            fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String> {
+                perception::count_kind_in_room(room, kind)
             }
             fn call_robot(&mut self, role: &str, reason: &str) -> logic_env::Outcome {
                 outcome(fleet::call_robot(role, reason))

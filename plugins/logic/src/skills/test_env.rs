@@ -4,7 +4,19 @@ use std::collections::BTreeMap;
 
 use crate::env::{Action, Navigation, ObjectInfo, Outcome, SkillEnv};
 
+/// A person the scripted robot perceives.
+#[derive(Debug, Clone, Default)]
+pub struct Person {
+    /// The simulation's kind name, e.g. `nurse`.
+    pub kind: String,
+    /// Metres from the robot.
+    pub distance: f64,
+    /// The room the person is in, if any.
+    pub room: Option<String>,
+}
+
 /// A robot whose perceptions the test sets and whose commands it records.
+/// `facts` is its knowledge base (read and written).
 #[derive(Debug, Default)]
 pub struct Robot {
     pub objects: BTreeMap<String, ObjectInfo>,
@@ -15,6 +27,8 @@ pub struct Robot {
     pub commands: Vec<String>,
     pub facts: BTreeMap<String, String>,
     pub logs: Vec<String>,
+    pub people: Vec<Person>,
+    pub rooms: Vec<String>,
 }
 
 impl Robot {
@@ -73,6 +87,29 @@ impl SkillEnv for Robot {
     fn unfold(&mut self, object: &str, place: &str) -> Outcome {
         self.commands.push(format!("unfold {object} {place}"));
         self.outcome()
+    }
+    fn act(&mut self, action: &str, object: &str) -> Outcome {
+        self.commands.push(format!("act {action} {object}"));
+        self.outcome()
+    }
+    fn knowledge(&self, key: &str) -> Option<String> {
+        self.facts.get(key).cloned()
+    }
+    fn count_kind_within(&self, radius: f64, kind: &str) -> u32 {
+        self.people
+            .iter()
+            .filter(|p| p.kind == kind && p.distance <= radius)
+            .count() as u32
+    }
+    fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String> {
+        if !self.rooms.iter().any(|r| r == room) {
+            return Err(format!("no room `{room}`"));
+        }
+        Ok(self
+            .people
+            .iter()
+            .filter(|p| p.kind == kind && p.room.as_deref() == Some(room))
+            .count() as u32)
     }
     fn call_robot(&mut self, role: &str, reason: &str) -> Outcome {
         self.commands.push(format!("call {role}: {reason}"));
