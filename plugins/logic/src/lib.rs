@@ -11,11 +11,18 @@
 //!   the WIT imports, tests over plain data).
 //! - [`params`] — looking up named parameters with clear errors.
 //! - [`clinical`] — the clinical-record key convention and mobility values.
+//! - [`people`] — the kinds of people perception names.
 //! - [`triggers`] — the three food-delivery trigger functions.
-//! - [`skills`] — one state machine per skill plugin, behind [`skills::SkillLogic`].
+//! - [`rules`] — generic trigger rules (the record, people of a kind in a
+//!   room, object states, knowledge flags) and the catalogue's trigger
+//!   functions built from them ([`rules::plugins`]).
+//! - [`skills`] — one state machine per skill plugin, behind
+//!   [`skills::SkillLogic`], and the generic building blocks they share.
 
 pub mod clinical;
 pub mod env;
 pub mod params;
+pub mod people;
+pub mod rules;
 pub mod skills;
 pub mod triggers;

@@ -26,6 +26,21 @@ pub fn optional<'a>(params: &'a [Param], name: &str) -> Option<&'a str> {
         .map(|(_, v)| v.as_str())
 }
 
+/// The parameter `name` as a number of seconds (finite, not negative), or
+/// `default` when it is not given; an error naming the parameter and the value
+/// when it is not such a number.
+pub fn seconds(params: &[Param], name: &str, default: f64) -> Result<f64, String> {
+    match optional(params, name) {
+        None => Ok(default),
+        Some(text) => match text.trim().parse::<f64>() {
+            Ok(s) if s.is_finite() && s >= 0.0 => Ok(s),
+            _ => Err(format!(
+                "`{name}` is not a number of seconds (0 or more): `{text}`"
+            )),
+        },
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,5 +64,18 @@ mod tests {
             required(&[], "room").expect_err("nothing given"),
             "missing parameter `room` (given: none)"
         );
+    }
+
+    #[test]
+    fn seconds_default_value_and_errors() {
+        assert_eq!(seconds(&[], "timeout_s", 600.0), Ok(600.0));
+        assert_eq!(
+            seconds(&[p("timeout_s", "2.5")], "timeout_s", 600.0),
+            Ok(2.5)
+        );
+        for bad in ["soon", "-1", "inf", "NaN", ""] {
+            let err = seconds(&[p("timeout_s", bad)], "timeout_s", 1.0).expect_err(bad);
+            assert!(err.contains("`timeout_s`") && err.contains(bad), "{err}");
+        }
     }
 }
