@@ -83,12 +83,16 @@ pub(crate) fn convert_map(raw: RawMap, file: &SourceFile, errors: &mut Errors) -
             )
         })
         .collect();
+    let events = convert_events(raw.events.unwrap_or_default(), file, errors);
+    let data = crate::world_data::convert(raw.objects, raw.actions, &places, &events, file, errors);
     Map {
         places,
         routes,
-        events: convert_events(raw.events.unwrap_or_default(), file, errors),
+        events,
         walls,
         rooms,
+        objects: data.objects,
+        actions: data.actions,
     }
 }
 

@@ -18,6 +18,7 @@
 //! - [`incremental`] — a running mission: add / update / remove alternatives, only changed plans returned.
 //! - [`check`] — plan checks: wait/send matching, acyclic synchronisation.
 //! - [`map`] — the environment descriptor (places, routes, walls, rooms).
+//! - [`world_data`] — map.yaml's data objects and actions, parsed and checked.
 //! - [`plugins`] — whether every plugin a folder names exists (or is built in).
 //! - [`dot`] — Graphviz drawings of the iHTN and of local plans.
 //! - [`import`] — converting MissionControl / MutRoSe flat iHTN JSON into a mission folder.
@@ -47,6 +48,7 @@ mod raw;
 mod routes;
 pub mod synthesis;
 mod validate;
+pub mod world_data;
 
 pub use check::{PlanCheckError, check_plans};
 pub use coalition::{Coalition, CoalitionError, form};

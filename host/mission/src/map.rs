@@ -1,6 +1,7 @@
 //! The environment descriptor: named places, the route graph between them,
-//! the world's observable events, and the optional wall / room geometry the
-//! simulation builds its world from.
+//! the world's observable events, the optional wall / room geometry the
+//! simulation builds its world from, and the data objects and actions of the
+//! simulated world ([`crate::world_data`]).
 //!
 //! This is the in-memory form of a mission folder's `map.yaml`; parsing and
 //! located validation live with the rest of the mission-folder loader, route
@@ -9,6 +10,8 @@
 use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
+
+pub use crate::world_data::{MapAction, MapObject, Near, NewHolder};
 
 /// A map: places, routes, and (optionally) walls and rooms.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -27,6 +30,12 @@ pub struct Map {
     pub walls: Vec<Wall>,
     /// Named rectangular rooms (for the simulation and for "humans in room" perception).
     pub rooms: BTreeMap<String, Room>,
+    /// The mission's data objects by name (see [`crate::world_data`]).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub objects: BTreeMap<String, MapObject>,
+    /// The actions robots and people take on the objects, in file order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub actions: Vec<MapAction>,
 }
 
 /// A named place.

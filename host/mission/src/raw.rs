@@ -167,6 +167,8 @@ pub(crate) struct RawMap {
     pub events: Option<Vec<S>>,
     pub walls: Option<Vec<RawWall>>,
     pub rooms: Option<BTreeMap<Key, RawRoom>>,
+    pub objects: Option<BTreeMap<Key, crate::world_data::RawObject>>,
+    pub actions: Option<Vec<crate::world_data::RawAction>>,
 }
 
 /// An entry of `places:`.

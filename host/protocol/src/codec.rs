@@ -11,8 +11,9 @@
 
 use crate::message::Message;
 
-/// The protocol version this build speaks.
-pub const PROTOCOL_VERSION: u32 = 2;
+/// The protocol version this build speaks (3 since the map carries its data
+/// objects and actions).
+pub const PROTOCOL_VERSION: u32 = 3;
 
 /// The first two bytes of every encoded message.
 pub const MAGIC: [u8; 2] = *b"AT";
@@ -112,7 +113,9 @@ fn check_header(bytes: &[u8]) -> Result<&[u8], CodecError> {
 mod tests {
     use std::collections::BTreeMap;
 
-    use adaptask_mission::map::{Map, Place, Room, Route, Wall};
+    use adaptask_mission::map::{
+        Map, MapAction, MapObject, Near, NewHolder, Place, Room, Route, Wall,
+    };
     use adaptask_mission::{Step, StepKind};
     use proptest::prelude::*;
 
@@ -216,6 +219,29 @@ mod tests {
             )]
             .into_iter()
             .collect(),
+            objects: [(
+                "locked_drawer".to_string(),
+                MapObject {
+                    state: "closed".into(),
+                    holder: None,
+                    per_robot: true,
+                    states: vec!["jammed".into()],
+                },
+            )]
+            .into_iter()
+            .collect(),
+            actions: vec![MapAction {
+                name: "open".into(),
+                object: "locked_drawer".into(),
+                by: "robot".into(),
+                from: vec!["closed".into()],
+                to: Some("open".into()),
+                duration_s: 2.0,
+                near: Some(Near::Place("kitchen".into())),
+                requires: BTreeMap::new(),
+                holder: Some(NewHolder::Nobody),
+                event: Some("drawer-opened".into()),
+            }],
         }
     }
 

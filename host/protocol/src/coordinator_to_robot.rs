@@ -85,6 +85,10 @@ pub struct PluginOffer {
 }
 
 /// A message from the coordinator to one robot.
+// An assignment (plans, map with its objects and actions) is the largest
+// variant; as for [`crate::Message`], a message is built once and moved a few
+// times, so it stays unboxed and keeps its plain shape for pattern matching.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum CoordinatorToRobot {
     /// The hello was refused (another protocol version, unknown robot); the robot stops.

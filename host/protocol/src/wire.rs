@@ -8,12 +8,12 @@
 //! `#[serde(with = …)]`; the mirror structs here serialize every field. A
 //! field added to [`Step`] or [`Map`] fails to compile here (the struct
 //! literals are exhaustive) instead of being dropped silently; the nested
-//! types ([`StepKind`], places, routes, walls, rooms) use their own derives,
+//! types ([`StepKind`], places, routes, walls, rooms, objects, actions) use their own derives,
 //! which skip nothing (the codec's round-trip tests check it).
 
 use std::collections::BTreeMap;
 
-use adaptask_mission::map::{Map, Place, Room, Route, Wall};
+use adaptask_mission::map::{Map, MapAction, MapObject, Place, Room, Route, Wall};
 use adaptask_mission::{Step, StepKind};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -25,6 +25,8 @@ struct MapRef<'a> {
     events: &'a [String],
     walls: &'a [Wall],
     rooms: &'a BTreeMap<String, Room>,
+    objects: &'a BTreeMap<String, MapObject>,
+    actions: &'a [MapAction],
 }
 
 /// A map as received: the fields of [`MapRef`], owned, in the same order.
@@ -35,6 +37,8 @@ struct WireMap {
     events: Vec<String>,
     walls: Vec<Wall>,
     rooms: BTreeMap<String, Room>,
+    objects: BTreeMap<String, MapObject>,
+    actions: Vec<MapAction>,
 }
 
 /// `Map`.
@@ -50,6 +54,8 @@ pub(crate) mod map {
             events,
             walls,
             rooms,
+            objects,
+            actions,
         } = map;
         MapRef {
             places,
@@ -57,6 +63,8 @@ pub(crate) mod map {
             events,
             walls,
             rooms,
+            objects,
+            actions,
         }
         .serialize(serializer)
     }
@@ -69,6 +77,8 @@ pub(crate) mod map {
             events,
             walls,
             rooms,
+            objects,
+            actions,
         } = WireMap::deserialize(deserializer)?;
         Ok(Map {
             places,
@@ -76,6 +86,8 @@ pub(crate) mod map {
             events,
             walls,
             rooms,
+            objects,
+            actions,
         })
     }
 }
