@@ -1,0 +1,3 @@
+//! `skill-pour-water`: see `adaptask_plugin_logic::skills::actions::PourWater`.
+
+adaptask_guest_support::skill_plugin!(adaptask_plugin_logic::skills::actions::PourWater);

@@ -1,0 +1,3 @@
+//! `skill-recognize-face`: see `adaptask_plugin_logic::skills::meet::RecognizeFace`.
+
+adaptask_guest_support::skill_plugin!(adaptask_plugin_logic::skills::meet::RecognizeFace);
