@@ -35,6 +35,11 @@ pub struct RunConfig {
     /// Probability (0..=1) that a robot misses a person present in a room or
     /// reports an absent one (`adaptask_robot::SensingNoise`; 0: perfect sensing).
     pub sensing_noise: f64,
+    /// Decide the adaptable tasks whose triggers read only the clinical
+    /// record at synthesis time, before the coalition is formed, and
+    /// withhold their other alternatives (`--decide-early`, see
+    /// [`crate::decide_early`]).
+    pub decide_early: bool,
 }
 
 impl RunConfig {
@@ -50,6 +55,7 @@ impl RunConfig {
             cache_dir: None,
             heartbeat_timeout_s: 10.0,
             sensing_noise: 0.0,
+            decide_early: false,
         }
     }
 

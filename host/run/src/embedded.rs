@@ -21,6 +21,7 @@ use adaptask_sim_ipc::in_process_link;
 
 use crate::catalog::builtin_catalog;
 use crate::config::{Pace, RunConfig};
+use crate::decide_early::EarlyDecision;
 use crate::error::RunError;
 use crate::knowledge::clinical_records;
 use crate::report::RunReport;
@@ -38,6 +39,7 @@ pub struct EmbeddedRun {
     pace: Pace,
     started: Instant,
     steps: u64,
+    early: Option<EarlyDecision>,
 }
 
 impl std::fmt::Debug for EmbeddedRun {
@@ -158,6 +160,7 @@ impl EmbeddedRun {
                 .map_err(|e| RunError::PluginHost(e.to_string()))?,
             ),
         };
+        let (folder, early) = crate::decide_early::apply(config, folder, &world, &host)?;
         let bus = InProcessBus::new();
         let (sim_link, connector) = in_process_link();
         let ids = scenario_robots(&folder, &world);
@@ -192,6 +195,7 @@ impl EmbeddedRun {
             pace: config.pace,
             started: Instant::now(),
             steps: 0,
+            early,
         })
     }
 
@@ -305,5 +309,10 @@ impl EmbeddedRun {
     /// Steps taken so far.
     pub fn steps(&self) -> u64 {
         self.steps
+    }
+
+    /// What `--decide-early` decided at synthesis time (`None` without it).
+    pub fn early_decision(&self) -> Option<&EarlyDecision> {
+        self.early.as_ref()
     }
 }

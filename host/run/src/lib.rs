@@ -7,6 +7,8 @@
 //! - [`config`] — [`RunConfig`], [`Pace`], the default scenario.
 //! - `error` — [`RunError`].
 //! - `catalog` — the built-in plugins a run starts with.
+//! - [`decide_early`] — `--decide-early`: which adaptable tasks need only the
+//!   clinical record ([`classify`]), deciding those at synthesis time.
 //! - `knowledge` — the clinical records every robot is sent.
 //! - `embedded` — [`EmbeddedRun`]: everything in this process, in lock step.
 //! - `report` — [`RunReport`]: how a run ended, what happened.
@@ -17,6 +19,7 @@
 
 mod catalog;
 pub mod config;
+pub mod decide_early;
 mod embedded;
 mod error;
 mod knowledge;
@@ -27,6 +30,7 @@ pub mod watch;
 
 pub use catalog::{builtin_catalog, builtin_plugin_names, check_mission_plugins};
 pub use config::{Pace, RunConfig, default_scenario, scenario_files};
+pub use decide_early::{EarlyChoice, EarlyDecision, TaskNeeds, classify};
 pub use embedded::{
     EmbeddedRun, build_world, load_mission, robot_config, scenario_robots, start_coordinator,
 };

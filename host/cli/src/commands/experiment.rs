@@ -2,13 +2,16 @@
 //! generated cases (or the scenario files of `--cases-dir`) through the
 //! runtime on every core, with a chosen set of alternatives, an optional hot
 //! deployment and sensing noise; prints Table 1 beside the paper's figures
-//! and writes the per-case CSV and the chart (SVG and PNG).
+//! and writes the per-case CSV and the chart (SVG and PNG). With
+//! `--all-missions`: the paper's Table 2 over every mission folder
+//! (`--decide-early`: record-only tasks also decided at synthesis time).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use adaptask_experiment::{
-    CaseOutcome, Chart, ExperimentOptions, read_cases_dir, run_noise_sweep, write_cases,
+    AllMissionsOptions, CaseOutcome, Chart, ExperimentOptions, read_cases_dir, run_noise_sweep,
+    write_cases,
 };
 use anyhow::Context;
 
@@ -16,7 +19,23 @@ use anyhow::Context;
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// The mission folder (with `decision-table.yaml`).
-    pub mission: PathBuf,
+    #[arg(required_unless_present = "all_missions")]
+    pub mission: Option<PathBuf>,
+    /// The paper's Table 2: every mission folder of `--missions-dir`, each
+    /// scenario through the runtime, checked against its `expect:`.
+    #[arg(long, conflicts_with_all = ["mission", "cases_dir", "out", "hot_deploy"])]
+    pub all_missions: bool,
+    /// With --all-missions: the folder of mission folders.
+    #[arg(long, default_value = "missions", requires = "all_missions")]
+    pub missions_dir: PathBuf,
+    /// With --all-missions: also run the missions whose adaptable tasks need
+    /// only the clinical record with those tasks decided at synthesis time,
+    /// and compare with the robots' run-time decision.
+    #[arg(long, requires = "all_missions")]
+    pub decide_early: bool,
+    /// With --all-missions: print Table 2 as JSON.
+    #[arg(long, requires = "all_missions")]
+    pub json: bool,
     /// How many generated cases.
     #[arg(long, default_value_t = 40, conflicts_with = "cases_dir")]
     pub cases: usize,
@@ -101,8 +120,41 @@ fn write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
     std::fs::write(path, bytes).with_context(|| format!("cannot write {}", path.display()))
 }
 
+/// Runs `adaptask experiment --all-missions`: prints Table 2 (text or
+/// JSON); fails when an alternative was not selected as expected or a run
+/// did not complete.
+fn run_all_missions(args: &Args) -> anyhow::Result<ExitCode> {
+    let options = AllMissionsOptions {
+        workers: args.workers,
+        cache_dir: args.cache_dir.clone(),
+        progress: !args.quiet && !args.json,
+        decide_early: args.decide_early,
+        max_sim_s: None,
+    };
+    let table = adaptask_experiment::run_all_missions(&args.missions_dir, &options)?;
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&table).context("cannot write Table 2 as JSON")?
+        );
+    } else {
+        print!("{}", table.render());
+    }
+    Ok(if table.ok() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}
+
 /// Runs `adaptask experiment`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if args.all_missions {
+        return run_all_missions(&args);
+    }
+    let Some(mission) = args.mission.clone() else {
+        anyhow::bail!("name a mission folder, or pass --all-missions");
+    };
     let noise = noise_levels(&args.sensing_noise)?;
     let options = ExperimentOptions {
         workers: args.workers,
@@ -115,19 +167,19 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     let temp;
     let cases = match (&args.cases_dir, &args.out) {
-        (Some(dir), _) => read_cases_dir(&args.mission, dir)?,
-        (None, Some(out)) => write_cases(&args.mission, args.cases, args.seed, out)?,
+        (Some(dir), _) => read_cases_dir(&mission, dir)?,
+        (None, Some(out)) => write_cases(&mission, args.cases, args.seed, out)?,
         (None, None) => {
             temp = tempfile::tempdir().context("cannot create a temporary folder")?;
-            write_cases(&args.mission, args.cases, args.seed, temp.path())?
+            write_cases(&mission, args.cases, args.seed, temp.path())?
         }
     };
     let source = match &args.cases_dir {
         Some(dir) => format!("the scenarios of {}", dir.display()),
         None => format!("{} cases of seed {}", cases.len(), args.seed),
     };
-    println!("experiment: {} — {source}", args.mission.display());
-    let sweep = run_noise_sweep(&args.mission, &cases, &options, &noise)?;
+    println!("experiment: {} — {source}", mission.display());
+    let sweep = run_noise_sweep(&mission, &cases, &options, &noise)?;
     for table in &sweep.tables {
         print!("{}", table.render());
     }

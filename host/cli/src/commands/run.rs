@@ -64,6 +64,12 @@ pub struct Args {
     /// reports an absent one (embedded run only; default 0: perfect sensing).
     #[arg(long, default_value_t = 0.0, conflicts_with = "processes")]
     pub sensing_noise: f64,
+    /// Decide the adaptable tasks whose triggers read only the clinical
+    /// record at synthesis time, before the coalition is formed: their
+    /// triggers run against the knowledge the robots would be sent, and the
+    /// plans carry only the chosen alternative. Other tasks are left to the robots.
+    #[arg(long, conflicts_with = "watch")]
+    pub decide_early: bool,
 }
 
 /// The default cache of compiled plugins: `$XDG_CACHE_HOME/adaptask/aot`,
@@ -86,6 +92,7 @@ fn config(args: &Args) -> RunConfig {
     };
     config.explain = args.explain;
     config.sensing_noise = args.sensing_noise;
+    config.decide_early = args.decide_early;
     config.cache_dir = args.cache_dir.clone().or_else(default_cache_dir);
     config
 }

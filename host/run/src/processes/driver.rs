@@ -128,6 +128,7 @@ impl ProcessRun {
             })
             .map_err(|e| RunError::PluginHost(e.to_string()))?,
         );
+        let (folder, _) = crate::decide_early::apply(run, folder, &world, &host)?;
         let coordinator = start_coordinator(
             &folder,
             &world,
