@@ -163,3 +163,38 @@ fn tasks_that_need_perception_are_left_to_the_robots() {
     assert_eq!(weighed.len(), 3, "{weighed:?}");
     assert_eq!(chose.as_deref(), Some("bed_table_service"));
 }
+
+#[test]
+fn nothing_applicable_early_withholds_every_alternative_and_fails_as_at_run_time() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mission = record_only_mission(dir.path());
+    // Both triggers ask about a patient with no record, and there is no default.
+    for file in ["bed_table_service.yaml", "tray_handover.yaml"] {
+        let path = mission.join("alternatives").join(file);
+        let text = std::fs::read_to_string(&path).expect("read");
+        let text = text
+            .replace("patient: inpatient", "patient: nobody")
+            .replace("default: true", "default: false");
+        std::fs::write(&path, text).expect("written");
+    }
+    for decide_early in [false, true] {
+        let (run, report) = run(&mission, "self-sufficient.yaml", decide_early);
+        assert!(!report.completed);
+        let failure = report.failure.clone().unwrap_or_default();
+        assert!(
+            failure.contains("no applicable alternative"),
+            "decide early {decide_early}: {failure}"
+        );
+        let (weighed, chose) = robot_decision(&report);
+        assert_eq!(chose, None);
+        if decide_early {
+            let choice = &run.early_decision().expect("decided").choices[0];
+            assert_eq!(choice.chosen, None, "{choice:?}");
+            assert!(!choice.by_default);
+            assert_eq!(choice.withheld, ["bed_table_service", "tray_handover"]);
+            assert!(weighed.is_empty(), "{weighed:?}");
+        } else {
+            assert_eq!(weighed.len(), 2);
+        }
+    }
+}
