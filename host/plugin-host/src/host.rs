@@ -10,6 +10,7 @@ use wasmtime::{Config, Engine, InstanceAllocationStrategy, PoolingAllocationConf
 use crate::bindings::{skill, trigger};
 use crate::cache::{self, Cache};
 use crate::error::{HostError, LoadError};
+use crate::imports;
 use crate::plugin::{Plugin, Pre};
 use crate::state::StoreState;
 use crate::world::PluginKind;
@@ -133,6 +134,10 @@ impl PluginHost {
         wasmtime_wasi::p2::add_to_linker_sync(&mut skill_linker).map_err(engine_error("WASI"))?;
         skill::HospitalSkill::add_to_linker::<_, HasSelf<_>>(&mut skill_linker, |s| s)
             .map_err(engine_error("the skill world"))?;
+        imports::add_to_linker(&mut trigger_linker)
+            .map_err(engine_error("the trigger world's fast imports"))?;
+        imports::add_to_linker(&mut skill_linker)
+            .map_err(engine_error("the skill world's fast imports"))?;
         let settings = format!("fuel={} pooling={}", config.fuel, config.pooling);
         let cache = match &config.cache_dir {
             Some(dir) => Some(Cache::open(dir, &engine, &settings)?),

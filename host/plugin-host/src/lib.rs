@@ -31,8 +31,10 @@
 //! - `instance` — [`TriggerInstance`], [`SkillInstance`] (its runs): calls under limits.
 //! - `registry` — [`Registry`], versions, swap, rollback.
 //! - `watch` — [`DirectoryWatcher`], hot deploy from a directory.
-//! - `cache`, `bindings`, `state`, `stdio` — private: the AOT cache, the
-//!   generated bindings, the store data and host impls, stdio capture.
+//! - `cache`, `bindings`, `state`, `imports`, `stdio` — private: the AOT
+//!   cache, the generated bindings, the store data and host impls, the hot
+//!   trigger imports defined over guest memory (no host string per
+//!   argument), stdio capture.
 
 // The tests' shared sample world (tests/common) names the crate by its name.
 #[cfg(test)]
@@ -42,6 +44,7 @@ mod bindings;
 mod cache;
 pub mod error;
 mod host;
+mod imports;
 mod instance;
 pub mod memory;
 mod plugin;

@@ -7,6 +7,7 @@
 //! next call through a [`RegistryTrigger`] / [`RegistrySkill`] sees the new one.
 
 use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Mutex, PoisonError, RwLock};
 
@@ -94,6 +95,11 @@ impl Entry {
 pub struct Registry {
     host: Arc<PluginHost>,
     entries: RwLock<BTreeMap<String, Entry>>,
+    /// Counts the changes of any current version (deploys that changed
+    /// something, rollbacks), bumped under the write lock after the swap. A
+    /// handle that saw the same count since its last lookup still holds the
+    /// current version and skips the lock and the name lookup.
+    generation: AtomicU64,
     subscribers: Mutex<Vec<Sender<RegistryEvent>>>,
 }
 
@@ -111,6 +117,7 @@ impl Registry {
         Self {
             host,
             entries: RwLock::default(),
+            generation: AtomicU64::new(0),
             subscribers: Mutex::default(),
         }
     }
@@ -219,6 +226,7 @@ impl Registry {
         if entry.versions.len() > RESIDENT_VERSIONS {
             entry.versions.remove(0);
         }
+        self.generation.fetch_add(1, Ordering::Release);
         Ok(deployed)
     }
 
@@ -234,6 +242,7 @@ impl Registry {
                 return Err(RollbackError::NothingToRollBack(name.to_string()));
             }
             entry.versions.pop();
+            self.generation.fetch_add(1, Ordering::Release);
             entry.current().map(|(v, _)| *v).unwrap_or_default()
         };
         tracing::info!(plugin = name, version, "rolled back");
@@ -288,6 +297,7 @@ impl Registry {
             name: name.to_string(),
             services,
             instance: None,
+            seen: None,
         }
     }
 
@@ -306,6 +316,11 @@ impl Registry {
         self.current(name)
             .ok_or_else(|| CallError::UnknownPlugin(name.to_string()))
     }
+
+    /// The count of changes of current versions so far (see `generation`).
+    fn generation(&self) -> u64 {
+        self.generation.load(Ordering::Acquire)
+    }
 }
 
 /// Calls the current version of a registered trigger, re-instantiating when
@@ -316,16 +331,31 @@ pub struct RegistryTrigger {
     name: String,
     services: Services,
     instance: Option<TriggerInstance>,
+    /// The registry's generation when `instance` was found current.
+    seen: Option<u64>,
 }
 
 impl RegistryTrigger {
     /// Evaluates the current version in `ctx`.
+    ///
+    /// While no version of any plugin changed since the last call, the
+    /// instance of that call is still the current version's and is called
+    /// at once; otherwise the current version is looked up (and
+    /// instantiated when it is not the one of the last call).
     pub fn evaluate(&mut self, ctx: &TriggerContext) -> Result<Verdict, CallError> {
+        let generation = self.registry.generation();
+        if self.seen == Some(generation)
+            && let Some(instance) = &mut self.instance
+        {
+            return instance.evaluate(ctx);
+        }
+        self.seen = None;
         let current = self.registry.require(&self.name)?;
         let instance = match self.instance.take() {
             Some(instance) if Arc::ptr_eq(instance.plugin(), &current) => instance,
             _ => current.instantiate_trigger(self.services.clone())?,
         };
+        self.seen = Some(generation);
         self.instance.insert(instance).evaluate(ctx)
     }
 

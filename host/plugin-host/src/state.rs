@@ -93,7 +93,7 @@ pub(crate) struct StoreState {
     wasi: WasiCtx,
     table: ResourceTable,
     pub(crate) cap: MemoryCap,
-    services: Services,
+    pub(crate) services: Services,
     plugin: Arc<str>,
     pub(crate) stderr: TracingPipe,
 }

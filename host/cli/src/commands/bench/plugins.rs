@@ -7,9 +7,12 @@
 //! - `load_aot_ms` — the same from the on-disk AOT cache;
 //! - `instantiate_pooled_us` / `instantiate_ondemand_us` — a new store and
 //!   instance from the `InstancePre`, pooling allocator vs on demand (p50);
-//! - `trigger_call_us` — one evaluation on a ready instance (p50), with the
-//!   same logic run natively over the same in-memory world as its baseline,
-//!   also printed as `trigger_native_us`;
+//! - `trigger_call_us` — one evaluation on a ready instance (p50), made the
+//!   way the robot host makes it: through a [`Registry`] handle
+//!   (`RegistryTrigger::evaluate`), with the context of the food-delivery
+//!   decision; its baseline is the same logic run natively over the same
+//!   in-memory world, also printed as `trigger_native_us`, and the table's
+//!   ratio is the call's cost in native calls;
 //! - `swap_from_cache_us` — deploy a cached version until the next call
 //!   returns that version's verdict (p50);
 //! - `deadline_overhead_pct` — `trigger_call_us` with fuel metering against an
@@ -137,11 +140,20 @@ fn host(config: HostConfig) -> anyhow::Result<PluginHost> {
     Ok(PluginHost::new(config)?)
 }
 
-pub(super) fn trigger_call(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
+/// p50 of one evaluation of the trigger `wasm`, deployed into a registry
+/// over `host`, through the registry's handle as the robot host evaluates
+/// triggers (the instance is ready: the warm-up calls made it).
+pub(super) fn trigger_call(
+    host: &Arc<PluginHost>,
+    wasm: &[u8],
+    samples: usize,
+) -> anyhow::Result<f64> {
+    let registry = Arc::new(Registry::new(host.clone()));
+    registry.deploy(TRIGGER, wasm)?;
     let (world, knowledge) = sample::food_delivery("bedridden");
-    let mut instance = plugin.instantiate_trigger(world.services(knowledge))?;
+    let mut handle = registry.trigger(TRIGGER, world.services(knowledge));
     let ctx = context();
-    per_call(samples, || Ok(instance.evaluate(&ctx)?.holds))
+    per_call(samples, || Ok(handle.evaluate(&ctx)?.holds))
 }
 
 pub(super) fn instantiate(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
@@ -164,7 +176,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     let other = component(OTHER)?;
     let mut figures = Vec::new();
 
-    let pooled = host(HostConfig::default())?;
+    let pooled = Arc::new(host(HostConfig::default())?);
     let mut compile = Vec::new();
     for _ in 0..(samples / 5).max(3) {
         let start = Instant::now();
@@ -197,7 +209,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
         "us",
     ));
 
-    let call_us = trigger_call(&plugin, samples)?;
+    let call_us = trigger_call(&pooled, &wasm, samples)?;
     let (world, knowledge) = sample::food_delivery("bedridden");
     let native_env = NativeTrigger {
         world: &world,
@@ -218,12 +230,11 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     figures.push(Figure::new("trigger_native_us", native_us, "us"));
     figures.push(Figure::new("swap_from_cache_us", swap_us, "us"));
 
-    let unmetered = host(HostConfig {
+    let unmetered = Arc::new(host(HostConfig {
         fuel: false,
         ..HostConfig::default()
-    })?;
-    let plugin_unmetered = unmetered.load(TRIGGER, &wasm, Some(PluginKind::Trigger))?;
-    let unmetered_us = trigger_call(&plugin_unmetered, samples)?;
+    })?);
+    let unmetered_us = trigger_call(&unmetered, &wasm, samples)?;
     figures.push(Figure::new("trigger_call_unmetered_us", unmetered_us, "us"));
     figures.push(Figure::new(
         "deadline_overhead_pct",

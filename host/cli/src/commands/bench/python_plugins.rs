@@ -8,12 +8,13 @@
 //! - `python_trigger_load_aot_ms` — the same from the AOT cache (baseline `load_aot_ms`);
 //! - `python_trigger_instantiate_us` — a new store and instance, pooled
 //!   (p50; baseline `instantiate_pooled_us`);
-//! - `python_trigger_call_us` — one evaluation on a ready instance (p50;
-//!   baseline `trigger_call_us`).
+//! - `python_trigger_call_us` — one evaluation on a ready instance through
+//!   the registry, as `trigger_call_us` (p50; baseline `trigger_call_us`).
 //!
 //! Without Python (or componentize-py) the figures are left out with a warning.
 
 use std::path::Path;
+use std::sync::Arc;
 use std::time::Instant;
 
 use adaptask_plugin_host::{HostConfig, LoadSource, PluginHost, PluginKind};
@@ -69,10 +70,10 @@ pub fn extend(figures: &mut Vec<Figure>, samples: usize) -> anyhow::Result<()> {
         cold.push(micros(start) / 1e3);
     }
     let cache = dir.path().join("aot");
-    let cached = PluginHost::new(HostConfig {
+    let cached = Arc::new(PluginHost::new(HostConfig {
         cache_dir: Some(cache.clone()),
         ..HostConfig::default()
-    })?;
+    })?);
     cached.load(NAME, &wasm, Some(PluginKind::Trigger))?;
     let mut loads = Vec::with_capacity(samples);
     for _ in 0..samples.clamp(5, 50) {
@@ -107,7 +108,7 @@ pub fn extend(figures: &mut Vec<Figure>, samples: usize) -> anyhow::Result<()> {
         ),
         figure(
             "python_trigger_call_us",
-            trigger_call(&plugin, samples)?,
+            trigger_call(&cached, &wasm, samples)?,
             "us",
             baseline("trigger_call_us"),
         ),
