@@ -2,7 +2,12 @@
 //! skills). `foreach_trigger!` / `foreach_skill!` name every built plugin; a
 //! plugin without a test of its name here fails to compile.
 
+#[path = "conformance/catalogue/mod.rs"]
+mod catalogue;
 mod common;
+
+#[allow(unused_imports)]
+use catalogue::*;
 
 use std::sync::Arc;
 
