@@ -85,6 +85,8 @@ fn build_seeded_world(config: &RunConfig) -> Result<(World, u64), RunError> {
     let seed = config.seed.unwrap_or(file.seed);
     spec.seed = seed;
     let mut world = World::new(spec)?;
+    // The scenario's facts join the clinical records (`clinical_records`).
+    world.set_knowledge(file.facts());
     let label = scenario
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

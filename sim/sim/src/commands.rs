@@ -1,5 +1,6 @@
-//! Applying robot commands: navigation, velocity, stop, and the object
-//! actions pick / place / unfold, each answered with an event.
+//! Applying robot commands: navigation, velocity, stop, the meal's and bed
+//! table's actions pick / place / unfold, and the data actions (`act`, see
+//! [`crate::actions`]), each answered with an event.
 
 use adaptask_sim_ipc::{CommandKind, EventKind, NavStatus, RobotCommand};
 
@@ -89,15 +90,9 @@ pub(crate) fn apply(world: &mut World, command: &RobotCommand) {
                 kind.as_str(),
             );
         }
-        // Data actions (map.yaml `actions:`): none are declared in this world yet.
+        // Data actions (map.yaml `actions:`): see `crate::actions`.
         CommandKind::Act => {
-            world.event(
-                EventKind::ActionFailed,
-                index,
-                seq,
-                world.robots[index].status,
-                "unknown action",
-            );
+            world.start_act(index, seq, command.target.as_str(), command.object.as_str());
         }
         CommandKind::Pick | CommandKind::Place | CommandKind::Unfold => {
             match action(world, index, kind, command.target.as_str()) {

@@ -71,9 +71,20 @@ pub enum SimError {
     /// lies outside the rooms (see [`BadStartPose`]).
     #[error(transparent)]
     StartPose(Box<BadStartPose>),
-    /// A robot or person id does not fit the 31 bytes of a world-state name.
-    #[error("id `{0}` is longer than 31 bytes")]
+    /// A robot or person id, or a data object's name or state, does not fit
+    /// the 31 bytes of a world-state name.
+    #[error("`{0}` is longer than 31 bytes (a name of the world state)")]
     NameTooLong(String),
+    /// A data object's holder is no robot, person or place of the world.
+    #[error(
+        "object `{object}`: holder `{holder}` is no robot, person or place of this world; name one of the scenario's robots or people, or a place of map.yaml"
+    )]
+    UnknownHolder {
+        /// The object.
+        object: String,
+        /// The holder named.
+        holder: String,
+    },
     /// The IPC link failed.
     #[error(transparent)]
     Link(#[from] adaptask_sim_ipc::LinkError),

@@ -38,6 +38,19 @@ pub(crate) fn parse_yaml<T: serde::de::DeserializeOwned>(
     })
 }
 
+/// An error located at `span` of file `path`.
+pub(crate) fn located(path: &Path, span: &marked_yaml::Span, message: String) -> SimError {
+    let marker = span.start();
+    SimError::Located {
+        loc: adaptask_mission::model::Loc {
+            file: path.display().to_string().into(),
+            line: marker.map_or(0, |m| m.line()),
+            col: marker.map_or(0, |m| m.column()),
+        },
+        message,
+    }
+}
+
 /// A pose in a scenario file: a place or coordinates; empty in a scenario's
 /// robot list means "the robots.yaml pose".
 #[derive(Debug, Clone, Default, Deserialize, PartialEq)]

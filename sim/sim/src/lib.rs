@@ -14,13 +14,16 @@
 //! - `error` — [`SimError`].
 //! - `files` — YAML parsing with located errors, start poses.
 //! - `scenario` — the scenario file format (see `docs/scenario-format.md`).
+//! - `scenario_data` — the scenario's data-object overrides and `expect:`, checked against the folder.
 //! - `setup` — mission folder + scenario → [`WorldSpec`] → [`World`].
 //! - `placement` — start poses that run into walls, people or other robots ([`start_pose_obstacle`]).
 //! - `model` — TurtleBot3 burger / waffle limits.
 //! - `world` — rapier bodies, robots, people, objects, the fixed step, the world state.
 //! - `grid` — occupancy grid from the walls (inflated by the footprint) and A*.
 //! - `nav` — local control along a path: arrival, yielding, stall detection.
-//! - `commands` — navigation / velocity / stop / pick / place / unfold commands.
+//! - `commands` — navigation / velocity / stop / pick / place / unfold / act commands.
+//! - `objects` — the data objects of map.yaml: instances (per robot or shared), holders, positions.
+//! - `actions` — the data actions: robots' `act` commands, people's actions by themselves.
 //! - `behaviour` — scripted people: the kitchen assistant, the patient or companion.
 //! - `schedule` — people's timed moves (enter, walk, leave), checked with located errors.
 //! - `people` — people walking: schedules, the self-sufficient inpatient getting up.
@@ -32,6 +35,7 @@
 //! - `perception` — own pose, humans in a room / radius, object states, navigation status.
 //! - `svg` — drawing a run.
 
+mod actions;
 mod behaviour;
 mod commands;
 mod error;
@@ -41,11 +45,13 @@ mod grid;
 mod make_way;
 mod model;
 mod nav;
+mod objects;
 mod people;
 pub mod perception;
 mod placement;
 mod replay;
 mod scenario;
+mod scenario_data;
 mod schedule;
 mod serve;
 mod setup;
@@ -53,6 +59,7 @@ pub mod svg;
 mod trace;
 mod world;
 
+pub use actions::ACT_RANGE;
 pub use commands::{ACTION_RANGE, BED_PLACE, KITCHEN_PLACE, TABLE_PLACE};
 pub use error::{BadStartPose, SimError};
 pub use files::PoseSpec;
@@ -63,7 +70,10 @@ pub use nav::{ARRIVAL_TOLERANCE, BLOCKED_STEPS};
 pub use people::WALK_SPEED;
 pub use placement::{Obstacle, start_pose_obstacle};
 pub use replay::replay;
-pub use scenario::{Scenario, ScenarioFile, load_scenario, parse_scenario};
+pub use scenario::{
+    BedTableSpec, Expected, MealSpec, ObjectOverride, ObjectsSpec, PersonKind, Scenario,
+    ScenarioFile, load_scenario, parse_scenario,
+};
 pub use schedule::{MoveAction, MoveSpec, ScheduledMove, TargetSpec, settled_humans};
 pub use serve::Server;
 pub use setup::{load_world, world_spec};

@@ -1,11 +1,14 @@
 //! Scenario files (`missions/<m>/scenarios/*.yaml`): seed, robots and their
-//! start poses, people and their states, objects. See `docs/scenario-format.md`.
+//! start poses, people and their states, objects, facts of the records and
+//! what the run must choose. See `docs/scenario-format.md`.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use marked_yaml::Spanned;
 use serde::Deserialize;
+
+use adaptask_sim_ipc::HumanKind;
 
 use crate::error::SimError;
 use crate::files::{self, PoseSpec};
@@ -31,6 +34,44 @@ pub struct Scenario {
     /// Object states.
     #[serde(default)]
     pub objects: ObjectsSpec,
+    /// Facts of the hospital's records (`resident.conditions: diabetes`),
+    /// which join the clinical records every robot is sent; each value
+    /// located, for errors.
+    #[serde(default)]
+    pub knowledge: BTreeMap<String, Spanned<String>>,
+    /// What the run must choose at each adaptable task named: an
+    /// alternative, or no applicable one (`none`); each located, for errors.
+    #[serde(default)]
+    pub expect: BTreeMap<String, Spanned<Expected>>,
+}
+
+/// What a scenario expects the run to choose at an adaptable task.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Expected {
+    /// This alternative.
+    Alternative(String),
+    /// No applicable alternative (`none`): no trigger holds and there is no default.
+    NoAlternative,
+}
+
+impl Expected {
+    /// The alternative's name (`None` for no applicable alternative).
+    pub fn alternative(&self) -> Option<&str> {
+        match self {
+            Self::Alternative(name) => Some(name),
+            Self::NoAlternative => None,
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Expected {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(deserializer)?;
+        Ok(match name.as_str() {
+            "none" => Self::NoAlternative,
+            _ => Self::Alternative(name),
+        })
+    }
 }
 
 /// What kind of person.
@@ -45,9 +86,42 @@ pub enum PersonKind {
     Nurse,
     /// Kitchen staff.
     KitchenAssistant,
+    /// Authorised laboratory personnel.
+    Technician,
+    /// A resident of a nursing home.
+    Resident,
+    /// A caregiver of a nursing home.
+    Caregiver,
+    /// A receptionist.
+    Receptionist,
+    /// The professional managing the hospital entrance.
+    EntranceManager,
+    /// The healthcare operator in a ward who receives a person.
+    HealthcareOperator,
+    /// A pharmacist.
+    Pharmacist,
 }
 
-/// The inpatient's clinical state.
+impl PersonKind {
+    /// The simulation's kind of person.
+    pub fn human_kind(self) -> HumanKind {
+        match self {
+            Self::Inpatient => HumanKind::Inpatient,
+            Self::Visitor => HumanKind::Visitor,
+            Self::Nurse => HumanKind::Nurse,
+            Self::KitchenAssistant => HumanKind::KitchenAssistant,
+            Self::Technician => HumanKind::Technician,
+            Self::Resident => HumanKind::Resident,
+            Self::Caregiver => HumanKind::Caregiver,
+            Self::Receptionist => HumanKind::Receptionist,
+            Self::EntranceManager => HumanKind::EntranceManager,
+            Self::HealthcareOperator => HumanKind::HealthcareOperator,
+            Self::Pharmacist => HumanKind::Pharmacist,
+        }
+    }
+}
+
+/// The inpatient's clinical state, and any person's `mobility`.
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
 pub enum InpatientState {
@@ -93,6 +167,10 @@ pub struct PersonSpec {
     /// Clinical state (inpatients only, required for them).
     #[serde(default)]
     pub state: Option<InpatientState>,
+    /// Mobility of a person who is not an inpatient (a resident, a visitor):
+    /// the clinical record's `<id>.mobility`, as `state` is an inpatient's.
+    #[serde(default)]
+    pub mobility: Option<Spanned<InpatientState>>,
     /// Posture.
     #[serde(default)]
     pub posture: Posture,
@@ -133,16 +211,88 @@ pub enum BedTableSpec {
     Unfolded,
 }
 
-/// Object states.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// Object states: the meal and the bed table (food delivery's own), and the
+/// map's data objects by name.
+#[derive(Debug, Clone, Default)]
 pub struct ObjectsSpec {
     /// The meal.
-    #[serde(default)]
     pub meal: MealSpec,
     /// The bed table.
-    #[serde(default)]
     pub bed_table: BedTableSpec,
+    /// Overrides of map.yaml's data objects, by name, each located.
+    pub data: BTreeMap<String, Spanned<ObjectOverride>>,
+}
+
+/// A data object's start as a scenario sets it: `lab_status: arm-busy`
+/// (a state) or `sample: { state: with-nurse, holder: nurse_1 }`.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectOverride {
+    /// The state it starts in (absent: map.yaml's).
+    #[serde(default)]
+    pub state: Option<String>,
+    /// Who or what holds it: a robot or person of the scenario, or a place
+    /// (absent: map.yaml's).
+    #[serde(default)]
+    pub holder: Option<String>,
+}
+
+impl<'de> Deserialize<'de> for ObjectsSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Entries;
+        impl<'de> serde::de::Visitor<'de> for Entries {
+            type Value = ObjectsSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a mapping of objects to their states")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<ObjectsSpec, A::Error> {
+                let mut out = ObjectsSpec::default();
+                while let Some(key) = map.next_key::<String>()? {
+                    match key.as_str() {
+                        "meal" => out.meal = map.next_value()?,
+                        "bed_table" => out.bed_table = map.next_value()?,
+                        _ => {
+                            let entry: Spanned<Override> = map.next_value()?;
+                            let span = *entry.span();
+                            out.data.insert(key, Spanned::new(span, entry.0.clone()));
+                        }
+                    }
+                }
+                Ok(out)
+            }
+        }
+        deserializer.deserialize_map(Entries)
+    }
+}
+
+/// [`ObjectOverride`] written as a state alone or in full.
+#[derive(Debug, Clone)]
+struct Override(ObjectOverride);
+
+impl<'de> Deserialize<'de> for Override {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Entry;
+        impl<'de> serde::de::Visitor<'de> for Entry {
+            type Value = Override;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a state, or `{ state, holder }`")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Override, E> {
+                Ok(Override(ObjectOverride {
+                    state: Some(v.to_string()),
+                    holder: None,
+                }))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<Override, A::Error> {
+                ObjectOverride::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+                    .map(Override)
+            }
+        }
+        deserializer.deserialize_any(Entry)
+    }
 }
 
 /// A scenario with the path it came from (for error messages).
@@ -198,6 +348,18 @@ fn check(path: &Path, scenario: &Scenario) -> Result<(), SimError> {
                 ));
             }
         }
+        if let Some(mobility) = &person.mobility
+            && person.kind == PersonKind::Inpatient
+        {
+            return Err(files::located(
+                path,
+                mobility.span(),
+                format!(
+                    "person `{}`: an inpatient's mobility is its `state`; remove `mobility`",
+                    person.id
+                ),
+            ));
+        }
         if person.position.is_some() == person.place.is_some() {
             return Err(SimError::invalid(
                 path,
@@ -208,7 +370,61 @@ fn check(path: &Path, scenario: &Scenario) -> Result<(), SimError> {
             ));
         }
     }
+    for (key, value) in &scenario.knowledge {
+        if key.is_empty() || key.chars().any(char::is_whitespace) {
+            return Err(files::located(
+                path,
+                value.span(),
+                format!(
+                    "knowledge key `{key}` is not a key; write `<subject>.<fact>` without spaces (e.g. `resident.conditions`)"
+                ),
+            ));
+        }
+        let from_person = scenario.people.iter().find(|p| {
+            (p.state.is_some() || p.mobility.is_some()) && *key == format!("{}.mobility", p.id)
+        });
+        if let Some(person) = from_person {
+            return Err(files::located(
+                path,
+                value.span(),
+                format!(
+                    "knowledge `{key}` is also given by person `{}`'s {}; give it once",
+                    person.id,
+                    if person.state.is_some() {
+                        "`state`"
+                    } else {
+                        "`mobility`"
+                    }
+                ),
+            ));
+        }
+    }
+    for (task, expected) in &scenario.expect {
+        if expected.alternative() == Some("") {
+            return Err(files::located(
+                path,
+                expected.span(),
+                format!("`expect` for `{task}`: name an alternative, or `none`"),
+            ));
+        }
+    }
     Ok(())
+}
+
+impl Scenario {
+    /// The facts of `knowledge:`, as the robots are sent them.
+    pub fn facts(&self) -> BTreeMap<String, String> {
+        self.knowledge
+            .iter()
+            .map(|(k, v)| (k.clone(), v.to_string()))
+            .collect()
+    }
+
+    /// The alternative the run must choose at `task`: `Some(None)` for no
+    /// applicable alternative, `None` when the scenario does not say.
+    pub fn expected(&self, task: &str) -> Option<Option<&str>> {
+        self.expect.get(task).map(|e| e.alternative())
+    }
 }
 
 #[cfg(test)]

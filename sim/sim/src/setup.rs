@@ -2,16 +2,14 @@
 
 use std::path::Path;
 
-use adaptask_sim_ipc::{HumanKind, HumanPosture, HumanStatus};
+use adaptask_sim_ipc::{HumanPosture, HumanStatus};
 
 use crate::error::{BadStartPose, SimError};
 use adaptask_mission::model::{Loc, Pose};
 
 use crate::files::PoseSpec;
 use crate::model::RobotModel;
-use crate::scenario::{
-    self, BedTableSpec, InpatientState, MealSpec, PersonKind, Posture, Scenario,
-};
+use crate::scenario::{self, BedTableSpec, InpatientState, MealSpec, Posture, Scenario};
 use crate::world::{DEFAULT_DT, HumanSpec, Meal, RobotSpec, World, WorldSpec};
 
 /// Reads `map.yaml` and `robots.yaml` of `mission_dir` and the scenario at
@@ -30,8 +28,8 @@ pub fn world_spec(
         dir: mission_dir.to_path_buf(),
         message: errors.to_string(),
     })?;
-    let map = folder.map;
-    let entries = folder.robots;
+    let mut map = folder.map.clone();
+    let entries = &folder.robots;
     let robots_file = mission_dir.join("robots.yaml");
     let scenario = scenario::load_scenario(scenario_path)?.scenario;
     let invalid = |message: String| SimError::invalid(scenario_path, message);
@@ -112,13 +110,9 @@ pub fn world_spec(
         };
         humans.push(HumanSpec {
             id: person.id.clone(),
-            kind: match person.kind {
-                PersonKind::Inpatient => HumanKind::Inpatient,
-                PersonKind::Visitor => HumanKind::Visitor,
-                PersonKind::Nurse => HumanKind::Nurse,
-                PersonKind::KitchenAssistant => HumanKind::KitchenAssistant,
-            },
-            status: match person.state {
+            kind: person.kind.human_kind(),
+            // An inpatient's `state`, or anybody's `mobility`: the record's `<id>.mobility`.
+            status: match person.state.or(person.mobility.as_deref().copied()) {
                 None => HumanStatus::NotApplicable,
                 Some(InpatientState::SelfSufficient) => HumanStatus::SelfSufficient,
                 Some(InpatientState::NeedsHelp) => HumanStatus::NeedsHelp,
@@ -146,6 +140,21 @@ pub fn world_spec(
             })?)
         }
     };
+    crate::scenario_data::apply_overrides(
+        scenario_path,
+        &scenario.objects.data,
+        &mut map,
+        &robots,
+        &humans,
+    )?;
+    crate::scenario_data::check_map_holders(
+        &mission_dir.join("map.yaml"),
+        scenario_path,
+        &map,
+        &robots,
+        &humans,
+    )?;
+    crate::scenario_data::check_expect(scenario_path, &scenario.expect, &folder)?;
     let present: Vec<HumanSpec> = humans
         .iter()
         .filter(|h| !crate::schedule::enters_later(&h.schedule))
@@ -184,6 +193,7 @@ pub fn world_spec(
 pub fn load_world(mission_dir: &Path, scenario_path: &Path) -> Result<World, SimError> {
     let (spec, scenario) = world_spec(mission_dir, scenario_path)?;
     let mut world = World::new(spec)?;
+    world.set_knowledge(scenario.facts());
     let label = scenario_path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

@@ -191,7 +191,25 @@ pub fn render(world: &World, title: &str) -> String {
     s
 }
 
+/// The data objects: a small square where each instance is, with its name and state.
+fn draw_data_objects(world: &World, f: &Frame, s: &mut String) {
+    for (i, (name, state, _)) in world.data_objects().into_iter().enumerate() {
+        let [x, y] = world.object_position(i);
+        let _ = writeln!(
+            s,
+            r##"<rect x="{:.1}" y="{:.1}" width="9" height="9" fill="#8fd18f" stroke="#2f6b2f"/><text x="{:.1}" y="{:.1}" font-size="9" fill="#2f6b2f">{} ({})</text>"##,
+            f.x(x) - 4.5,
+            f.y(y) - 4.5,
+            f.x(x) + 7.0,
+            f.y(y) - 7.0,
+            escape(name),
+            escape(state)
+        );
+    }
+}
+
 fn draw_objects(world: &World, f: &Frame, s: &mut String) {
+    draw_data_objects(world, f, s);
     let map = world.map();
     let (status, holder) = world.meal_status();
     let at = match status {

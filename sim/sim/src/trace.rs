@@ -40,10 +40,15 @@ impl Trace {
             .command_kind()
             .map(CommandKind::as_str)
             .unwrap_or("invalid");
-        self.line(json!({
+        let mut line = json!({
             "type": "command", "step": step, "seq": c.seq, "robot": c.robot.as_str(),
             "kind": kind, "target": c.target.as_str(), "x": c.x, "y": c.y,
-        }));
+        });
+        // Only `act` has an object, so the other commands trace as before.
+        if c.command_kind() == Some(CommandKind::Act) {
+            line["object"] = json!(c.object.as_str());
+        }
+        self.line(line);
     }
 
     pub(crate) fn event(&mut self, e: &SimEvent) {
@@ -111,17 +116,19 @@ pub fn read_commands(trace: &str) -> Result<Vec<RecordedCommand>, SimError> {
         let seq = value["seq"]
             .as_u64()
             .ok_or_else(|| err("`seq` missing".into()))?;
-        out.push(RecordedCommand {
-            step,
-            command: RobotCommand::new(
+        let command = if kind == CommandKind::Act {
+            RobotCommand::act(seq, text("robot")?, text("target")?, text("object")?)
+        } else {
+            RobotCommand::new(
                 seq,
                 text("robot")?,
                 kind,
                 text("target")?,
                 number("x")?,
                 number("y")?,
-            ),
-        });
+            )
+        };
+        out.push(RecordedCommand { step, command });
     }
     Ok(out)
 }

@@ -144,6 +144,11 @@ pub struct World {
     pub(crate) behaviour: Behaviour,
     pub(crate) events: Vec<SimEvent>,
     pub(crate) trace: Option<Trace>,
+    /// The data objects (map.yaml `objects:`) and the actions in progress.
+    pub(crate) objects: crate::objects::Objects,
+    pub(crate) actions: crate::actions::Actions,
+    /// Facts of the scenario's records (see [`World::set_knowledge`]).
+    knowledge: BTreeMap<String, String>,
 }
 
 impl std::fmt::Debug for World {
@@ -233,6 +238,7 @@ impl World {
                     .friction(0.0);
             physics.insert_collider(collider, None);
         }
+        let objects = crate::objects::Objects::new(&spec.map, &spec.robots, &spec.humans)?;
         let people = crate::people::start(&mut physics, &spec.humans);
         let mut robots = Vec::with_capacity(spec.robots.len());
         for r in &spec.robots {
@@ -283,6 +289,9 @@ impl World {
             behaviour,
             events: Vec::new(),
             trace: None,
+            objects,
+            actions: crate::actions::Actions::default(),
+            knowledge: BTreeMap::new(),
         })
     }
 
@@ -354,6 +363,22 @@ impl World {
         to: [f64; 2],
     ) -> Option<Vec<[f64; 2]>> {
         self.grid(radius).plan(from, to, nav::GOAL_TOLERANCE)
+    }
+
+    /// Every person of the world, present or not, where they are now.
+    pub fn humans(&self) -> &[HumanSpec] {
+        &self.humans
+    }
+
+    /// The facts of the scenario's records (`knowledge:`), which join the
+    /// clinical records every robot is sent.
+    pub fn knowledge(&self) -> &BTreeMap<String, String> {
+        &self.knowledge
+    }
+
+    /// Sets the facts of [`World::knowledge`].
+    pub fn set_knowledge(&mut self, facts: BTreeMap<String, String>) {
+        self.knowledge = facts;
     }
 
     /// The people present in the world now, where they are now (the ones
@@ -534,6 +559,7 @@ impl World {
             }
         }
         crate::behaviour::run(self);
+        self.run_actions();
         if let Some(trace) = self.trace.as_mut() {
             trace.poses(self.step, &self.robots);
         }
@@ -733,6 +759,7 @@ impl World {
             let status = ObjectStatus::from_code(object.status).unwrap_or(ObjectStatus::InKitchen);
             object.state = name(status.as_str());
         }
+        out.object_count = self.write_data_objects(&mut out.objects);
     }
 
     /// The world state as a fresh value.
