@@ -5,9 +5,17 @@ use std::process::Command;
 
 use adaptask_plugin_artifacts::{Kind, PLUGINS};
 
-/// What the check must say about each fault plugin.
-fn expected_reason(fault: &str) -> &'static str {
-    match fault {
+/// What the check must say about each fault plugin; `None` for the
+/// fixtures that are no faults (built for 0.2.0, or probing 0.2.1), which
+/// must pass.
+fn expected_reason(fault: &str) -> Option<&'static str> {
+    if matches!(
+        fault,
+        "compat-trigger-0-2-0" | "compat-skill-0-2-0" | "probe-skill"
+    ) {
+        return None;
+    }
+    Some(match fault {
         "fault-infinite-loop" => "exceeded its deadline",
         "fault-memory-bomb" => "exceeded its memory limit",
         "fault-trap" => "fault-trap panics on purpose",
@@ -21,7 +29,7 @@ fn expected_reason(fault: &str) -> &'static str {
         "fault-skill-fails" => "the skill's run failed in the sample world: the gripper is broken",
         "fault-huge-output" => "more than its limit",
         other => panic!("no expectation for fault plugin `{other}`: add one here"),
-    }
+    })
 }
 
 fn check(path: &str, world: Option<&str>) -> (bool, String) {
@@ -49,9 +57,13 @@ fn accepts_real_plugins_and_rejects_each_fault_plainly() {
                 assert!(text.contains("OK: "), "{text}");
             }
             Kind::Fault => {
+                let Some(reason) = expected_reason(plugin.name) else {
+                    assert!(ok, "fixture {} should pass:\n{text}", plugin.name);
+                    assert!(text.contains("OK: "), "{text}");
+                    continue;
+                };
                 assert!(!ok, "{} should fail:\n{text}", plugin.name);
                 assert!(text.contains("FAIL: "), "{text}");
-                let reason = expected_reason(plugin.name);
                 assert!(
                     text.contains(reason),
                     "{}: expected `{reason}` in\n{text}",

@@ -1,7 +1,13 @@
 //! Every fault plugin fails its own call with the exact error kind, and the
-//! host, the other plugins and the faulty plugin's next call go on.
+//! host, the other plugins and the faulty plugin's next call go on; the
+//! fixtures that are no faults (`compat-*`, `probe-skill`: `fixtures`) load
+//! and run.
 
 mod common;
+#[path = "faults/fixtures.rs"]
+mod fixtures;
+
+use fixtures::{compat_skill_0_2_0, compat_trigger_0_2_0, probe_skill};
 
 use adaptask_plugin_host::{CallError, LoadError, Plugin, PluginKind};
 use common::{ctx, food_delivery, host, load, trigger_params};

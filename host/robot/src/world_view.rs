@@ -395,3 +395,6 @@ impl Clock for WorldView {
         WorldView::step(self)
     }
 }
+
+#[cfg(test)]
+mod tests;

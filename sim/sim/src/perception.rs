@@ -218,3 +218,67 @@ pub fn nav_status(world: &WorldState, robot: &str) -> Result<NavStatus, Percepti
         .map(|r| r.nav_status())
         .ok_or_else(|| PerceptionError::UnknownRobot(robot.to_string()))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use adaptask_sim_ipc::Name;
+
+    fn object(
+        name: &str,
+        holder: &str,
+        kind: ObjectKind,
+        status: ObjectStatus,
+        state: &str,
+    ) -> ObjectState {
+        ObjectState {
+            name: Name::new(name).expect("short"),
+            holder: Name::new(holder).expect("short"),
+            kind: kind.code(),
+            status: status.code(),
+            state: Name::new(state).expect("short"),
+            ..ObjectState::default()
+        }
+    }
+
+    #[test]
+    fn objects_read_their_state_text_and_robots_their_own_instance() {
+        let mut world = WorldState::default();
+        world.objects[0] = object("meal", "r1", ObjectKind::Meal, ObjectStatus::OnTray, "");
+        world.objects[1] = object(
+            "glass",
+            "r1",
+            ObjectKind::Data,
+            ObjectStatus::InKitchen,
+            "empty",
+        );
+        world.objects[2] = object(
+            "glass",
+            "r2",
+            ObjectKind::Data,
+            ObjectStatus::InKitchen,
+            "full",
+        );
+        world.object_count = 3;
+        let meal = object_state(&world, "meal").expect("meal");
+        assert_eq!(
+            (meal.status, meal.state.as_str()),
+            (ObjectStatus::OnTray, "on-tray")
+        );
+        assert_eq!(object_state(&world, "glass").expect("glass").state, "empty");
+        let own = object_state_for(&world, "r2", "glass").expect("r2's glass");
+        assert_eq!(
+            (own.state.as_str(), own.holder.as_deref()),
+            ("full", Some("r2"))
+        );
+        let other = object_state_for(&world, "r3", "glass").expect("a glass");
+        assert_eq!(
+            other.state, "empty",
+            "a robot with no instance sees the first"
+        );
+        assert_eq!(
+            object_state_for(&world, "r1", "cup"),
+            Err(PerceptionError::UnknownObject("cup".into()))
+        );
+    }
+}
