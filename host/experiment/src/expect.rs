@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use adaptask_mission::MissionFolder;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// The expected outcome of one adaptable task.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize)]
@@ -19,14 +19,6 @@ pub enum Expected {
 }
 
 impl Expected {
-    /// The scenario-file spelling.
-    pub fn parse(text: &str) -> Self {
-        match text.trim() {
-            "none" => Self::None,
-            name => Self::Alternative(name.to_string()),
-        }
-    }
-
     /// The alternative, if one is expected.
     pub fn alternative(&self) -> Option<&str> {
         match self {
@@ -42,39 +34,22 @@ impl std::fmt::Display for Expected {
     }
 }
 
-/// The one field of a scenario file read here; the simulator reads the rest.
-#[derive(Deserialize)]
-struct ExpectOnly {
-    #[serde(default)]
-    expect: BTreeMap<String, String>,
-}
-
-/// The `expect:` map of a scenario file (empty when it has none).
+/// The `expect:` map of a scenario file (empty when it has none), read by
+/// the simulator's scenario parser: a scenario that does not parse is an
+/// error naming the file, line and column.
 pub fn read_expect(path: &Path) -> Result<BTreeMap<String, Expected>, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    parse_expect(path, &text)
-}
-
-/// [`read_expect`] over text (`origin` names the file in errors).
-pub fn parse_expect(origin: &Path, text: &str) -> Result<BTreeMap<String, Expected>, String> {
-    let file: ExpectOnly = marked_yaml::from_yaml(0, text).map_err(|err| {
-        let at = match &err {
-            marked_yaml::FromYamlError::ParseYaml(inner) => inner.to_string(),
-            marked_yaml::FromYamlError::FromNode(inner) => match inner.start_mark() {
-                Some(mark) => format!("{}:{}: {inner}", mark.line(), mark.column()),
-                None => inner.to_string(),
-            },
-        };
-        format!(
-            "{}:{at} (expect: {{ <adaptable task>: <alternative> | none }})",
-            origin.display()
-        )
-    })?;
+    let file = adaptask_sim::load_scenario(path).map_err(|e| e.to_string())?;
     Ok(file
+        .scenario
         .expect
-        .into_iter()
-        .map(|(task, alt)| (task, Expected::parse(&alt)))
+        .iter()
+        .map(|(task, expected)| {
+            let expected = match expected.alternative() {
+                Some(name) => Expected::Alternative(name.to_string()),
+                None => Expected::None,
+            };
+            (task.clone(), expected)
+        })
         .collect())
 }
 
@@ -116,28 +91,31 @@ pub fn check_expect(
 mod tests {
     use super::*;
 
+    fn scenario(dir: &Path, text: &str) -> std::path::PathBuf {
+        let path = dir.join("s.yaml");
+        std::fs::write(&path, text).expect("written");
+        path
+    }
+
     #[test]
     fn expect_is_read_beside_the_simulators_fields() {
-        let text =
-            "seed: 3\npeople: []\nexpect: { deliver_meal: tray_handover, health_check: none }\n";
-        let expect = parse_expect(Path::new("s.yaml"), text).expect("parsed");
+        let dir = tempfile::tempdir().expect("temp dir");
+        let text = "seed: 3\nexpect: { deliver_meal: tray_handover, health_check: none }\n";
+        let expect = read_expect(&scenario(dir.path(), text)).expect("parsed");
         assert_eq!(
             expect.get("deliver_meal"),
             Some(&Expected::Alternative("tray_handover".into()))
         );
         assert_eq!(expect.get("health_check"), Some(&Expected::None));
-        assert!(
-            parse_expect(Path::new("s.yaml"), "seed: 3\n")
-                .expect("parsed")
-                .is_empty()
-        );
+        let none = read_expect(&scenario(dir.path(), "seed: 3\n")).expect("parsed");
+        assert!(none.is_empty());
     }
 
     #[test]
-    fn a_malformed_expect_names_the_file_and_the_shape() {
+    fn a_malformed_expect_names_the_file() {
+        let dir = tempfile::tempdir().expect("temp dir");
         let err =
-            parse_expect(Path::new("s.yaml"), "seed: 3\nexpect: [a, b]\n").expect_err("a list");
-        assert!(err.starts_with("s.yaml:"), "{err}");
-        assert!(err.contains("<adaptable task>"), "{err}");
+            read_expect(&scenario(dir.path(), "seed: 3\nexpect: [a, b]\n")).expect_err("a list");
+        assert!(err.contains("s.yaml"), "{err}");
     }
 }

@@ -61,7 +61,8 @@ pub struct MissionRow {
     pub dir: PathBuf,
     /// Why the mission could not be loaded or run at all (then `scenarios` is 0).
     pub problem: Option<String>,
-    /// Problems of the scenarios' `expect:` (unknown task or alternative).
+    /// Problems of the scenario files: one that does not parse, an
+    /// `expect:` naming an unknown task or alternative.
     pub expect_problems: Vec<String>,
     /// When its alternatives can be selected (`None`: it did not load).
     pub selection: Option<SelectionTime>,
@@ -239,7 +240,7 @@ fn render_mission(out: &mut String, m: &MissionRow, decide_early: bool) {
         }
     }
     for p in &m.expect_problems {
-        let _ = writeln!(out, "  bad expect: {p}");
+        let _ = writeln!(out, "  scenario problem: {p}");
     }
     for task in &m.tasks {
         if m.problem.is_some() {

@@ -22,3 +22,5 @@ people:
 objects:
   meal: in-kitchen
   bed_table: folded
+# What the carrier must choose (decision-table.yaml gives the same).
+expect: { deliver_meal: tray_handover }
