@@ -13,8 +13,11 @@
 # `unload_sample` is therefore an adaptable task. The alternative
 # `assistant_robot_unloads` brings a role the main mission does not have.
 #
-# Plugin names (trigger-*, skill-*) in this folder are declarations for
-# future plugins; only the food-delivery plugins are built today.
+# The world (map.yaml) holds the sample, every robot's locked drawer and the
+# lab's status board, and the actions on them: the robots' skills open and
+# close drawers, pick, scan and load the sample; the nurse deposits it and a
+# technician takes it by themselves. See scenarios/ for one run per
+# alternative.
 name: lab-sample-logistics
 description: Carry a lab sample from a patient floor to the laboratory in a locked drawer.
 

@@ -14,8 +14,11 @@
 # One of them (`assisted_dispensing`) brings a role that the main mission
 # does not have: a dispensing assistant robot.
 #
-# Plugin names (trigger-*, skill-*) in this folder are declarations for
-# future plugins; only the food-delivery plugins are built today.
+# The world (map.yaml) holds the prescription and every robot's locked
+# drawer, and the actions on them: the robots' skills pick and place the
+# medicine, open and close drawers and dispense the pills; a nurse takes the
+# medicine out of a drawer and the patient takes the pills by themselves.
+# See scenarios/ for one run per alternative.
 name: medicine-logistics
 description: Bring time-sensitive medicines from the pharmacy to an inpatient and have them dispensed.
 

@@ -1,5 +1,5 @@
-# Skill descriptors: the plugin that implements each skill (declared, not yet
-# built, see mission.yaml), its cost model and the battery it draws.
+# Skill descriptors: the plugin that implements each skill (built from
+# plugins/, see docs/plugins.md), its cost model and the battery it draws.
 skills:
   navigate:
     plugin: skill-navigate

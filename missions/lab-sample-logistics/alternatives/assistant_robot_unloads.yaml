@@ -10,7 +10,7 @@ refines: unload_sample
 priority: 5
 trigger:
   plugin: trigger-lab-busy-assistant-free
-  params: { place: laboratory }
+  params: { object: lab_status, state: busy-assistant-free }
   skills: [perceive_humans, query_lab_status]
 leaves_early: [transporter]
 
@@ -33,7 +33,7 @@ root:
     - task: assistant_to_reception
       role: lab_assistant
       skill: navigate
-      params: { place: laboratory }
+      params: { place: lab_handover }
     - task: open_drawer_for_assistant
       role: transporter
       skill: operate_drawer

@@ -6,7 +6,7 @@ refines: unload_sample
 priority: 20
 trigger:
   plugin: trigger-lab-arm-available
-  params: { place: arm_station }
+  params: { object: lab_status, state: arm-free }
   skills: [query_lab_status]
 
 roles:

@@ -1,13 +1,15 @@
-# A laboratory technician is at the reception desk: the transporter
-# authenticates the technician, who takes the sample from the drawer.
-# The default when no trigger holds (the technician is then called).
+# A laboratory technician is at the reception desk (in the room
+# `laboratory`): the transporter authenticates the technician, opens the
+# drawer, and the technician takes the sample out of it.
+# The default when no trigger holds: the transporter then waits at the desk
+# until a technician comes (skill-authenticate-person waits up to 300 s).
 name: technician_unloads
 refines: unload_sample
 priority: 10
 default: true
 trigger:
   plugin: trigger-technician-present
-  params: { place: laboratory }
+  params: { room: laboratory }
   skills: [perceive_humans, query_lab_status]
 
 roles:

@@ -1,7 +1,8 @@
-# The patient cannot take the pills alone and no nurse is free: the courier
-# calls a dispensing assistant robot (a role the main mission does not have),
-# which comes to the room, takes the medicine from the drawer and helps the
-# patient take it.
+# The patient cannot take the pills alone (the record says `needs-help` or
+# `bedridden`) and no nurse is in the room: the courier calls a dispensing
+# assistant robot (a role the main mission does not have), which comes to the
+# bedside, takes the medicine from the unlocked drawer and puts the pills and
+# water on the bedside table for the patient.
 name: assisted_dispensing
 refines: dispense_medicine
 priority: 30
@@ -29,7 +30,7 @@ root:
     - task: assistant_to_room
       role: dispensing_assistant
       skill: navigate
-      params: { place: patient_room }
+      params: { place: bedside }
     - task: unlock_for_assistant
       role: courier
       skill: operate_drawer

@@ -1,6 +1,7 @@
 # A nurse is in the room: the courier authenticates the nurse, unlocks the
 # drawer, and the nurse takes the medicine and gives it to the patient.
-# The default when no trigger holds: a nurse is always called then.
+# The default when no trigger holds: the courier then waits in the room until
+# a nurse comes (skill-authenticate-person waits up to 300 s).
 name: nurse_dispenses
 refines: dispense_medicine
 priority: 10

@@ -1,12 +1,14 @@
-# An independent patient, no nurse around: the courier recognizes the patient
-# by face, dispenses the pills itself and watches that they are taken,
-# alerting the nurse station otherwise.
+# An independent patient (the clinical record says `self-sufficient`; this
+# outranks a nurse in the room): the courier recognizes the patient by face,
+# asks a few health questions, dispenses the pills onto the bedside table
+# and watches that they are taken (skill-monitor-intake fails, and with it
+# the mission, when they are not taken within 600 s).
 name: robot_dispenses
 refines: dispense_medicine
 priority: 20
 trigger:
   plugin: trigger-independent-patient
-  params: { patient: inpatient, room: patient_room }
+  params: { patient: inpatient }
   skills: [read_clinical_record, perceive_humans]
 
 roles:
