@@ -80,9 +80,8 @@ pub struct MapObject {
 /// Where the actor of an action must be (within the simulation's reach).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Near {
-    /// `near: robot`: a robot action has no distance condition (the robot's
-    /// own equipment); a person stands by a robot standing still, which is
-    /// then the robot at hand.
+    /// `near: robot`: by a robot standing still (another robot, for a
+    /// robot's action), which is then the robot at hand.
     Robot,
     /// `near: holder`: by the object's holder (robot, person or place).
     Holder,

@@ -13,11 +13,12 @@
 //!   applies and its event is reported. The timer restarts when the action
 //!   stops being enabled.
 //!
-//! "The robot at hand": for a robot's action, the object's holder if that is
-//! a robot, else the acting robot; for a person's action with `near: robot`,
-//! the robot standing still within [`ACT_RANGE`] of the person for which the
-//! action is enabled (lowest index first); otherwise the robot of a per-robot
-//! instance, or the robot holding the object. Actions and people are visited
+//! "The robot at hand": with `near: robot`, the robot standing still within
+//! [`ACT_RANGE`] of the actor (another robot, for a robot's action) for which
+//! the action is enabled, lowest index first; otherwise, for a robot's
+//! action, the object's holder if that is a robot, else the acting robot; for
+//! a person's, the robot of a per-robot instance, or the robot holding the
+//! object. Actions and people are visited
 //! in order, so runs are deterministic.
 
 use adaptask_mission::map::{MapAction, Near, NewHolder};
@@ -37,6 +38,7 @@ struct Running {
     robot: usize,
     seq: u64,
     action: usize,
+    hand: Hand,
     done_at: u64,
 }
 
@@ -152,36 +154,83 @@ impl World {
         {
             return Some(fit(&[format!("too far from {what}"), "too far".into()]));
         }
+        if action.near == Some(Near::Robot) && !self.standing_by(actor, hand.robot) {
+            return Some("no robot standing by".into());
+        }
         if action.holder == Some(NewHolder::Robot) && hand.robot.is_none() {
             return Some("no robot at hand".into());
         }
         None
     }
 
-    /// A robot's hand for `action`: its own instance of a per-robot object,
-    /// else the shared one, and the robot at hand.
-    fn robot_hand(&self, action: &MapAction, robot: usize) -> Option<Hand> {
-        let instance = self.objects.find(&action.object, Some(robot))?;
+    /// Whether `robot` is another robot than `actor`, standing still within
+    /// [`ACT_RANGE`] of it.
+    fn standing_by(&self, actor: Actor, robot: Option<usize>) -> bool {
+        let Some(r) = robot else {
+            return false;
+        };
+        let other = !matches!(actor, Actor::Robot(a) if a == r);
+        let here = self.actor_position(actor);
+        other && self.still(r) && dist(here, [self.robots[r].x, self.robots[r].y]) <= ACT_RANGE
+    }
+
+    /// The robots standing by `actor` (see [`World::standing_by`]), lowest index first.
+    fn robots_by(&self, actor: Actor) -> Vec<Option<usize>> {
+        (0..self.robots.len())
+            .map(Some)
+            .filter(|&r| self.standing_by(actor, r))
+            .collect()
+    }
+
+    /// Robot `robot`'s hand for `action`, or why it cannot take it now. With
+    /// `near: robot`, the robot at hand is the first robot standing by for
+    /// which the action is enabled; otherwise the object's holder if that is
+    /// a robot, else the acting robot (its own instance of a per-robot object).
+    fn robot_hand(&self, action: &MapAction, robot: usize) -> Result<Hand, String> {
+        let actor = Actor::Robot(robot);
+        if action.near == Some(Near::Robot) {
+            let mut first = None;
+            for candidate in self.robots_by(actor) {
+                let Some(instance) = self.objects.find(&action.object, candidate) else {
+                    continue;
+                };
+                let hand = Hand {
+                    instance,
+                    robot: candidate,
+                };
+                match self.refusal(action, actor, hand) {
+                    None => return Ok(hand),
+                    Some(reason) => {
+                        first.get_or_insert(reason);
+                    }
+                }
+            }
+            return Err(first.unwrap_or_else(|| "no robot standing by".into()));
+        }
+        let Some(instance) = self.objects.find(&action.object, Some(robot)) else {
+            return Err(fit(&[
+                format!("no {} here", action.object),
+                "no such object".into(),
+            ]));
+        };
         let at_hand = match self.objects.instances[instance].holder {
             Holder::Robot(r) => r,
             _ => robot,
         };
-        Some(Hand {
+        let hand = Hand {
             instance,
             robot: Some(at_hand),
-        })
+        };
+        match self.refusal(action, actor, hand) {
+            None => Ok(hand),
+            Some(reason) => Err(reason),
+        }
     }
 
     /// The first hand for which person `person` may take `action` now.
     fn person_hand(&self, action: &MapAction, person: usize) -> Option<Hand> {
         let candidates: Vec<Option<usize>> = if action.near == Some(Near::Robot) {
-            let here = self.actor_position(Actor::Person(person));
-            (0..self.robots.len())
-                .filter(|&r| {
-                    self.still(r) && dist(here, [self.robots[r].x, self.robots[r].y]) <= ACT_RANGE
-                })
-                .map(Some)
-                .collect()
+            self.robots_by(Actor::Person(person))
         } else if self.objects.per_robot(&action.object) {
             (0..self.robots.len()).map(Some).collect()
         } else {
@@ -293,28 +342,26 @@ impl World {
             self.act_failed(robot, seq, &reason);
             return;
         }
-        let hand = self.robot_hand(action, robot);
-        let refusal = match hand {
-            None => Some(fit(&[format!("no {object} here"), "no such object".into()])),
-            Some(hand) => self.refusal(action, Actor::Robot(robot), hand),
+        let hand = match self.robot_hand(action, robot) {
+            Ok(hand) => hand,
+            Err(reason) => {
+                self.act_failed(robot, seq, &reason);
+                return;
+            }
         };
-        if let Some(reason) = refusal {
-            self.act_failed(robot, seq, &reason);
+        let duration = steps(self, action.duration_s);
+        if duration == 0 {
+            self.act_done(robot, seq, index, hand);
             return;
         }
-        let duration = steps(self, action.duration_s);
-        match hand {
-            Some(hand) if duration == 0 => self.act_done(robot, seq, index, hand),
-            _ => {
-                tracing::debug!(step = self.step, robot = %self.robots[robot].id, seq, name, object, "act started");
-                self.actions.running.push(Running {
-                    robot,
-                    seq,
-                    action: index,
-                    done_at: self.step + duration,
-                });
-            }
-        }
+        tracing::debug!(step = self.step, robot = %self.robots[robot].id, seq, name, object, "act started");
+        self.actions.running.push(Running {
+            robot,
+            seq,
+            action: index,
+            hand,
+            done_at: self.step + duration,
+        });
     }
 
     /// One step of the data actions: robots' actions whose time is up end,
@@ -329,18 +376,10 @@ impl World {
                 .partition(|r| r.done_at <= self.step);
         self.actions.running = running;
         for r in due {
-            let action = &self.map.actions[r.action];
-            let hand = self.robot_hand(action, r.robot);
-            let refusal = match hand {
-                None => Some("no such object".to_string()),
-                Some(hand) => self.refusal(action, Actor::Robot(r.robot), hand),
-            };
-            match (refusal, hand) {
-                (None, Some(hand)) => self.act_done(r.robot, r.seq, r.action, hand),
-                (reason, _) => {
-                    let reason = reason.unwrap_or_default();
-                    self.act_failed(r.robot, r.seq, &reason);
-                }
+            // The same instance and robot at hand as when it started.
+            match self.refusal(&self.map.actions[r.action], Actor::Robot(r.robot), r.hand) {
+                None => self.act_done(r.robot, r.seq, r.action, r.hand),
+                Some(reason) => self.act_failed(r.robot, r.seq, &reason),
             }
         }
         self.people_act();

@@ -46,6 +46,7 @@ actions:
     duration_s: 8
     event: sample-deposited
   - { name: unload, object: sample, by: robot, from: [in-drawer], to: at-lab, near: lab, holder: lab }
+  - { name: stow, object: sample, by: robot, from: [in-drawer], to: stowed, near: robot, requires: { locked_drawer: open }, holder: robot, duration_s: 1 }
 ";
 
 const MISSION: &str = "\
@@ -336,6 +337,46 @@ fn an_act_that_does_not_apply_is_refused_at_once_with_a_reason() {
     );
     // Nothing changed.
     assert_eq!(object(&world, "sample", None).0, "in-drawer");
+}
+
+#[test]
+fn near_robot_makes_the_robot_standing_by_the_robot_at_hand() {
+    let folder = Folder::new("stow", SCENARIO);
+    let mut world = folder.world();
+    let mut log = ward_run(&mut world);
+    // r2 comes to stand beside r1, which holds the sample in its drawer.
+    world.apply(&RobotCommand::new(
+        10,
+        "r2",
+        CommandKind::GoToPoint,
+        "",
+        3.9,
+        1.0,
+    ));
+    run(&mut world, 600, &mut log);
+    assert!(log.iter().any(|e| e.1 == EventKind::Arrived && e.2 == 10));
+    world.apply(&RobotCommand::act(11, "r1", "stow", "sample"));
+    run(&mut world, 1, &mut log);
+    world.apply(&RobotCommand::act(12, "r2", "open", "locked_drawer"));
+    run(&mut world, 40, &mut log);
+    world.apply(&RobotCommand::act(13, "r1", "stow", "sample"));
+    run(&mut world, 20, &mut log);
+    let answers: Vec<(EventKind, u64, String)> = log
+        .iter()
+        .filter(|e| e.2 >= 11)
+        .map(|e| (e.1, e.2, e.4.clone()))
+        .collect();
+    assert_eq!(
+        answers,
+        [
+            (EventKind::ActionFailed, 11, "locked_drawer not open".into()),
+            (EventKind::ActionDone, 12, "open".into()),
+            (EventKind::ActionDone, 13, "stow".into()),
+        ],
+        "r2's drawer is the one that must be open"
+    );
+    let (state, holder, _, _) = object(&world, "sample", None);
+    assert_eq!((state.as_str(), holder.as_str()), ("stowed", "r2"));
 }
 
 #[test]
