@@ -1,6 +1,7 @@
 //! The scenario's part of the data-driven world, checked against the mission
 //! folder with located errors: its overrides of map.yaml's data objects (a
-//! state, a holder) and what the run must choose (`expect:`).
+//! state, a holder) and the adaptable tasks of what the run must choose
+//! (`expect:`).
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -110,8 +111,10 @@ pub(crate) fn check_map_holders(
     Ok(())
 }
 
-/// Checks `expect:`: each key an adaptable task of the mission, each value
-/// an alternative refining it, or `none`.
+/// Checks `expect:`: each key an adaptable task of the mission. The
+/// alternative is not looked up: a run may deploy it later (`run --watch`,
+/// a hot deploy), or load only some of the folder's (the experiment), and
+/// those that read the expectation judge it against what was loaded.
 pub(crate) fn check_expect(
     path: &Path,
     expect: &BTreeMap<String, Spanned<Expected>>,
@@ -132,25 +135,6 @@ pub(crate) fn check_expect(
                     "`expect` names `{task}`, which is not an adaptable task of mission `{}` (adaptable tasks: {})",
                     folder.mission.name,
                     adaptable.join(", ")
-                ),
-            ));
-        }
-        let Some(name) = expected.alternative() else {
-            continue;
-        };
-        let refining: Vec<&str> = folder
-            .alternatives
-            .iter()
-            .filter(|a| a.refines == *task)
-            .map(|a| a.name.as_str())
-            .collect();
-        if !refining.contains(&name) {
-            return Err(located(
-                path,
-                expected.span(),
-                format!(
-                    "`expect` for `{task}` names `{name}`, which is no alternative of it (its alternatives: {}; or `none`)",
-                    refining.join(", ")
                 ),
             ));
         }

@@ -545,11 +545,6 @@ fn bad_scenario_entries_are_located() {
             "seed: 1\npeople:\n  - { id: nurse, kind: nurse, place: ward }\nexpect: { go: none }\n",
             "dir/scenario.yaml:4:15: `expect` names `go`, which is not an adaptable task of mission `ward` (adaptable tasks: hand_over)",
         ),
-        (
-            "expect-alternative",
-            "seed: 1\npeople:\n  - { id: nurse, kind: nurse, place: ward }\nexpect: { hand_over: unload_at_home }\n",
-            "dir/scenario.yaml:4:22: `expect` for `hand_over` names `unload_at_home`, which is no alternative of it (its alternatives: unload_at_lab; or `none`)",
-        ),
     ];
     for (tag, scenario, expected) in cases {
         assert_eq!(Folder::new(tag, scenario).error(), expected, "case {tag}");
@@ -565,6 +560,14 @@ fn bad_scenario_entries_are_located() {
     );
     let (_, scenario) = world_spec(&none.0, &none.scenario()).expect("`none` is an expectation");
     assert_eq!(scenario.expected("hand_over"), Some(None));
+    // An alternative the folder does not hold (yet) may be expected: a run
+    // can deploy it later.
+    let later = Folder::new(
+        "expect-later",
+        "seed: 1\npeople:\n  - { id: nurse, kind: nurse, place: ward }\nexpect: { hand_over: unload_at_home }\n",
+    );
+    let (_, scenario) = world_spec(&later.0, &later.scenario()).expect("loads");
+    assert_eq!(scenario.expected("hand_over"), Some(Some("unload_at_home")));
 }
 
 #[test]
