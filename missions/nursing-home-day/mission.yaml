@@ -15,8 +15,10 @@
 # - `dispense_medication`: how the pills are given depends on whether the
 #   resident is independent.
 #
-# Plugin names (trigger-*, skill-*) in this folder are declarations for
-# future plugins; only the food-delivery plugins are built today.
+# Every skill and trigger is a real plugin (docs/plugins.md, "Plugin
+# catalogue"); what they act on in the simulated home is declared in
+# map.yaml (`objects:`, `actions:`), and the scenarios give the residents'
+# records (`knowledge:`, `mobility:`) the triggers read.
 name: nursing-home-day
 description: A care robot's free-time visit to a nursing-home resident, with check-up and medication.
 

@@ -1,5 +1,6 @@
-# Skill descriptors: the plugin that implements each skill (declared, not yet
-# built, see mission.yaml), its cost model and the battery it draws.
+# Skill descriptors: the plugin that implements each skill (docs/plugins.md,
+# "Plugin catalogue"), its cost model and the battery it draws. Constant
+# costs are at least the time the action takes in the world (map.yaml).
 skills:
   navigate:
     plugin: skill-navigate

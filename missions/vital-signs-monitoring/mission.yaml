@@ -13,8 +13,10 @@
 # alternative per known condition lives in alternatives/, and a new condition
 # gets a new alternative (hot-deployed) instead of a new mission.
 #
-# Plugin names (trigger-*, skill-*) in this folder are declarations for
-# future plugins; only the food-delivery plugins are built today.
+# Every skill and trigger is a real plugin (docs/plugins.md, "Plugin
+# catalogue"); what they act on in the simulated ward is declared in
+# map.yaml (`objects:`, `actions:`), and the scenarios give the clinical
+# records (`knowledge:`) the triggers read.
 name: vital-signs-monitoring
 description: Check an inpatient's vital signs with the measurements their clinical condition requires.
 
@@ -42,7 +44,7 @@ root:
     - task: check_patient_available
       role: vitals_robot
       skill: check_availability
-      params: { place: room_door }
+      params: { object: inpatient }   # the ward's record: `inpatient.available`
     - task: identify_patient
       method: m_identify
       order: sequential

@@ -1,5 +1,6 @@
-# Skill descriptors: the plugin that implements each skill (declared, not yet
-# built, see mission.yaml), its cost model and the battery it draws.
+# Skill descriptors: the plugin that implements each skill (docs/plugins.md,
+# "Plugin catalogue"), its cost model and the battery it draws. Constant
+# costs are at least the time the action takes in the world (map.yaml).
 skills:
   navigate:
     plugin: skill-navigate
@@ -19,11 +20,11 @@ skills:
     energy_per_s: 0.005
   measure_vital_sign:
     plugin: skill-measure-vital-sign
-    cost: { constant_s: 60 }
+    cost: { constant_s: 30 }
     energy_per_s: 0.02
   sterilize:
     plugin: skill-sterilize
-    cost: { constant_s: 120 }
+    cost: { constant_s: 60 }
     energy_per_s: 0.01
   disinfect_actuators:
     plugin: skill-disinfect-actuators

@@ -14,8 +14,11 @@
 # adaptable task. The alternative `escort_robot_accompanies` brings a role
 # the main mission does not have.
 #
-# Plugin names (trigger-*, skill-*) in this folder are declarations for
-# future plugins; only the food-delivery plugins are built today.
+# Every skill and trigger is a real plugin (docs/plugins.md, "Plugin
+# catalogue"); what they act on in the simulated hospital is declared in
+# map.yaml (`objects:`, `actions:`). The administrative database is the
+# scenario's `knowledge:` (`visitor.needs_help`, `visitor.destination`);
+# whether the robot may leave its post is the `entrance_post` object's state.
 name: welcoming-visitors
 description: Welcome a person at the hospital entrance and help them reach their destination.
 
@@ -57,9 +60,11 @@ root:
     - task: assist_person
       role: reception_robot
       adaptable: true
+    # The robot's part ends once the operator has received the person
+    # (person-received); then it goes back to its post.
     - task: arrival
       method: m_arrival
-      order: unordered
+      order: sequential
       subtasks:
         - task: operator_receives_person
           role: healthcare_operator

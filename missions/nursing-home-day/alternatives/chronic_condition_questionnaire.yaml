@@ -5,7 +5,7 @@ refines: health_check
 priority: 10
 trigger:
   plugin: trigger-chronic-condition
-  params: { patient: resident, conditions: heart_failure_or_diabetes }
+  params: { patient: resident, conditions: "heart_failure,diabetes" }   # any of them
   skills: [read_clinical_record]
 
 roles:

@@ -5,7 +5,7 @@ refines: health_check
 priority: 20
 trigger:
   plugin: trigger-cognitive-decline
-  params: { patient: resident }
+  params: { patient: resident, condition: cognitive_decline }
   skills: [read_clinical_record]
 
 roles:

@@ -23,7 +23,7 @@ root:
     - task: call_nurse
       role: care_robot
       skill: send_alert
-      params: { role: nurse }
+      params: { object: nurse_call }   # rings at the nurses' office
     - task: administer
       method: m_administer
       order: unordered

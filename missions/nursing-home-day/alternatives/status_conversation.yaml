@@ -1,5 +1,6 @@
 # Check-up for residents without a special condition on record: a short
-# conversation about their status and whether they need help. The default.
+# conversation about their status and whether they need help. The default,
+# also for a condition no other alternative covers.
 name: status_conversation
 refines: health_check
 priority: 0

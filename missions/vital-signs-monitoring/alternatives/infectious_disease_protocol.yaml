@@ -40,4 +40,4 @@ root:
     - task: sterilize_robot
       role: vitals_robot
       skill: sterilize
-      params: { place: sterilization_bay }
+      params: { object: robot_hull, place: sterilization_bay }

@@ -1,5 +1,6 @@
-# No condition on record that the other alternatives cover: heart rate and
-# body temperature, contact-free. The default when no trigger holds.
+# No condition on record: heart rate and body temperature, contact-free.
+# Also the default when no trigger holds, i.e. for a condition that no other
+# alternative covers (until one is deployed for it).
 name: standard_protocol
 refines: collect_vital_signs
 priority: 0

@@ -1,12 +1,12 @@
 # The person needs help and the entrance manager lets the robot leave its
 # post: the robot asks, the manager approves, and the robot guides the person
-# to the ward, reporting the position on the way.
+# to the ward and tells the operator it has arrived.
 name: accompany_person
 refines: assist_person
 priority: 20
 trigger:
   plugin: trigger-needs-help-post-free
-  params: { object: visitor, place: entrance }
+  params: { object: visitor, post: entrance_post }
   skills: [perceive_humans, query_admin_db]
 
 roles:
@@ -24,7 +24,7 @@ root:
     - task: request_leave
       role: reception_robot
       skill: send_notification
-      params: { role: entrance_manager }
+      params: { object: leave_request }    # to the entrance manager
     - task: manager_approves
       role: entrance_manager
       done_when: leave-approved
@@ -35,4 +35,4 @@ root:
     - task: report_arrival
       role: reception_robot
       skill: send_notification
-      params: { role: healthcare_operator }
+      params: { object: arrival_notice }   # to the healthcare operator

@@ -7,7 +7,7 @@ refines: assist_person
 priority: 15
 trigger:
   plugin: trigger-needs-help-post-busy
-  params: { object: visitor, place: entrance }
+  params: { object: visitor, post: entrance_post }
   skills: [perceive_humans, query_admin_db]
 
 roles:
@@ -41,7 +41,7 @@ root:
         - task: tell_operator
           role: reception_robot
           skill: send_notification
-          params: { role: healthcare_operator }
+          params: { object: arrival_notice }   # to the healthcare operator
     - task: escort_back_to_dock
       role: escort_robot
       skill: navigate

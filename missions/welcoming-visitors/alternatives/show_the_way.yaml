@@ -21,8 +21,8 @@ root:
     - task: display_route
       role: reception_robot
       skill: display_route
-      params: { place: cardiology_ward }
+      params: { object: screen, place: cardiology_ward }
     - task: notify_operator
       role: reception_robot
       skill: send_notification
-      params: { role: healthcare_operator }
+      params: { object: arrival_notice }   # to the healthcare operator
