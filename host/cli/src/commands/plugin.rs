@@ -1,9 +1,12 @@
-//! `adaptask plugin check <file.wasm> [--world trigger|skill]`: checks a
-//! plugin component against its world (package version, imports and
-//! exports), makes smoke calls under the default limits against the sample
-//! food-delivery world, and explains every problem plainly. A skill whose run
-//! fails there is flagged. Exits non-zero on any failure.
+//! `adaptask plugin check <file.wasm> [--world trigger|skill] [--mission DIR
+//! [--scenario F]]`: checks a plugin component against its world (package
+//! version, imports and exports), makes smoke calls under the default limits
+//! against the sample food-delivery world — or, with `--mission`, a trigger
+//! is called in that mission's world with the contexts and params its run
+//! would use ([`mission`]) — and explains every problem plainly. A skill
+//! whose run fails is flagged. Exits non-zero on any failure.
 
+pub(crate) mod mission;
 pub(crate) mod sample;
 
 use std::path::PathBuf;
@@ -24,7 +27,8 @@ pub struct Args {
 
 #[derive(Debug, clap::Subcommand)]
 enum Command {
-    /// Check a component against its world and make a smoke call under limits.
+    /// Check a component against its world and make smoke calls under limits
+    /// (in the sample world, or with --mission in a mission's world).
     Check(CheckArgs),
     /// Scaffold a plugin project (Rust or Python) outside the repository.
     New(super::plugin_sdk::NewArgs),
@@ -40,6 +44,19 @@ struct CheckArgs {
     /// The world to check against (default: the world the exports match).
     #[arg(long)]
     world: Option<PluginKind>,
+    /// Make a trigger's smoke calls in this mission folder's world: its map,
+    /// the scenario's people and objects (as the scenario starts), the
+    /// clinical records the run would send, and the context and params of
+    /// each alternative whose trigger names the plugin (the file's name
+    /// without `.wasm`); if none does, the plugin is called in place of every
+    /// alternative's trigger. Skills are still run in the sample world.
+    #[arg(long, value_name = "DIR")]
+    mission: Option<PathBuf>,
+    /// The scenario of `--mission` (default: the one `adaptask run` picks:
+    /// `scenarios/default.yaml`, else the first `scenarios/*.yaml` by name;
+    /// a mission without scenarios has its map alone).
+    #[arg(long, value_name = "FILE", requires = "mission")]
+    scenario: Option<PathBuf>,
 }
 
 /// Runs `adaptask plugin`.
@@ -47,9 +64,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match args.command {
         Command::Check(a) => check(a),
         Command::New(a) => super::plugin_sdk::new(a),
-        Command::Build(a) => {
-            super::plugin_sdk::build(a, |file, world| check(CheckArgs { file, world }))
-        }
+        Command::Build(a) => super::plugin_sdk::build(a, |file, world| {
+            check(CheckArgs {
+                file,
+                world,
+                mission: None,
+                scenario: None,
+            })
+        }),
     }
 }
 
@@ -57,6 +79,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 enum Problem {
     Load(LoadError),
     Call(CallError),
+    /// A trigger call failed in a mission's world.
+    MissionCall(CallError),
     /// A skill's run failed in the sample world.
     SkillFailed(String),
 }
@@ -64,6 +88,10 @@ enum Problem {
 fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
     let bytes = std::fs::read(&args.file)
         .with_context(|| format!("cannot read {}", args.file.display()))?;
+    let mission = match &args.mission {
+        Some(dir) => Some(mission::MissionWorld::load(dir, args.scenario.as_deref())?),
+        None => None,
+    };
     let name = args
         .file
         .file_stem()
@@ -92,9 +120,17 @@ fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
         limits.memory_bytes >> 20,
         limits.output_bytes >> 10
     );
-    let smoke = match plugin.kind() {
-        PluginKind::Trigger => smoke_trigger(&plugin),
-        PluginKind::Skill => smoke_skill(&plugin),
+    let smoke = match (plugin.kind(), &mission) {
+        (PluginKind::Trigger, Some(world)) => smoke_trigger_in(&plugin, &name, world),
+        (PluginKind::Trigger, None) => smoke_trigger(&plugin),
+        (PluginKind::Skill, world) => {
+            if world.is_some() {
+                println!(
+                    "  note: --mission makes a trigger's smoke calls; a skill's run is smoke-tested in the sample world"
+                );
+            }
+            smoke_skill(&plugin)
+        }
     };
     match smoke {
         Ok(()) => {
@@ -129,6 +165,66 @@ fn smoke_trigger(plugin: &Arc<Plugin>) -> Result<(), Problem> {
         );
     }
     Ok(())
+}
+
+/// Evaluates the trigger where the mission's run would: once per
+/// alternative whose trigger names `name` (else in place of every
+/// alternative's trigger), with the alternative's context and params, in the
+/// mission's world. Prints every call's verdict and reason (or error); the
+/// first error is the problem.
+fn smoke_trigger_in(
+    plugin: &Arc<Plugin>,
+    name: &str,
+    world: &mission::MissionWorld,
+) -> Result<(), Problem> {
+    println!("  smoke world: {}", world.describe());
+    let knowledge = world.knowledge();
+    if knowledge.is_empty() {
+        println!("  knowledge: no facts");
+    } else {
+        let facts: Vec<String> = knowledge.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        println!("  knowledge: {}", facts.join(", "));
+    }
+    let calls = world.trigger_calls(name);
+    if calls.is_empty() {
+        println!(
+            "  no smoke call: mission `{}` has no alternatives, so no trigger is evaluated in its run",
+            world.folder.mission.name
+        );
+        return Ok(());
+    }
+    if !calls[0].own {
+        println!(
+            "  no alternative of mission `{}` names `{name}` as its trigger: it is called in place of each alternative's trigger",
+            world.folder.mission.name
+        );
+    }
+    let mut first_error = None;
+    for call in &calls {
+        let ctx = &call.context;
+        let params: Vec<String> = ctx.params.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        let result = plugin
+            .instantiate_trigger(world.services(&ctx.robot))
+            .and_then(|mut instance| instance.evaluate(ctx));
+        let answer = match &result {
+            Ok(verdict) => format!("{} ({})", verdict.holds, verdict.reason),
+            Err(e) => format!("error: {e}"),
+        };
+        println!(
+            "  smoke call: evaluate({}) for alternative `{}` of `{}`, robot `{}` → {answer}",
+            params.join(", "),
+            ctx.alternative,
+            ctx.adaptable_task,
+            ctx.robot,
+        );
+        if let Err(e) = result {
+            first_error.get_or_insert(e);
+        }
+    }
+    match first_error {
+        Some(e) => Err(Problem::MissionCall(e)),
+        None => Ok(()),
+    }
 }
 
 /// Starts a run with sample parameters, ticks it while the sample world
@@ -170,7 +266,7 @@ fn smoke_skill(plugin: &Arc<Plugin>) -> Result<(), Problem> {
 fn fail(problem: &Problem) -> ExitCode {
     match problem {
         Problem::Load(e) => println!("FAIL: {e}"),
-        Problem::Call(e) => println!("FAIL: {e}"),
+        Problem::Call(e) | Problem::MissionCall(e) => println!("FAIL: {e}"),
         Problem::SkillFailed(reason) => {
             println!("FAIL: the skill's run failed in the sample world: {reason}")
         }
@@ -181,6 +277,10 @@ fn fail(problem: &Problem) -> ExitCode {
 
 fn explain(problem: &Problem) -> &'static str {
     match problem {
+        Problem::MissionCall(CallError::TriggerFailed { .. }) => {
+            "the trigger returned err(...) in the mission's world, where its run would evaluate it: check that the alternative's params name a room of the map and people or facts the scenario has (the run would count the alternative as not applicable)."
+        }
+        Problem::MissionCall(e) => explain(&Problem::Call(e.clone())),
         Problem::Load(LoadError::NotAComponent { .. }) => {
             "adaptask runs WebAssembly components: build the plugin with `cargo build --target wasm32-wasip2 --release` and pass the .wasm it produces."
         }

@@ -1,0 +1,368 @@
+//! The world of `adaptask plugin check --mission DIR [--scenario F]`: a
+//! mission folder loaded by `adaptask-mission`, the scenario's world built by
+//! `adaptask-sim` as `adaptask run` builds it, and the trigger contexts the
+//! run's robots would evaluate.
+//!
+//! Perception reads the world state the simulator publishes at the
+//! scenario's start through `adaptask_sim::perception` — the answers the
+//! robot host's world view gives its plugins (without sensing noise, the
+//! run's default); the knowledge is the clinical records the coordinator
+//! sends every robot (`adaptask_run::clinical_records`). A mission without
+//! scenarios has its map alone: rooms and places, nobody in them, no records.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use adaptask_mission::MissionFolder;
+use adaptask_mission::map::Map;
+use adaptask_mission::model::{Task, TaskKind};
+use adaptask_plugin_host::memory::MemoryKnowledge;
+use adaptask_plugin_host::services::{
+    ActionStatus, Clock, CommandOutcome, Fleet, Human, HumanKind, Motion, NavigationStatus,
+    ObjectInfo, Perception, Pose, Position, Posture, Services,
+};
+use adaptask_plugin_host::{Param, TriggerContext};
+use adaptask_sim::perception;
+use adaptask_sim_ipc::{HumanKind as SimHumanKind, HumanPosture, ObjectKind, WorldState};
+use anyhow::Context as _;
+
+/// A mission's world, as `plugin check` makes its smoke calls in it.
+pub(crate) struct MissionWorld {
+    /// The mission folder.
+    pub(crate) folder: MissionFolder,
+    /// The scenario whose world this is; `None`: the map alone.
+    pub(crate) scenario: Option<PathBuf>,
+    /// The world state at the scenario's start (empty without a scenario).
+    state: Box<WorldState>,
+    /// The robots of the scenario's world that the inventory lists, in world order.
+    robots: Vec<String>,
+    /// The facts every robot's knowledge base starts with.
+    knowledge: BTreeMap<String, String>,
+}
+
+/// One smoke call of a trigger: where the run would evaluate it.
+pub(crate) struct TriggerCall {
+    /// The context (mission, task, alternative, robot, the trigger's params).
+    pub(crate) context: TriggerContext,
+    /// Whether the alternative's own trigger is the plugin checked (else the
+    /// plugin is called in place of the trigger the alternative names).
+    pub(crate) own: bool,
+}
+
+impl MissionWorld {
+    /// Loads the mission folder `dir` and the world of `scenario` (default:
+    /// the scenario `adaptask run` picks — `scenarios/default.yaml`, else the
+    /// first `scenarios/*.yaml` by name; none when the folder has no
+    /// scenarios). Errors name the path that is wrong.
+    pub(crate) fn load(dir: &Path, scenario: Option<&Path>) -> anyhow::Result<Self> {
+        if !dir.is_dir() {
+            anyhow::bail!(
+                "--mission {}: no such mission folder (a directory holding mission.yaml, map.yaml, robots.yaml, skills.yaml)",
+                dir.display()
+            );
+        }
+        let folder = adaptask_mission::load(dir)
+            .map_err(|errors| anyhow::anyhow!("--mission {}: {errors}", dir.display()))?;
+        let scenario = match scenario {
+            Some(file) => {
+                if !file.is_file() {
+                    anyhow::bail!("--scenario {}: no such scenario file", file.display());
+                }
+                Some(file.to_path_buf())
+            }
+            None => default_scenario(dir)?,
+        };
+        let Some(file) = &scenario else {
+            return Ok(Self {
+                folder,
+                scenario,
+                state: Box::default(),
+                robots: Vec::new(),
+                knowledge: BTreeMap::new(),
+            });
+        };
+        let world = adaptask_sim::load_world(dir, file)
+            .with_context(|| format!("--scenario {}", file.display()))?;
+        let robots = adaptask_run::scenario_robots(&folder, &world);
+        Ok(Self {
+            knowledge: adaptask_run::clinical_records(&world),
+            state: world.state(),
+            robots,
+            folder,
+            scenario,
+        })
+    }
+
+    /// What the report calls this world.
+    pub(crate) fn describe(&self) -> String {
+        let mission = format!(
+            "mission `{}` ({})",
+            self.folder.mission.name,
+            self.folder.dir.display()
+        );
+        match &self.scenario {
+            Some(file) => format!("{mission}, scenario {}", file.display()),
+            None => format!("{mission}, its map alone (the folder has no scenarios)"),
+        }
+    }
+
+    /// The facts of the knowledge base, sorted by key.
+    pub(crate) fn knowledge(&self) -> &BTreeMap<String, String> {
+        &self.knowledge
+    }
+
+    /// The trigger calls the run would make of plugin `plugin`: one per
+    /// alternative whose trigger names it, with that alternative's context
+    /// and params; when no alternative names it, one per alternative of the
+    /// mission, the plugin in place of the alternative's trigger (with that
+    /// trigger's params); none when the mission has no alternatives.
+    pub(crate) fn trigger_calls(&self, plugin: &str) -> Vec<TriggerCall> {
+        let own: Vec<_> = self
+            .folder
+            .alternatives
+            .iter()
+            .filter(|a| a.trigger.plugin == plugin)
+            .collect();
+        let (alternatives, is_own) = if own.is_empty() {
+            (self.folder.alternatives.iter().collect(), false)
+        } else {
+            (own, true)
+        };
+        alternatives
+            .into_iter()
+            .map(|alternative| TriggerCall {
+                context: TriggerContext {
+                    mission: self.folder.mission.name.clone(),
+                    adaptable_task: alternative.refines.clone(),
+                    alternative: alternative.name.clone(),
+                    robot: self.deciding_robot(&alternative.refines),
+                    params: alternative
+                        .trigger
+                        .params
+                        .iter()
+                        .map(|(k, v)| (k.clone(), v.clone()))
+                        .collect::<Vec<Param>>(),
+                },
+                own: is_own,
+            })
+            .collect()
+    }
+
+    /// The robot that would evaluate the triggers of adaptable task `task`:
+    /// the one coalition formation gives the task's role among the
+    /// scenario's robots; failing that, the first robot of the scenario (or
+    /// of the inventory).
+    fn deciding_robot(&self, task: &str) -> String {
+        let role = adaptable_role(&self.folder.mission.root, task);
+        let mut present = self.folder.clone();
+        if self.scenario.is_some() {
+            present.robots.retain(|r| self.robots.contains(&r.id));
+        }
+        let formed = role.and_then(|role| {
+            adaptask_mission::form(&present)
+                .ok()
+                .and_then(|c| c.robot_of(role).map(str::to_string))
+        });
+        formed
+            .or_else(|| self.robots.first().cloned())
+            .or_else(|| self.folder.robots.first().map(|r| r.id.clone()))
+            .unwrap_or_default()
+    }
+
+    /// The services of robot `robot` in this world.
+    pub(crate) fn services(&self, robot: &str) -> Services {
+        let view = Arc::new(View {
+            robot: robot.to_string(),
+            state: self.state.clone(),
+            map: self.folder.map.clone(),
+        });
+        Services {
+            knowledge: Arc::new(MemoryKnowledge::with_facts(self.knowledge.clone())),
+            perception: view.clone(),
+            motion: view.clone(),
+            fleet: view.clone(),
+            clock: view,
+        }
+    }
+}
+
+/// `adaptask run`'s default scenario of `dir`, or `None` when the folder has
+/// no `scenarios/*.yaml`.
+fn default_scenario(dir: &Path) -> anyhow::Result<Option<PathBuf>> {
+    let scenarios = dir.join("scenarios");
+    if !scenarios.is_dir() {
+        return Ok(None);
+    }
+    let files = adaptask_run::scenario_files(&scenarios).with_context(|| {
+        format!(
+            "--mission {}: cannot list {}",
+            dir.display(),
+            scenarios.display()
+        )
+    })?;
+    if files.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some(adaptask_run::default_scenario(dir)?))
+}
+
+/// The role of the adaptable task named `task` in the tree under `root`.
+fn adaptable_role<'a>(root: &'a Task, task: &str) -> Option<&'a str> {
+    let mut role = None;
+    root.walk(&mut |t| {
+        if let TaskKind::Adaptable { role: r } = &t.kind
+            && t.name == task
+        {
+            role = Some(r.as_str());
+        }
+    });
+    role
+}
+
+/// One robot's view of the world state: perception through
+/// `adaptask_sim::perception`, converted as the robot host converts it;
+/// commands are refused (triggers cannot command: their world has no
+/// motion or fleet).
+struct View {
+    robot: String,
+    state: Box<WorldState>,
+    map: Map,
+}
+
+/// A perceived person as the plugin services type them (the robot host's mapping).
+fn human(h: perception::PerceivedHuman) -> Human {
+    Human {
+        id: h.id,
+        kind: match h.kind {
+            SimHumanKind::Inpatient | SimHumanKind::Resident => HumanKind::Patient,
+            SimHumanKind::Visitor => HumanKind::Visitor,
+            SimHumanKind::Nurse => HumanKind::Nurse,
+            SimHumanKind::KitchenAssistant
+            | SimHumanKind::Technician
+            | SimHumanKind::Caregiver
+            | SimHumanKind::Receptionist
+            | SimHumanKind::EntranceManager
+            | SimHumanKind::HealthcareOperator
+            | SimHumanKind::Pharmacist => HumanKind::Staff,
+        },
+        posture: match h.posture {
+            HumanPosture::Standing => Posture::Standing,
+            HumanPosture::InBed => Posture::Lying,
+            HumanPosture::ByTable => Posture::Sitting,
+        },
+        position: Position { x: h.x, y: h.y },
+    }
+}
+
+impl Perception for View {
+    fn robot_id(&self) -> String {
+        self.robot.clone()
+    }
+
+    fn own_pose(&self) -> Pose {
+        perception::own_pose(&self.state, &self.robot)
+            .map(|p| Pose {
+                x: p.x,
+                y: p.y,
+                theta: p.theta,
+            })
+            .unwrap_or_default()
+    }
+
+    fn humans_in_room(&self, room: &str) -> Result<Vec<Human>, String> {
+        perception::humans_in_room(&self.state, &self.map, room)
+            .map(|hs| hs.into_iter().map(human).collect())
+            .map_err(|e| e.to_string())
+    }
+
+    fn humans_within(&self, center: Position, radius: f64) -> Vec<Human> {
+        perception::humans_within(&self.state, center.x, center.y, radius)
+            .into_iter()
+            .map(human)
+            .collect()
+    }
+
+    fn count_kind_in_room(&self, room: &str, kind: &str) -> Result<u32, String> {
+        perception::count_kind_in_room(&self.state, &self.map, room, kind)
+            .map_err(|e| e.to_string())
+    }
+
+    fn count_kind_within(&self, center: Position, radius: f64, kind: &str) -> u32 {
+        perception::count_kind_within(&self.state, center.x, center.y, radius, kind)
+    }
+
+    fn object_state(&self, name: &str) -> Option<ObjectInfo> {
+        let object = perception::object_state_for(&self.state, &self.robot, name).ok()?;
+        let position = if object.kind == ObjectKind::Data {
+            Position {
+                x: object.x,
+                y: object.y,
+            }
+        } else {
+            object
+                .holder
+                .as_deref()
+                .and_then(|holder| perception::own_pose(&self.state, holder).ok())
+                .map(|p| Position { x: p.x, y: p.y })
+                .unwrap_or_default()
+        };
+        Some(ObjectInfo {
+            name: object.name,
+            state: object.state,
+            holder: object.holder,
+            position,
+        })
+    }
+
+    fn navigation(&self) -> NavigationStatus {
+        NavigationStatus::Idle
+    }
+
+    fn action(&self) -> ActionStatus {
+        ActionStatus::Idle
+    }
+}
+
+/// Why every command is refused.
+const READ_ONLY: &str = "plugin check: the mission's world takes no commands";
+
+impl Motion for View {
+    fn go_to_place(&self, _place: &str) -> CommandOutcome {
+        CommandOutcome::Refused(READ_ONLY.into())
+    }
+    fn go_to_point(&self, _target: Position) -> CommandOutcome {
+        CommandOutcome::Refused(READ_ONLY.into())
+    }
+    fn set_velocity(&self, _linear: f64, _angular: f64) -> CommandOutcome {
+        CommandOutcome::Refused(READ_ONLY.into())
+    }
+    fn stop(&self) {}
+    fn pick(&self, _object: &str) -> CommandOutcome {
+        CommandOutcome::Refused(READ_ONLY.into())
+    }
+    fn place(&self, _object: &str, _place: &str) -> CommandOutcome {
+        CommandOutcome::Refused(READ_ONLY.into())
+    }
+    fn unfold(&self, _object: &str, _place: &str) -> CommandOutcome {
+        CommandOutcome::Refused(READ_ONLY.into())
+    }
+    fn act(&self, _action: &str, _object: &str) -> CommandOutcome {
+        CommandOutcome::Refused(READ_ONLY.into())
+    }
+}
+
+impl Fleet for View {
+    fn call_robot(&self, _role: &str, _reason: &str) -> CommandOutcome {
+        CommandOutcome::Refused(READ_ONLY.into())
+    }
+}
+
+impl Clock for View {
+    fn now(&self) -> f64 {
+        self.state.step as f64 * self.state.dt
+    }
+    fn step(&self) -> u64 {
+        self.state.step
+    }
+}

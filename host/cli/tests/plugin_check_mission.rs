@@ -1,0 +1,267 @@
+//! `adaptask plugin check --mission DIR [--scenario F]`: the food-delivery
+//! triggers, checked in the food-delivery mission's world, decide in each
+//! scenario as the scenario expects, with the context and params of the
+//! alternative that names them; bad paths are refused naming the path.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The food-delivery mission folder of this repository.
+fn mission() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery")
+}
+
+fn component(name: &str) -> &'static str {
+    adaptask_plugin_artifacts::by_name(name)
+        .unwrap_or_else(|| panic!("plugin `{name}` was built"))
+        .path
+}
+
+/// Runs `adaptask plugin check <args>`: (success, stdout + stderr).
+fn check(args: &[&str]) -> (bool, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_adaptask"))
+        .args(["plugin", "check"])
+        .args(args)
+        .output()
+        .expect("adaptask runs");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.success(), text)
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+/// The smoke-call lines of a check's output.
+fn smoke_calls(text: &str) -> Vec<&str> {
+    text.lines()
+        .filter(|l| l.trim_start().starts_with("smoke call:"))
+        .collect()
+}
+
+/// Each scenario with whether each trigger holds in it, as the scenario's
+/// description says (bedridden-alone, needs-help-alone, self-care-or-company).
+const EXPECTED: [(&str, [bool; 3]); 5] = [
+    ("bedridden-alone.yaml", [true, true, false]),
+    ("bedridden-with-nurse.yaml", [false, false, true]),
+    ("needs-help-alone.yaml", [false, true, false]),
+    ("needs-help-with-visitor.yaml", [false, false, true]),
+    ("self-sufficient.yaml", [false, false, true]),
+];
+
+/// Each trigger with the alternative whose trigger it is.
+const TRIGGERS: [(&str, &str); 3] = [
+    ("trigger-bedridden-alone", "bed_table_service"),
+    ("trigger-needs-help-alone", "assistant_places_meal"),
+    ("trigger-self-care-or-company", "tray_handover"),
+];
+
+#[test]
+fn each_food_delivery_trigger_decides_each_scenario_as_expected() {
+    let dir = mission();
+    let scenarios = dir.join("scenarios");
+    let mut listed: Vec<String> = std::fs::read_dir(&scenarios)
+        .expect("scenarios folder")
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".yaml"))
+        .collect();
+    listed.sort();
+    let covered: Vec<&str> = EXPECTED.iter().map(|(s, _)| *s).collect();
+    assert_eq!(listed, covered, "every scenario has its expectation here");
+    for (scenario, holds) in EXPECTED {
+        let file = scenarios.join(scenario);
+        for ((trigger, alternative), expected) in TRIGGERS.iter().zip(holds) {
+            let (ok, text) = check(&[
+                component(trigger),
+                "--mission",
+                path(&dir),
+                "--scenario",
+                path(&file),
+            ]);
+            assert!(ok, "{trigger} in {scenario} should pass:\n{text}");
+            assert!(
+                text.contains(&format!("scenario {}", file.display())),
+                "{text}"
+            );
+            let calls = smoke_calls(&text);
+            assert_eq!(calls.len(), 1, "one alternative names {trigger}:\n{text}");
+            let call = calls[0];
+            assert!(
+                call.contains(&format!(
+                    "evaluate(patient=inpatient, room=patient_room) for alternative `{alternative}` of `deliver_meal`"
+                )),
+                "{trigger} gets its alternative's context and params:\n{text}"
+            );
+            assert!(
+                call.contains(&format!("→ {expected} (inpatient ")),
+                "{trigger} in {scenario}: expected {expected}:\n{text}"
+            );
+        }
+    }
+}
+
+#[test]
+fn reasons_come_from_the_scenario_and_its_clinical_records() {
+    let dir = mission();
+    let file = dir.join("scenarios/needs-help-with-visitor.yaml");
+    let (ok, text) = check(&[
+        component("trigger-self-care-or-company"),
+        "--mission",
+        path(&dir),
+        "--scenario",
+        path(&file),
+    ]);
+    assert!(ok, "{text}");
+    assert!(
+        text.contains("knowledge: inpatient.mobility=needs-help"),
+        "the run's clinical records:\n{text}"
+    );
+    assert!(
+        text.contains("→ true (inpatient needs-help, 1 other person in patient_room)"),
+        "{text}"
+    );
+}
+
+#[test]
+fn the_default_scenario_is_the_first_by_name() {
+    let dir = mission();
+    let (ok, text) = check(&[
+        component("trigger-bedridden-alone"),
+        "--mission",
+        path(&dir),
+    ]);
+    assert!(ok, "{text}");
+    assert!(text.contains("scenarios/bedridden-alone.yaml"), "{text}");
+    assert!(
+        text.contains("→ true (inpatient bedridden, alone in patient_room)"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_plugin_no_alternative_names_is_called_in_place_of_each_trigger() {
+    let dir = mission();
+    let temp = tempfile::tempdir().expect("temp dir");
+    let copy = temp.path().join("my-trigger.wasm");
+    std::fs::copy(component("trigger-bedridden-alone"), &copy).expect("copies");
+    let (ok, text) = check(&[path(&copy), "--mission", path(&dir)]);
+    assert!(ok, "{text}");
+    assert!(
+        text.contains("no alternative of mission `food-delivery` names `my-trigger`"),
+        "{text}"
+    );
+    let calls = smoke_calls(&text);
+    assert_eq!(calls.len(), 3, "one call per alternative:\n{text}");
+    for (_, alternative) in TRIGGERS {
+        assert!(
+            calls
+                .iter()
+                .any(|c| c.contains(&format!("alternative `{alternative}`"))),
+            "{alternative}:\n{text}"
+        );
+    }
+}
+
+#[test]
+fn a_mission_without_scenarios_has_its_map_alone() {
+    let temp = tempfile::tempdir().expect("temp dir");
+    let dir = temp.path().join("food-delivery");
+    std::fs::create_dir_all(dir.join("alternatives")).expect("creates");
+    let source = mission();
+    for file in ["mission.yaml", "map.yaml", "robots.yaml", "skills.yaml"] {
+        std::fs::copy(source.join(file), dir.join(file)).expect("copies");
+    }
+    for entry in std::fs::read_dir(source.join("alternatives")).expect("alternatives") {
+        let entry = entry.expect("entry");
+        std::fs::copy(
+            entry.path(),
+            dir.join("alternatives").join(entry.file_name()),
+        )
+        .expect("copies");
+    }
+    let (ok, text) = check(&[
+        component("trigger-bedridden-alone"),
+        "--mission",
+        path(&dir),
+    ]);
+    assert!(text.contains("its map alone"), "{text}");
+    assert!(text.contains("knowledge: no facts"), "{text}");
+    assert!(
+        !ok,
+        "without a scenario there is no clinical record:\n{text}"
+    );
+    assert!(
+        text.contains("the knowledge base has no clinical record `inpatient.mobility`"),
+        "{text}"
+    );
+    assert!(text.contains("in the mission's world"), "{text}");
+}
+
+#[test]
+fn bad_paths_are_refused_naming_the_path() {
+    let trigger = component("trigger-bedridden-alone");
+    let temp = tempfile::tempdir().expect("temp dir");
+
+    let missing = temp.path().join("no-such-mission");
+    let (ok, text) = check(&[trigger, "--mission", path(&missing)]);
+    assert!(!ok);
+    assert!(
+        text.contains(&format!(
+            "--mission {}: no such mission folder",
+            missing.display()
+        )),
+        "{text}"
+    );
+
+    let empty = temp.path().join("empty");
+    std::fs::create_dir_all(&empty).expect("creates");
+    let (ok, text) = check(&[trigger, "--mission", path(&empty)]);
+    assert!(!ok);
+    assert!(
+        text.contains(&format!("--mission {}", empty.display())),
+        "{text}"
+    );
+    assert!(
+        text.contains("mission.yaml"),
+        "the missing file is named:\n{text}"
+    );
+
+    let dir = mission();
+    let no_scenario = dir.join("scenarios/no-such-scenario.yaml");
+    let (ok, text) = check(&[
+        trigger,
+        "--mission",
+        path(&dir),
+        "--scenario",
+        path(&no_scenario),
+    ]);
+    assert!(!ok);
+    assert!(
+        text.contains(&format!(
+            "--scenario {}: no such scenario file",
+            no_scenario.display()
+        )),
+        "{text}"
+    );
+
+    let broken = temp.path().join("broken.yaml");
+    std::fs::write(&broken, "people: [ { id: x, kind: dragon } ]\n").expect("writes");
+    let (ok, text) = check(&[
+        trigger,
+        "--mission",
+        path(&dir),
+        "--scenario",
+        path(&broken),
+    ]);
+    assert!(!ok);
+    assert!(text.contains(&broken.display().to_string()), "{text}");
+
+    let (ok, text) = check(&[trigger, "--scenario", path(&broken)]);
+    assert!(!ok, "--scenario needs --mission:\n{text}");
+    assert!(text.contains("--mission"), "{text}");
+}
