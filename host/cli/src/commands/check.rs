@@ -87,20 +87,66 @@ mod tests {
         assert_eq!(no_coalition, ExitCode::FAILURE);
     }
 
+    /// Copies `from` (files and subfolders) into `to`.
+    fn copy_folder(from: &std::path::Path, to: &std::path::Path) {
+        std::fs::create_dir_all(to).expect("creates the copy");
+        for entry in std::fs::read_dir(from).expect("reads the folder") {
+            let entry = entry.expect("reads an entry");
+            let target = to.join(entry.file_name());
+            if entry.file_type().expect("file type").is_dir() {
+                copy_folder(&entry.path(), &target);
+            } else {
+                std::fs::copy(entry.path(), &target).expect("copies a file");
+            }
+        }
+    }
+
     #[test]
     fn a_mission_naming_plugins_that_do_not_exist_is_refused() {
-        let folder = adaptask_mission::load(dir("missions/welcoming-visitors")).expect("loads");
-        let errors = adaptask_run::check_mission_plugins(&folder).expect_err("plugins are missing");
+        let temp = tempfile::tempdir().expect("temp dir");
+        let mission = temp.path().join("food-delivery");
+        copy_folder(&dir("missions/food-delivery"), &mission);
+        let skills = mission.join("skills.yaml");
+        let text = std::fs::read_to_string(&skills).expect("reads skills.yaml");
+        let renamed = text.replacen(
+            "plugin: skill-unfold-bed-table",
+            "plugin: skill-fold-origami",
+            1,
+        );
+        assert_ne!(renamed, text, "skills.yaml names skill-unfold-bed-table");
+        std::fs::write(&skills, renamed).expect("writes skills.yaml");
+
+        let folder = adaptask_mission::load(&mission).expect("loads");
+        let errors = adaptask_run::check_mission_plugins(&folder).expect_err("a plugin is missing");
         let text = errors.to_string();
-        assert!(text.contains("unknown plugin `"), "{text}");
+        assert!(
+            text.contains("unknown plugin `skill-fold-origami`"),
+            "{text}"
+        );
         assert!(
             text.contains("skills.yaml:"),
             "located in skills.yaml: {text}"
         );
-        let code = run(Args {
-            dir: dir("missions/welcoming-visitors"),
-        })
-        .expect("runs");
+        assert_eq!(errors.0.len(), 1, "only the renamed plugin: {text}");
+        let code = run(Args { dir: mission }).expect("runs");
         assert_eq!(code, ExitCode::FAILURE);
+    }
+
+    #[test]
+    fn every_shipped_mission_names_only_existing_plugins() {
+        for mission in [
+            "food-delivery",
+            "lab-sample-logistics",
+            "medicine-logistics",
+            "nursing-home-day",
+            "vital-signs-monitoring",
+            "welcoming-visitors",
+        ] {
+            let folder =
+                adaptask_mission::load(dir(&format!("missions/{mission}"))).expect("loads");
+            if let Err(errors) = adaptask_run::check_mission_plugins(&folder) {
+                panic!("{mission}: {errors}");
+            }
+        }
     }
 }
