@@ -105,6 +105,49 @@ fn each_food_delivery_trigger_decides_each_scenario_as_expected() {
     }
 }
 
+/// Whether `trigger` holds in `scenario` according to `plugin check --mission`.
+fn holds_in(trigger: &str, scenario: &Path) -> bool {
+    let (ok, text) = check(&[
+        component(trigger),
+        "--mission",
+        path(&mission()),
+        "--scenario",
+        path(scenario),
+    ]);
+    assert!(ok, "{trigger} in {}:\n{text}", scenario.display());
+    let calls = smoke_calls(&text);
+    assert_eq!(calls.len(), 1, "{text}");
+    calls[0].contains("→ true (")
+}
+
+/// The verdicts of the check select, by the alternatives' priorities (the
+/// default when none holds), the alternative each scenario's `expect:` names.
+#[test]
+fn the_verdicts_select_the_alternative_each_scenario_expects() {
+    let folder = adaptask_mission::load(mission()).expect("the mission loads");
+    let mut alternatives: Vec<_> = folder
+        .alternatives
+        .iter()
+        .filter(|a| a.refines == "deliver_meal")
+        .collect();
+    alternatives.sort_by(|a, b| b.priority.cmp(&a.priority).then(a.name.cmp(&b.name)));
+    for (scenario, _) in EXPECTED {
+        let file = mission().join("scenarios").join(scenario);
+        let expected = adaptask_sim::load_scenario(&file)
+            .expect("the scenario loads")
+            .scenario
+            .expected("deliver_meal")
+            .map(|alternative| alternative.map(str::to_string))
+            .expect("the scenario says what it expects");
+        let chosen = alternatives
+            .iter()
+            .find(|a| holds_in(&a.trigger.plugin, &file))
+            .or_else(|| alternatives.iter().find(|a| a.default))
+            .map(|a| a.name.clone());
+        assert_eq!(chosen, expected, "{scenario}");
+    }
+}
+
 #[test]
 fn reasons_come_from_the_scenario_and_its_clinical_records() {
     let dir = mission();
