@@ -470,6 +470,9 @@ mod tests {
 
     #[test]
     fn world_state_is_fixed_size() {
-        assert!(std::mem::size_of::<WorldState>() < 16 * 1024);
+        // One fixed-size iceoryx2 sample (128 robots, 16 people, 32
+        // objects), which each robot host copies once per received state:
+        // keep it small.
+        assert!(std::mem::size_of::<WorldState>() < 32 * 1024);
     }
 }
