@@ -1,6 +1,7 @@
 //! `adaptask run`, `deploy` and `status` as processes, as a user runs them:
 //! every food-delivery scenario over iceoryx2 with the simulator and each
-//! robot as an OS process; a robot process killed with SIGKILL; a deploy
+//! robot as an OS process; people on a schedule who wait for the robots'
+//! plans; a robot process killed with SIGKILL; a deploy
 //! from a second command into a running mission.
 //!
 //! Every wait is bounded by a watchdog; no test asserts how long anything
@@ -153,6 +154,37 @@ fn every_scenario_completes_with_its_alternative_over_iceoryx2_processes() {
         assert!(
             text.contains("(simulator and robots as processes, over iceoryx2)"),
             "{file} ran as processes: {text}"
+        );
+    }
+}
+
+/// People on a schedule (the visitor walks off 10 s in) must not run ahead
+/// of the robots: the simulator's clock starts once the coalition holds its
+/// plans, as in the embedded run.
+#[test]
+fn scheduled_people_wait_for_the_robots_over_iceoryx2_processes() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let folder = repo().join("missions/welcoming-visitors");
+    for (file, expected) in [
+        ("accompany-person.yaml", "assist_person → accompany_person"),
+        (
+            "escort-robot-accompanies.yaml",
+            "assist_person → escort_robot_accompanies",
+        ),
+    ] {
+        let out = adaptask(dir.path())
+            .arg("run")
+            .arg(&folder)
+            .arg("--processes")
+            .arg("--scenario")
+            .arg(folder.join("scenarios").join(file))
+            .output()
+            .expect("adaptask run");
+        let text = text(&out);
+        assert!(out.status.success(), "{file}: {text}");
+        assert!(
+            text.contains("mission completed") && text.contains(expected),
+            "{file}: {text}"
         );
     }
 }

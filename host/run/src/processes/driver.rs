@@ -2,7 +2,7 @@
 //! spawned, and the loop that drives it on wall time.
 
 use std::collections::BTreeMap;
-use std::io::{BufRead, BufReader};
+use std::io::{BufRead, BufReader, Write as _};
 use std::path::PathBuf;
 use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -81,6 +81,8 @@ pub struct ProcessRun {
     steps: Arc<AtomicU64>,
     exits: Arc<Mutex<Vec<String>>>,
     echo: bool,
+    /// Whether the simulator was told to start its clock.
+    sim_started: bool,
 }
 
 impl std::fmt::Debug for ProcessRun {
@@ -144,6 +146,7 @@ impl ProcessRun {
             steps: Arc::new(AtomicU64::new(u64::MAX)),
             exits: Arc::new(Mutex::new(Vec::new())),
             echo: config.echo,
+            sim_started: false,
         };
         let scenario = run.scenario_path()?;
         let mut sim = Command::new(&config.executable);
@@ -311,12 +314,32 @@ impl ProcessRun {
             .wait_and_tick(IDLE_WAIT, || started.elapsed().as_secs_f64())
             .map_err(|e| RunError::Coordinator(e.to_string()))?;
         crate::log_clock::set_sim_time(self.coordinator.sim_time_s());
+        if !self.sim_started
+            && (self.coordinator.all_ready() || self.coordinator.outcome().is_some())
+        {
+            self.start_sim_clock();
+        }
         if let Some(calls) = control {
             while let Some((call, responder)) = calls.try_next() {
                 responder.reply(self.coordinator.answer(call));
             }
         }
         Ok(())
+    }
+
+    /// Tells the simulator to begin stepping (its clock starts now).
+    fn start_sim_clock(&mut self) {
+        self.sim_started = true;
+        let Some(sim) = self.children.iter_mut().find(|c| c.name == "simulator") else {
+            return;
+        };
+        let Some(stdin) = sim.stdin.as_mut() else {
+            return;
+        };
+        let sent = writeln!(stdin, "{}", super::stop::START_LINE).and_then(|()| stdin.flush());
+        if let Err(e) = sent {
+            tracing::warn!("cannot tell the simulator to start: {e}");
+        }
     }
 
     /// Ticks until the mission ends or `max_wall` passes, then stops every process.

@@ -36,7 +36,9 @@ pub struct SimHostArgs {
 }
 
 /// Serves the world until standard input closes. Prints `ready` once its
-/// services exist (robots may connect), then `steps <n>` at the end.
+/// services exist (robots may connect); steps once every robot process has
+/// connected and the parent wrote `start` (the coalition holds its plans);
+/// prints `steps <n>` at the end.
 pub fn run_sim_host(args: SimHostArgs) -> Result<(), RunError> {
     let stop = StopFlag::on_stdin_close();
     let mut world = build_world(&args.config)?;
@@ -52,6 +54,11 @@ pub fn run_sim_host(args: SimHostArgs) -> Result<(), RunError> {
     alive.retain(|r| !late.contains(r));
     if !late.is_empty() {
         tracing::warn!(?late, "robot processes did not connect");
+    }
+    // Simulated time begins once the coalition holds its plans (the parent
+    // writes `start`), so people's schedules do not run ahead of the robots.
+    if !stop.wait_start(STARTUP_TIMEOUT) && !stop.is_set() {
+        tracing::warn!("no start signal from the run; stepping anyway");
     }
     let started = Instant::now();
     while !stop.is_set() {
