@@ -1,7 +1,8 @@
 //! `adaptask plugin check --mission DIR [--scenario F]`: the food-delivery
 //! triggers, checked in the food-delivery mission's world, decide in each
 //! scenario as the scenario expects, with the context and params of the
-//! alternative that names them; bad paths are refused naming the path.
+//! alternative that names them; a skill is run for the tasks that use it;
+//! bad paths are refused naming the path.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -307,4 +308,92 @@ fn bad_paths_are_refused_naming_the_path() {
     let (ok, text) = check(&[trigger, "--scenario", path(&broken)]);
     assert!(!ok, "--scenario needs --mission:\n{text}");
     assert!(text.contains("--mission"), "{text}");
+}
+
+/// A shipped mission folder of this repository.
+fn shipped(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../missions")
+        .join(name)
+}
+
+/// A catalogue skill is run in the mission's world for every task whose
+/// skill's descriptor names it, with the task's params and the reserved
+/// `skill`, by the robot of the task's role; a skill whose runs fail fails
+/// the check with `--mission` too, naming the task.
+#[test]
+fn a_skill_is_run_for_each_task_of_the_mission_that_uses_it() {
+    let dir = shipped("lab-sample-logistics");
+    let (ok, text) = check(&[component("skill-operate-drawer"), "--mission", path(&dir)]);
+    assert!(ok, "{text}");
+    assert!(
+        text.contains("mission `lab-sample-logistics`") && text.contains("scenario "),
+        "{text}"
+    );
+    let calls = smoke_calls(&text);
+    // Two tasks of the mission and two of each of its three alternatives.
+    assert_eq!(
+        calls.len(),
+        8,
+        "one call per task operating the drawer:\n{text}"
+    );
+    assert!(
+        calls[0].contains(
+            "smoke call: open_drawer_for_nurse run(object=locked_drawer, skill=operate_drawer) as `transporter1`, "
+        ),
+        "{text}"
+    );
+    assert!(
+        calls.iter().any(|c| c.contains(
+            "smoke call: open_drawer_for_arm (alternative `lab_arm_unloads`) run(object=locked_drawer, skill=operate_drawer) as `transporter1`"
+        )),
+        "{text}"
+    );
+    for call in &calls {
+        assert!(call.contains("tick(s) → Running, halted"), "{text}");
+    }
+
+    // The pick of the lab assistant, a role of an alternative only.
+    let (ok, text) = check(&[component("skill-pick-place"), "--mission", path(&dir)]);
+    assert!(ok, "{text}");
+    assert!(
+        text.contains(
+            "smoke call: assistant_picks_sample (alternative `assistant_robot_unloads`) run(object=sample, skill=pick_sample) as `lab_rover1`"
+        ),
+        "{text}"
+    );
+
+    // A mission that does not use the plugin: the sample world's call.
+    let (ok, text) = check(&[component("fault-skill-fails"), "--mission", path(&dir)]);
+    assert!(!ok, "{text}");
+    assert!(
+        text.contains(
+            "no task of mission `lab-sample-logistics` runs a skill whose plugin is `fault-skill-fails`"
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains("FAIL: the skill's run failed in the sample world: the gripper is broken"),
+        "{text}"
+    );
+
+    // The same failing skill where the mission runs it: the task is named.
+    let temp = tempfile::tempdir().expect("temp dir");
+    let copy = temp.path().join("skill-operate-drawer.wasm");
+    std::fs::copy(component("fault-skill-fails"), &copy).expect("copies");
+    let (ok, text) = check(&[path(&copy), "--mission", path(&dir)]);
+    assert!(!ok, "{text}");
+    assert_eq!(smoke_calls(&text).len(), 8, "{text}");
+    assert!(
+        text.contains(
+            "FAIL: the skill's run failed in the mission's world for task `open_drawer_for_nurse`: the gripper is broken; "
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains(
+            "task `close_drawer_after_arm` (alternative `lab_arm_unloads`): the gripper is broken"
+        ),
+        "{text}"
+    );
 }

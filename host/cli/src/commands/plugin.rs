@@ -1,10 +1,12 @@
 //! `adaptask plugin check <file.wasm> [--world trigger|skill] [--mission DIR
 //! [--scenario F]]`: checks a plugin component against its world (package
 //! version, imports and exports), makes smoke calls under the default limits
-//! against the sample food-delivery world — or, with `--mission`, a trigger
-//! is called in that mission's world with the contexts and params its run
-//! would use ([`mission`]) — and explains every problem plainly. A skill
-//! whose run fails is flagged. Exits non-zero on any failure.
+//! against the sample food-delivery world — or, with `--mission`, in that
+//! mission's world with the contexts and params its run would use
+//! ([`mission`]): a trigger evaluated for the alternatives that name it, a
+//! skill run for the tasks whose skill it implements — and explains every
+//! problem plainly. A skill whose run fails is flagged. Exits non-zero on
+//! any failure.
 
 pub(crate) mod mission;
 pub(crate) mod sample;
@@ -14,7 +16,8 @@ use std::process::ExitCode;
 use std::sync::Arc;
 
 use adaptask_plugin_host::{
-    CallError, HostConfig, LoadError, Plugin, PluginHost, PluginKind, Status, TriggerContext, world,
+    CallError, HostConfig, LoadError, Param, Plugin, PluginHost, PluginKind, SkillInstance, Status,
+    TriggerContext, world,
 };
 use anyhow::Context as _;
 
@@ -44,12 +47,14 @@ struct CheckArgs {
     /// The world to check against (default: the world the exports match).
     #[arg(long)]
     world: Option<PluginKind>,
-    /// Make a trigger's smoke calls in this mission folder's world: its map,
-    /// the scenario's people and objects (as the scenario starts), the
-    /// clinical records the run would send, and the context and params of
-    /// each alternative whose trigger names the plugin (the file's name
-    /// without `.wasm`); if none does, the plugin is called in place of every
-    /// alternative's trigger. Skills are still run in the sample world.
+    /// Make the smoke calls in this mission folder's world: its map, the
+    /// scenario's people and objects (as the scenario starts), the clinical
+    /// records the run would send. A trigger is evaluated with the context
+    /// and params of each alternative whose trigger names the plugin (the
+    /// file's name without `.wasm`); if none does, in place of every
+    /// alternative's trigger. A skill is run with the params of each task
+    /// whose skill's descriptor names the plugin, by the robot of the task's
+    /// role; if none does, in the sample world.
     #[arg(long, value_name = "DIR")]
     mission: Option<PathBuf>,
     /// The scenario of `--mission` (default: the one `adaptask run` picks:
@@ -83,6 +88,9 @@ enum Problem {
     MissionCall(CallError),
     /// A skill's run failed in the sample world.
     SkillFailed(String),
+    /// A skill's runs failed in a mission's world: for each, the task (and
+    /// its alternative) and the reason.
+    MissionSkillFailed(Vec<(String, String)>),
 }
 
 fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
@@ -123,14 +131,8 @@ fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
     let smoke = match (plugin.kind(), &mission) {
         (PluginKind::Trigger, Some(world)) => smoke_trigger_in(&plugin, &name, world),
         (PluginKind::Trigger, None) => smoke_trigger(&plugin),
-        (PluginKind::Skill, world) => {
-            if world.is_some() {
-                println!(
-                    "  note: --mission makes a trigger's smoke calls; a skill's run is smoke-tested in the sample world"
-                );
-            }
-            smoke_skill(&plugin)
-        }
+        (PluginKind::Skill, Some(world)) => smoke_skill_in(&plugin, &name, world),
+        (PluginKind::Skill, None) => smoke_skill(&plugin),
     };
     match smoke {
         Ok(()) => {
@@ -177,14 +179,7 @@ fn smoke_trigger_in(
     name: &str,
     world: &mission::MissionWorld,
 ) -> Result<(), Problem> {
-    println!("  smoke world: {}", world.describe());
-    let knowledge = world.knowledge();
-    if knowledge.is_empty() {
-        println!("  knowledge: no facts");
-    } else {
-        let facts: Vec<String> = knowledge.iter().map(|(k, v)| format!("{k}={v}")).collect();
-        println!("  knowledge: {}", facts.join(", "));
-    }
+    print_world(world);
     let calls = world.trigger_calls(name);
     if calls.is_empty() {
         println!(
@@ -202,7 +197,6 @@ fn smoke_trigger_in(
     let mut first_error = None;
     for call in &calls {
         let ctx = &call.context;
-        let params: Vec<String> = ctx.params.iter().map(|(k, v)| format!("{k}={v}")).collect();
         let result = plugin
             .instantiate_trigger(world.services(&ctx.robot))
             .and_then(|mut instance| instance.evaluate(ctx));
@@ -212,7 +206,7 @@ fn smoke_trigger_in(
         };
         println!(
             "  smoke call: evaluate({}) for alternative `{}` of `{}`, robot `{}` → {answer}",
-            params.join(", "),
+            show_params(&ctx.params),
             ctx.alternative,
             ctx.adaptable_task,
             ctx.robot,
@@ -227,6 +221,58 @@ fn smoke_trigger_in(
     }
 }
 
+/// Prints the mission's world and its knowledge.
+fn print_world(world: &mission::MissionWorld) {
+    println!("  smoke world: {}", world.describe());
+    let knowledge = world.knowledge();
+    if knowledge.is_empty() {
+        println!("  knowledge: no facts");
+    } else {
+        let facts: Vec<String> = knowledge.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        println!("  knowledge: {}", facts.join(", "));
+    }
+}
+
+/// `k=v, k=v`.
+fn show_params(params: &[Param]) -> String {
+    let params: Vec<String> = params.iter().map(|(k, v)| format!("{k}={v}")).collect();
+    params.join(", ")
+}
+
+/// The sample parameters of a skill's smoke run (food delivery's).
+const SAMPLE_PARAMS: [(&str, &str); 5] = [
+    ("place", "patient_room_door"),
+    ("object", "meal"),
+    ("role", "assistant_robot"),
+    ("action", "pick"),
+    ("until", "loaded"),
+];
+
+/// How many times a smoke run is ticked at most.
+const SMOKE_TICKS: u32 = 6;
+
+/// Starts a run of `skill` with `params` and ticks it up to
+/// [`SMOKE_TICKS`] times while it runs, calling `between` before every tick
+/// after the first; halts it if it still runs. (ticks, last status).
+fn smoke_run(
+    skill: &mut SkillInstance,
+    params: &[Param],
+    mut between: impl FnMut(),
+) -> Result<(u32, Status), CallError> {
+    let run = skill.start(params)?;
+    let mut status = skill.tick(run)?;
+    let mut ticks = 1;
+    while status == Status::Running && ticks < SMOKE_TICKS {
+        between();
+        status = skill.tick(run)?;
+        ticks += 1;
+    }
+    if status == Status::Running {
+        skill.halt(run)?;
+    }
+    Ok((ticks, status))
+}
+
 /// Starts a run with sample parameters, ticks it while the sample world
 /// settles, and halts it; a run that fails is a problem.
 fn smoke_skill(plugin: &Arc<Plugin>) -> Result<(), Problem> {
@@ -234,31 +280,78 @@ fn smoke_skill(plugin: &Arc<Plugin>) -> Result<(), Problem> {
     let mut skill = plugin
         .instantiate_skill(world.services(knowledge))
         .map_err(Problem::Call)?;
-    let params: Vec<(String, String)> = [
-        ("place", "patient_room_door"),
-        ("object", "meal"),
-        ("role", "assistant_robot"),
-        ("action", "pick"),
-        ("until", "loaded"),
-    ]
-    .iter()
-    .map(|(n, v)| (n.to_string(), v.to_string()))
-    .collect();
-    let run = skill.start(&params).map_err(Problem::Call)?;
-    let mut status = skill.tick(run).map_err(Problem::Call)?;
-    let mut ticks = 1;
-    while status == Status::Running && ticks < 6 {
-        world.settle(0.1);
-        status = skill.tick(run).map_err(Problem::Call)?;
-        ticks += 1;
-    }
-    if status == Status::Running {
-        skill.halt(run).map_err(Problem::Call)?;
-    }
+    let params: Vec<Param> = SAMPLE_PARAMS
+        .iter()
+        .map(|(n, v)| (n.to_string(), v.to_string()))
+        .collect();
+    let (ticks, status) =
+        smoke_run(&mut skill, &params, || world.settle(0.1)).map_err(Problem::Call)?;
     println!("  smoke call: run, {ticks} tick(s) → {status:?}");
     match status {
         Status::Failure(reason) => Err(Problem::SkillFailed(reason)),
         _ => Ok(()),
+    }
+}
+
+/// Runs the skill where the mission's run would: once per task whose
+/// skill's descriptor names `name`, with the task's params and the reserved
+/// `skill`, as the robot of the task's role, in the mission's world (which
+/// does not move: the run is ticked a few times and halted if it still
+/// runs). Prints every call; the runs that fail (or the first call error)
+/// are the problem. A mission that does not use the plugin: the sample
+/// world's call.
+fn smoke_skill_in(
+    plugin: &Arc<Plugin>,
+    name: &str,
+    world: &mission::MissionWorld,
+) -> Result<(), Problem> {
+    print_world(world);
+    let calls = world.skill_calls(name);
+    if calls.is_empty() {
+        println!(
+            "  no task of mission `{}` runs a skill whose plugin is `{name}` (skills.yaml): its run is smoke-tested in the sample world",
+            world.folder.mission.name
+        );
+        return smoke_skill(plugin);
+    }
+    let mut failed = Vec::new();
+    let mut first_error = None;
+    for call in &calls {
+        let result = plugin
+            .instantiate_skill(world.services(&call.robot))
+            .and_then(|mut skill| smoke_run(&mut skill, &call.params, || {}));
+        let of = match &call.alternative {
+            Some(alternative) => format!(" (alternative `{alternative}`)"),
+            None => String::new(),
+        };
+        let answer = match &result {
+            Ok((ticks, Status::Running)) => format!("{ticks} tick(s) → Running, halted"),
+            Ok((ticks, status)) => format!("{ticks} tick(s) → {status:?}"),
+            Err(e) => format!("error: {e}"),
+        };
+        println!(
+            "  smoke call: {}{of} run({}) as `{}`, {answer}",
+            call.task,
+            show_params(&call.params),
+            call.robot,
+        );
+        match result {
+            Ok((_, Status::Failure(reason))) => {
+                failed.push((format!("task `{}`{of}", call.task), reason))
+            }
+            Ok(_) => {}
+            Err(e) => {
+                first_error.get_or_insert(e);
+            }
+        }
+    }
+    if let Some(e) = first_error {
+        return Err(Problem::Call(e));
+    }
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(Problem::MissionSkillFailed(failed))
     }
 }
 
@@ -269,6 +362,16 @@ fn fail(problem: &Problem) -> ExitCode {
         Problem::Call(e) | Problem::MissionCall(e) => println!("FAIL: {e}"),
         Problem::SkillFailed(reason) => {
             println!("FAIL: the skill's run failed in the sample world: {reason}")
+        }
+        Problem::MissionSkillFailed(failed) => {
+            let runs: Vec<String> = failed
+                .iter()
+                .map(|(task, reason)| format!("{task}: {reason}"))
+                .collect();
+            println!(
+                "FAIL: the skill's run failed in the mission's world for {}",
+                runs.join("; ")
+            )
         }
     }
     println!("  {}", explain(problem));
@@ -312,14 +415,17 @@ fn explain(problem: &Problem) -> &'static str {
             "the plugin returned a string longer than the output limit; keep reasons and error messages short."
         }
         Problem::Call(CallError::TriggerFailed { .. }) => {
-            "the trigger returned err(...) in the sample world, where the clinical record (inpatient.mobility) and the room (patient_room) exist; a trigger must decide there."
+            "the trigger returned err(...) in the sample world, where the clinical record (inpatient.mobility) and the room (patient_room) exist; a food-delivery trigger must decide there. Another mission's trigger may need its own params and world: check it with --mission DIR of a mission whose alternative names it."
         }
         Problem::Call(CallError::WrongKind { .. }) => "pass --world matching the plugin's exports.",
         Problem::Call(CallError::UnknownPlugin(_) | CallError::NoRun { .. }) => {
             "the plugin runtime itself failed; see the message above."
         }
         Problem::SkillFailed(_) => {
-            "with the sample parameters (place=patient_room_door, object=meal, role=assistant_robot, action=pick, until=loaded) the run should not fail; a robot would see its task fail. Check the reason above."
+            "with the sample parameters (place=patient_room_door, object=meal, role=assistant_robot, action=pick, until=loaded) the run should not fail; a robot would see its task fail. Check the reason above; the sample parameters may not suit this skill; check it with --mission DIR of a mission that uses it."
+        }
+        Problem::MissionSkillFailed(_) => {
+            "the run failed with the params the mission gives the task, as the robot of its role, in the world as the scenario starts (the check does not move it: commands are answered at once and stay under way); the robot would see that task fail. Check the task's params and the scenario's people, objects and knowledge."
         }
     }
 }

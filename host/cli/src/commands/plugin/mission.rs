@@ -1,7 +1,7 @@
 //! The world of `adaptask plugin check --mission DIR [--scenario F]`: a
 //! mission folder loaded by `adaptask-mission`, the scenario's world built by
-//! `adaptask-sim` as `adaptask run` builds it, and the trigger contexts the
-//! run's robots would evaluate.
+//! `adaptask-sim` as `adaptask run` builds it, the trigger contexts the run's
+//! robots would evaluate and the skill runs they would start.
 //!
 //! Perception reads the world state the simulator publishes at the
 //! scenario's start through `adaptask_sim::perception` — the answers the
@@ -9,21 +9,27 @@
 //! run's default); the knowledge is the clinical records the coordinator
 //! sends every robot (`adaptask_run::clinical_records`). A mission without
 //! scenarios has its map alone: rooms and places, nobody in them, no records.
+//!
+//! The world does not move: a skill's commands are refused when no state of
+//! the world would take them (an unknown place or object, an action the map
+//! does not give a robot), as the robot host and the simulator word it, and
+//! an accepted one stays under way (the state the scenario starts in need
+//! not be the one the task runs in).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, PoisonError};
 
-use adaptask_mission::MissionFolder;
 use adaptask_mission::map::Map;
 use adaptask_mission::model::{Task, TaskKind};
+use adaptask_mission::{Coalition, MissionFolder};
 use adaptask_plugin_host::memory::MemoryKnowledge;
 use adaptask_plugin_host::services::{
     ActionStatus, Clock, CommandOutcome, Fleet, Human, HumanKind, Motion, NavigationStatus,
     ObjectInfo, Perception, Pose, Position, Posture, Services,
 };
 use adaptask_plugin_host::{Param, TriggerContext};
-use adaptask_sim::perception;
+use adaptask_sim::{BED_PLACE, TABLE_PLACE, perception};
 use adaptask_sim_ipc::{HumanKind as SimHumanKind, HumanPosture, ObjectKind, WorldState};
 use anyhow::Context as _;
 
@@ -48,6 +54,19 @@ pub(crate) struct TriggerCall {
     /// Whether the alternative's own trigger is the plugin checked (else the
     /// plugin is called in place of the trigger the alternative names).
     pub(crate) own: bool,
+}
+
+/// One smoke run of a skill: a task whose skill's descriptor names the plugin.
+pub(crate) struct SkillCall {
+    /// The task.
+    pub(crate) task: String,
+    /// The alternative whose tree holds the task (`None`: the mission's own).
+    pub(crate) alternative: Option<String>,
+    /// The task's params, then the reserved `skill` (the mission's skill
+    /// name), as the robot host starts the run.
+    pub(crate) params: Vec<Param>,
+    /// The robot that would run it.
+    pub(crate) robot: String,
 }
 
 impl MissionWorld {
@@ -129,6 +148,7 @@ impl MissionWorld {
         } else {
             (own, true)
         };
+        let coalition = self.coalition();
         alternatives
             .into_iter()
             .map(|alternative| TriggerCall {
@@ -136,7 +156,10 @@ impl MissionWorld {
                     mission: self.folder.mission.name.clone(),
                     adaptable_task: alternative.refines.clone(),
                     alternative: alternative.name.clone(),
-                    robot: self.deciding_robot(&alternative.refines),
+                    robot: self.robot_for(
+                        coalition.as_ref(),
+                        adaptable_role(&self.folder.mission.root, &alternative.refines),
+                    ),
                     params: alternative
                         .trigger
                         .params
@@ -149,33 +172,89 @@ impl MissionWorld {
             .collect()
     }
 
-    /// The robot that would evaluate the triggers of adaptable task `task`:
-    /// the one coalition formation gives the task's role among the
-    /// scenario's robots; failing that, the first robot of the scenario (or
-    /// of the inventory).
-    fn deciding_robot(&self, task: &str) -> String {
-        let role = adaptable_role(&self.folder.mission.root, task);
+    /// The skill runs the run would start with plugin `plugin`: one per task
+    /// of the mission and of its alternatives (in the folder's order, each
+    /// tree depth-first) whose skill's descriptor (`skills.yaml` `plugin:`)
+    /// names it, with the task's params plus the reserved `skill`, run by
+    /// the robot coalition formation gives the task's role. Empty when the
+    /// mission does not use the plugin.
+    pub(crate) fn skill_calls(&self, plugin: &str) -> Vec<SkillCall> {
+        let trees = std::iter::once((None, &self.folder.mission.root)).chain(
+            self.folder
+                .alternatives
+                .iter()
+                .map(|a| (Some(a.name.as_str()), &a.root)),
+        );
+        let mut tasks = Vec::new();
+        for (alternative, root) in trees {
+            root.walk(&mut |task| {
+                if let TaskKind::Concrete {
+                    role,
+                    skill: Some(skill),
+                    params,
+                    ..
+                } = &task.kind
+                    && self
+                        .folder
+                        .skills
+                        .get(skill)
+                        .is_some_and(|d| d.plugin == plugin)
+                {
+                    tasks.push((alternative, task, role, skill, params));
+                }
+            });
+        }
+        if tasks.is_empty() {
+            return Vec::new();
+        }
+        let coalition = self.coalition();
+        tasks
+            .into_iter()
+            .map(|(alternative, task, role, skill, params)| {
+                let mut params: Vec<Param> =
+                    params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+                params.push(("skill".into(), skill.clone()));
+                SkillCall {
+                    task: task.name.clone(),
+                    alternative: alternative.map(str::to_string),
+                    params,
+                    robot: self.robot_for(coalition.as_ref(), Some(role)),
+                }
+            })
+            .collect()
+    }
+
+    /// The coalition formation forms among the scenario's robots (the whole
+    /// inventory with the map alone); `None` when it forms none.
+    fn coalition(&self) -> Option<Coalition> {
         let mut present = self.folder.clone();
         if self.scenario.is_some() {
             present.robots.retain(|r| self.robots.contains(&r.id));
         }
-        let formed = role.and_then(|role| {
-            adaptask_mission::form(&present)
-                .ok()
-                .and_then(|c| c.robot_of(role).map(str::to_string))
-        });
+        adaptask_mission::form(&present).ok()
+    }
+
+    /// The robot playing `role` in `coalition`; failing that, the first
+    /// robot of the scenario (or of the inventory).
+    fn robot_for(&self, coalition: Option<&Coalition>, role: Option<&str>) -> String {
+        let formed = role
+            .zip(coalition)
+            .and_then(|(role, c)| c.robot_of(role).map(str::to_string));
         formed
             .or_else(|| self.robots.first().cloned())
             .or_else(|| self.folder.robots.first().map(|r| r.id.clone()))
             .unwrap_or_default()
     }
 
-    /// The services of robot `robot` in this world.
+    /// The services of robot `robot` in this world (a fresh view: no
+    /// command under way, the knowledge as it starts).
     pub(crate) fn services(&self, robot: &str) -> Services {
         let view = Arc::new(View {
             robot: robot.to_string(),
             state: self.state.clone(),
             map: self.folder.map.clone(),
+            navigation: Mutex::new(NavigationStatus::Idle),
+            action: Mutex::new(ActionStatus::Idle),
         });
         Services {
             knowledge: Arc::new(MemoryKnowledge::with_facts(self.knowledge.clone())),
@@ -221,13 +300,50 @@ fn adaptable_role<'a>(root: &'a Task, task: &str) -> Option<&'a str> {
 }
 
 /// One robot's view of the world state: perception through
-/// `adaptask_sim::perception`, converted as the robot host converts it;
-/// commands are refused (triggers cannot command: their world has no
-/// motion or fleet).
+/// `adaptask_sim::perception`, converted as the robot host converts it.
+/// Commands (a skill's; a trigger's world has no motion or fleet) are
+/// refused only when no state of the world would take them, as the robot
+/// host and the simulator word it; an accepted one stays under way: the
+/// world does not move.
 struct View {
     robot: String,
     state: Box<WorldState>,
     map: Map,
+    /// The navigation command under way, if any.
+    navigation: Mutex<NavigationStatus>,
+    /// The object action under way (or refused by the simulator), if any.
+    action: Mutex<ActionStatus>,
+}
+
+impl View {
+    fn set_navigation(&self, status: NavigationStatus) {
+        *self
+            .navigation
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner) = status;
+    }
+
+    fn set_action(&self, status: ActionStatus) {
+        *self.action.lock().unwrap_or_else(PoisonError::into_inner) = status;
+    }
+
+    /// The simulator's answer to `act(action, object)` before it starts:
+    /// the reason it fails at once, if it does (its wording).
+    fn act_refusal(&self, action: &str, object: &str) -> Option<String> {
+        let Some(found) = self
+            .map
+            .actions
+            .iter()
+            .find(|a| a.name == action && a.object == object)
+        else {
+            return Some(if self.map.objects.contains_key(object) {
+                format!("no action {action} on {object}")
+            } else {
+                format!("unknown object {object}")
+            });
+        };
+        (!found.by_robot()).then(|| format!("{action} is for a {}", found.by))
+    }
 }
 
 /// A perceived person as the plugin services type them (the robot host's mapping).
@@ -316,45 +432,81 @@ impl Perception for View {
     }
 
     fn navigation(&self) -> NavigationStatus {
-        NavigationStatus::Idle
+        self.navigation
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .clone()
     }
 
     fn action(&self) -> ActionStatus {
-        ActionStatus::Idle
+        self.action
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .clone()
     }
 }
 
-/// Why every command is refused.
-const READ_ONLY: &str = "plugin check: the mission's world takes no commands";
-
 impl Motion for View {
-    fn go_to_place(&self, _place: &str) -> CommandOutcome {
-        CommandOutcome::Refused(READ_ONLY.into())
+    fn go_to_place(&self, place: &str) -> CommandOutcome {
+        if !self.map.places.contains_key(place) {
+            return CommandOutcome::Refused(format!("no place `{place}` on the map"));
+        }
+        self.set_navigation(NavigationStatus::Moving);
+        CommandOutcome::Accepted
     }
     fn go_to_point(&self, _target: Position) -> CommandOutcome {
-        CommandOutcome::Refused(READ_ONLY.into())
+        self.set_navigation(NavigationStatus::Moving);
+        CommandOutcome::Accepted
     }
     fn set_velocity(&self, _linear: f64, _angular: f64) -> CommandOutcome {
-        CommandOutcome::Refused(READ_ONLY.into())
+        self.set_navigation(NavigationStatus::Idle);
+        CommandOutcome::Accepted
     }
-    fn stop(&self) {}
-    fn pick(&self, _object: &str) -> CommandOutcome {
-        CommandOutcome::Refused(READ_ONLY.into())
+    fn stop(&self) {
+        self.set_navigation(NavigationStatus::Idle);
     }
-    fn place(&self, _object: &str, _place: &str) -> CommandOutcome {
-        CommandOutcome::Refused(READ_ONLY.into())
+    fn pick(&self, object: &str) -> CommandOutcome {
+        // The robot host refuses an object on no robot's tray; here only one
+        // the world does not have: the scenario's start need not be the
+        // moment the task runs (the meal is loaded by then).
+        if self.object_state(object).is_none() {
+            return CommandOutcome::Refused(format!("`{object}` is on no robot's tray"));
+        }
+        self.set_action(ActionStatus::InProgress);
+        CommandOutcome::Accepted
     }
-    fn unfold(&self, _object: &str, _place: &str) -> CommandOutcome {
-        CommandOutcome::Refused(READ_ONLY.into())
+    fn place(&self, _object: &str, place: &str) -> CommandOutcome {
+        if place != TABLE_PLACE && place != BED_PLACE {
+            return CommandOutcome::Refused(format!(
+                "nothing to place on at `{place}` (surfaces: {TABLE_PLACE}, {BED_PLACE})"
+            ));
+        }
+        self.set_action(ActionStatus::InProgress);
+        CommandOutcome::Accepted
     }
-    fn act(&self, _action: &str, _object: &str) -> CommandOutcome {
-        CommandOutcome::Refused(READ_ONLY.into())
+    fn unfold(&self, _object: &str, place: &str) -> CommandOutcome {
+        if place != BED_PLACE {
+            return CommandOutcome::Refused(format!(
+                "the bed table unfolds at `{BED_PLACE}`, not `{place}`"
+            ));
+        }
+        self.set_action(ActionStatus::InProgress);
+        CommandOutcome::Accepted
+    }
+    fn act(&self, action: &str, object: &str) -> CommandOutcome {
+        // The robot host accepts every `act`; the simulator answers it.
+        self.set_action(match self.act_refusal(action, object) {
+            Some(reason) => ActionStatus::Failed(reason),
+            None => ActionStatus::InProgress,
+        });
+        CommandOutcome::Accepted
     }
 }
 
 impl Fleet for View {
     fn call_robot(&self, _role: &str, _reason: &str) -> CommandOutcome {
-        CommandOutcome::Refused(READ_ONLY.into())
+        // The robot host accepts every call (the coordinator routes it).
+        CommandOutcome::Accepted
     }
 }
 
