@@ -14,6 +14,8 @@
 //! - `error` — [`RobotError`].
 //! - `world_view` — perception, motion, fleet and clock of the robot over the
 //!   latest world state received from the simulation link (plugins' services).
+//! - [`perceived`] — the simulator's perception answers as plugin-host types
+//!   (people, objects), shared with `adaptask plugin check --mission`.
 //! - `knowledge` — the robot's knowledge base.
 //! - `plugins` — the robot's plugin registry: fetch by SHA-256, verify, deploy.
 //! - `decision` — trigger evaluation at an adaptable task.
@@ -28,6 +30,7 @@ mod error;
 pub mod happening;
 mod host;
 mod knowledge;
+pub mod perceived;
 mod plugins;
 pub mod sensing;
 mod sequencer;

@@ -13,14 +13,11 @@ use std::sync::{Mutex, PoisonError, RwLock};
 
 use adaptask_mission::map::Map;
 use adaptask_plugin_host::services::{
-    ActionStatus, Clock, CommandOutcome, Fleet, Human, HumanKind as PluginHumanKind, Motion,
-    NavigationStatus, ObjectInfo, Perception, Pose, Position, Posture,
+    ActionStatus, Clock, CommandOutcome, Fleet, Human, Motion, NavigationStatus, ObjectInfo,
+    Perception, Pose, Position,
 };
 use adaptask_sim::{BED_PLACE, TABLE_PLACE, perception};
-use adaptask_sim_ipc::{
-    CommandKind, EventKind, HumanKind, HumanPosture, NavStatus, ObjectKind, RobotCommand, SimEvent,
-    WorldState,
-};
+use adaptask_sim_ipc::{CommandKind, EventKind, NavStatus, RobotCommand, SimEvent, WorldState};
 
 /// A command whose answer is awaited, or the last answer.
 #[derive(Debug, Clone, PartialEq)]
@@ -193,31 +190,6 @@ impl WorldView {
     }
 }
 
-fn human(h: perception::PerceivedHuman) -> Human {
-    Human {
-        id: h.id,
-        kind: match h.kind {
-            HumanKind::Inpatient => PluginHumanKind::Patient,
-            HumanKind::Visitor => PluginHumanKind::Visitor,
-            HumanKind::Nurse => PluginHumanKind::Nurse,
-            HumanKind::Resident => PluginHumanKind::Patient,
-            HumanKind::KitchenAssistant
-            | HumanKind::Technician
-            | HumanKind::Caregiver
-            | HumanKind::Receptionist
-            | HumanKind::EntranceManager
-            | HumanKind::HealthcareOperator
-            | HumanKind::Pharmacist => PluginHumanKind::Staff,
-        },
-        posture: match h.posture {
-            HumanPosture::Standing => Posture::Standing,
-            HumanPosture::InBed => Posture::Lying,
-            HumanPosture::ByTable => Posture::Sitting,
-        },
-        position: Position { x: h.x, y: h.y },
-    }
-}
-
 impl Perception for WorldView {
     fn robot_id(&self) -> String {
         self.id.clone()
@@ -233,7 +205,7 @@ impl Perception for WorldView {
         let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
         let map = self.map.read().unwrap_or_else(PoisonError::into_inner);
         perception::humans_in_room(&state, &map, room)
-            .map(|hs| hs.into_iter().map(human).collect())
+            .map(|hs| hs.into_iter().map(crate::perceived::human).collect())
             .map(|hs| {
                 self.sensing
                     .people_in_room(&self.id, room, state.step, hs, &map)
@@ -245,7 +217,7 @@ impl Perception for WorldView {
         let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
         perception::humans_within(&state, center.x, center.y, radius)
             .into_iter()
-            .map(human)
+            .map(crate::perceived::human)
             .collect()
     }
 
@@ -270,26 +242,7 @@ impl Perception for WorldView {
 
     fn object_state(&self, name: &str) -> Option<ObjectInfo> {
         let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
-        let object = perception::object_state_for(&state, &self.id, name).ok()?;
-        let position = if object.kind == ObjectKind::Data {
-            Position {
-                x: object.x,
-                y: object.y,
-            }
-        } else {
-            object
-                .holder
-                .as_deref()
-                .and_then(|holder| perception::own_pose(&state, holder).ok())
-                .map(|p| Position { x: p.x, y: p.y })
-                .unwrap_or_default()
-        };
-        Some(ObjectInfo {
-            name: object.name,
-            state: object.state,
-            holder: object.holder,
-            position,
-        })
+        crate::perceived::object_info(&state, &self.id, name)
     }
 
     fn navigation(&self) -> NavigationStatus {

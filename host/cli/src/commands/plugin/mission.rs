@@ -25,12 +25,12 @@ use adaptask_mission::model::{Task, TaskKind};
 use adaptask_mission::{Coalition, MissionFolder};
 use adaptask_plugin_host::memory::MemoryKnowledge;
 use adaptask_plugin_host::services::{
-    ActionStatus, Clock, CommandOutcome, Fleet, Human, HumanKind, Motion, NavigationStatus,
-    ObjectInfo, Perception, Pose, Position, Posture, Services,
+    ActionStatus, Clock, CommandOutcome, Fleet, Human, Motion, NavigationStatus, ObjectInfo,
+    Perception, Pose, Position, Services,
 };
 use adaptask_plugin_host::{Param, TriggerContext};
 use adaptask_sim::{BED_PLACE, TABLE_PLACE, perception};
-use adaptask_sim_ipc::{HumanKind as SimHumanKind, HumanPosture, ObjectKind, WorldState};
+use adaptask_sim_ipc::WorldState;
 use anyhow::Context as _;
 
 /// A mission's world, as `plugin check` makes its smoke calls in it.
@@ -300,7 +300,7 @@ fn adaptable_role<'a>(root: &'a Task, task: &str) -> Option<&'a str> {
 }
 
 /// One robot's view of the world state: perception through
-/// `adaptask_sim::perception`, converted as the robot host converts it.
+/// `adaptask_sim::perception`, converted by `adaptask_robot::perceived`, as the robot host converts it.
 /// Commands (a skill's; a trigger's world has no motion or fleet) are
 /// refused only when no state of the world would take them, as the robot
 /// host and the simulator word it; an accepted one stays under way: the
@@ -347,30 +347,6 @@ impl View {
 }
 
 /// A perceived person as the plugin services type them (the robot host's mapping).
-fn human(h: perception::PerceivedHuman) -> Human {
-    Human {
-        id: h.id,
-        kind: match h.kind {
-            SimHumanKind::Inpatient | SimHumanKind::Resident => HumanKind::Patient,
-            SimHumanKind::Visitor => HumanKind::Visitor,
-            SimHumanKind::Nurse => HumanKind::Nurse,
-            SimHumanKind::KitchenAssistant
-            | SimHumanKind::Technician
-            | SimHumanKind::Caregiver
-            | SimHumanKind::Receptionist
-            | SimHumanKind::EntranceManager
-            | SimHumanKind::HealthcareOperator
-            | SimHumanKind::Pharmacist => HumanKind::Staff,
-        },
-        posture: match h.posture {
-            HumanPosture::Standing => Posture::Standing,
-            HumanPosture::InBed => Posture::Lying,
-            HumanPosture::ByTable => Posture::Sitting,
-        },
-        position: Position { x: h.x, y: h.y },
-    }
-}
-
 impl Perception for View {
     fn robot_id(&self) -> String {
         self.robot.clone()
@@ -388,14 +364,18 @@ impl Perception for View {
 
     fn humans_in_room(&self, room: &str) -> Result<Vec<Human>, String> {
         perception::humans_in_room(&self.state, &self.map, room)
-            .map(|hs| hs.into_iter().map(human).collect())
+            .map(|hs| {
+                hs.into_iter()
+                    .map(adaptask_robot::perceived::human)
+                    .collect()
+            })
             .map_err(|e| e.to_string())
     }
 
     fn humans_within(&self, center: Position, radius: f64) -> Vec<Human> {
         perception::humans_within(&self.state, center.x, center.y, radius)
             .into_iter()
-            .map(human)
+            .map(adaptask_robot::perceived::human)
             .collect()
     }
 
@@ -409,26 +389,7 @@ impl Perception for View {
     }
 
     fn object_state(&self, name: &str) -> Option<ObjectInfo> {
-        let object = perception::object_state_for(&self.state, &self.robot, name).ok()?;
-        let position = if object.kind == ObjectKind::Data {
-            Position {
-                x: object.x,
-                y: object.y,
-            }
-        } else {
-            object
-                .holder
-                .as_deref()
-                .and_then(|holder| perception::own_pose(&self.state, holder).ok())
-                .map(|p| Position { x: p.x, y: p.y })
-                .unwrap_or_default()
-        };
-        Some(ObjectInfo {
-            name: object.name,
-            state: object.state,
-            holder: object.holder,
-            position,
-        })
+        adaptask_robot::perceived::object_info(&self.state, &self.robot, name)
     }
 
     fn navigation(&self) -> NavigationStatus {
