@@ -310,6 +310,33 @@ pub fn verdict_mismatches(
     wrong
 }
 
+/// One scenario's expected verdicts: (scenario file, alternatives whose
+/// trigger holds, alternatives whose trigger answers an error).
+pub type Verdicts<'a> = (&'a str, &'a [&'a str], &'a [&'a str]);
+
+/// Asserts [`verdict_mismatches`] is empty for every scenario of `table`.
+pub fn assert_verdicts(mission: &str, table: &[Verdicts<'_>]) {
+    let wrong: Vec<String> = table
+        .iter()
+        .flat_map(|(scenario, holding, erring)| {
+            verdict_mismatches(mission, scenario, holding, erring)
+        })
+        .collect();
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+/// Asserts that `table` lists exactly the scenarios of `mission` and that
+/// every alternative of `mission` is expected by one of them.
+pub fn assert_every_scenario_listed_and_alternative_expected(
+    mission: &str,
+    table: &[Verdicts<'_>],
+) {
+    let mut listed: Vec<String> = table.iter().map(|(s, _, _)| s.to_string()).collect();
+    listed.sort();
+    assert_eq!(scenario_names(mission), listed);
+    assert_eq!(alternatives_never_expected(mission), Vec::<String>::new());
+}
+
 /// The differences between the world's data objects now and `effects`:
 /// (object, holder of the instance for a per-robot object, state it must be in).
 pub fn effect_mismatches(

@@ -6,8 +6,8 @@
 //! `resident.mobility` from the resident's `mobility:`).
 
 use adaptask_tests::{
-    alternatives_never_expected, effect_mismatches, robot_at, run_expecting, scenario_names,
-    verdict_mismatches,
+    Verdicts, assert_every_scenario_listed_and_alternative_expected, assert_verdicts,
+    effect_mismatches, robot_at, run_expecting, scenario_names,
 };
 
 const MISSION: &str = "nursing-home-day";
@@ -19,7 +19,7 @@ const ROBOT: &str = "carebot1";
 /// trigger holds in its world, and those whose trigger errs (a mobility the
 /// record lacks): the oracle of the trigger check, read off the scenario's
 /// record, not from the triggers' code.
-const VERDICTS: &[(&str, &[&str], &[&str])] = &[
+const VERDICTS: &[Verdicts<'static>] = &[
     (
         "chronic-condition-questionnaire.yaml",
         &["chronic_condition_questionnaire", "pills_with_water"],
@@ -110,17 +110,10 @@ fn every_scenario_completes_with_its_expected_alternatives() {
 
 #[test]
 fn the_trigger_plugins_give_each_scenario_its_verdicts() {
-    let mut wrong = Vec::new();
-    for (scenario, holding, erring) in VERDICTS {
-        wrong.extend(verdict_mismatches(MISSION, scenario, holding, erring));
-    }
-    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    assert_verdicts(MISSION, VERDICTS);
 }
 
 #[test]
 fn every_scenario_has_a_verdict_table_and_every_alternative_a_scenario() {
-    let mut listed: Vec<String> = VERDICTS.iter().map(|(s, _, _)| s.to_string()).collect();
-    listed.sort();
-    assert_eq!(scenario_names(MISSION), listed);
-    assert_eq!(alternatives_never_expected(MISSION), Vec::<String>::new());
+    assert_every_scenario_listed_and_alternative_expected(MISSION, VERDICTS);
 }

@@ -190,21 +190,8 @@ pub fn run_all_missions(
             }
         }
     }
-    let temp;
-    let cache_dir = match &options.cache_dir {
-        Some(dir) => dir.clone(),
-        None => {
-            temp = tempfile::tempdir().map_err(|e| ExperimentError::Io {
-                path: std::env::temp_dir(),
-                reason: e.to_string(),
-            })?;
-            temp.path().to_path_buf()
-        }
-    };
-    let workers = options
-        .workers
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .clamp(1, jobs.len().max(1));
+    let (cache_dir, _temp) = crate::workers::cache_dir(options.cache_dir.as_ref())?;
+    let workers = crate::workers::count(options.workers, jobs.len());
     let results = run_jobs(&prepared, &jobs, &cache_dir, workers, options.progress)?;
     let mut ran: BTreeMap<(usize, usize, bool), Ran> = BTreeMap::new();
     for (job, result) in jobs.iter().zip(results) {

@@ -277,21 +277,8 @@ pub fn run_experiment(
         sensing_noise: options.sensing_noise,
         watchdog: (max_sim_s / adaptask_sim::DEFAULT_DT).ceil() as u64,
     };
-    let temp;
-    let cache_dir = match &options.cache_dir {
-        Some(dir) => dir.clone(),
-        None => {
-            temp = tempfile::tempdir().map_err(|e| ExperimentError::Io {
-                path: std::env::temp_dir(),
-                reason: e.to_string(),
-            })?;
-            temp.path().to_path_buf()
-        }
-    };
-    let workers = options
-        .workers
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .clamp(1, cases.len().max(1));
+    let (cache_dir, _temp) = crate::workers::cache_dir(options.cache_dir.as_ref())?;
+    let workers = crate::workers::count(options.workers, cases.len());
     // Compile every plugin once into the shared cache before the workers start.
     PluginHost::new(HostConfig {
         cache_dir: Some(cache_dir.clone()),

@@ -19,6 +19,7 @@
 //!   `--decide-early`).
 //! - [`expect`] — a scenario's `expect: { <task>: <alternative> | none }`.
 //! - [`table_2`] — [`Table2`]: the rows, their checks, the text.
+//! - `workers` — the plugin cache directory and the worker count both tables use.
 //! - `error` — [`ExperimentError`].
 
 pub mod all_missions;
@@ -33,6 +34,7 @@ pub mod hot_deploy;
 pub mod sweep;
 pub mod table;
 pub mod table_2;
+mod workers;
 
 pub use all_missions::{AllMissionsOptions, mission_folders, run_all_missions};
 pub use cases::{CASES_CSV, CaseSpec, read_cases_dir};
