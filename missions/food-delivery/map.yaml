@@ -73,3 +73,73 @@ walls:
   - { from: [1.3, 5.7], to: [1.3, 6.4] }
   - { from: [1.3, 6.4], to: [0.6, 6.4] }
   - { from: [0.6, 6.4], to: [0.6, 5.7] }
+
+# The world's objects and what people and robots do with them (see
+# docs/mission-format.md, "Objects and actions"). The kitchen assistant
+# loads the meal onto the tray of a carrier that drove to the kitchen; at
+# the table the inpatient (self-sufficient, out of bed, still) or else a
+# visitor or nurse in the room takes it — a self-sufficient inpatient in bed
+# gets up and comes to the carrier; the assistant robot's arm picks it from
+# the tray, places it on the table or, once unfolded, on the bed table.
+objects:
+  meal:      { state: in-kitchen }
+  bed_table: { state: folded }
+
+actions:
+  - name: load
+    object: meal
+    by: kitchen_assistant
+    from: [in-kitchen]
+    to: on-tray
+    holder: robot
+    robot: { has: [tray], at: kitchen, within_m: 0.6, arrived: true }
+    duration_s: [2, 5]
+    event: meal-loaded
+  - name: take
+    object: meal
+    by: [inpatient, visitor, nurse]
+    who:
+      - { kind: inpatient, status: [self-sufficient], posture: [standing, by-table], approach: true }
+      - { kind: [visitor, nurse], in_room: patient_room, still: false }
+    from: [on-tray]
+    to: taken
+    holder: actor
+    robot: { at: patient_table, within_m: 0.6 }
+    duration_s: [2, 5]
+    event: meal-taken
+  - name: pick
+    object: meal
+    by: robot
+    robot: { has: [arm] }
+    from: [on-tray]
+    to: held
+    near: holder
+    reach_m: 1.2
+    holder: actor
+  - name: place_on_table
+    object: meal
+    by: robot
+    robot: { has: [arm], holds: true }
+    from: [held]
+    to: on-table
+    near: patient_table
+    reach_m: 1.2
+    holder: none
+  - name: place_on_bed_table
+    object: meal
+    by: robot
+    robot: { has: [arm], holds: true }
+    from: [held]
+    to: on-bed-table
+    requires: { bed_table: unfolded }
+    near: bed_side
+    reach_m: 1.2
+    holder: none
+  - name: unfold
+    object: bed_table
+    by: robot
+    robot: { has: [arm] }
+    from: [folded]
+    to: unfolded
+    near: bed_side
+    reach_m: 1.2

@@ -7,7 +7,6 @@ use adaptask_coordinator::DeployRequest;
 use adaptask_protocol::TriggerOutcome;
 use adaptask_robot::Happening;
 use adaptask_run::{EmbeddedRun, RunReport};
-use adaptask_sim_ipc::ObjectStatus;
 use adaptask_tests::{WATCHDOG_STEPS, config, data, mission_dir, run_scenario};
 
 const MISSION: &str = "food-delivery";
@@ -97,27 +96,26 @@ fn every_scenario_file_has_an_expectation() {
 #[test]
 fn self_sufficient_patient_takes_the_meal_from_the_tray() {
     let (report, run) = delivered("self-sufficient.yaml");
-    let (status, holder) = run.world().meal_status();
-    assert_eq!((status, holder), (ObjectStatus::Taken, "inpatient"));
+    assert_eq!(run.world().object("meal"), Some(("taken", "inpatient")));
     assert_eq!(report.calls, [], "nobody needs calling");
 }
 
 #[test]
 fn visitor_takes_the_meal_for_a_patient_who_needs_help() {
     let (_, run) = delivered("needs-help-with-visitor.yaml");
-    assert_eq!(run.world().meal_status(), (ObjectStatus::Taken, "visitor"));
+    assert_eq!(run.world().object("meal"), Some(("taken", "visitor")));
 }
 
 #[test]
 fn nurse_takes_the_meal_for_a_bedridden_patient() {
     let (_, run) = delivered("bedridden-with-nurse.yaml");
-    assert_eq!(run.world().meal_status().0, ObjectStatus::Taken);
+    assert_eq!(meal_state(&run), "taken");
 }
 
 #[test]
 fn assistant_robot_puts_the_meal_on_the_table_for_a_lone_patient_who_needs_help() {
     let (report, run) = delivered("needs-help-alone.yaml");
-    assert_eq!(run.world().meal_status().0, ObjectStatus::OnTable);
+    assert_eq!(meal_state(&run), "on-table");
     assert_eq!(
         report.calls,
         [("turtlebot1".to_string(), "assistant_robot".to_string())]
@@ -138,7 +136,7 @@ fn assistant_robot_puts_the_meal_on_the_table_for_a_lone_patient_who_needs_help(
 #[test]
 fn assistant_robot_serves_a_lone_bedridden_patient_on_the_bed_table() {
     let (report, run) = delivered("bedridden-alone.yaml");
-    assert_eq!(run.world().meal_status().0, ObjectStatus::OnBedTable);
+    assert_eq!(meal_state(&run), "on-bed-table");
     // Both alternative 2 and alternative 3 hold; the priority picks 3, and
     // the triggers after the first that holds are not evaluated.
     assert_eq!(
@@ -238,7 +236,7 @@ fn an_alternative_deployed_while_the_carrier_drives_is_selected() {
     let report = run.run(WATCHDOG_STEPS).expect("run");
     assert_completed(&report, "bedridden-alone.yaml (hot deployed)");
     assert_eq!(report.choices["deliver_meal"], "bed_table_service");
-    assert_eq!(run.world().meal_status().0, ObjectStatus::OnBedTable);
+    assert_eq!(meal_state(&run), "on-bed-table");
 }
 
 #[test]
@@ -325,4 +323,9 @@ fn no_applicable_alternative_fails_the_mission_with_that_reason() {
             robot.phase()
         );
     }
+}
+
+/// The meal's state at the end of `run`.
+fn meal_state(run: &EmbeddedRun) -> &str {
+    run.world().object("meal").map_or("", |(state, _)| state)
 }

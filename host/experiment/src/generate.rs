@@ -12,8 +12,8 @@ use std::path::{Path, PathBuf};
 
 use adaptask_mission::map::Map;
 use adaptask_sim::{
-    DEFAULT_DT, Grid, HUMAN_RADIUS, HumanSpec, Meal, MoveAction, RobotModel, RobotSpec,
-    ScheduledMove, World, WorldSpec, settled_humans, start_pose_obstacle,
+    DEFAULT_DT, Grid, HUMAN_RADIUS, HumanSpec, MoveAction, RobotModel, RobotSpec, ScheduledMove,
+    World, WorldSpec, settled_humans, start_pose_obstacle,
 };
 use adaptask_sim_ipc::{HumanKind, HumanPosture, HumanStatus};
 use rand::{Rng, SeedableRng};
@@ -442,8 +442,6 @@ fn generate_case(
         map: map.clone(),
         robots: Vec::new(),
         humans: humans.clone(),
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed,
         dt: DEFAULT_DT,
     })

@@ -60,7 +60,10 @@ fn generated_cases_have_schedules_beds_and_starts_on_places() {
     assert!(near_place, "no robot starts on or next to a place");
     // Every scenario parses and builds (the generator writes only what the
     // simulator accepts).
-    let out = std::env::temp_dir().join(format!("adaptask-generate-people-{}", std::process::id()));
-    let written = adaptask_experiment::write_cases(&dir, 40, 7, &out).expect("written");
+    let out = tempfile::Builder::new()
+        .prefix("adaptask-generate-people-")
+        .tempdir()
+        .expect("temp dir");
+    let written = adaptask_experiment::write_cases(&dir, 40, 7, out.path()).expect("written");
     assert_eq!(written.len(), 40);
 }

@@ -84,7 +84,15 @@ pub(crate) fn convert_map(raw: RawMap, file: &SourceFile, errors: &mut Errors) -
         })
         .collect();
     let events = convert_events(raw.events.unwrap_or_default(), file, errors);
-    let data = crate::world_data::convert(raw.objects, raw.actions, &places, &events, file, errors);
+    let data = crate::world_data::convert(
+        raw.objects,
+        raw.actions,
+        &places,
+        &rooms,
+        &events,
+        file,
+        errors,
+    );
     Map {
         places,
         routes,

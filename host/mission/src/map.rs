@@ -11,7 +11,9 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-pub use crate::world_data::{MapAction, MapObject, Near, NewHolder};
+pub use crate::world_data::{
+    MapAction, MapObject, Near, NewHolder, PersonCondition, RobotCondition,
+};
 
 /// A map: places, routes, and (optionally) walls and rooms.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]

@@ -29,9 +29,16 @@ use serde::{Deserialize, Serialize};
 use crate::convert::is_kebab_case;
 use crate::error::ErrorKind;
 use crate::load::{Errors, SourceFile, join};
-use crate::map::{Map, Place};
+use crate::map::{Map, Place, Room};
 use crate::model::Loc;
 use crate::raw::{Key, S};
+
+mod conditions;
+
+pub use conditions::{
+    DEFAULT_WITHIN_M, EQUIPMENT, POSTURES, PersonCondition, RobotCondition, STATUSES,
+};
+use conditions::{RawDuration, RawPerson, RawRobot, Words};
 
 /// The actor of an action taken by a robot (`by: robot`).
 pub const ROBOT: &str = "robot";
@@ -50,10 +57,6 @@ pub const PERSON_KINDS: &[&str] = &[
     "healthcare_operator",
     "pharmacist",
 ];
-
-/// The simulation's own objects (food delivery's meal and bed table): not
-/// declarable as data objects.
-pub const BUILTIN_OBJECTS: &[&str] = &["meal", "bed_table"];
 
 /// Longest object, state, action or event name, in bytes: the capacity of a
 /// name in the simulation's world state.
@@ -103,20 +106,33 @@ pub enum NewHolder {
 }
 
 /// An action of `map.yaml`'s `actions:`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct MapAction {
     /// The verb (`open`); a robot skill passes it to `act(action, object)`.
     pub name: String,
     /// The object acted on (a key of `objects:`).
     pub object: String,
-    /// `robot`, or the kind of person who does it by themselves.
+    /// `robot`, or the kinds of person who do it by themselves (a list is
+    /// kept joined by `, `, as [`MapAction::kinds`] reads it).
     pub by: String,
     /// States the object must be in (empty: any).
     pub from: Vec<String>,
     /// The state afterwards (`None`: unchanged; always given for a person's action).
     pub to: Option<String>,
-    /// How long it takes, simulated seconds.
+    /// How long it takes, simulated seconds (the shortest, when drawn).
     pub duration_s: f64,
+    /// The longest duration when it is drawn from the world's seeded
+    /// generator (`duration_s: [min, max]`), seconds.
+    pub duration_max_s: Option<f64>,
+    /// How close the actor must be to what `near` names, metres (`None`:
+    /// the simulation's default reach).
+    pub reach_m: Option<f64>,
+    /// Who may take a person's action, in order of preference (empty: any
+    /// person of a `by` kind who stands still).
+    pub who: Vec<PersonCondition>,
+    /// What the robot must be or have: the acting robot of a robot's
+    /// action, the robot at hand of a person's.
+    pub robot: Option<RobotCondition>,
     /// Where the actor must be (`None`: no distance condition).
     pub near: Option<Near>,
     /// Other objects' states the action needs (a per-robot object: the
@@ -132,6 +148,11 @@ impl MapAction {
     /// Whether a robot takes it (on the command `act`), rather than a person by themselves.
     pub fn by_robot(&self) -> bool {
         self.by == ROBOT
+    }
+
+    /// The kinds of person `by` names (none for a robot's action).
+    pub fn kinds(&self) -> impl Iterator<Item = &str> {
+        self.by.split(", ").filter(|k| !k.is_empty() && *k != ROBOT)
     }
 }
 
@@ -182,11 +203,14 @@ pub(crate) struct RawObject {
 pub(crate) struct RawAction {
     pub name: S,
     pub object: S,
-    pub by: S,
+    pub by: Words,
+    pub who: Option<Vec<RawPerson>>,
+    pub robot: Option<RawRobot>,
     pub from: Option<Vec<S>>,
     pub to: Option<S>,
-    pub duration_s: Option<Spanned<f64>>,
+    pub duration_s: Option<RawDuration>,
     pub near: Option<S>,
+    pub reach_m: Option<Spanned<f64>>,
     pub requires: Option<BTreeMap<Key, S>>,
     pub holder: Option<S>,
     pub event: Option<S>,
@@ -219,6 +243,7 @@ pub(crate) fn convert(
     objects: Option<BTreeMap<Key, RawObject>>,
     actions: Option<Vec<RawAction>>,
     places: &BTreeMap<String, Place>,
+    rooms: &BTreeMap<String, Room>,
     events: &[String],
     file: &SourceFile,
     errors: &mut Errors,
@@ -252,6 +277,7 @@ pub(crate) fn convert(
         objects: &objects,
         states: &states,
         places,
+        rooms,
         events,
     };
     let mut first: BTreeMap<(&str, &str), Loc> = BTreeMap::new();
@@ -292,10 +318,14 @@ fn action(raw: &RawAction) -> MapAction {
     MapAction {
         name: raw.name.to_string(),
         object: raw.object.to_string(),
-        by: raw.by.to_string(),
+        by: raw.by.joined(),
         from: raw.from.iter().flatten().map(|s| s.to_string()).collect(),
         to: raw.to.as_ref().map(|s| s.to_string()),
-        duration_s: raw.duration_s.as_ref().map_or(0.0, |d| **d),
+        duration_s: raw.duration_s.as_ref().map_or(0.0, |d| d.min),
+        duration_max_s: raw.duration_s.as_ref().and_then(|d| d.max),
+        reach_m: raw.reach_m.as_ref().map(|r| **r),
+        who: raw.who.iter().flatten().map(conditions::person).collect(),
+        robot: raw.robot.as_ref().map(conditions::robot),
         near: raw.near.as_ref().map(|n| match n.as_str() {
             "robot" => Near::Robot,
             "holder" => Near::Holder,
@@ -322,6 +352,7 @@ struct Known<'a> {
     objects: &'a BTreeMap<String, MapObject>,
     states: &'a BTreeMap<&'a str, BTreeSet<&'a str>>,
     places: &'a BTreeMap<String, Place>,
+    rooms: &'a BTreeMap<String, Room>,
     events: &'a [String],
 }
 
@@ -363,15 +394,7 @@ impl Check<'_> {
     }
 
     fn object(&mut self, name: &S, raw: &RawObject) {
-        if BUILTIN_OBJECTS.contains(&name.as_str()) {
-            self.invalid(
-                name,
-                format!(
-                    "object `{}` is built into the simulation (food delivery's meal and bed table, set by a scenario's `objects:`); give the data object another name",
-                    name.as_str()
-                ),
-            );
-        } else if !is_snake_case(name) {
+        if !is_snake_case(name) {
             self.invalid(
                 name,
                 format!(
@@ -418,30 +441,39 @@ impl Check<'_> {
                 ),
             );
         }
-        let by_robot = raw.by.as_str() == ROBOT;
-        if !by_robot && !PERSON_KINDS.contains(&raw.by.as_str()) {
-            self.invalid(
-                &raw.by,
-                format!(
-                    "`by: {}` is neither `robot` nor a kind of person ({})",
-                    raw.by.as_str(),
-                    PERSON_KINDS.join(", ")
-                ),
-            );
+        let by_robot = self.by(raw);
+        if let Some(d) = &raw.duration_s {
+            let bad = |x: f64| !(x.is_finite() && x >= 0.0);
+            let message = if bad(d.min) || d.max.is_some_and(bad) {
+                Some(format!(
+                    "`duration_s` {} is not a duration; give 0 or more seconds, or `[min, max]` seconds to draw from",
+                    d.max
+                        .map_or(d.min.to_string(), |m| format!("[{}, {m}]", d.min))
+                ))
+            } else {
+                d.max.filter(|&m| m < d.min).map(|m| {
+                    format!(
+                        "`duration_s: [{}, {m}]`: the longest is shorter than the shortest; write `[{m}, {}]`",
+                        d.min, d.min
+                    )
+                })
+            };
+            if let Some(message) = message {
+                self.errors
+                    .push(self.file.span(&d.span), ErrorKind::Invalid { message });
+            }
         }
-        if let Some(d) = &raw.duration_s
-            && !(d.is_finite() && **d >= 0.0)
+        if let Some(r) = &raw.reach_m
+            && !(r.is_finite() && **r > 0.0)
         {
             self.errors.push(
-                self.file.at(d),
+                self.file.at(r),
                 ErrorKind::Invalid {
-                    message: format!(
-                        "`duration_s` {} is not a duration; give 0 or more seconds",
-                        **d
-                    ),
+                    message: format!("`reach_m` {} is not a distance; give metres above 0", **r),
                 },
             );
         }
+        self.conditions(raw, known, by_robot);
         for state in raw.from.iter().flatten() {
             self.state(state, "state");
         }
@@ -495,6 +527,43 @@ impl Check<'_> {
         }
     }
 
+    /// `by`: `robot` alone, or kinds of person. Returns whether it is `robot`.
+    fn by(&mut self, raw: &RawAction) -> bool {
+        let words = &raw.by.0;
+        if words.iter().any(|w| w.as_str() == ROBOT) {
+            if words.len() > 1 {
+                self.invalid(
+                    &words[0],
+                    "`by` lists `robot` with other actors; a robot's action is `by: robot` alone"
+                        .into(),
+                );
+            }
+            return true;
+        }
+        if words.is_empty() {
+            self.invalid(
+                &raw.name,
+                format!(
+                    "action `{}` has an empty `by`; name `robot` or kinds of person",
+                    raw.name.as_str()
+                ),
+            );
+        }
+        for kind in words {
+            if !PERSON_KINDS.contains(&kind.as_str()) {
+                self.invalid(
+                    kind,
+                    format!(
+                        "`by: {}` is neither `robot` nor a kind of person ({})",
+                        kind.as_str(),
+                        PERSON_KINDS.join(", ")
+                    ),
+                );
+            }
+        }
+        false
+    }
+
     /// A person's action happens by itself whenever it is enabled, so it must
     /// disable itself: a `to` outside its `from`.
     fn person_action(&mut self, raw: &RawAction) {
@@ -505,7 +574,7 @@ impl Check<'_> {
                 format!(
                     "action `{}` is taken by a {} by themselves whenever it is enabled: give it a `to` state (and `from` states without it) so that it happens once",
                     raw.name.as_str(),
-                    raw.by.as_str()
+                    raw.by.joined()
                 ),
             ),
             Some(to) if from.is_empty() || from.contains(&to.as_str()) => self.invalid(
@@ -513,7 +582,7 @@ impl Check<'_> {
                 format!(
                     "action `{}` is taken by a {} by themselves whenever it is enabled, and after it the object would be in a state it starts from again; list `from` states that do not include `{}`",
                     raw.name.as_str(),
-                    raw.by.as_str(),
+                    raw.by.joined(),
                     to.as_str()
                 ),
             ),

@@ -121,6 +121,7 @@ fn objects_and_actions_reach_the_map() {
                 .collect(),
             holder: Some(NewHolder::Robot),
             event: Some("sample-deposited".into()),
+            ..MapAction::default()
         })
     );
     let take = map.action("take", "sample").expect("take is declared");
@@ -304,18 +305,15 @@ fn from_and_requires_name_states_the_object_can_be_in() {
 }
 
 #[test]
-fn objects_are_snake_case_and_not_the_simulations_own() {
+fn objects_are_snake_case() {
+    // The meal is data like any other object (food delivery declares it).
     let list = errors(
         "object-names",
         "objects:\n  meal: { state: ready }\n  Lab-Status: { state: free }\n",
     );
-    assert_eq!(list.len(), 2, "{list:?}");
+    assert_eq!(list.len(), 1, "{list:?}");
     assert!(
-        list[0].starts_with("map.yaml:5:3: object `meal` is built into the simulation"),
-        "{list:?}"
-    );
-    assert!(
-        list[1].starts_with("map.yaml:6:3: object name `Lab-Status` is not snake_case"),
+        list[0].starts_with("map.yaml:6:3: object name `Lab-Status` is not snake_case"),
         "{list:?}"
     );
 }
@@ -374,5 +372,106 @@ fn names_fit_the_world_state_and_durations_are_durations() {
     assert!(
         list[1].starts_with("map.yaml:7:67: `duration_s` -1 is not a duration"),
         "{list:?}"
+    );
+}
+
+const TAKE: &str = "\
+rooms:
+  ward: { min: [-1, -1], max: [6, 1] }
+objects:
+  meal: { state: on-tray }
+actions:
+  - name: take
+    object: meal
+    by: [inpatient, visitor]
+    who:
+      - { kind: inpatient, status: [self-sufficient], posture: [standing, by-table], approach: true }
+      - { kind: visitor, in_room: ward, still: false }
+    from: [on-tray]
+    to: taken
+    holder: actor
+    robot: { has: [tray], at: lab, within_m: 0.6, arrived: true }
+    duration_s: [2, 5]
+  - { name: pick, object: meal, by: robot, robot: { has: [arm], holds: true }, near: holder, reach_m: 1.2, from: [on-tray], to: held }
+";
+
+#[test]
+fn actions_carry_who_the_robot_a_drawn_duration_and_a_reach() {
+    use adaptask_mission::map::{PersonCondition, RobotCondition};
+    let folder = loaded("take", TAKE).expect("the map loads");
+    let take = folder.map.action("take", "meal").expect("take");
+    assert_eq!(take.by, "inpatient, visitor");
+    assert_eq!(take.kinds().collect::<Vec<_>>(), ["inpatient", "visitor"]);
+    assert!(!take.by_robot());
+    assert_eq!((take.duration_s, take.duration_max_s), (2.0, Some(5.0)));
+    assert_eq!(
+        take.who,
+        [
+            PersonCondition {
+                kinds: vec!["inpatient".into()],
+                status: vec!["self-sufficient".into()],
+                posture: vec!["standing".into(), "by-table".into()],
+                in_room: None,
+                still: true,
+                approach: true,
+            },
+            PersonCondition {
+                kinds: vec!["visitor".into()],
+                status: Vec::new(),
+                posture: Vec::new(),
+                in_room: Some("ward".into()),
+                still: false,
+                approach: false,
+            },
+        ]
+    );
+    assert_eq!(
+        take.robot,
+        Some(RobotCondition {
+            has: vec!["tray".into()],
+            at: Some("lab".into()),
+            within_m: 0.6,
+            arrived: true,
+            holds: false,
+        })
+    );
+    let pick = folder.map.action("pick", "meal").expect("pick");
+    assert_eq!((pick.reach_m, pick.duration_max_s), (Some(1.2), None));
+    assert_eq!(pick.kinds().count(), 0);
+    let robot = pick.robot.as_ref().expect("robot conditions");
+    assert!(robot.holds && robot.at.is_none() && robot.within_m == 1.5);
+}
+
+#[test]
+fn bad_conditions_are_located() {
+    let bad = TAKE
+        .replace("by: [inpatient, visitor]", "by: [inpatient]")
+        .replace(
+            "posture: [standing, by-table]",
+            "posture: [standing, sitting]",
+        )
+        .replace("has: [tray]", "has: [gripper]")
+        .replace("in_room: ward", "in_room: attic")
+        .replace("at: lab,", "at: moon,")
+        .replace("duration_s: [2, 5]", "duration_s: [5, 2]")
+        .replace("reach_m: 1.2", "reach_m: 0");
+    let list = errors("bad-conditions", &bad);
+    let expected = [
+        "map.yaml:13:75: unknown posture `sitting`; use one of: standing, in-bed, by-table",
+        "map.yaml:14:17: `who` names `visitor`, which `by` does not list (inpatient); add it to `by`",
+        "map.yaml:14:35: unknown room `attic`; rooms of the map: ward",
+        "map.yaml:18:20: unknown equipment `gripper`; use one of: tray, arm",
+        "map.yaml:18:34: unknown place `moon`; add it under `places:` in map.yaml or use one of: home, lab",
+        "map.yaml:19:17: `duration_s: [5, 2]`: the longest is shorter than the shortest; write `[2, 5]`",
+        "map.yaml:20:103: `reach_m` 0 is not a distance; give metres above 0",
+    ];
+    assert_eq!(list, expected);
+    let robot_who = errors(
+        "robot-who",
+        "objects:\n  cup: { state: a }\nactions:\n  - { name: pour, object: cup, by: robot, to: b, who: [{ kind: nurse }] }\n",
+    );
+    assert!(
+        robot_who[0].contains("is a robot's: `who` says which people may take a person's action"),
+        "{robot_who:?}"
     );
 }

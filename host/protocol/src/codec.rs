@@ -12,8 +12,9 @@
 use crate::message::Message;
 
 /// The protocol version this build speaks (3 since the map carries its data
-/// objects and actions).
-pub const PROTOCOL_VERSION: u32 = 3;
+/// objects and actions, 4 since actions carry their conditions and drawn
+/// durations).
+pub const PROTOCOL_VERSION: u32 = 4;
 
 /// The first two bytes of every encoded message.
 pub const MAGIC: [u8; 2] = *b"AT";
@@ -241,6 +242,7 @@ mod tests {
                 requires: BTreeMap::new(),
                 holder: Some(NewHolder::Nobody),
                 event: Some("drawer-opened".into()),
+                ..MapAction::default()
             }],
         }
     }

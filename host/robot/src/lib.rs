@@ -30,6 +30,7 @@ mod error;
 pub mod happening;
 mod host;
 mod knowledge;
+pub mod map_actions;
 pub mod perceived;
 mod plugins;
 pub mod sensing;

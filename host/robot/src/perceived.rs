@@ -6,7 +6,7 @@ use adaptask_plugin_host::services::{
     Human, HumanKind as PluginHumanKind, ObjectInfo, Position, Posture,
 };
 use adaptask_sim::perception::{self, PerceivedHuman};
-use adaptask_sim_ipc::{HumanKind, HumanPosture, ObjectKind, WorldState};
+use adaptask_sim_ipc::{HumanKind, HumanPosture, WorldState};
 
 /// A perceived person, with the hospital interface's kind and posture
 /// (residents are patients; every kind of staff is `staff`).
@@ -35,27 +35,17 @@ pub fn human(h: PerceivedHuman) -> Human {
 }
 
 /// Object `name` as robot `robot` perceives it in `state` (its own instance
-/// of a per-robot object); a data object is where the world state puts it,
-/// the meal where its holder is. `None` when nothing of that name is seen.
+/// of a per-robot object), where the world state puts it. `None` when
+/// nothing of that name is seen.
 pub fn object_info(state: &WorldState, robot: &str, name: &str) -> Option<ObjectInfo> {
     let object = perception::object_state_for(state, robot, name).ok()?;
-    let position = if object.kind == ObjectKind::Data {
-        Position {
-            x: object.x,
-            y: object.y,
-        }
-    } else {
-        object
-            .holder
-            .as_deref()
-            .and_then(|holder| perception::own_pose(state, holder).ok())
-            .map(|p| Position { x: p.x, y: p.y })
-            .unwrap_or_default()
-    };
     Some(ObjectInfo {
         name: object.name,
         state: object.state,
         holder: object.holder,
-        position,
+        position: Position {
+            x: object.x,
+            y: object.y,
+        },
     })
 }

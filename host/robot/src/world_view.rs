@@ -16,7 +16,7 @@ use adaptask_plugin_host::services::{
     ActionStatus, Clock, CommandOutcome, Fleet, Human, Motion, NavigationStatus, ObjectInfo,
     Perception, Pose, Position,
 };
-use adaptask_sim::{BED_PLACE, TABLE_PLACE, perception};
+use adaptask_sim::perception;
 use adaptask_sim_ipc::{CommandKind, EventKind, NavStatus, RobotCommand, SimEvent, WorldState};
 
 /// A command whose answer is awaited, or the last answer.
@@ -145,7 +145,6 @@ impl WorldView {
                 | EventKind::Rejected
                 | EventKind::Hello => {}
                 EventKind::Happened => environment.push(event.detail.as_str().to_string()),
-                other => environment.push(other.as_str().to_string()),
             }
         }
         environment
@@ -171,11 +170,6 @@ impl WorldView {
         let seq = self.command(kind, target, x, y);
         *lock(&self.navigation) = Track::Pending(seq);
         CommandOutcome::Accepted
-    }
-
-    fn object_action(&self, kind: CommandKind, target: &str) -> CommandOutcome {
-        let seq = self.command(kind, target, 0.0, 0.0);
-        self.track_action(seq)
     }
 
     /// Awaits the simulator's answer to the object action `seq`.
@@ -291,34 +285,32 @@ impl Motion for WorldView {
         *lock(&self.navigation) = Track::Idle;
     }
 
+    // pick / place / unfold are data actions of the map found by name
+    // (`crate::map_actions`), sent as `act`.
     fn pick(&self, object: &str) -> CommandOutcome {
-        // The simulator picks from the tray of the robot holding the object.
-        match self.object_state(object).and_then(|o| o.holder) {
-            Some(holder) => self.object_action(CommandKind::Pick, &holder),
-            None => CommandOutcome::Refused(format!("`{object}` is on no robot's tray")),
-        }
+        self.act("pick", object)
     }
 
-    fn place(&self, _object: &str, place: &str) -> CommandOutcome {
-        let surface = match place {
-            TABLE_PLACE => "table",
-            BED_PLACE => "bed_table",
-            other => {
-                return CommandOutcome::Refused(format!(
-                    "nothing to place on at `{other}` (surfaces: {TABLE_PLACE}, {BED_PLACE})"
-                ));
+    fn place(&self, object: &str, place: &str) -> CommandOutcome {
+        let map = self.map.read().unwrap_or_else(PoisonError::into_inner);
+        match crate::map_actions::place_action(&map, object, place) {
+            Ok(action) => {
+                drop(map);
+                self.act(&action, object)
             }
-        };
-        self.object_action(CommandKind::Place, surface)
+            Err(reason) => CommandOutcome::Refused(reason),
+        }
     }
 
-    fn unfold(&self, _object: &str, place: &str) -> CommandOutcome {
-        if place != BED_PLACE {
-            return CommandOutcome::Refused(format!(
-                "the bed table unfolds at `{BED_PLACE}`, not `{place}`"
-            ));
+    fn unfold(&self, object: &str, place: &str) -> CommandOutcome {
+        let map = self.map.read().unwrap_or_else(PoisonError::into_inner);
+        match crate::map_actions::unfold_refusal(&map, object, place) {
+            Some(reason) => CommandOutcome::Refused(reason),
+            None => {
+                drop(map);
+                self.act("unfold", object)
+            }
         }
-        self.object_action(CommandKind::Unfold, "bed_table")
     }
 
     fn act(&self, action: &str, object: &str) -> CommandOutcome {

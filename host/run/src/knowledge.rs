@@ -30,7 +30,7 @@ pub fn clinical_records(world: &World) -> BTreeMap<String, String> {
 #[cfg(test)]
 mod tests {
     use adaptask_mission::map::Map;
-    use adaptask_sim::{DEFAULT_DT, HumanSpec, Meal, WorldSpec};
+    use adaptask_sim::{DEFAULT_DT, HumanSpec, WorldSpec};
     use adaptask_sim_ipc::{HumanKind, HumanPosture};
 
     use super::*;
@@ -57,8 +57,6 @@ mod tests {
                 person("resident", HumanKind::Resident, HumanStatus::NeedsHelp),
                 person("nurse", HumanKind::Nurse, HumanStatus::NotApplicable),
             ],
-            meal: Meal::InKitchen,
-            bed_table_unfolded: false,
             seed: 1,
             dt: DEFAULT_DT,
         })

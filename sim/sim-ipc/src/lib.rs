@@ -35,7 +35,7 @@ pub use link::{InProcessConnector, RobotLink, SimLink, in_process_link, in_proce
 pub use name::Name;
 pub use payload::{
     CommandKind, EventKind, HumanKind, HumanPosture, HumanState, HumanStatus, MAX_HUMANS,
-    MAX_OBJECTS, MAX_ROBOTS, NavStatus, ObjectKind, ObjectState, ObjectStatus, RobotCommand,
-    RobotState, SimEvent, WorldState,
+    MAX_OBJECTS, MAX_ROBOTS, NavStatus, ObjectState, RobotCommand, RobotState, SimEvent,
+    WorldState,
 };
 pub use services::ServiceNames;

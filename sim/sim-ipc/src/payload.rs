@@ -85,13 +85,13 @@ impl NavStatus {
 codes! {
     /// What kind of person.
     HumanKind {
-        /// The patient the meal is for.
+        /// A patient in a ward bed.
         Inpatient = 0, "inpatient";
         /// A visitor in the patient room.
         Visitor = 1, "visitor";
         /// A nurse.
         Nurse = 2, "nurse";
-        /// The kitchen staff member who loads trays.
+        /// Kitchen staff.
         KitchenAssistant = 3, "kitchen_assistant";
         /// Authorised laboratory personnel.
         Technician = 4, "technician";
@@ -117,7 +117,7 @@ codes! {
         NotApplicable = 0, "n/a";
         /// Eats without help.
         SelfSufficient = 1, "self-sufficient";
-        /// Needs help, can sit at the table.
+        /// Needs help, can sit up.
         NeedsHelp = 2, "needs-help";
         /// Cannot leave the bed.
         Bedridden = 3, "bedridden";
@@ -137,41 +137,6 @@ codes! {
 }
 
 codes! {
-    /// Which object.
-    ObjectKind {
-        /// The meal.
-        Meal = 0, "meal";
-        /// The bed table.
-        BedTable = 1, "bed_table";
-        /// An object declared in the mission's data (map.yaml `objects:`);
-        /// its state is the text in [`ObjectState::state`].
-        Data = 2, "data";
-    }
-}
-
-codes! {
-    /// State of an object; `holder` in [`ObjectState`] names the robot or person where relevant.
-    ObjectStatus {
-        /// Meal in the kitchen.
-        InKitchen = 0, "in-kitchen";
-        /// Meal on a robot's tray (holder = robot).
-        OnTray = 1, "on-tray";
-        /// Meal held by a robot's gripper (holder = robot).
-        Held = 2, "held";
-        /// Meal on the patient table.
-        OnTable = 3, "on-table";
-        /// Meal on the bed table.
-        OnBedTable = 4, "on-bed-table";
-        /// Meal taken by a person (holder = person).
-        Taken = 5, "taken";
-        /// Bed table folded away.
-        Folded = 6, "folded";
-        /// Bed table unfolded over the bed.
-        Unfolded = 7, "unfolded";
-    }
-}
-
-codes! {
     /// What a command asks for.
     CommandKind {
         /// Navigate to the place named `target`.
@@ -182,12 +147,6 @@ codes! {
         Velocity = 2, "velocity";
         /// Stop and drop the goal.
         Stop = 3, "stop";
-        /// Pick the meal from the tray of the robot named `target`.
-        Pick = 4, "pick";
-        /// Place the held meal on `target`: `table` or `bed_table`.
-        Place = 5, "place";
-        /// Unfold the bed table.
-        Unfold = 6, "unfold";
         /// No-op that only proves the link works (answered with [`EventKind::Hello`]).
         Hello = 7, "hello";
         /// Lock-step acknowledgement: the robot host has processed the world
@@ -211,10 +170,6 @@ codes! {
         ActionDone = 2, "action-done";
         /// An object action failed (`detail` says why).
         ActionFailed = 3, "action-failed";
-        /// A person put the meal on a robot's tray.
-        MealLoaded = 4, "meal-loaded";
-        /// A person took the meal from a robot's tray.
-        MealTaken = 5, "meal-taken";
         /// Answer to [`CommandKind::Hello`].
         Hello = 6, "hello";
         /// A command was rejected (unknown robot, bad kind).
@@ -247,12 +202,8 @@ pub struct RobotState {
     pub goal_y: f64,
     /// [`NavStatus`] code.
     pub nav: u8,
-    /// 1 when the meal is on this robot's tray.
-    pub tray_loaded: u8,
-    /// 1 when this robot holds the meal in its gripper.
-    pub holding: u8,
     /// Padding.
-    pub reserved: [u8; 5],
+    pub reserved: [u8; 7],
 }
 
 impl RobotState {
@@ -286,18 +237,13 @@ pub struct HumanState {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
 pub struct ObjectState {
-    /// Object name, e.g. `meal`.
+    /// Object name (map.yaml `objects:`), e.g. `locked_drawer`.
     pub name: Name,
-    /// Robot or person holding it, if any.
+    /// Robot, person or place holding it, if any.
     pub holder: Name,
-    /// [`ObjectKind`] code.
-    pub kind: u8,
-    /// [`ObjectStatus`] code (meal and bed table; 0 for data objects).
-    pub status: u8,
     /// Padding.
-    pub reserved: [u8; 6],
-    /// The state as text: the [`ObjectStatus`] name for the meal and bed
-    /// table, the data state (e.g. `in-drawer`) for data objects.
+    pub reserved: [u8; 8],
+    /// Its state, e.g. `in-drawer`.
     pub state: Name,
     /// Where the object is (its holder's position), x in metres.
     pub x: f64,
@@ -462,8 +408,8 @@ mod tests {
             assert_eq!(NavStatus::from_code(s.code()), Some(*s));
             assert_eq!(NavStatus::parse(s.as_str()), Some(*s));
         }
-        for s in ObjectStatus::ALL {
-            assert_eq!(ObjectStatus::from_code(s.code()), Some(*s));
+        for k in EventKind::ALL {
+            assert_eq!(EventKind::from_code(k.code()), Some(*k));
         }
         assert_eq!(CommandKind::from_code(200), None);
     }

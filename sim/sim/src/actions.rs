@@ -2,34 +2,33 @@
 //!
 //! - A robot's action starts on the command `act(action, object)`
 //!   ([`adaptask_sim_ipc::CommandKind::Act`]): its conditions (`by: robot`,
-//!   `from`, `requires`, `near`) are checked at once — a failure is answered
-//!   with `action-failed` and a reason — and again when its `duration_s` (in
-//!   steps of the clock) has run out; then `to` and `holder` apply, its
-//!   `event` is reported ([`EventKind::Happened`]) and the command is answered
-//!   with `action-done`, its sequence number echoed.
-//! - A person's action happens by itself: a present person of the kind `by`
-//!   who stands still and for whom the action is enabled keeps a timer; after
-//!   `duration_s` of being enabled (the same robot at hand all along) it
-//!   applies and its event is reported. The timer restarts when the action
-//!   stops being enabled.
+//!   `robot`, `from`, `requires`, `near`) are checked at once — a failure is
+//!   answered with `action-failed` and a reason — and again when its
+//!   duration (in steps of the clock) has run out; then `to` and `holder`
+//!   apply, its `event` is reported ([`EventKind::Happened`]) and the command
+//!   is answered with `action-done`, its sequence number echoed.
+//! - A person's action happens by itself ([`crate::people_actions`]).
 //!
 //! "The robot at hand": with `near: robot`, the robot standing still within
-//! [`ACT_RANGE`] of the actor (another robot, for a robot's action) for which
-//! the action is enabled, lowest index first; otherwise, for a robot's
-//! action, the object's holder if that is a robot, else the acting robot; for
-//! a person's, the robot of a per-robot instance, or the robot holding the
-//! object. Actions and people are visited
-//! in order, so runs are deterministic.
+//! reach of the actor (another robot, for a robot's action) for which the
+//! action is enabled, lowest index first; otherwise, for a robot's action,
+//! the object's holder if that is a robot, else the acting robot; for a
+//! person's, the robot of a per-robot instance, the robot holding the
+//! object, or — for an action with `robot:` conditions — any robot meeting
+//! them. Actions and people are visited in order, so runs are deterministic.
 
 use adaptask_mission::map::{MapAction, Near, NewHolder};
 use adaptask_mission::world_data::NAME_LIMIT as NAME_CAPACITY;
-use adaptask_sim_ipc::{EventKind, HumanKind, NavStatus};
+use adaptask_sim_ipc::{EventKind, NavStatus};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
 
 use crate::nav::dist;
 use crate::objects::Holder;
 use crate::world::World;
 
-/// How close an actor must be to what `near` names, metres.
+/// How close an actor must be to what `near` names when the action gives
+/// no `reach_m`, metres.
 pub const ACT_RANGE: f64 = 1.5;
 
 /// A robot's action in progress.
@@ -42,38 +41,66 @@ struct Running {
     done_at: u64,
 }
 
-/// A person's action being enabled.
+/// A person's action being enabled with a robot at hand (or none).
 #[derive(Debug, Clone)]
-struct Waiting {
-    action: usize,
-    person: usize,
-    at_hand: Option<usize>,
-    since: u64,
+pub(crate) struct Waiting {
+    pub(crate) action: usize,
+    pub(crate) at_hand: Option<usize>,
+    pub(crate) since: u64,
 }
 
-/// The actions in progress.
+/// The actions in progress, and each action's duration in steps.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Actions {
     running: Vec<Running>,
-    waiting: Vec<Waiting>,
+    pub(crate) waiting: Vec<Waiting>,
+    /// Steps from the step an action is started (or enabled, for a
+    /// person's) to the step it is done, by action index.
+    pub(crate) durations: Vec<u64>,
+}
+
+impl Actions {
+    /// The actions of `actions` with their durations in steps of `dt`: a
+    /// fixed `duration_s` rounded to steps; a drawn one `[min, max]` a
+    /// number of steps n drawn once from `rng` (uniformly, both ends
+    /// included; in map order), the action done on the n-th step, the step
+    /// it starts counting as the first.
+    pub(crate) fn new(actions: &[MapAction], dt: f64, rng: &mut ChaCha8Rng) -> Self {
+        let steps = |seconds: f64| (seconds / dt).round().max(0.0);
+        let durations = actions
+            .iter()
+            .map(|a| match a.duration_max_s {
+                None => steps(a.duration_s) as u64,
+                Some(max) => {
+                    let (lo, hi) = (steps(a.duration_s) as u32, steps(max) as u32);
+                    let n: u32 = rng.random_range(lo.min(hi)..=hi.max(lo));
+                    u64::from(n.saturating_sub(1))
+                }
+            })
+            .collect();
+        Self {
+            durations,
+            ..Self::default()
+        }
+    }
 }
 
 /// Who acts.
 #[derive(Debug, Clone, Copy)]
-enum Actor {
+pub(crate) enum Actor {
     Robot(usize),
     Person(usize),
 }
 
 /// The instance acted on and the robot at hand.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Hand {
-    instance: usize,
-    robot: Option<usize>,
+pub(crate) struct Hand {
+    pub(crate) instance: usize,
+    pub(crate) robot: Option<usize>,
 }
 
 /// The first of `reasons` that fits an event's detail, else the last one cut to fit.
-fn fit(reasons: &[String]) -> String {
+pub(crate) fn fit(reasons: &[String]) -> String {
     if let Some(r) = reasons.iter().find(|r| r.len() <= NAME_CAPACITY) {
         return r.clone();
     }
@@ -88,11 +115,6 @@ fn fit(reasons: &[String]) -> String {
 /// `closed`, `closed or ajar`.
 fn any_of(states: &[String]) -> String {
     states.join(" or ")
-}
-
-/// The number of steps `seconds` take.
-fn steps(world: &World, seconds: f64) -> u64 {
-    (seconds / world.dt()).round().max(0.0) as u64
 }
 
 impl World {
@@ -110,7 +132,69 @@ impl World {
     }
 
     /// Why `action` cannot be taken by `actor` with `hand` now, if it cannot.
-    fn refusal(&self, action: &MapAction, actor: Actor, hand: Hand) -> Option<String> {
+    pub(crate) fn refusal(&self, action: &MapAction, actor: Actor, hand: Hand) -> Option<String> {
+        let robot = match actor {
+            Actor::Robot(r) => Some(r),
+            Actor::Person(_) => hand.robot,
+        };
+        self.robot_refusal(action, robot, hand)
+            .or_else(|| self.state_refusal(action, hand))
+            .or_else(|| self.reach_refusal(action, actor, hand))
+            .or_else(|| {
+                (action.holder == Some(NewHolder::Robot) && hand.robot.is_none())
+                    .then(|| "no robot at hand".to_string())
+            })
+    }
+
+    /// Why `robot` (the acting robot, or the robot at hand of a person's
+    /// action) does not meet the action's `robot:` conditions, if it does not.
+    pub(crate) fn robot_refusal(
+        &self,
+        action: &MapAction,
+        robot: Option<usize>,
+        hand: Hand,
+    ) -> Option<String> {
+        let condition = action.robot.as_ref()?;
+        let Some(index) = robot else {
+            return Some("no robot at hand".into());
+        };
+        let r = &self.robots[index];
+        if let Some(missing) = condition.has.iter().find(|e| !r.model.has(e)) {
+            return Some(fit(&[
+                format!("{} has no {missing}", r.id),
+                format!("robot has no {missing}"),
+            ]));
+        }
+        if condition.holds && self.objects.instances[hand.instance].holder != Holder::Robot(index) {
+            return Some(fit(&[
+                format!("not holding {}", action.object),
+                "not holding it".into(),
+            ]));
+        }
+        if let Some(place) = &condition.at {
+            let Some(p) = self.map.places.get(place) else {
+                return Some(fit(&[format!("no place {place}"), "no such place".into()]));
+            };
+            let standing = r.status != NavStatus::Moving
+                && r.v.abs() < 1e-3
+                && dist([r.x, r.y], [p.x, p.y]) <= condition.within_m;
+            if !standing {
+                return Some(fit(&[format!("not at {place}"), "not there".into()]));
+            }
+            let came =
+                r.status == NavStatus::Arrived && dist(r.goal, [p.x, p.y]) <= condition.within_m;
+            if condition.arrived && !came {
+                return Some(fit(&[
+                    format!("did not come to {place}"),
+                    "did not come".into(),
+                ]));
+            }
+        }
+        None
+    }
+
+    /// Why the object's state or the states `requires` names stand in the way.
+    pub(crate) fn state_refusal(&self, action: &MapAction, hand: Hand) -> Option<String> {
         let o = &self.objects.instances[hand.instance];
         if !action.from.is_empty() && !action.from.contains(&o.state) {
             let (state, from) = (&o.state, any_of(&action.from));
@@ -137,6 +221,12 @@ impl World {
                 ]));
             }
         }
+        None
+    }
+
+    /// Why `actor` is not where `near` wants it, if it is not.
+    fn reach_refusal(&self, action: &MapAction, actor: Actor, hand: Hand) -> Option<String> {
+        let reach = action.reach_m.unwrap_or(ACT_RANGE);
         let here = self.actor_position(actor);
         let (target, what) = match &action.near {
             Some(Near::Holder) => (
@@ -150,35 +240,33 @@ impl World {
             Some(Near::Robot) | None => (None, String::new()),
         };
         if let Some(target) = target
-            && dist(here, target) > ACT_RANGE
+            && dist(here, target) > reach
         {
             return Some(fit(&[format!("too far from {what}"), "too far".into()]));
         }
-        if action.near == Some(Near::Robot) && !self.standing_by(actor, hand.robot) {
+        if action.near == Some(Near::Robot) && !self.standing_by(actor, hand.robot, reach) {
             return Some("no robot standing by".into());
-        }
-        if action.holder == Some(NewHolder::Robot) && hand.robot.is_none() {
-            return Some("no robot at hand".into());
         }
         None
     }
 
     /// Whether `robot` is another robot than `actor`, standing still within
-    /// [`ACT_RANGE`] of it.
-    fn standing_by(&self, actor: Actor, robot: Option<usize>) -> bool {
+    /// `reach` of it.
+    fn standing_by(&self, actor: Actor, robot: Option<usize>, reach: f64) -> bool {
         let Some(r) = robot else {
             return false;
         };
         let other = !matches!(actor, Actor::Robot(a) if a == r);
         let here = self.actor_position(actor);
-        other && self.still(r) && dist(here, [self.robots[r].x, self.robots[r].y]) <= ACT_RANGE
+        other && self.still(r) && dist(here, [self.robots[r].x, self.robots[r].y]) <= reach
     }
 
     /// The robots standing by `actor` (see [`World::standing_by`]), lowest index first.
-    fn robots_by(&self, actor: Actor) -> Vec<Option<usize>> {
+    pub(crate) fn robots_by(&self, actor: Actor, action: &MapAction) -> Vec<Option<usize>> {
+        let reach = action.reach_m.unwrap_or(ACT_RANGE);
         (0..self.robots.len())
             .map(Some)
-            .filter(|&r| self.standing_by(actor, r))
+            .filter(|&r| self.standing_by(actor, r, reach))
             .collect()
     }
 
@@ -190,7 +278,7 @@ impl World {
         let actor = Actor::Robot(robot);
         if action.near == Some(Near::Robot) {
             let mut first = None;
-            for candidate in self.robots_by(actor) {
+            for candidate in self.robots_by(actor, action) {
                 let Some(instance) = self.objects.find(&action.object, candidate) else {
                     continue;
                 };
@@ -227,30 +315,8 @@ impl World {
         }
     }
 
-    /// The first hand for which person `person` may take `action` now.
-    fn person_hand(&self, action: &MapAction, person: usize) -> Option<Hand> {
-        let candidates: Vec<Option<usize>> = if action.near == Some(Near::Robot) {
-            self.robots_by(Actor::Person(person))
-        } else if self.objects.per_robot(&action.object) {
-            (0..self.robots.len()).map(Some).collect()
-        } else {
-            let shared = self.objects.find(&action.object, None);
-            vec![shared.and_then(|i| match self.objects.instances[i].holder {
-                Holder::Robot(r) => Some(r),
-                _ => None,
-            })]
-        };
-        candidates.into_iter().find_map(|robot| {
-            let instance = self.objects.find(&action.object, robot)?;
-            let hand = Hand { instance, robot };
-            self.refusal(action, Actor::Person(person), hand)
-                .is_none()
-                .then_some(hand)
-        })
-    }
-
     /// Applies `action` (index into the map's actions) by `actor` on `hand`.
-    fn take_action(&mut self, action: usize, actor: Actor, hand: Hand) {
+    pub(crate) fn take_action(&mut self, action: usize, actor: Actor, hand: Hand) {
         let action = self.map.actions[action].clone();
         let position = self.object_position(hand.instance);
         let instance = &mut self.objects.instances[hand.instance];
@@ -349,7 +415,7 @@ impl World {
                 return;
             }
         };
-        let duration = steps(self, action.duration_s);
+        let duration = self.actions.durations.get(index).copied().unwrap_or(0);
         if duration == 0 {
             self.act_done(robot, seq, index, hand);
             return;
@@ -383,67 +449,5 @@ impl World {
             }
         }
         self.people_act();
-    }
-
-    fn people_act(&mut self) {
-        for action in 0..self.map.actions.len() {
-            let a = &self.map.actions[action];
-            if a.by_robot() {
-                continue;
-            }
-            let Some(kind) = HumanKind::parse(&a.by) else {
-                continue;
-            };
-            let duration = steps(self, a.duration_s);
-            for person in 0..self.humans.len() {
-                let a = &self.map.actions[action];
-                let hand = (self.humans[person].kind == kind && self.people[person].resting())
-                    .then(|| self.person_hand(a, person))
-                    .flatten();
-                let slot = self
-                    .actions
-                    .waiting
-                    .iter()
-                    .position(|w| w.action == action && w.person == person);
-                let Some(hand) = hand else {
-                    if let Some(i) = slot {
-                        self.actions.waiting.remove(i);
-                    }
-                    continue;
-                };
-                let since = match slot {
-                    Some(i) if self.actions.waiting[i].at_hand == hand.robot => {
-                        self.actions.waiting[i].since
-                    }
-                    Some(i) => {
-                        self.actions.waiting[i].at_hand = hand.robot;
-                        self.actions.waiting[i].since = self.step;
-                        self.step
-                    }
-                    None => {
-                        self.actions.waiting.push(Waiting {
-                            action,
-                            person,
-                            at_hand: hand.robot,
-                            since: self.step,
-                        });
-                        self.step
-                    }
-                };
-                if self.step >= since + duration {
-                    self.actions
-                        .waiting
-                        .retain(|w| !(w.action == action && w.person == person));
-                    tracing::info!(
-                        step = self.step,
-                        person = %self.humans[person].id,
-                        action = %self.map.actions[action].name,
-                        object = %self.map.actions[action].object,
-                        "a person's data action"
-                    );
-                    self.take_action(action, Actor::Person(person), hand);
-                }
-            }
-        }
     }
 }

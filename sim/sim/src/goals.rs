@@ -1,5 +1,5 @@
 //! A goal script: per robot, places to drive to in order, with a dwell time
-//! at each (so that people can load or take the meal), issued as commands.
+//! at each (so that people's actions can happen), issued as commands.
 
 use std::collections::{BTreeMap, VecDeque};
 

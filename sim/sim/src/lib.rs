@@ -21,12 +21,12 @@
 //! - `world` — rapier bodies, robots, people, objects, the fixed step, the world state.
 //! - `grid` — occupancy grid from the walls (inflated by the footprint) and A*.
 //! - `nav` — local control along a path: arrival, yielding, stall detection.
-//! - `commands` — navigation / velocity / stop / pick / place / unfold / act commands.
+//! - `commands` — navigation / velocity / stop / act commands.
 //! - `objects` — the data objects of map.yaml: instances (per robot or shared), holders, positions.
-//! - `actions` — the data actions: robots' `act` commands, people's actions by themselves.
-//! - `behaviour` — scripted people: the kitchen assistant, the patient or companion.
+//! - `actions` — the data actions: robots' `act` commands, the conditions, the robot at hand.
+//! - `people_actions` — people's data actions by themselves: timers, who acts, `approach`.
 //! - `schedule` — people's timed moves (enter, walk, leave), checked with located errors.
-//! - `people` — people walking: schedules, the self-sufficient inpatient getting up.
+//! - `people` — people walking: schedules, a person getting up to come to a robot.
 //! - `make_way` — idle robots moving aside; a later robot stopping beside a held goal.
 //! - `trace` — the JSON-lines trace and reading commands back from it.
 //! - `replay` — re-running the commands of a trace.
@@ -36,7 +36,6 @@
 //! - `svg` — drawing a run.
 
 mod actions;
-mod behaviour;
 mod commands;
 mod error;
 mod files;
@@ -47,6 +46,7 @@ mod model;
 mod nav;
 mod objects;
 mod people;
+mod people_actions;
 pub mod perception;
 mod placement;
 mod replay;
@@ -60,7 +60,6 @@ mod trace;
 mod world;
 
 pub use actions::ACT_RANGE;
-pub use commands::{ACTION_RANGE, BED_PLACE, KITCHEN_PLACE, TABLE_PLACE};
 pub use error::{BadStartPose, SimError};
 pub use files::PoseSpec;
 pub use goals::{GoalOutcome, GoalScript};
@@ -71,14 +70,14 @@ pub use people::WALK_SPEED;
 pub use placement::{Obstacle, start_pose_obstacle};
 pub use replay::replay;
 pub use scenario::{
-    BedTableSpec, Expected, MealSpec, ObjectOverride, ObjectsSpec, PersonKind, Scenario,
-    ScenarioFile, load_scenario, parse_scenario,
+    Expected, ObjectOverride, ObjectsSpec, PersonKind, Scenario, ScenarioFile, load_scenario,
+    parse_scenario,
 };
 pub use schedule::{MoveAction, MoveSpec, ScheduledMove, TargetSpec, settled_humans};
 pub use serve::Server;
 pub use setup::{load_world, world_spec};
 pub use trace::{RecordedCommand, read_commands};
 pub use world::{
-    DEFAULT_DT, HUMAN_RADIUS, HumanSpec, Meal, RobotSpec, WALL_HALF_THICKNESS, WALL_OVERHANG,
-    World, WorldSpec,
+    DEFAULT_DT, HUMAN_RADIUS, HumanSpec, RobotSpec, WALL_HALF_THICKNESS, WALL_OVERHANG, World,
+    WorldSpec,
 };

@@ -11,10 +11,9 @@ pub struct RobotModel {
     pub max_turn: f64,
     /// Footprint radius, metres.
     pub radius: f64,
-    /// Has a tray the kitchen assistant can load (the carrier).
-    pub has_tray: bool,
-    /// Has a gripper for pick / place / unfold (the assistant robot).
-    pub has_arm: bool,
+    /// What it carries, by the names map.yaml's `robot: { has: [...] }`
+    /// conditions use (see `adaptask_mission::world_data::EQUIPMENT`).
+    pub equipment: &'static [&'static str],
 }
 
 /// TurtleBot3 burger: 0.22 m/s, 2.84 rad/s, 0.105 m; carries a tray.
@@ -23,8 +22,7 @@ pub const BURGER: RobotModel = RobotModel {
     max_speed: 0.22,
     max_turn: 2.84,
     radius: 0.105,
-    has_tray: true,
-    has_arm: false,
+    equipment: &["tray"],
 };
 
 /// TurtleBot3 waffle: 0.26 m/s, 1.82 rad/s, 0.22 m; has a gripper.
@@ -33,11 +31,15 @@ pub const WAFFLE: RobotModel = RobotModel {
     max_speed: 0.26,
     max_turn: 1.82,
     radius: 0.22,
-    has_tray: false,
-    has_arm: true,
+    equipment: &["arm"],
 };
 
 impl RobotModel {
+    /// Whether it carries `equipment` (`tray`, `arm`).
+    pub fn has(&self, equipment: &str) -> bool {
+        self.equipment.contains(&equipment)
+    }
+
     /// The model called `name`.
     pub fn named(name: &str) -> Option<Self> {
         match name {

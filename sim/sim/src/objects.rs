@@ -1,22 +1,17 @@
 //! Data objects (map.yaml `objects:`, see `docs/mission-format.md`): one
 //! instance per shared object, one per robot for a `per_robot` object, each
 //! with a state, a holder (a robot, a person, a place or nothing) and a
-//! position (its holder's, or where it was left). The meal and the bed table
-//! are not data objects: food delivery's own code keeps them
-//! ([`crate::world::Meal`]).
+//! position (its holder's, or where it was left).
 //!
-//! In the world state they follow the meal and the bed table, in the map's
-//! order of objects (by name), a per-robot object once per robot in robot
-//! order, each of kind [`ObjectKind::Data`] with its state as text.
+//! In the world state they go in the map's order of objects (by name), a
+//! per-robot object once per robot in robot order, each with its state as
+//! text.
 
 use adaptask_mission::map::Map;
-use adaptask_sim_ipc::{MAX_OBJECTS, Name, ObjectKind, ObjectState};
+use adaptask_sim_ipc::{MAX_OBJECTS, Name, ObjectState};
 
 use crate::error::SimError;
 use crate::world::{HumanSpec, RobotSpec, World};
-
-/// Slots of the world state taken by the meal and the bed table.
-pub(crate) const BUILTIN_SLOTS: usize = 2;
 
 /// Who or what holds an instance.
 #[derive(Debug, Clone, PartialEq)]
@@ -117,10 +112,10 @@ impl Objects {
                 rest: [0.0, 0.0],
             });
         }
-        if BUILTIN_SLOTS + instances.len() > MAX_OBJECTS {
+        if instances.len() > MAX_OBJECTS {
             return Err(SimError::Capacity {
-                what: "objects (the meal, the bed table and every data object instance)",
-                count: BUILTIN_SLOTS + instances.len(),
+                what: "objects (every instance of the map's objects)",
+                count: instances.len(),
                 max: MAX_OBJECTS,
             });
         }
@@ -166,23 +161,30 @@ impl World {
         }
     }
 
-    /// Writes the data objects after the meal and the bed table, and the object count.
+    /// Writes the data objects, and returns the object count.
     pub(crate) fn write_data_objects(&self, out: &mut [ObjectState]) -> u32 {
-        let slots = out.iter_mut().skip(BUILTIN_SLOTS);
-        for (index, (slot, o)) in slots.zip(&self.objects.instances).enumerate() {
+        for (index, (slot, o)) in out.iter_mut().zip(&self.objects.instances).enumerate() {
             let [x, y] = self.object_position(index);
             *slot = ObjectState {
                 name: Name::new(&o.name).unwrap_or_default(),
                 holder: Name::new(self.holder_name(index)).unwrap_or_default(),
-                kind: ObjectKind::Data.code(),
-                status: 0,
-                reserved: [0; 6],
+                reserved: [0; 8],
                 state: Name::new(&o.state).unwrap_or_default(),
                 x,
                 y,
             };
         }
-        (BUILTIN_SLOTS + self.objects.instances.len()).min(out.len()) as u32
+        self.objects.instances.len().min(out.len()) as u32
+    }
+
+    /// Object `name` now: (state, holder id or empty) of its first instance
+    /// (a per-robot object: the first robot's).
+    pub fn object(&self, name: &str) -> Option<(&str, &str)> {
+        let i = self.objects.instances.iter().position(|o| o.name == name)?;
+        Some((
+            self.objects.instances[i].state.as_str(),
+            self.holder_name(i),
+        ))
     }
 
     /// The data objects now: (name, state, holder id) of every instance, in

@@ -1,12 +1,12 @@
 //! People in motion: the timed moves of a person's schedule (enter, walk to
-//! a place or point, leave) and a self-sufficient inpatient getting out of
-//! bed to walk to the table. People walk at [`WALK_SPEED`] along the
+//! a place or point, leave) and a person getting out of bed to come to a
+//! robot (an action's `approach`, [`crate::people_actions`]). People walk at [`WALK_SPEED`] along the
 //! occupancy grid of their own footprint (walls and the other people who
 //! stand still); they are kinematic rapier bodies, so they do not wait for
 //! robots: robots stop for them and idle robots make way
 //! ([`crate::make_way`]).
 
-use adaptask_sim_ipc::{HumanKind, HumanPosture, HumanStatus};
+use adaptask_sim_ipc::HumanPosture;
 use rapier2d::prelude::*;
 
 use crate::grid::{Disc, Grid};
@@ -28,8 +28,8 @@ pub(crate) enum AfterWalk {
     Stay,
     /// The person leaves the world.
     Leave,
-    /// The person sits down by the table (posture `by-table`).
-    SitByTable,
+    /// The person sits down where the walk ended (posture `by-table`).
+    SitDown,
 }
 
 /// A walk in progress.
@@ -177,18 +177,8 @@ fn leave(world: &mut World, who: usize) {
     }
 }
 
-/// The self-sufficient inpatient lying in bed, if present and still.
-pub(crate) fn patient_in_bed(world: &World) -> Option<usize> {
-    world.humans.iter().zip(&world.people).position(|(h, p)| {
-        h.kind == HumanKind::Inpatient
-            && h.status == HumanStatus::SelfSufficient
-            && h.posture == HumanPosture::InBed
-            && p.resting()
-    })
-}
-
 /// Person `who` gets out of bed and walks to the free spot nearest to the
-/// robot `robot` standing at the table, where they sit down. Returns false
+/// robot `robot`, where they sit down. Returns false
 /// when there is no such spot or no way there.
 pub(crate) fn get_up_to(world: &mut World, who: usize, robot: usize) -> bool {
     let r = &world.robots[robot];
@@ -216,7 +206,7 @@ pub(crate) fn get_up_to(world: &mut World, who: usize, robot: usize) -> bool {
     let Some(spot) = grid.nearest_free_point(at[0], at[1], GET_UP_REACH) else {
         return false;
     };
-    walk_to(world, who, spot, AfterWalk::SitByTable, &[disc])
+    walk_to(world, who, spot, AfterWalk::SitDown, &[disc])
 }
 
 /// Starts the schedule entries that are due, then moves every walking person one step.
@@ -293,7 +283,7 @@ fn step_walk(world: &mut World, who: usize) {
             match then {
                 AfterWalk::Stay => {}
                 AfterWalk::Leave => leave(world, who),
-                AfterWalk::SitByTable => world.humans[who].posture = HumanPosture::ByTable,
+                AfterWalk::SitDown => world.humans[who].posture = HumanPosture::ByTable,
             }
         }
         Control::Drive(v, w) => {

@@ -1,13 +1,12 @@
 //! Perception for plugins: plain-Rust answers computed from a [`WorldState`]
 //! (the IPC payload, so robot hosts in other processes answer the same way)
 //! and the map's rooms: people (all, or of one kind by the kind's name), the
-//! objects (the meal, the bed table and the mission's data objects, a
-//! per-robot object as the perceiving robot's own instance), poses.
+//! objects (the mission's data objects, a per-robot object as the
+//! perceiving robot's own instance), poses.
 
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::{
-    HumanKind, HumanPosture, HumanState, HumanStatus, NavStatus, ObjectKind, ObjectState,
-    ObjectStatus, WorldState,
+    HumanKind, HumanPosture, HumanState, HumanStatus, NavStatus, ObjectState, WorldState,
 };
 
 /// A robot's pose.
@@ -41,20 +40,14 @@ pub struct PerceivedHuman {
 /// An object as perceived.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PerceivedObject {
-    /// Name (`meal`, `bed_table`, or a data object's, e.g. `locked_drawer`).
+    /// Name (map.yaml `objects:`, e.g. `locked_drawer`).
     pub name: String,
-    /// Kind.
-    pub kind: ObjectKind,
-    /// The meal's or bed table's state ([`ObjectStatus::InKitchen`], code 0,
-    /// for data objects: read [`PerceivedObject::state`]).
-    pub status: ObjectStatus,
-    /// The state as text: the data state (e.g. `in-drawer`) of a data
-    /// object, the [`ObjectStatus`] name of the meal and bed table.
+    /// Its state, e.g. `in-drawer`.
     pub state: String,
     /// Robot, person or place holding it, if any.
     pub holder: Option<String>,
-    /// Where the payload puts it (a data object: its holder's position or
-    /// its place's coordinates), x in metres.
+    /// Where the payload puts it (its holder's position, its place's
+    /// coordinates, or where it was left), x in metres.
     pub x: f64,
     /// y in metres.
     pub y: f64,
@@ -195,16 +188,9 @@ pub fn object_state_for(
 }
 
 fn perceived_object(o: &ObjectState) -> PerceivedObject {
-    let status = ObjectStatus::from_code(o.status).unwrap_or(ObjectStatus::InKitchen);
     PerceivedObject {
         name: o.name.as_str().to_string(),
-        kind: ObjectKind::from_code(o.kind).unwrap_or(ObjectKind::Meal),
-        status,
-        state: if o.state.is_empty() {
-            status.as_str().to_string()
-        } else {
-            o.state.as_str().to_string()
-        },
+        state: o.state.as_str().to_string(),
         holder: (!o.holder.is_empty()).then(|| o.holder.as_str().to_string()),
         x: o.x,
         y: o.y,
@@ -224,18 +210,10 @@ mod tests {
     use super::*;
     use adaptask_sim_ipc::Name;
 
-    fn object(
-        name: &str,
-        holder: &str,
-        kind: ObjectKind,
-        status: ObjectStatus,
-        state: &str,
-    ) -> ObjectState {
+    fn object(name: &str, holder: &str, state: &str) -> ObjectState {
         ObjectState {
             name: Name::new(name).expect("short"),
             holder: Name::new(holder).expect("short"),
-            kind: kind.code(),
-            status: status.code(),
             state: Name::new(state).expect("short"),
             ..ObjectState::default()
         }
@@ -244,26 +222,14 @@ mod tests {
     #[test]
     fn objects_read_their_state_text_and_robots_their_own_instance() {
         let mut world = WorldState::default();
-        world.objects[0] = object("meal", "r1", ObjectKind::Meal, ObjectStatus::OnTray, "");
-        world.objects[1] = object(
-            "glass",
-            "r1",
-            ObjectKind::Data,
-            ObjectStatus::InKitchen,
-            "empty",
-        );
-        world.objects[2] = object(
-            "glass",
-            "r2",
-            ObjectKind::Data,
-            ObjectStatus::InKitchen,
-            "full",
-        );
+        world.objects[0] = object("jug", "r1", "on-shelf");
+        world.objects[1] = object("glass", "r1", "empty");
+        world.objects[2] = object("glass", "r2", "full");
         world.object_count = 3;
-        let meal = object_state(&world, "meal").expect("meal");
+        let jug = object_state(&world, "jug").expect("jug");
         assert_eq!(
-            (meal.status, meal.state.as_str()),
-            (ObjectStatus::OnTray, "on-tray")
+            (jug.state.as_str(), jug.holder.as_deref()),
+            ("on-shelf", Some("r1"))
         );
         assert_eq!(object_state(&world, "glass").expect("glass").state, "empty");
         let own = object_state_for(&world, "r2", "glass").expect("r2's glass");

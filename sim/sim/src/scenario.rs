@@ -185,41 +185,10 @@ pub struct PersonSpec {
     pub schedule: Vec<Spanned<MoveSpec>>,
 }
 
-/// The meal's start state.
-#[derive(Debug, Clone, Default, Deserialize, PartialEq)]
-#[serde(rename_all = "kebab-case")]
-pub enum MealSpec {
-    /// In the kitchen (default).
-    #[default]
-    InKitchen,
-    /// On the tray of this robot.
-    OnTray(String),
-    /// On the patient table.
-    OnTable,
-    /// On the (unfolded) bed table.
-    OnBedTable,
-}
-
-/// The bed table's start state.
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum BedTableSpec {
-    /// Folded away (default).
-    #[default]
-    Folded,
-    /// Unfolded over the bed.
-    Unfolded,
-}
-
-/// Object states: the meal and the bed table (food delivery's own), and the
-/// map's data objects by name.
+/// The scenario's `objects:`: overrides of map.yaml's objects by name.
 #[derive(Debug, Clone, Default)]
 pub struct ObjectsSpec {
-    /// The meal.
-    pub meal: MealSpec,
-    /// The bed table.
-    pub bed_table: BedTableSpec,
-    /// Overrides of map.yaml's data objects, by name, each located.
+    /// Overrides of map.yaml's objects, by name, each located.
     pub data: BTreeMap<String, Spanned<ObjectOverride>>,
 }
 
@@ -251,15 +220,9 @@ impl<'de> Deserialize<'de> for ObjectsSpec {
             ) -> Result<ObjectsSpec, A::Error> {
                 let mut out = ObjectsSpec::default();
                 while let Some(key) = map.next_key::<String>()? {
-                    match key.as_str() {
-                        "meal" => out.meal = map.next_value()?,
-                        "bed_table" => out.bed_table = map.next_value()?,
-                        _ => {
-                            let entry: Spanned<Override> = map.next_value()?;
-                            let span = *entry.span();
-                            out.data.insert(key, Spanned::new(span, entry.0.clone()));
-                        }
-                    }
+                    let entry: Spanned<Override> = map.next_value()?;
+                    let span = *entry.span();
+                    out.data.insert(key, Spanned::new(span, entry.0.clone()));
                 }
                 Ok(out)
             }
@@ -286,9 +249,31 @@ impl<'de> Deserialize<'de> for Override {
                     holder: None,
                 }))
             }
-            fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<Override, A::Error> {
-                ObjectOverride::deserialize(serde::de::value::MapAccessDeserializer::new(map))
-                    .map(Override)
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<Override, A::Error> {
+                let mut out = ObjectOverride::default();
+                while let Some(key) = map.next_key::<String>()? {
+                    let value: String = map.next_value()?;
+                    match key.as_str() {
+                        "state" => out.state = Some(value),
+                        "holder" => out.holder = Some(value),
+                        // `{ <state>: <holder> }`: an older scenario form.
+                        state if state.contains('-') => {
+                            return Err(serde::de::Error::custom(format!(
+                                "`{{ {state}: {value} }}` is not an object's start; write `{{ state: {state}, holder: {value} }}`"
+                            )));
+                        }
+                        other => {
+                            return Err(serde::de::Error::unknown_field(
+                                other,
+                                &["state", "holder"],
+                            ));
+                        }
+                    }
+                }
+                Ok(Override(out))
             }
         }
         deserializer.deserialize_any(Entry)
@@ -449,10 +434,24 @@ mod tests {
     }
 
     #[test]
-    fn meal_on_tray_parses() {
-        let text = "seed: 3\nobjects:\n  meal: { on-tray: turtlebot1 }\n  bed_table: unfolded\n";
-        let s = parse_scenario(Path::new("s.yaml"), text).expect("valid");
-        assert_eq!(s.objects.meal, MealSpec::OnTray("turtlebot1".into()));
-        assert_eq!(s.objects.bed_table, BedTableSpec::Unfolded);
+    fn an_object_on_a_robot_parses_and_the_old_meal_form_says_what_to_write() {
+        let text = "seed: 3\nobjects:\n  meal: { state: on-tray, holder: turtlebot1 }\n  bed_table: unfolded\n";
+        let s = parse_scenario(Path::new("s.yaml"), text).expect("parses");
+        let meal = &*s.objects.data["meal"];
+        assert_eq!(
+            (meal.state.as_deref(), meal.holder.as_deref()),
+            (Some("on-tray"), Some("turtlebot1"))
+        );
+        assert_eq!(
+            s.objects.data["bed_table"].state.as_deref(),
+            Some("unfolded")
+        );
+        let old = "seed: 3\nobjects:\n  meal: { on-tray: turtlebot1 }\n";
+        let err = parse_scenario(Path::new("s.yaml"), old).expect_err("the old form");
+        assert!(
+            err.to_string()
+                .contains("write `{ state: on-tray, holder: turtlebot1 }`"),
+            "{err}"
+        );
     }
 }

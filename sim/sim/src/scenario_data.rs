@@ -47,7 +47,7 @@ pub(crate) fn apply_overrides(
         let known = map.objects.keys().cloned().collect::<Vec<_>>().join(", ");
         let Some(per_robot) = map.objects.get(name).map(|o| o.per_robot) else {
             return Err(error(format!(
-                "unknown object `{name}`; a scenario sets `meal`, `bed_table` and the objects of map.yaml ({})",
+                "unknown object `{name}`; a scenario sets the objects of map.yaml ({})",
                 if known.is_empty() { "none" } else { &known }
             )));
         };

@@ -9,8 +9,8 @@ use adaptask_mission::model::{Loc, Pose};
 
 use crate::files::PoseSpec;
 use crate::model::RobotModel;
-use crate::scenario::{self, BedTableSpec, InpatientState, MealSpec, Posture, Scenario};
-use crate::world::{DEFAULT_DT, HumanSpec, Meal, RobotSpec, World, WorldSpec};
+use crate::scenario::{self, InpatientState, Posture, Scenario};
+use crate::world::{DEFAULT_DT, HumanSpec, RobotSpec, World, WorldSpec};
 
 /// Reads `map.yaml` and `robots.yaml` of `mission_dir` and the scenario at
 /// `scenario_path`, and returns the world spec.
@@ -128,18 +128,6 @@ pub fn world_spec(
             schedule: crate::schedule::resolve(scenario_path, &person.id, &person.schedule, &map)?,
         });
     }
-    let meal = match &scenario.objects.meal {
-        MealSpec::InKitchen => Meal::InKitchen,
-        MealSpec::OnTable => Meal::OnTable,
-        MealSpec::OnBedTable => Meal::OnBedTable,
-        MealSpec::OnTray(robot) => {
-            Meal::OnTray(robots.iter().position(|r| &r.id == robot).ok_or_else(|| {
-                invalid(format!(
-                    "meal on the tray of `{robot}`, which is not in the scenario"
-                ))
-            })?)
-        }
-    };
     crate::scenario_data::apply_overrides(
         scenario_path,
         &scenario.objects.data,
@@ -181,8 +169,6 @@ pub fn world_spec(
         map,
         robots,
         humans,
-        meal,
-        bed_table_unfolded: scenario.objects.bed_table == BedTableSpec::Unfolded,
         seed: scenario.seed,
         dt: DEFAULT_DT,
     };

@@ -3,9 +3,8 @@
 
 use std::fmt::Write;
 
-use adaptask_sim_ipc::{HumanKind, ObjectStatus};
+use adaptask_sim_ipc::HumanKind;
 
-use crate::commands::{BED_PLACE, TABLE_PLACE};
 use crate::grid::map_bounds;
 use crate::world::{HUMAN_RADIUS, World};
 
@@ -172,27 +171,20 @@ pub fn render(world: &World, title: &str) -> String {
             );
         }
     }
-    let (meal, holder) = world.meal_status();
     let _ = writeln!(
         s,
-        r##"<text x="8" y="{:.1}" font-size="13" fill="#222">{} — step {} ({:.1} s) — meal: {}{}</text>"##,
+        r##"<text x="8" y="{:.1}" font-size="13" fill="#222">{} — step {} ({:.1} s)</text>"##,
         height - 10.0,
         escape(title),
         world.step_count(),
         world.time(),
-        meal,
-        if holder.is_empty() {
-            String::new()
-        } else {
-            format!(" ({})", escape(holder))
-        }
     );
     s.push_str("</svg>\n");
     s
 }
 
-/// The data objects: a small square where each instance is, with its name and state.
-fn draw_data_objects(world: &World, f: &Frame, s: &mut String) {
+/// The objects: a small square where each instance is, with its name and state.
+fn draw_objects(world: &World, f: &Frame, s: &mut String) {
     for (i, (name, state, _)) in world.data_objects().into_iter().enumerate() {
         let [x, y] = world.object_position(i);
         let _ = writeln!(
@@ -204,59 +196,6 @@ fn draw_data_objects(world: &World, f: &Frame, s: &mut String) {
             f.y(y) - 7.0,
             escape(name),
             escape(state)
-        );
-    }
-}
-
-fn draw_objects(world: &World, f: &Frame, s: &mut String) {
-    draw_data_objects(world, f, s);
-    let map = world.map();
-    let (status, holder) = world.meal_status();
-    let at = match status {
-        ObjectStatus::InKitchen => map.places.get("kitchen").map(|p| (p.x - 0.4, p.y - 0.4)),
-        ObjectStatus::OnTray | ObjectStatus::Held => world
-            .robot_index(holder)
-            .and_then(|i| world.pose(i))
-            .map(|(x, y, _)| (x, y)),
-        ObjectStatus::OnTable => map.places.get(TABLE_PLACE).map(|p| (p.x - 1.0, p.y)),
-        ObjectStatus::OnBedTable => map.places.get(BED_PLACE).map(|p| (p.x - 0.8, p.y)),
-        ObjectStatus::Taken => world
-            .humans
-            .iter()
-            .find(|h| h.id == holder)
-            .map(|h| (h.x + 0.2, h.y + 0.2)),
-        ObjectStatus::Folded | ObjectStatus::Unfolded => None,
-    };
-    if let Some(bed) = map.places.get(BED_PLACE) {
-        let (x, y, w, h) = if world.bed_table_unfolded {
-            (bed.x - 1.0, bed.y + 0.35, 0.9, 0.3)
-        } else {
-            (bed.x - 0.2, bed.y + 0.8, 0.3, 0.15)
-        };
-        let _ = writeln!(
-            s,
-            r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#c49c6b" stroke="#6b4f2a"/><text x="{:.1}" y="{:.1}" font-size="10" fill="#6b4f2a">bed table ({})</text>"##,
-            f.x(x),
-            f.y(y + h),
-            w * SCALE,
-            h * SCALE,
-            f.x(x),
-            f.y(y + h) - 3.0,
-            if world.bed_table_unfolded {
-                "unfolded"
-            } else {
-                "folded"
-            }
-        );
-    }
-    if let Some((x, y)) = at {
-        let _ = writeln!(
-            s,
-            r##"<rect x="{:.1}" y="{:.1}" width="12" height="12" fill="#ffbf00" stroke="#7a5c00"/><text x="{:.1}" y="{:.1}" font-size="10" fill="#7a5c00">meal</text>"##,
-            f.x(x) - 6.0,
-            f.y(y) - 6.0,
-            f.x(x) + 8.0,
-            f.y(y) + 14.0
         );
     }
 }

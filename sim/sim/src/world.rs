@@ -6,13 +6,12 @@ use std::collections::BTreeMap;
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::{
     CommandKind, EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS, Name,
-    NavStatus, ObjectKind, ObjectStatus, RobotCommand, SimEvent, WorldState,
+    NavStatus, RobotCommand, SimEvent, WorldState,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::*;
 
-use crate::behaviour::Behaviour;
 use crate::error::{BadStartPose, SimError};
 use crate::grid::{Disc, Grid};
 use crate::make_way::Aside;
@@ -67,23 +66,6 @@ pub struct HumanSpec {
     pub schedule: Vec<ScheduledMove>,
 }
 
-/// Where the meal is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Meal {
-    /// In the kitchen.
-    InKitchen,
-    /// On the tray of robot `n` (index).
-    OnTray(usize),
-    /// Held by robot `n`.
-    Held(usize),
-    /// On the patient table.
-    OnTable,
-    /// On the bed table.
-    OnBedTable,
-    /// Taken by person `n`.
-    Taken(usize),
-}
-
 /// Everything a world is made from.
 #[derive(Debug, Clone)]
 pub struct WorldSpec {
@@ -93,10 +75,6 @@ pub struct WorldSpec {
     pub robots: Vec<RobotSpec>,
     /// People.
     pub humans: Vec<HumanSpec>,
-    /// Initial meal state.
-    pub meal: Meal,
-    /// Whether the bed table starts unfolded.
-    pub bed_table_unfolded: bool,
     /// Seed of the world's random choices.
     pub seed: u64,
     /// Step length, seconds.
@@ -138,10 +116,7 @@ pub struct World {
     pub(crate) humans: Vec<HumanSpec>,
     /// The moving state of `humans`, index by index.
     pub(crate) people: Vec<Person>,
-    pub(crate) meal: Meal,
-    pub(crate) bed_table_unfolded: bool,
     grids: BTreeMap<u64, Grid>,
-    pub(crate) behaviour: Behaviour,
     pub(crate) events: Vec<SimEvent>,
     pub(crate) trace: Option<Trace>,
     /// The data objects (map.yaml `objects:`) and the actions in progress.
@@ -163,7 +138,6 @@ impl std::fmt::Debug for World {
                     .map(|r| r.id.as_str())
                     .collect::<Vec<_>>(),
             )
-            .field("meal", &self.meal)
             .finish_non_exhaustive()
     }
 }
@@ -265,8 +239,9 @@ impl World {
                 trajectory: vec![[r.x, r.y]],
             });
         }
+        // The world's one seeded generator: the drawn durations of actions.
         let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
-        let behaviour = Behaviour::new(&mut rng);
+        let actions = crate::actions::Actions::new(&spec.map.actions, spec.dt, &mut rng);
         tracing::debug!(
             robots = robots.len(),
             people = spec.humans.len(),
@@ -283,14 +258,11 @@ impl World {
             robots,
             humans: spec.humans,
             people,
-            meal: spec.meal,
-            bed_table_unfolded: spec.bed_table_unfolded,
             grids: BTreeMap::new(),
-            behaviour,
             events: Vec::new(),
             trace: None,
             objects,
-            actions: crate::actions::Actions::default(),
+            actions,
             knowledge: BTreeMap::new(),
         })
     }
@@ -558,7 +530,6 @@ impl World {
                 robot.trajectory.push([robot.x, robot.y]);
             }
         }
-        crate::behaviour::run(self);
         self.run_actions();
         if let Some(trace) = self.trace.as_mut() {
             trace.poses(self.step, &self.robots);
@@ -723,13 +694,6 @@ impl World {
             slot.goal_x = r.goal[0];
             slot.goal_y = r.goal[1];
             slot.nav = r.status.code();
-            slot.tray_loaded = 0;
-            slot.holding = 0;
-        }
-        match self.meal {
-            Meal::OnTray(i) if i < self.robots.len() => out.robots[i].tray_loaded = 1,
-            Meal::Held(i) if i < self.robots.len() => out.robots[i].holding = 1,
-            _ => {}
         }
         let present: Vec<&HumanSpec> = self.present_humans().collect();
         out.human_count = present.len() as u32;
@@ -741,24 +705,6 @@ impl World {
             slot.status = h.status.code();
             slot.posture = h.posture.code();
         }
-        let (status, holder) = self.meal_status();
-        out.object_count = 2;
-        out.objects[0].name = name("meal");
-        out.objects[0].kind = ObjectKind::Meal.code();
-        out.objects[0].status = status.code();
-        out.objects[0].holder = name(holder);
-        out.objects[1].name = name("bed_table");
-        out.objects[1].kind = ObjectKind::BedTable.code();
-        out.objects[1].status = if self.bed_table_unfolded {
-            ObjectStatus::Unfolded.code()
-        } else {
-            ObjectStatus::Folded.code()
-        };
-        out.objects[1].holder = Name::EMPTY;
-        for object in &mut out.objects[..2] {
-            let status = ObjectStatus::from_code(object.status).unwrap_or(ObjectStatus::InKitchen);
-            object.state = name(status.as_str());
-        }
         out.object_count = self.write_data_objects(&mut out.objects);
     }
 
@@ -767,22 +713,6 @@ impl World {
         let mut state = Box::<WorldState>::default();
         self.write_state(&mut state);
         state
-    }
-
-    /// The meal's status and holder (robot or person id, or empty).
-    pub fn meal_status(&self) -> (ObjectStatus, &str) {
-        let robot = |i: usize| self.robots.get(i).map(|r| r.id.as_str()).unwrap_or("");
-        match self.meal {
-            Meal::InKitchen => (ObjectStatus::InKitchen, ""),
-            Meal::OnTray(i) => (ObjectStatus::OnTray, robot(i)),
-            Meal::Held(i) => (ObjectStatus::Held, robot(i)),
-            Meal::OnTable => (ObjectStatus::OnTable, ""),
-            Meal::OnBedTable => (ObjectStatus::OnBedTable, ""),
-            Meal::Taken(p) => (
-                ObjectStatus::Taken,
-                self.humans.get(p).map(|h| h.id.as_str()).unwrap_or(""),
-            ),
-        }
     }
 
     /// Navigation status of a robot.

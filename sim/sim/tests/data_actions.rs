@@ -5,12 +5,8 @@
 
 use std::path::{Path, PathBuf};
 
-use adaptask_sim::{
-    BedTableSpec, Expected, MealSpec, ObjectOverride, World, load_world, parse_scenario, world_spec,
-};
-use adaptask_sim_ipc::{
-    CommandKind, EventKind, HumanKind, HumanStatus, ObjectKind, RobotCommand, SimEvent,
-};
+use adaptask_sim::{Expected, ObjectOverride, World, load_world, parse_scenario, world_spec};
+use adaptask_sim_ipc::{CommandKind, EventKind, HumanKind, HumanStatus, RobotCommand, SimEvent};
 
 const MAP: &str = "\
 places:
@@ -171,11 +167,7 @@ fn object(world: &World, name: &str, holder: Option<&str>) -> (String, String, f
     let o = state
         .objects()
         .iter()
-        .find(|o| {
-            o.name.as_str() == name
-                && o.kind == ObjectKind::Data.code()
-                && holder.is_none_or(|h| o.holder.as_str() == h)
-        })
+        .find(|o| o.name.as_str() == name && holder.is_none_or(|h| o.holder.as_str() == h))
         .unwrap_or_else(|| panic!("object {name} in the world state"));
     (
         o.state.as_str().to_string(),
@@ -210,25 +202,22 @@ fn ward_run(world: &mut World) -> Vec<Seen> {
 }
 
 #[test]
-fn the_world_state_carries_the_data_objects_after_the_meal_and_bed_table() {
+fn the_world_state_carries_the_data_objects() {
     let folder = Folder::new("state", SCENARIO);
     let world = folder.world();
     let state = world.state();
-    let names: Vec<(&str, u8, &str)> = state
+    let names: Vec<(&str, &str)> = state
         .objects()
         .iter()
-        .map(|o| (o.name.as_str(), o.kind, o.holder.as_str()))
+        .map(|o| (o.name.as_str(), o.holder.as_str()))
         .collect();
-    let data = ObjectKind::Data.code();
     assert_eq!(
         names,
         [
-            ("meal", ObjectKind::Meal.code(), ""),
-            ("bed_table", ObjectKind::BedTable.code(), ""),
-            ("lab_status", data, "lab"),
-            ("locked_drawer", data, "r1"),
-            ("locked_drawer", data, "r2"),
-            ("sample", data, "nurse"),
+            ("lab_status", "lab"),
+            ("locked_drawer", "r1"),
+            ("locked_drawer", "r2"),
+            ("sample", "nurse"),
         ]
     );
     // The scenario's override; positions are the holder's.
@@ -452,11 +441,9 @@ fn the_scenarios_facts_people_and_expectation_reach_the_world() {
 }
 
 #[test]
-fn scenario_objects_take_a_state_or_a_state_and_holder_beside_the_meal() {
-    let text = "seed: 1\nobjects:\n  meal: { on-tray: r1 }\n  lab_status: arm-busy\n  sample: { state: in-drawer, holder: r2 }\n  glass: { holder: dock }\n";
+fn scenario_objects_take_a_state_or_a_state_and_holder() {
+    let text = "seed: 1\nobjects:\n  lab_status: arm-busy\n  sample: { state: in-drawer, holder: r2 }\n  glass: { holder: dock }\n";
     let s = parse_scenario(Path::new("s.yaml"), text).expect("valid");
-    assert_eq!(s.objects.meal, MealSpec::OnTray("r1".into()));
-    assert_eq!(s.objects.bed_table, BedTableSpec::Folded);
     let data: Vec<(&str, ObjectOverride)> = s
         .objects
         .data
@@ -523,7 +510,7 @@ fn bad_scenario_entries_are_located() {
         (
             "unknown-object",
             "seed: 1\nobjects:\n  drawer: open\n",
-            "dir/scenario.yaml:3:11: unknown object `drawer`; a scenario sets `meal`, `bed_table` and the objects of map.yaml (lab_status, locked_drawer, sample)",
+            "dir/scenario.yaml:3:11: unknown object `drawer`; a scenario sets the objects of map.yaml (lab_status, locked_drawer, sample)",
         ),
         (
             "bad-state",
@@ -571,11 +558,15 @@ fn bad_scenario_entries_are_located() {
 }
 
 #[test]
-fn a_world_without_data_objects_carries_the_meal_and_bed_table_only() {
+fn food_delivery_carries_its_meal_and_bed_table_as_data_objects() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
     let world = load_world(&dir, &dir.join("scenarios/self-sufficient.yaml")).expect("loads");
     assert_eq!(world.state().object_count, 2);
-    assert!(world.data_objects().is_empty() && world.knowledge().is_empty());
+    assert_eq!(
+        world.data_objects(),
+        [("bed_table", "folded", ""), ("meal", "in-kitchen", "")]
+    );
+    assert!(world.knowledge().is_empty());
 }
 
 #[test]

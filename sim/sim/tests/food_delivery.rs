@@ -3,7 +3,7 @@
 mod common;
 
 use adaptask_sim::{BURGER, GoalOutcome, WAFFLE, perception, replay};
-use adaptask_sim_ipc::{HumanStatus, NavStatus, ObjectStatus};
+use adaptask_sim_ipc::{HumanStatus, NavStatus};
 use common::{carrier_run, mission_dir, scenario, world};
 
 const SCENARIOS: [&str; 5] = [
@@ -63,22 +63,21 @@ fn carrier_is_loaded_in_the_kitchen_and_the_self_sufficient_patient_takes_the_me
         .map(|(r, o)| (r.to_string(), o.clone()))
         .collect();
     assert_eq!(outcomes, [("turtlebot1".to_string(), GoalOutcome::Done)]);
-    let (status, holder) = w.meal_status();
-    assert_eq!((status, holder), (ObjectStatus::Taken, "inpatient"));
+    assert_eq!(w.object("meal"), Some(("taken", "inpatient")));
 }
 
 #[test]
 fn the_visitor_takes_the_meal_when_the_patient_needs_help() {
     let mut w = world("needs-help-with-visitor.yaml");
     carrier_run(&mut w, 6000);
-    assert_eq!(w.meal_status(), (ObjectStatus::Taken, "visitor"));
+    assert_eq!(w.object("meal"), Some(("taken", "visitor")));
 }
 
 #[test]
 fn nobody_takes_the_meal_from_the_tray_of_a_lone_patient_who_needs_help() {
     let mut w = world("needs-help-alone.yaml");
     carrier_run(&mut w, 6000);
-    assert_eq!(w.meal_status(), (ObjectStatus::OnTray, "turtlebot1"));
+    assert_eq!(w.object("meal"), Some(("on-tray", "turtlebot1")));
 }
 
 #[test]
@@ -86,22 +85,15 @@ fn assistant_robot_unfolds_the_bed_table_and_places_the_meal() {
     use adaptask_sim_ipc::{CommandKind, EventKind, RobotCommand};
     let mut w = world("bedridden-alone.yaml");
     carrier_run(&mut w, 6000);
-    assert_eq!(w.meal_status(), (ObjectStatus::OnTray, "turtlebot1"));
+    assert_eq!(w.object("meal"), Some(("on-tray", "turtlebot1")));
     let carrier = w.robot_index("turtlebot1").expect("carrier");
     let (cx, cy, _) = w.pose(carrier).expect("pose");
     // Too far from the carrier: the pick fails with a reason.
-    w.apply(&RobotCommand::new(
-        1,
-        "turtlebot2",
-        CommandKind::Pick,
-        "turtlebot1",
-        0.0,
-        0.0,
-    ));
+    w.apply(&RobotCommand::act(1, "turtlebot2", "pick", "meal"));
     let events = w.drain_events();
     assert_eq!(
         events.last().map(|e| (e.event_kind(), e.detail.as_str())),
-        Some((Some(EventKind::ActionFailed), "too far"))
+        Some((Some(EventKind::ActionFailed), "too far from turtlebot1"))
     );
     let drive = |w: &mut adaptask_sim::World, seq: u64, x: f64, y: f64| {
         w.apply(&RobotCommand::new(
@@ -126,15 +118,8 @@ fn assistant_robot_unfolds_the_bed_table_and_places_the_meal() {
         );
     };
     drive(&mut w, 2, cx, cy + 0.8);
-    w.apply(&RobotCommand::new(
-        3,
-        "turtlebot2",
-        CommandKind::Pick,
-        "turtlebot1",
-        0.0,
-        0.0,
-    ));
-    assert_eq!(w.meal_status(), (ObjectStatus::Held, "turtlebot2"));
+    w.apply(&RobotCommand::act(3, "turtlebot2", "pick", "meal"));
+    assert_eq!(w.object("meal"), Some(("held", "turtlebot2")));
     w.apply(&RobotCommand::new(
         4,
         "turtlebot2",
@@ -153,39 +138,28 @@ fn assistant_robot_unfolds_the_bed_table_and_places_the_meal() {
         "at {:?}",
         w.pose(assistant)
     );
-    w.apply(&RobotCommand::new(
+    w.apply(&RobotCommand::act(
         5,
         "turtlebot2",
-        CommandKind::Place,
-        "bed_table",
-        0.0,
-        0.0,
+        "place_on_bed_table",
+        "meal",
     ));
     let last = w.drain_events().into_iter().last().expect("event");
     assert_eq!(
         (last.event_kind(), last.detail.as_str()),
-        (Some(EventKind::ActionFailed), "bed table is folded")
+        (Some(EventKind::ActionFailed), "bed_table not unfolded")
     );
-    w.apply(&RobotCommand::new(
-        6,
-        "turtlebot2",
-        CommandKind::Unfold,
-        "",
-        0.0,
-        0.0,
-    ));
-    w.apply(&RobotCommand::new(
+    w.apply(&RobotCommand::act(6, "turtlebot2", "unfold", "bed_table"));
+    w.apply(&RobotCommand::act(
         7,
         "turtlebot2",
-        CommandKind::Place,
-        "bed_table",
-        0.0,
-        0.0,
+        "place_on_bed_table",
+        "meal",
     ));
-    assert_eq!(w.meal_status(), (ObjectStatus::OnBedTable, ""));
+    assert_eq!(w.object("meal"), Some(("on-bed-table", "")));
     let state = w.state();
     let bed_table = perception::object_state(&state, "bed_table").expect("bed table");
-    assert_eq!(bed_table.status, ObjectStatus::Unfolded);
+    assert_eq!(bed_table.state, "unfolded");
 }
 
 #[test]
@@ -207,7 +181,7 @@ fn perception_answers_from_the_world_state() {
         Ok(NavStatus::Idle)
     );
     let meal = perception::object_state(&state, "meal").expect("meal");
-    assert_eq!((meal.status, meal.holder), (ObjectStatus::InKitchen, None));
+    assert_eq!((meal.state.as_str(), meal.holder), ("in-kitchen", None));
 }
 
 #[test]
@@ -308,7 +282,7 @@ fn the_picture_shows_rooms_walls_people_meal_and_trajectories() {
         "one trajectory per robot"
     );
     assert!(svg.contains("inpatient (self-sufficient, by-table)"));
-    assert!(svg.contains("meal: taken (inpatient)"));
+    assert!(svg.contains("meal (taken)"));
 }
 
 #[test]

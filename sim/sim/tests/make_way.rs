@@ -8,7 +8,7 @@ use std::collections::BTreeSet;
 
 use adaptask_mission::map::Map;
 use adaptask_sim::{
-    DEFAULT_DT, HumanSpec, Meal, RobotModel, RobotSpec, World, WorldSpec, start_pose_obstacle,
+    DEFAULT_DT, HumanSpec, RobotModel, RobotSpec, World, WorldSpec, start_pose_obstacle,
 };
 use adaptask_sim_ipc::{CommandKind, EventKind, NavStatus, RobotCommand};
 use rand::{Rng, SeedableRng};
@@ -35,8 +35,6 @@ fn world_of(map: &Map, humans: &[HumanSpec], robots: Vec<RobotSpec>, seed: u64) 
         map: map.clone(),
         robots,
         humans: humans.to_vec(),
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed,
         dt: DEFAULT_DT,
     })

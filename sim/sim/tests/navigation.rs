@@ -3,7 +3,7 @@
 mod common;
 
 use adaptask_mission::map::{Map, Wall};
-use adaptask_sim::{BLOCKED_STEPS, BURGER, HumanSpec, Meal, RobotSpec, WAFFLE, World, WorldSpec};
+use adaptask_sim::{BLOCKED_STEPS, BURGER, HumanSpec, RobotSpec, WAFFLE, World, WorldSpec};
 use adaptask_sim_ipc::{CommandKind, EventKind, NavStatus, RobotCommand};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -23,8 +23,6 @@ fn one_robot(map: &Map, humans: &[HumanSpec], robot: RobotSpec, seed: u64) -> Wo
         map: map.clone(),
         robots: vec![robot],
         humans: humans.to_vec(),
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed,
         dt: adaptask_sim::DEFAULT_DT,
     })
@@ -157,8 +155,6 @@ fn a_goal_behind_a_robot_held_in_place_fails_as_blocked_after_the_timeout() {
             },
         ],
         humans: Vec::new(),
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed: 1,
         dt: adaptask_sim::DEFAULT_DT,
     })
@@ -207,8 +203,6 @@ fn a_goal_outside_the_walls_fails_at_once_with_no_path() {
             theta: 0.0,
         }],
         humans: Vec::new(),
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed: 1,
         dt: adaptask_sim::DEFAULT_DT,
     })
@@ -267,8 +261,6 @@ fn two_robots_crossing_in_the_corridor_both_arrive() {
             },
         ],
         humans,
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed: 5,
         dt: adaptask_sim::DEFAULT_DT,
     })
@@ -308,8 +300,6 @@ fn velocity_commands_drive_within_the_model_limits_until_stopped() {
             theta: 0.0,
         }],
         humans: Vec::new(),
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed: 1,
         dt: adaptask_sim::DEFAULT_DT,
     })
@@ -365,8 +355,6 @@ fn ids_that_do_not_fit_the_world_state_are_rejected() {
             theta: 0.0,
         }],
         humans: Vec::new(),
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed: 1,
         dt: adaptask_sim::DEFAULT_DT,
     })

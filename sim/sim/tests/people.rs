@@ -4,23 +4,27 @@
 
 mod common;
 
-use std::path::PathBuf;
+use std::path::Path;
 
 use adaptask_sim::{GoalScript, World, perception};
-use adaptask_sim_ipc::{HumanPosture, ObjectStatus};
+use adaptask_sim_ipc::HumanPosture;
 
-/// Writes a scenario file of the food-delivery mission into a fresh folder.
-fn scenario_file(name: &str, text: &str) -> PathBuf {
-    let dir =
-        std::env::temp_dir().join(format!("adaptask-sim-people-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(format!("{name}.yaml"));
+/// Writes a scenario file of the food-delivery mission into a fresh folder
+/// (removed afterwards) and gives `f` its path.
+fn with_scenario<T>(name: &str, text: &str, f: impl FnOnce(&Path) -> T) -> T {
+    let dir = tempfile::Builder::new()
+        .prefix("adaptask-sim-people-")
+        .tempdir()
+        .expect("temp dir");
+    let path = dir.path().join(format!("{name}.yaml"));
     std::fs::write(&path, text).expect("write scenario");
-    path
+    f(&path)
 }
 
 fn load(name: &str, text: &str) -> Result<World, adaptask_sim::SimError> {
-    adaptask_sim::load_world(&common::mission_dir(), &scenario_file(name, text))
+    with_scenario(name, text, |path| {
+        adaptask_sim::load_world(&common::mission_dir(), path)
+    })
 }
 
 const ROBOTS: &str = "robots:
@@ -50,13 +54,16 @@ fn a_self_sufficient_inpatient_in_bed_gets_up_walks_to_the_table_and_takes_the_m
     for step in 0..8000 {
         script.tick(&mut world);
         world.step();
-        if matches!(world.meal_status().0, ObjectStatus::Taken) {
+        if world
+            .object("meal")
+            .is_some_and(|(state, _)| state == "taken")
+        {
             taken_at = Some(step);
             break;
         }
     }
     assert!(taken_at.is_some(), "the meal was never taken");
-    let (_, by) = world.meal_status();
+    let (_, by) = world.object("meal").expect("the meal");
     assert_eq!(by, "inpatient");
     let state = world.state();
     let patient = perception::humans_within(&state, 2.0, 6.0, 1.0);
@@ -88,11 +95,14 @@ fn a_self_sufficient_inpatient_in_bed_with_a_visitor_stays_in_bed() {
     for _ in 0..8000 {
         script.tick(&mut world);
         world.step();
-        if matches!(world.meal_status().0, ObjectStatus::Taken) {
+        if world
+            .object("meal")
+            .is_some_and(|(state, _)| state == "taken")
+        {
             break;
         }
     }
-    assert_eq!(world.meal_status(), (ObjectStatus::Taken, "visitor"));
+    assert_eq!(world.object("meal"), Some(("taken", "visitor")));
     let state = world.state();
     let patient = perception::humans_within(&state, -0.5, 3.4, 0.01);
     assert_eq!(patient.len(), 1);
@@ -168,7 +178,10 @@ fn a_visitor_leaves_and_a_nurse_walks_in_on_schedule() {
         "the nurse stands where the schedule sent her"
     );
     assert_eq!(in_room(&world), ["nurse"]);
-    assert_eq!(world.meal_status().0, ObjectStatus::InKitchen);
+    assert_eq!(
+        world.object("meal").map(|(state, _)| state),
+        Some("in-kitchen")
+    );
 }
 
 #[test]
@@ -259,9 +272,10 @@ fn bad_schedule_entries_are_refused_with_their_location() {
         let text = format!(
             "seed: 1\nrobots:\n  turtlebot2: {{}}\npeople:\n  - id: visitor\n    kind: visitor\n    place: home\n    schedule:\n{entries}"
         );
-        let err = load(name, &text).expect_err(name).to_string();
-        let path = scenario_file(name, &text);
-        let located = format!("{}:{at}", path.display());
+        let (err, located) = with_scenario(name, &text, |path| {
+            let err = adaptask_sim::load_world(&common::mission_dir(), path).expect_err(name);
+            (err.to_string(), format!("{}:{at}", path.display()))
+        });
         assert!(
             err.contains(&located) && err.contains(reason),
             "{name}: {err}"

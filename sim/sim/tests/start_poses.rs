@@ -5,7 +5,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use adaptask_sim::{BURGER, Meal, Obstacle, RobotSpec, SimError, World, WorldSpec, load_world};
+use adaptask_sim::{BURGER, Obstacle, RobotSpec, SimError, World, WorldSpec, load_world};
 use common::mission_dir;
 
 fn tempdir(name: &str) -> PathBuf {
@@ -161,7 +161,6 @@ fn a_world_built_in_code_refuses_overlapping_robots_without_a_location() {
     let err = World::new(WorldSpec {
         robots: vec![robot("a", 0.0), robot("b", 0.2)],
         humans: Vec::new(),
-        meal: Meal::InKitchen,
         ..spec.clone()
     })
     .expect_err("overlap");
@@ -173,7 +172,6 @@ fn a_world_built_in_code_refuses_overlapping_robots_without_a_location() {
     World::new(WorldSpec {
         robots: vec![robot("a", 0.0), robot("b", 0.25)],
         humans: Vec::new(),
-        meal: Meal::InKitchen,
         ..spec
     })
     .expect("footprints apart");

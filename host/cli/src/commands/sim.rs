@@ -101,15 +101,22 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             }
         }
     }
-    let (meal, holder) = world.meal_status();
+    let objects: Vec<String> = world
+        .data_objects()
+        .into_iter()
+        .map(|(name, state, holder)| match holder {
+            "" => format!("{name} {state}"),
+            holder => format!("{name} {state} ({holder})"),
+        })
+        .collect();
     println!(
-        "{} steps ({:.1} simulated s); meal {meal}{}; picture {}; trace {}",
+        "{} steps ({:.1} simulated s); {}; picture {}; trace {}",
         world.step_count(),
         world.time(),
-        if holder.is_empty() {
-            String::new()
+        if objects.is_empty() {
+            "no objects".to_string()
         } else {
-            format!(" ({holder})")
+            objects.join(", ")
         },
         args.out.display(),
         trace.display()

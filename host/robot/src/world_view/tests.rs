@@ -5,8 +5,8 @@
 use adaptask_mission::map::{Map, Room};
 use adaptask_plugin_host::services::{ActionStatus, CommandOutcome, Motion, Perception, Position};
 use adaptask_sim_ipc::{
-    CommandKind, EventKind, HumanKind, HumanState, Name, ObjectKind, ObjectState, RobotState,
-    SimEvent, WorldState,
+    CommandKind, EventKind, HumanKind, HumanState, Name, ObjectState, RobotState, SimEvent,
+    WorldState,
 };
 
 use super::WorldView;
@@ -59,7 +59,6 @@ fn world() -> WorldState {
         w.objects[i] = ObjectState {
             name: name(object),
             holder: name(holder),
-            kind: ObjectKind::Data.code(),
             state: name(state),
             x: *x,
             y: *y,
@@ -182,7 +181,7 @@ fn act_is_sent_and_answered_by_its_sequence_number() {
 #[test]
 fn world_events_of_data_actions_reach_the_environment_of_every_robot() {
     let deposited = event(EventKind::Happened, 0, "carrier-2", "sample-deposited");
-    let loaded = event(EventKind::MealLoaded, 0, "carrier-1", "kitchen_assistant");
+    let loaded = event(EventKind::Happened, 0, "carrier-1", "meal-loaded");
     for robot in ["carrier-1", "carrier-2"] {
         let environment = view(robot).absorb(&[deposited, loaded]);
         assert_eq!(environment, ["sample-deposited", "meal-loaded"], "{robot}");

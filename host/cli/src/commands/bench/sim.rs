@@ -37,7 +37,7 @@ mod sim_latency;
 use std::time::Instant;
 
 use adaptask_mission::map::{Map, Wall};
-use adaptask_sim::{BURGER, Meal, RobotSpec, Server, WAFFLE, World, WorldSpec};
+use adaptask_sim::{BURGER, RobotSpec, Server, WAFFLE, World, WorldSpec};
 use adaptask_sim_ipc::{CommandKind, RobotCommand, ServiceNames, SimLink};
 use anyhow::{Context, bail};
 use rand::{Rng, SeedableRng};
@@ -120,8 +120,6 @@ fn step_rate(robots: usize, steps: u64) -> anyhow::Result<(f64, usize)> {
         map,
         robots: specs.clone(),
         humans: Vec::new(),
-        meal: Meal::InKitchen,
-        bed_table_unfolded: false,
         seed: 100,
         dt: adaptask_sim::DEFAULT_DT,
     })?;

@@ -29,7 +29,7 @@ use adaptask_plugin_host::services::{
     Perception, Pose, Position, Services,
 };
 use adaptask_plugin_host::{Param, TriggerContext};
-use adaptask_sim::{BED_PLACE, TABLE_PLACE, perception};
+use adaptask_sim::perception;
 use adaptask_sim_ipc::WorldState;
 use anyhow::Context as _;
 
@@ -426,33 +426,21 @@ impl Motion for View {
     fn stop(&self) {
         self.set_navigation(NavigationStatus::Idle);
     }
+    // As the robot host: the map's data actions, sent as `act`.
     fn pick(&self, object: &str) -> CommandOutcome {
-        // The robot host refuses an object on no robot's tray; here only one
-        // the world does not have: the scenario's start need not be the
-        // moment the task runs (the meal is loaded by then).
-        if self.object_state(object).is_none() {
-            return CommandOutcome::Refused(format!("`{object}` is on no robot's tray"));
-        }
-        self.set_action(ActionStatus::InProgress);
-        CommandOutcome::Accepted
+        self.act("pick", object)
     }
-    fn place(&self, _object: &str, place: &str) -> CommandOutcome {
-        if place != TABLE_PLACE && place != BED_PLACE {
-            return CommandOutcome::Refused(format!(
-                "nothing to place on at `{place}` (surfaces: {TABLE_PLACE}, {BED_PLACE})"
-            ));
+    fn place(&self, object: &str, place: &str) -> CommandOutcome {
+        match adaptask_robot::map_actions::place_action(&self.map, object, place) {
+            Ok(action) => self.act(&action, object),
+            Err(reason) => CommandOutcome::Refused(reason),
         }
-        self.set_action(ActionStatus::InProgress);
-        CommandOutcome::Accepted
     }
-    fn unfold(&self, _object: &str, place: &str) -> CommandOutcome {
-        if place != BED_PLACE {
-            return CommandOutcome::Refused(format!(
-                "the bed table unfolds at `{BED_PLACE}`, not `{place}`"
-            ));
+    fn unfold(&self, object: &str, place: &str) -> CommandOutcome {
+        match adaptask_robot::map_actions::unfold_refusal(&self.map, object, place) {
+            Some(reason) => CommandOutcome::Refused(reason),
+            None => self.act("unfold", object),
         }
-        self.set_action(ActionStatus::InProgress);
-        CommandOutcome::Accepted
     }
     fn act(&self, action: &str, object: &str) -> CommandOutcome {
         // The robot host accepts every `act`; the simulator answers it.
