@@ -40,10 +40,10 @@ fn expected_reason(fault: &str) -> Option<&'static str> {
         "fault-trap" => "fault-trap panics on purpose",
         "fault-capability" => "sandbox held",
         "fault-wrong-world" => {
-            "import `adaptask:mission/motion@0.2.1`: is not offered to trigger plugins"
+            "import `adaptask:mission/motion@0.2.2`: is not offered to trigger plugins"
         }
         "fault-old-version" => "built for adaptask:mission@0.1.0",
-        "fault-newer-version" => "built for adaptask:mission@0.2.2",
+        "fault-newer-version" => "built for adaptask:mission@0.2.3",
         "fault-initial-memory" => "asks for 1073741824 bytes of initial memory",
         "fault-skill-fails" => "the skill's run failed in the sample world: the gripper is broken",
         "fault-huge-output" => "more than its limit",

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use wasmtime::component::{Component, HasSelf, Linker};
 use wasmtime::{Config, Engine, InstanceAllocationStrategy, PoolingAllocationConfig};
 
-use crate::bindings::{skill, trigger};
+use crate::bindings::{bound_trigger, skill, trigger};
 use crate::cache::{self, Cache};
 use crate::error::{HostError, LoadError};
 use crate::imports;
@@ -238,6 +238,16 @@ impl PluginHost {
             reason: format!("{e:#}"),
         };
         let pre = match kind {
+            PluginKind::Trigger if PluginKind::is_bound_trigger(&self.engine, &component) => {
+                Pre::BoundTrigger(
+                    bound_trigger::HospitalBoundTriggerPre::new(
+                        self.trigger_linker
+                            .instantiate_pre(&component)
+                            .map_err(link_error)?,
+                    )
+                    .map_err(link_error)?,
+                )
+            }
             PluginKind::Trigger => Pre::Trigger(
                 trigger::HospitalTriggerPre::new(
                     self.trigger_linker

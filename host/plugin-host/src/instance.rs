@@ -1,7 +1,8 @@
 //! Plugin instances and their calls. Every call gets a full tank of fuel (its
 //! deadline) under the plugin's memory cap; after a failed call the instance
 //! is dropped and the next call instantiates a fresh one from the plugin's
-//! `InstancePre`, so a fault only ever fails its own call.
+//! `InstancePre`, so a fault only ever fails its own call. This file holds
+//! the call itself and [`SkillInstance`]; triggers are in `trigger_instance`.
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -9,22 +10,22 @@ use std::sync::Arc;
 use wasmtime::Store;
 use wasmtime::component::ResourceAny;
 
-use crate::bindings::{skill, trigger, wit};
+use crate::bindings::{skill, wit};
 use crate::error::CallError;
 use crate::plugin::{Plugin, Pre};
-use crate::services::{Param, Services, Status, TriggerContext, Verdict};
+use crate::services::{Param, Services, Status};
 use crate::state::StoreState;
 use crate::world::PluginKind;
 
-struct Live<B> {
-    store: Store<StoreState>,
-    bindings: B,
+pub(crate) struct Live<B> {
+    pub(crate) store: Store<StoreState>,
+    pub(crate) bindings: B,
 }
 
 /// Runs `f` on the live instance in `slot`, instantiating it first when there
 /// is none, with a full tank of fuel. After a failure the instance is dropped
 /// (a trapped instance cannot be entered again): the next call makes a fresh one.
-fn call<B, R>(
+pub(crate) fn call<B, R>(
     slot: &mut Option<Live<B>>,
     plugin: &Plugin,
     services: &Services,
@@ -52,7 +53,7 @@ fn call<B, R>(
     }
 }
 
-fn wit_params(params: &[Param]) -> Vec<wit::Param> {
+pub(crate) fn wit_params(params: &[Param]) -> Vec<wit::Param> {
     params
         .iter()
         .map(|(name, value)| wit::Param {
@@ -62,32 +63,8 @@ fn wit_params(params: &[Param]) -> Vec<wit::Param> {
         .collect()
 }
 
-fn wit_context(ctx: &TriggerContext) -> wit::Context {
-    wit::Context {
-        mission: ctx.mission.clone(),
-        adaptable_task: ctx.adaptable_task.clone(),
-        alternative: ctx.alternative.clone(),
-        robot: ctx.robot.clone(),
-        params: wit_params(&ctx.params),
-    }
-}
-
-/// Whether the converted context is the one given.
-fn same_context(converted: &wit::Context, ctx: &TriggerContext) -> bool {
-    converted.mission == ctx.mission
-        && converted.adaptable_task == ctx.adaptable_task
-        && converted.alternative == ctx.alternative
-        && converted.robot == ctx.robot
-        && converted.params.len() == ctx.params.len()
-        && converted
-            .params
-            .iter()
-            .zip(&ctx.params)
-            .all(|(c, (name, value))| c.name == *name && c.value == *value)
-}
-
 /// Refuses a string longer than the plugin's output limit.
-fn check_output(plugin: &Plugin, function: &str, text: &str) -> Result<(), CallError> {
+pub(crate) fn check_output(plugin: &Plugin, function: &str, text: &str) -> Result<(), CallError> {
     let limit_bytes = plugin.limits.output_bytes;
     if text.len() > limit_bytes {
         return Err(CallError::OutputTooLarge {
@@ -98,102 +75,6 @@ fn check_output(plugin: &Plugin, function: &str, text: &str) -> Result<(), CallE
         });
     }
     Ok(())
-}
-
-/// A trigger plugin instance bound to one robot's services.
-pub struct TriggerInstance {
-    plugin: Arc<Plugin>,
-    services: Services,
-    live: Option<Live<trigger::HospitalTrigger>>,
-    /// The context of the last call, converted (a trigger is usually
-    /// evaluated in the same context again and again).
-    context: Option<wit::Context>,
-}
-
-impl std::fmt::Debug for TriggerInstance {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("TriggerInstance")
-            .field("plugin", &self.plugin)
-            .field("ready", &self.live.is_some())
-            .finish()
-    }
-}
-
-impl TriggerInstance {
-    pub(crate) fn new(plugin: Arc<Plugin>, services: Services) -> Result<Self, CallError> {
-        if plugin.kind != PluginKind::Trigger {
-            return Err(plugin.wrong_kind(PluginKind::Trigger));
-        }
-        let mut instance = Self {
-            plugin,
-            services,
-            live: None,
-            context: None,
-        };
-        instance.call("instantiate", |_, _| Ok(()))?;
-        Ok(instance)
-    }
-
-    /// The plugin version this instance runs.
-    pub fn plugin(&self) -> &Arc<Plugin> {
-        &self.plugin
-    }
-
-    fn call<R>(
-        &mut self,
-        function: &str,
-        f: impl FnOnce(&trigger::HospitalTrigger, &mut Store<StoreState>) -> wasmtime::Result<R>,
-    ) -> Result<R, CallError> {
-        let Pre::Trigger(pre) = &self.plugin.pre else {
-            return Err(self.plugin.wrong_kind(PluginKind::Trigger));
-        };
-        call(
-            &mut self.live,
-            &self.plugin,
-            &self.services,
-            |store| pre.instantiate(store),
-            function,
-            f,
-        )
-    }
-
-    /// Evaluates the trigger in `ctx`: its verdict (holds, reason), or
-    /// [`CallError::TriggerFailed`] when the trigger could not decide.
-    pub fn evaluate(&mut self, ctx: &TriggerContext) -> Result<Verdict, CallError> {
-        if !self.context.as_ref().is_some_and(|c| same_context(c, ctx)) {
-            self.context = Some(wit_context(ctx));
-        }
-        let Pre::Trigger(pre) = &self.plugin.pre else {
-            return Err(self.plugin.wrong_kind(PluginKind::Trigger));
-        };
-        let Some(converted) = &self.context else {
-            return Err(self.plugin.wrong_kind(PluginKind::Trigger));
-        };
-        let outcome = call(
-            &mut self.live,
-            &self.plugin,
-            &self.services,
-            |store| pre.instantiate(store),
-            "evaluate",
-            |b, s| b.call_evaluate(s, converted),
-        )?;
-        match outcome {
-            Ok(verdict) => {
-                check_output(&self.plugin, "evaluate", &verdict.reason)?;
-                Ok(Verdict {
-                    holds: verdict.holds,
-                    reason: verdict.reason,
-                })
-            }
-            Err(reason) => {
-                check_output(&self.plugin, "evaluate", &reason)?;
-                Err(CallError::TriggerFailed {
-                    plugin: self.plugin.name.to_string(),
-                    reason,
-                })
-            }
-        }
-    }
 }
 
 /// Identifies one run of a skill on a [`SkillInstance`].

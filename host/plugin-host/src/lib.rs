@@ -1,8 +1,9 @@
 //! Sandboxed WebAssembly plugin runtime (wasmtime): triggers and skills.
 //!
 //! Plugins are components of the worlds of the WIT package
-//! `adaptask:mission@0.2.1` (`wit/`): `trigger` / `skill` (domain-neutral)
-//! and `hospital-trigger` / `hospital-skill` (the same plus the hospital
+//! `adaptask:mission@0.2.2` (`wit/`): `trigger` / `bound-trigger` /
+//! `skill` (domain-neutral) and `hospital-trigger` /
+//! `hospital-bound-trigger` / `hospital-skill` (the same plus the hospital
 //! interfaces). A host of 0.2.x loads plugins built for 0.2.y, y ≤ x. This
 //! is the only crate that names wasmtime types; none appear in its public API.
 //!
@@ -28,7 +29,9 @@
 //! - [`memory`] — an in-memory implementation of them (tests, bench, `plugin check`).
 //! - `host` — [`PluginHost`], [`HostConfig`], [`Limits`], loading.
 //! - `plugin` — [`Plugin`], one loaded version.
-//! - `instance` — [`TriggerInstance`], [`SkillInstance`] (its runs): calls under limits.
+//! - `instance` — calls under limits; [`SkillInstance`] (its runs).
+//! - `trigger_instance` — [`TriggerInstance`] and the contexts it is
+//!   prepared for (bound ahead of the decision).
 //! - `registry` — [`Registry`], versions, swap, rollback.
 //! - `watch` — [`DirectoryWatcher`], hot deploy from a directory.
 //! - `cache`, `bindings`, `state`, `imports`, `stdio` — private: the AOT
@@ -52,17 +55,19 @@ mod registry;
 pub mod services;
 mod state;
 mod stdio;
+mod trigger_instance;
 mod watch;
 pub mod world;
 
 pub use error::{CallError, DeployError, HostError, LoadError, RollbackError, WatchError};
 pub use host::{HostConfig, Limits, LoadSource, MAX_MEMORY_BYTES, PluginHost};
-pub use instance::{RunId, SkillInstance, TriggerInstance};
+pub use instance::{RunId, SkillInstance};
 pub use plugin::Plugin;
 pub use registry::{
     Deployed, PluginInfo, RESIDENT_VERSIONS, Registry, RegistryEvent, RegistrySkill,
     RegistryTrigger, VersionInfo,
 };
 pub use services::{Param, Services, Status, TriggerContext, Verdict};
+pub use trigger_instance::{MAX_PREPARED, TriggerInstance};
 pub use watch::{DEBOUNCE, DirectoryWatcher};
 pub use world::PluginKind;

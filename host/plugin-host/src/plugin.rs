@@ -4,17 +4,21 @@ use std::sync::Arc;
 
 use wasmtime::{Engine, Store, Trap};
 
-use crate::bindings::{skill, trigger};
+use crate::bindings::{bound_trigger, skill, trigger};
 use crate::error::CallError;
 use crate::host::{Limits, LoadSource};
-use crate::instance::{SkillInstance, TriggerInstance};
+use crate::instance::SkillInstance;
 use crate::services::Services;
 use crate::state::StoreState;
+use crate::trigger_instance::TriggerInstance;
 use crate::world::PluginKind;
 
-/// The prepared instantiation of either world.
+/// The prepared instantiation of a plugin's world.
 pub(crate) enum Pre {
+    /// A trigger that is passed its context (`evaluate`).
     Trigger(trigger::HospitalTriggerPre<StoreState>),
+    /// A trigger bound to its contexts ahead of the decisions (`binding`).
+    BoundTrigger(bound_trigger::HospitalBoundTriggerPre<StoreState>),
     Skill(skill::HospitalSkillPre<StoreState>),
 }
 

@@ -13,9 +13,10 @@ use std::sync::{Arc, Mutex, PoisonError, RwLock};
 
 use crate::error::{CallError, DeployError, RollbackError};
 use crate::host::{Limits, LoadSource, PluginHost};
-use crate::instance::{RunId, SkillInstance, TriggerInstance};
+use crate::instance::{RunId, SkillInstance};
 use crate::plugin::Plugin;
 use crate::services::{Param, Services, Status, TriggerContext, Verdict};
+use crate::trigger_instance::TriggerInstance;
 use crate::world::PluginKind;
 
 /// How many versions of a plugin stay resident (the current one included).
@@ -336,18 +337,20 @@ pub struct RegistryTrigger {
 }
 
 impl RegistryTrigger {
-    /// Evaluates the current version in `ctx`.
+    /// The instance of the current version.
     ///
     /// While no version of any plugin changed since the last call, the
-    /// instance of that call is still the current version's and is called
+    /// instance of that call is still the current version's and is returned
     /// at once; otherwise the current version is looked up (and
-    /// instantiated when it is not the one of the last call).
-    pub fn evaluate(&mut self, ctx: &TriggerContext) -> Result<Verdict, CallError> {
+    /// instantiated when it is not the one of the last call: the contexts
+    /// the old one was prepared for are prepared again as they come).
+    fn current(&mut self) -> Result<&mut TriggerInstance, CallError> {
         let generation = self.registry.generation();
-        if self.seen == Some(generation)
-            && let Some(instance) = &mut self.instance
-        {
-            return instance.evaluate(ctx);
+        if self.seen == Some(generation) && self.instance.is_some() {
+            return self
+                .instance
+                .as_mut()
+                .ok_or_else(|| CallError::UnknownPlugin(self.name.clone()));
         }
         self.seen = None;
         let current = self.registry.require(&self.name)?;
@@ -356,7 +359,19 @@ impl RegistryTrigger {
             _ => current.instantiate_trigger(self.services.clone())?,
         };
         self.seen = Some(generation);
-        self.instance.insert(instance).evaluate(ctx)
+        Ok(self.instance.insert(instance))
+    }
+
+    /// Prepares the current version for evaluations in `ctx` (see
+    /// [`TriggerInstance::prepare`]): a robot does it when it receives its
+    /// plans, so that the decision only evaluates.
+    pub fn prepare(&mut self, ctx: &TriggerContext) -> Result<(), CallError> {
+        self.current()?.prepare(ctx)
+    }
+
+    /// Evaluates the current version in `ctx`.
+    pub fn evaluate(&mut self, ctx: &TriggerContext) -> Result<Verdict, CallError> {
+        self.current()?.evaluate(ctx)
     }
 
     /// The version the last call ran on.

@@ -17,8 +17,13 @@ pub const PACKAGE: &str = "adaptask:mission";
 pub const VERSION: Version = Version {
     major: 0,
     minor: 2,
-    patch: 1,
+    patch: 2,
 };
+
+/// The function a `trigger` exports (its context passed in the call).
+const EVALUATE: &str = "evaluate";
+/// The interface a `bound-trigger` exports (its `binding` resource).
+const BINDING_EXPORT: &str = "trigger-binding";
 
 /// The exported interface of a skill (its `run` resource).
 const SKILL_EXPORT: &str = "skill-run";
@@ -148,7 +153,10 @@ impl PluginKind {
     /// What plugins of this kind must export.
     pub fn exports(self) -> &'static str {
         match self {
-            PluginKind::Trigger => "the function `evaluate`",
+            PluginKind::Trigger => {
+                "the function `evaluate` (world `trigger`) or the interface \
+                 `adaptask:mission/trigger-binding` (world `bound-trigger`, resource `binding`)"
+            }
             PluginKind::Skill => "the interface `adaptask:mission/skill-run` (resource `run`)",
         }
     }
@@ -159,7 +167,12 @@ impl PluginKind {
         let mut found = None;
         for (name, item) in ty.exports(engine) {
             match (name, item.ty) {
-                ("evaluate", ComponentItem::ComponentFunc(_)) => found = Some(PluginKind::Trigger),
+                (EVALUATE, ComponentItem::ComponentFunc(_)) => found = Some(PluginKind::Trigger),
+                (n, ComponentItem::ComponentInstance(_))
+                    if split_name(n).is_some_and(|(i, _)| i == BINDING_EXPORT) =>
+                {
+                    found = Some(PluginKind::Trigger)
+                }
                 (n, ComponentItem::ComponentInstance(_))
                     if split_name(n).is_some_and(|(i, _)| i == SKILL_EXPORT) =>
                 {
@@ -169,6 +182,18 @@ impl PluginKind {
             }
         }
         found
+    }
+
+    /// Whether a trigger component is bound to its decisions ahead of them:
+    /// it exports `trigger-binding` (world `bound-trigger`) rather than `evaluate`.
+    pub(crate) fn is_bound_trigger(engine: &Engine, component: &Component) -> bool {
+        component
+            .component_type()
+            .exports(engine)
+            .any(|(name, item)| {
+                matches!(item.ty, ComponentItem::ComponentInstance(_))
+                    && split_name(name).is_some_and(|(i, _)| i == BINDING_EXPORT)
+            })
     }
 
     /// Checks the package version of every `adaptask:mission` import and
@@ -298,14 +323,15 @@ mod tests {
             .expect_err("0.1 is refused");
         let text = err.to_string();
         assert!(
-            text.contains("adaptask:mission@0.1.0") && text.contains("adaptask:mission@0.2.1"),
+            text.contains("adaptask:mission@0.1.0") && text.contains("adaptask:mission@0.2.2"),
             "{text}"
         );
-        assert!(text.contains("0.2.0 to 0.2.1"), "{text}");
-        // 0.2.0 plugins keep loading on a 0.2.1 host; 0.2.2 ones do not.
+        assert!(text.contains("0.2.0 to 0.2.2"), "{text}");
+        // 0.2.0 and 0.2.1 plugins keep loading on a 0.2.2 host; 0.2.3 ones do not.
         assert!(version_problem("p", "adaptask:mission/knowledge@0.2.0", true).is_ok());
         assert!(version_problem("p", "adaptask:mission/knowledge@0.2.1", true).is_ok());
-        assert!(version_problem("p", "adaptask:mission/knowledge@0.2.2", true).is_err());
+        assert!(version_problem("p", "adaptask:mission/trigger-binding@0.2.2", false).is_ok());
+        assert!(version_problem("p", "adaptask:mission/knowledge@0.2.3", true).is_err());
         assert!(version_problem("p", "wasi:cli/stderr@0.2.6", true).is_ok());
     }
 

@@ -117,7 +117,7 @@ fn fault_wrong_world() {
         .expect_err("a trigger importing motion is rejected");
     match &err {
         LoadError::WorldMismatch { item, reason, .. } => {
-            assert_eq!(item, "import `adaptask:mission/motion@0.2.1`");
+            assert_eq!(item, "import `adaptask:mission/motion@0.2.2`");
             assert!(reason.contains("skill world"), "{reason}");
         }
         other => panic!("expected WorldMismatch, got {other:?}"),
@@ -140,14 +140,14 @@ fn fault_old_version() {
             item,
             ..
         } => {
-            assert_eq!((found.as_str(), served.as_str()), ("0.1.0", "0.2.1"));
+            assert_eq!((found.as_str(), served.as_str()), ("0.1.0", "0.2.2"));
             assert!(item.contains("adaptask:mission/"), "{item}");
         }
         other => panic!("expected Version, got {other:?}"),
     }
     let text = err.to_string();
     assert!(
-        text.contains("adaptask:mission@0.1.0") && text.contains("adaptask:mission@0.2.1"),
+        text.contains("adaptask:mission@0.1.0") && text.contains("adaptask:mission@0.2.2"),
         "{text}"
     );
 }
@@ -160,16 +160,16 @@ fn fault_newer_version() {
             &common::bytes("fault-newer-version"),
             None,
         )
-        .expect_err("a plugin of a later 0.2 patch is refused by a 0.2.1 host");
+        .expect_err("a plugin of a later 0.2 patch is refused by a 0.2.2 host");
     assert!(
-        matches!(&err, LoadError::Version { found, accepted, .. } if found == "0.2.2" && accepted == "0.2.0 to 0.2.1"),
+        matches!(&err, LoadError::Version { found, accepted, .. } if found == "0.2.3" && accepted == "0.2.0 to 0.2.2"),
         "{err:?}"
     );
 }
 
 #[test]
 fn plugins_built_for_this_version_load() {
-    // Every shipped plugin is built for adaptask:mission@0.2.1 and loads
+    // Every shipped plugin is built for adaptask:mission@0.2.2 and loads
     // without naming its kind.
     for name in ["trigger-bedridden-alone", "skill-navigate"] {
         host()

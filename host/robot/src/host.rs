@@ -18,7 +18,7 @@ use adaptask_protocol::{
 use adaptask_sim_ipc::{RobotLink, SimEvent};
 
 use crate::config::RobotConfig;
-use crate::decision::{Where, decide};
+use crate::decision::{Triggers, Where};
 use crate::error::RobotError;
 use crate::happening::Happening;
 use crate::knowledge::KnowledgeBase;
@@ -79,6 +79,8 @@ pub struct RobotHost {
     coalition: BTreeMap<String, String>,
     skills: BTreeMap<String, String>,
     triggers: BTreeMap<String, TriggerRef>,
+    /// The trigger handles, prepared when the robot reaches an adaptable task.
+    trigger_handles: Triggers,
     sequencer: Sequencer,
     running: Option<(String, RegistrySkill)>,
     syncs: BTreeSet<SyncKey>,
@@ -109,12 +111,16 @@ impl RobotHost {
         host: Arc<PluginHost>,
     ) -> Self {
         let view = Arc::new(WorldView::new(&config.id, config.sensing));
+        let knowledge = Arc::new(KnowledgeBase::default());
+        let plugins = PluginStore::new(host);
+        let trigger_handles =
+            Triggers::new(plugins.registry().clone(), services(&knowledge, &view));
         Self {
             endpoint,
             link,
             view,
-            knowledge: Arc::new(KnowledgeBase::default()),
-            plugins: PluginStore::new(host),
+            knowledge,
+            plugins,
             phase: Phase::Connecting,
             mission: String::new(),
             revision: 0,
@@ -122,6 +128,7 @@ impl RobotHost {
             coalition: BTreeMap::new(),
             skills: BTreeMap::new(),
             triggers: BTreeMap::new(),
+            trigger_handles,
             sequencer: Sequencer::default(),
             running: None,
             syncs: BTreeSet::new(),
@@ -393,6 +400,7 @@ impl RobotHost {
         self.coalition = a.coalition;
         self.skills = a.skills;
         self.triggers = a.triggers;
+        self.trigger_handles.clear();
         self.knowledge.reset(a.knowledge);
         self.view.set_map(a.map);
         self.plugins.need(&a.plugins);
@@ -456,13 +464,7 @@ impl RobotHost {
     }
 
     fn services(&self) -> Services {
-        Services {
-            knowledge: self.knowledge.clone(),
-            perception: self.view.clone(),
-            motion: self.view.clone(),
-            fleet: self.view.clone(),
-            clock: self.view.clone(),
-        }
+        services(&self.knowledge, &self.view)
     }
 
     fn stop_skill(&mut self) {
@@ -603,6 +605,14 @@ impl RobotHost {
             Some(Deciding::Asked(t)) if *t == task => return Ok(false),
             _ => {
                 tracing::info!(task = %task, "reaches the adaptable task; deciding");
+                // While the coordinator answers, get the triggers ready.
+                let at = Where {
+                    mission: &self.mission,
+                    task: &task,
+                    robot: &self.config.id,
+                };
+                self.trigger_handles
+                    .prepare(&at, &self.triggers, &step.alternatives);
                 self.report(RobotToCoordinator::Deciding {
                     robot: self.config.id.clone(),
                     task: task.clone(),
@@ -612,9 +622,7 @@ impl RobotHost {
             }
         }
         self.deciding = None;
-        let decision = decide(
-            self.plugins.registry(),
-            &self.services(),
+        let decision = self.trigger_handles.decide(
             &Where {
                 mission: &self.mission,
                 task: &task,
@@ -733,5 +741,16 @@ impl RobotHost {
         }
         self.fail(format!("task `{task}` failed ({})", why.join("; ")))?;
         Ok(false)
+    }
+}
+
+/// The services a robot's plugins call: its knowledge and its view of the world.
+fn services(knowledge: &Arc<KnowledgeBase>, view: &Arc<WorldView>) -> Services {
+    Services {
+        knowledge: knowledge.clone(),
+        perception: view.clone(),
+        motion: view.clone(),
+        fleet: view.clone(),
+        clock: view.clone(),
     }
 }

@@ -1,5 +1,5 @@
 //! The fixtures of `plugins/guests/faults` that are no faults: plugins built
-//! for `adaptask:mission@0.2.0`, which this 0.2.1 host still loads and runs,
+//! for `adaptask:mission@0.2.0`, which this 0.2.2 host still loads and runs,
 //! and `probe-skill`, which calls what 0.2.1 added through a real component.
 
 use adaptask_plugin_host::PluginKind;
@@ -18,10 +18,10 @@ fn names(bytes: &[u8], item: &str) -> bool {
 pub fn compat_trigger_0_2_0() {
     let bytes = common::bytes("compat-trigger-0-2-0");
     assert!(names(&bytes, "adaptask:mission/knowledge@0.2.0"));
-    assert!(!names(&bytes, "adaptask:mission/perception@0.2.1"));
+    assert!(!names(&bytes, "adaptask:mission/perception@0.2.2"));
     let plugin = host()
         .load("compat-trigger-0-2-0", &bytes, None)
-        .unwrap_or_else(|e| panic!("a 0.2.0 trigger loads on a 0.2.1 host: {e}"));
+        .unwrap_or_else(|e| panic!("a 0.2.0 trigger loads on a 0.2.2 host: {e}"));
     assert_eq!(plugin.kind(), PluginKind::Trigger);
     for (mobility, nurse, holds) in [
         ("bedridden", false, true),
@@ -49,10 +49,10 @@ pub fn compat_trigger_0_2_0() {
 pub fn compat_skill_0_2_0() {
     let bytes = common::bytes("compat-skill-0-2-0");
     assert!(names(&bytes, "adaptask:mission/skill-run@0.2.0"));
-    assert!(!names(&bytes, "adaptask:mission/skill-run@0.2.1"));
+    assert!(!names(&bytes, "adaptask:mission/skill-run@0.2.2"));
     let plugin = host()
         .load("compat-skill-0-2-0", &bytes, None)
-        .unwrap_or_else(|e| panic!("a 0.2.0 skill loads on a 0.2.1 host: {e}"));
+        .unwrap_or_else(|e| panic!("a 0.2.0 skill loads on a 0.2.2 host: {e}"));
     assert_eq!(plugin.kind(), PluginKind::Skill);
     let (world, knowledge) = food_delivery("bedridden");
     let mut s = Skill::new(

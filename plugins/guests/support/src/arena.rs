@@ -1,11 +1,13 @@
 //! [`Arena`]: the allocator of trigger components. A trigger call allocates
-//! a handful of small blocks (the context's strings, which the host writes
-//! through `cabi_realloc`, the parameter list, the reason) and frees them all
-//! before the next call. The arena hands them out by bumping an offset in a
-//! static buffer and starts over when no block is live, so a call costs no
-//! free-list work. A block that outlives its call keeps the arena from
-//! starting over; once the buffer is used up, blocks come from the system
-//! allocator, as do blocks larger than the buffer.
+//! a handful of small blocks (the reason, and for an unbound trigger the
+//! context's strings, which the host writes through `cabi_realloc`) and
+//! frees them before the next call. The arena hands them out by bumping an
+//! offset in a static buffer; freeing the last block handed out moves the
+//! offset back, and the arena starts over when no block is live, so a call
+//! costs no free-list work. Blocks that outlive their calls (a binding's
+//! parameters) stay where they are, below the offset; once the buffer is
+//! used up, blocks come from the system allocator, as do blocks larger than
+//! the buffer.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::{Cell, UnsafeCell};
@@ -72,8 +74,12 @@ unsafe impl GlobalAlloc for Arena {
         if self.owns(ptr) {
             let live = self.live.get() - 1;
             self.live.set(live);
+            let offset = ptr as usize - self.base();
             if live == 0 {
                 self.top.set(0);
+            } else if offset + layout.size() == self.top.get() {
+                // The last block handed out: its bytes are free again.
+                self.top.set(offset);
             }
         } else {
             // SAFETY: the block came from `System` with this layout.

@@ -1,13 +1,14 @@
 //! Macros that turn the plain logic of `adaptask-plugin-logic` into components.
 //!
 //! Each plugin crate calls one macro, which generates the WIT bindings of its
-//! world (from `wit/`, four levels up: `adaptask:mission@0.2.1`), implements the logic's environment
+//! world (from `wit/`, four levels up: `adaptask:mission@0.2.2`), implements the logic's environment
 //! trait over the WIT imports and exports the `Guest` impl. The plugin crate
 //! depends on `wit-bindgen` (the generated code names it).
 //!
 //! # Layout
 //!
-//! - [`trigger_plugin!`] — a `hospital-trigger` from `fn(&dyn TriggerEnv, &[Param]) -> Result<Verdict, String>`.
+//! - [`trigger_plugin!`] — a `hospital-bound-trigger` from
+//!   `fn(&dyn TriggerEnv, &[Param]) -> Result<Verdict, String>`.
 //! - [`arena`] — the bump allocator trigger components use (their calls free
 //!   everything they allocate).
 //! - [`skill_plugin!`] — a `hospital-skill` from a type implementing `SkillLogic`:
@@ -18,17 +19,20 @@ pub mod arena;
 
 pub use adaptask_plugin_logic as logic;
 
-/// Defines a trigger component whose `evaluate` calls `$logic` with the
-/// context's parameters.
+/// Defines a trigger component of the `hospital-bound-trigger` world: each
+/// `binding` keeps its context's parameters, and its `evaluate` calls
+/// `$logic` with them (the context crosses into the component once, when the
+/// robot binds the trigger, not at every decision).
 #[macro_export]
 macro_rules! trigger_plugin {
     ($logic:path) => {
-        wit_bindgen::generate!({ world: "hospital-trigger", path: "../../../../wit" });
+        wit_bindgen::generate!({ world: "hospital-bound-trigger", path: "../../../../wit" });
 
         #[global_allocator]
         static ALLOCATOR: $crate::arena::Arena = $crate::arena::Arena::new();
 
         use adaptask::mission::{hospital, knowledge, perception, types};
+        use exports::adaptask::mission::trigger_binding;
         use $crate::logic::clinical::Mobility;
         use $crate::logic::env as logic_env;
 
@@ -62,17 +66,29 @@ macro_rules! trigger_plugin {
             }
         }
 
-        struct Plugin;
+        /// A trigger bound to one context: its parameters.
+        struct Binding {
+            params: Vec<logic_env::Param>,
+        }
 
-        impl Guest for Plugin {
-            fn evaluate(ctx: types::Context) -> Result<types::Verdict, String> {
-                let params: Vec<logic_env::Param> =
-                    ctx.params.into_iter().map(|p| (p.name, p.value)).collect();
-                $logic(&Env, &params).map(|v| types::Verdict {
+        impl trigger_binding::GuestBinding for Binding {
+            fn new(ctx: types::Context) -> Self {
+                Binding {
+                    params: ctx.params.into_iter().map(|p| (p.name, p.value)).collect(),
+                }
+            }
+            fn evaluate(&self) -> Result<types::Verdict, String> {
+                $logic(&Env, &self.params).map(|v| types::Verdict {
                     holds: v.holds,
                     reason: v.reason,
                 })
             }
+        }
+
+        struct Plugin;
+
+        impl trigger_binding::Guest for Plugin {
+            type Binding = Binding;
         }
 
         export!(Plugin);

@@ -7,12 +7,19 @@
 //! - `load_aot_ms` — the same from the on-disk AOT cache;
 //! - `instantiate_pooled_us` / `instantiate_ondemand_us` — a new store and
 //!   instance from the `InstancePre`, pooling allocator vs on demand (p50);
-//! - `trigger_call_us` — one evaluation on a ready instance (p50), made the
-//!   way the robot host makes it: through a [`Registry`] handle
-//!   (`RegistryTrigger::evaluate`), with the context of the food-delivery
-//!   decision; its baseline is the same logic run natively over the same
-//!   in-memory world, also printed as `trigger_native_us`, and the table's
-//!   ratio is the call's cost in native calls;
+//! - `trigger_call_us` — one evaluation at the decision (p50), made the way
+//!   the robot host makes it: through a [`Registry`] handle
+//!   (`RegistryTrigger::evaluate`) prepared for the food-delivery decision's
+//!   context (the robot prepares the triggers of an adaptable task when it
+//!   reaches it, while it waits for the coordinator's go-ahead; a
+//!   `bound-trigger` is then bound to the context); its baseline is the same
+//!   logic run natively over the same in-memory world, also printed as
+//!   `trigger_native_us`, and the table's ratio is the call's cost in native
+//!   calls;
+//! - `trigger_prepare_us` — preparing a ready instance for one more context
+//!   (p50): the binding's constructor, which carries the context in;
+//! - `trigger_unprepared_decision_us` — a decision with nothing prepared
+//!   (p50): a new handle, instantiated, bound and evaluated once;
 //! - `swap_from_cache_us` — deploy a cached version until the next call
 //!   returns that version's verdict (p50);
 //! - `deadline_overhead_pct` — `trigger_call_us` with fuel metering against an
@@ -142,7 +149,8 @@ fn host(config: HostConfig) -> anyhow::Result<PluginHost> {
 
 /// p50 of one evaluation of the trigger `wasm`, deployed into a registry
 /// over `host`, through the registry's handle as the robot host evaluates
-/// triggers (the instance is ready: the warm-up calls made it).
+/// triggers at the decision (prepared for the context, as the robot host
+/// prepares them when it reaches the adaptable task).
 pub(super) fn trigger_call(
     host: &Arc<PluginHost>,
     wasm: &[u8],
@@ -153,7 +161,53 @@ pub(super) fn trigger_call(
     let (world, knowledge) = sample::food_delivery("bedridden");
     let mut handle = registry.trigger(TRIGGER, world.services(knowledge));
     let ctx = context();
+    handle.prepare(&ctx)?;
     per_call(samples, || Ok(handle.evaluate(&ctx)?.holds))
+}
+
+/// The food-delivery decision's context for alternative `n` (distinct
+/// contexts, so each prepares a binding of its own).
+fn numbered_context(n: usize) -> TriggerContext {
+    TriggerContext {
+        alternative: format!("bed_table_service_{n}"),
+        ..context()
+    }
+}
+
+/// `trigger_prepare_us` and `trigger_unprepared_decision_us` of `wasm`,
+/// deployed into a registry over `host`.
+fn prepare_and_unprepared(
+    host: &Arc<PluginHost>,
+    wasm: &[u8],
+    samples: usize,
+) -> anyhow::Result<(f64, f64)> {
+    let registry = Arc::new(Registry::new(host.clone()));
+    registry.deploy(TRIGGER, wasm)?;
+    let (world, knowledge) = sample::food_delivery("bedridden");
+    let services = world.services(knowledge);
+    let contexts: Vec<TriggerContext> = (0..samples).map(numbered_context).collect();
+    let per_handle = adaptask_plugin_host::MAX_PREPARED - 1;
+    let mut prepares = Vec::with_capacity(samples);
+    for chunk in contexts.chunks(per_handle) {
+        // A new handle per chunk, so that no prepare evicts an older binding.
+        let mut handle = registry.trigger(TRIGGER, services.clone());
+        handle.prepare(&context())?;
+        for ctx in chunk {
+            let start = Instant::now();
+            handle.prepare(ctx)?;
+            prepares.push(micros(start));
+        }
+    }
+    let ctx = context();
+    let mut decisions = Vec::with_capacity(samples);
+    for _ in 0..samples {
+        let start = Instant::now();
+        let mut handle = registry.trigger(TRIGGER, services.clone());
+        let holds = handle.evaluate(&ctx)?.holds;
+        decisions.push(micros(start));
+        anyhow::ensure!(holds, "the bedridden patient alone: the trigger holds");
+    }
+    Ok((median(prepares), median(decisions)))
 }
 
 pub(super) fn instantiate(plugin: &Arc<Plugin>, samples: usize) -> anyhow::Result<f64> {
@@ -228,6 +282,13 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
         native_us,
     ));
     figures.push(Figure::new("trigger_native_us", native_us, "us"));
+    let (prepare_us, unprepared_us) = prepare_and_unprepared(&pooled, &wasm, samples)?;
+    figures.push(Figure::new("trigger_prepare_us", prepare_us, "us"));
+    figures.push(Figure::new(
+        "trigger_unprepared_decision_us",
+        unprepared_us,
+        "us",
+    ));
     figures.push(Figure::new("swap_from_cache_us", swap_us, "us"));
 
     let unmetered = Arc::new(host(HostConfig {

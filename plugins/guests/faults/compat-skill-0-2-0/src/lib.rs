@@ -1,5 +1,5 @@
 //! `compat-skill-0-2-0`: a skill built for `adaptask:mission@0.2.0` (the
-//! 0.2.0 shapes it uses, pinned inline here), which a 0.2.1 host must still
+//! 0.2.0 shapes it uses, pinned inline here), which a 0.2.2 host must still
 //! load and run: it exports `skill-run@0.2.0`. It drives to the place named
 //! by its `place` parameter and succeeds on arrival.
 

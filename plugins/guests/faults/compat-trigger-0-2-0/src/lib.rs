@@ -1,6 +1,6 @@
 //! `compat-trigger-0-2-0`: a trigger built for `adaptask:mission@0.2.0` (the
 //! 0.2.0 shapes it uses, pinned inline here, so it stays a 0.2.0 component
-//! whatever `wit/` becomes), which a 0.2.1 host must still load and run. Its
+//! whatever `wit/` becomes), which a 0.2.2 host must still load and run. Its
 //! rule is food delivery's `bedridden-alone`: the patient's clinical record
 //! says `bedridden` and nobody else is in the room.
 

@@ -1,10 +1,10 @@
-//! `fault-newer-version`: a trigger built for `adaptask:mission@0.2.2` (the
+//! `fault-newer-version`: a trigger built for `adaptask:mission@0.2.3` (the
 //! 0.2 shapes it uses, with a later patch version, generated here for the
-//! test), which a 0.2.1 host must refuse: it loads 0.2.y only for y ≤ 1.
+//! test), which a 0.2.2 host must refuse: it loads 0.2.y only for y ≤ 2.
 
 wit_bindgen::generate!({
     inline: r#"
-        package adaptask:mission@0.2.2;
+        package adaptask:mission@0.2.3;
         interface types {
             record param { name: string, value: string }
             record context {

@@ -1,5 +1,5 @@
 //! `probe-skill`: a skill of the core `skill` world of `wit/`
-//! (`adaptask:mission@0.2.1`) that calls what 0.2.1 added, for the host's
+//! (`adaptask:mission@0.2.2`) that calls what 0.2.1 added, for the host's
 //! tests. On its first tick it counts the people of `kind` (default
 //! `inpatient`) in `room` (default `patient_room`) and within `radius` metres
 //! (default 2.5) of the robot, stores the counts as the facts

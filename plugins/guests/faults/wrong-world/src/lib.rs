@@ -6,8 +6,8 @@ wit_bindgen::generate!({
     inline: r#"
         package fault:wrong-world;
         world trigger-that-moves {
-            include adaptask:mission/trigger@0.2.1;
-            import adaptask:mission/motion@0.2.1;
+            include adaptask:mission/trigger@0.2.2;
+            import adaptask:mission/motion@0.2.2;
         }
     "#,
     path: "../../../../wit",
