@@ -1,7 +1,9 @@
 //! `skill-pick-place`.
 //!
 //! The meal (parameter `object` = `meal`): pick it from the tray of the robot
-//! holding it, or drive to a place (parameter `place`) and put it down there.
+//! holding it, or drive to a place (parameter `place`) and put it down there,
+//! with the WIT's `pick` / `place` (the robot host takes the map's actions
+//! `pick` and `place…` near that place for them).
 //! The action comes from the parameter `action` (`pick` | `place`) or, when
 //! absent, from the reserved `skill` parameter (`pick_from_tray` | `place_on_table`).
 //!
@@ -17,7 +19,7 @@ use super::{ActionProgress, SkillLogic};
 use crate::env::{Param, SkillEnv, Status};
 use crate::params;
 
-/// The object with the built-in pick and place of the simulation.
+/// The object picked and placed with the WIT's `pick` / `place` (food delivery's meal).
 pub const MEAL: &str = "meal";
 
 /// State of a pick or place.
