@@ -7,7 +7,7 @@
 //! single-threaded, so a robot's `Deciding` and a deploy are ordered: the one
 //! handled first wins.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::sync::Arc;
 
@@ -41,6 +41,10 @@ pub struct CoordinatorConfig {
     /// Simulation step length: reported steps × `dt_s` are checked against
     /// the mission's `time_bound_s`.
     pub dt_s: f64,
+    /// Adaptable tasks decided before the coalition was formed
+    /// (`--decide-early`): they count as decided from the start, and a
+    /// deploy into one is refused ([`crate::DeployError::DecidedEarly`]).
+    pub decided_early: BTreeSet<String>,
 }
 
 /// How the mission ended.
@@ -97,6 +101,8 @@ pub struct Coordinator {
     pub(crate) host: Arc<PluginHost>,
     pub(crate) inventory: Inventory,
     pub(crate) outcome: Option<Outcome>,
+    /// Adaptable tasks decided at synthesis time (`--decide-early`).
+    pub(crate) decided_early: BTreeSet<String>,
     /// Adaptable task → the robot that said it is deciding it.
     pub(crate) deciding: BTreeMap<String, String>,
     /// Adaptable task → what was decided.
@@ -162,6 +168,7 @@ impl Coordinator {
             host,
             inventory: Inventory::default(),
             outcome: None,
+            decided_early: config.decided_early,
             deciding: BTreeMap::new(),
             decisions: BTreeMap::new(),
             offered: BTreeMap::new(),

@@ -294,6 +294,12 @@ impl Coordinator {
                 errors,
             }
         })?;
+        if self.decided_early.contains(&alt.refines) {
+            return Err(DeployError::DecidedEarly {
+                alternative: alt.name,
+                task: alt.refines,
+            });
+        }
         let mut catalog = self.catalog.clone();
         let added = self.check_plugins(running.folder(), &alt, &request.plugins, &mut catalog)?;
         let mut needed: Vec<String> = skill_plugins(running.folder(), &alt)

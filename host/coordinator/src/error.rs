@@ -87,6 +87,18 @@ pub enum DeployError {
         /// The plugin name.
         plugin: String,
     },
+    /// The alternative refines an adaptable task decided at synthesis time
+    /// (`--decide-early`): its other alternatives were withheld from the
+    /// plans, so a new one could never be chosen.
+    #[error(
+        "alternative `{alternative}` refines `{task}`, which was decided at synthesis time (--decide-early): the plans carry only its chosen alternative, so a deployed one would never run; deploy it into a run without --decide-early"
+    )]
+    DecidedEarly {
+        /// The alternative.
+        alternative: String,
+        /// The adaptable task decided early.
+        task: String,
+    },
     /// The running mission refused the change (already decided, exists,
     /// unknown, two defaults, a robot no longer fits, no robot for a role).
     #[error("{0}")]

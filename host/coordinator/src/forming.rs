@@ -27,7 +27,7 @@ impl Coordinator {
                 return;
             }
         };
-        let running = RunningMission::new(folder, coalition);
+        let mut running = RunningMission::new(folder, coalition);
         // Every assignment is built before anything is sent: a missing
         // plugin fails the mission with nobody half-assigned.
         let mut outgoing = Vec::with_capacity(running.plans().robots.len());
@@ -52,6 +52,15 @@ impl Coordinator {
             .iter()
             .map(|(role, robot)| format!("{role} → {robot}"))
             .collect();
+        let refused: Vec<String> = self
+            .decided_early
+            .iter()
+            .filter_map(|task| running.mark_decided(task).err())
+            .map(|error| format!("decided early: {error}"))
+            .collect();
+        for warning in refused {
+            self.warn(None, warning);
+        }
         self.stage = Stage::Running(Box::new(running));
         self.info(None, format!("coalition formed: {}", roles.join(", ")));
         for out in outgoing {

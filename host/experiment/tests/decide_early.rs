@@ -198,3 +198,51 @@ fn nothing_applicable_early_withholds_every_alternative_and_fails_as_at_run_time
         }
     }
 }
+
+/// Deploys a copy of `bed_table_service` (named `bed_table_service_v2`) into
+/// the running mission at the first step after the coalition formed.
+fn deploy_copy_once_running(run: &mut EmbeddedRun, mission: &Path) -> Result<(), String> {
+    let path = mission.join("alternatives").join("bed_table_service.yaml");
+    let yaml = std::fs::read_to_string(&path)
+        .expect("read")
+        .replace("name: bed_table_service", "name: bed_table_service_v2");
+    for _ in 0..10_000 {
+        run.step().expect("steps");
+        let request = adaptask_coordinator::DeployRequest {
+            path: path.with_file_name("bed_table_service_v2.yaml"),
+            yaml: yaml.clone(),
+            plugins: Vec::new(),
+        };
+        match run.coordinator().deploy(request) {
+            Err(adaptask_coordinator::DeployError::NotRunning { .. }) => continue,
+            Ok(_) => return Ok(()),
+            Err(error) => return Err(error.to_string()),
+        }
+    }
+    panic!("the coalition never formed");
+}
+
+#[test]
+fn a_deploy_into_a_task_decided_early_is_refused_and_changes_nothing() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mission = record_only_mission(dir.path());
+    let mut config = RunConfig::new(&mission);
+    config.scenario = Some(mission.join("scenarios").join("bedridden-alone.yaml"));
+
+    // At run time the task is open until its robot reaches it: accepted.
+    let mut open = EmbeddedRun::new(&config).expect("set up");
+    deploy_copy_once_running(&mut open, &mission).expect("accepted while undecided");
+
+    config.decide_early = true;
+    let mut early = EmbeddedRun::new(&config).expect("set up");
+    let error = deploy_copy_once_running(&mut early, &mission).expect_err("refused");
+    assert!(
+        error.contains("`deliver_meal`, which was decided at synthesis time (--decide-early)"),
+        "{error}"
+    );
+    let report = early.run(40_000).expect("ran");
+    assert!(report.completed, "{:?}", report.failure);
+    let (weighed, chose) = robot_decision(&report);
+    assert_eq!(weighed, ["bed_table_service"], "nothing was added");
+    assert_eq!(chose.as_deref(), Some("bed_table_service"));
+}

@@ -105,9 +105,11 @@ pub fn scenario_robots(folder: &MissionFolder, world: &World) -> Vec<String> {
 }
 
 /// The coordinator of a run: the mission, the built-in plugins, the
-/// scenario's clinical records, waiting for the hellos of `robots`.
+/// scenario's clinical records and the tasks `--decide-early` decided,
+/// waiting for the hellos of `robots`.
 pub fn start_coordinator(
     folder: &MissionFolder,
+    early: Option<&EarlyDecision>,
     world: &World,
     robots: &[String],
     heartbeat_timeout_s: f64,
@@ -122,6 +124,9 @@ pub fn start_coordinator(
             heartbeat_timeout_s,
             dt_s: world.dt(),
             folder: folder.clone(),
+            decided_early: early
+                .map(|e| e.choices.iter().map(|c| c.task.clone()).collect())
+                .unwrap_or_default(),
         },
         endpoint,
         host,
@@ -168,6 +173,7 @@ impl EmbeddedRun {
         let ids = scenario_robots(&folder, &world);
         let coordinator = start_coordinator(
             &folder,
+            early.as_ref(),
             &world,
             &ids,
             config.heartbeat_timeout_s,

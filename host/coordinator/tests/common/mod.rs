@@ -216,6 +216,7 @@ impl Run {
                 expected_robots: expected.iter().map(|s| s.to_string()).collect(),
                 heartbeat_timeout_s: HEARTBEAT_TIMEOUT_S,
                 dt_s: DT_S,
+                decided_early: Default::default(),
             },
             endpoint,
             host(),

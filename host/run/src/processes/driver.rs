@@ -130,9 +130,10 @@ impl ProcessRun {
             })
             .map_err(|e| RunError::PluginHost(e.to_string()))?,
         );
-        let (folder, _) = crate::decide_early::apply(run, folder, &world, &host)?;
+        let (folder, early) = crate::decide_early::apply(run, folder, &world, &host)?;
         let coordinator = start_coordinator(
             &folder,
+            early.as_ref(),
             &world,
             &ids,
             config.heartbeat_timeout_s,
