@@ -22,6 +22,7 @@
 //! - `link` — [`SimLink`] / [`RobotLink`], choosing one of the two backends.
 //! - `error` — [`LinkError`].
 
+mod detail;
 mod error;
 mod in_process;
 mod ipc;
@@ -30,6 +31,7 @@ mod name;
 mod payload;
 mod services;
 
+pub use detail::{DETAIL_CAPACITY, Detail};
 pub use error::LinkError;
 pub use link::{InProcessConnector, RobotLink, SimLink, in_process_link, in_process_pair};
 pub use name::Name;

@@ -5,6 +5,7 @@
 
 use iceoryx2::prelude::ZeroCopySend;
 
+use crate::detail::Detail;
 use crate::name::Name;
 
 /// Most robots a world state can carry.
@@ -381,8 +382,8 @@ pub struct SimEvent {
     pub seq: u64,
     /// The robot concerned.
     pub robot: Name,
-    /// A short reason or the other party (e.g. `no path`, `kitchen_assistant`).
-    pub detail: Name,
+    /// A reason or the other party (e.g. `no path`, `kitchen_assistant`).
+    pub detail: Detail,
     /// [`EventKind`] code.
     pub kind: u8,
     /// [`NavStatus`] code for navigation events.

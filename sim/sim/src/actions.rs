@@ -18,7 +18,7 @@
 //! them. Actions and people are visited in order, so runs are deterministic.
 
 use adaptask_mission::map::{MapAction, Near, NewHolder};
-use adaptask_mission::world_data::NAME_LIMIT as NAME_CAPACITY;
+use adaptask_sim_ipc::DETAIL_CAPACITY;
 use adaptask_sim_ipc::{EventKind, NavStatus};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -101,11 +101,11 @@ pub(crate) struct Hand {
 
 /// The first of `reasons` that fits an event's detail, else the last one cut to fit.
 pub(crate) fn fit(reasons: &[String]) -> String {
-    if let Some(r) = reasons.iter().find(|r| r.len() <= NAME_CAPACITY) {
+    if let Some(r) = reasons.iter().find(|r| r.len() <= DETAIL_CAPACITY) {
         return r.clone();
     }
     let last = reasons.last().map_or("", String::as_str);
-    let mut end = NAME_CAPACITY.min(last.len());
+    let mut end = DETAIL_CAPACITY.min(last.len());
     while !last.is_char_boundary(end) {
         end -= 1;
     }

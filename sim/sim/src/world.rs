@@ -5,8 +5,8 @@ use std::collections::BTreeMap;
 
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::{
-    CommandKind, EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS, Name,
-    NavStatus, RobotCommand, SimEvent, WorldState,
+    CommandKind, Detail, EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS,
+    Name, NavStatus, RobotCommand, SimEvent, WorldState,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -404,7 +404,7 @@ impl World {
             step: self.step,
             seq,
             robot: name(self.robots.get(robot).map(|r| r.id.as_str()).unwrap_or("")),
-            detail: name(detail),
+            detail: Detail::new(detail),
             kind: kind.code(),
             status: status.code(),
             reserved: [0; 6],

@@ -299,7 +299,7 @@ fn an_act_that_does_not_apply_is_refused_at_once_with_a_reason() {
                 EventKind::ActionFailed,
                 3,
                 "r1".into(),
-                "is open, not closed".into()
+                "locked_drawer is open, not closed".into()
             ),
             &(
                 900,
@@ -358,7 +358,7 @@ fn near_robot_makes_the_robot_standing_by_the_robot_at_hand() {
     assert_eq!(
         answers,
         [
-            (EventKind::ActionFailed, 11, "locked_drawer not open".into()),
+            (EventKind::ActionFailed, 11, "locked_drawer is closed, not open".into()),
             (EventKind::ActionDone, 12, "open".into()),
             (EventKind::ActionDone, 13, "stow".into()),
         ],

@@ -89,7 +89,7 @@ fn event(kind: EventKind, seq: u64, robot: &str, detail: &str) -> SimEvent {
         step: 41,
         seq,
         robot: name(robot),
-        detail: name(detail),
+        detail: adaptask_sim_ipc::Detail::new(detail),
         kind: kind.code(),
         ..SimEvent::default()
     }
