@@ -358,7 +358,11 @@ fn near_robot_makes_the_robot_standing_by_the_robot_at_hand() {
     assert_eq!(
         answers,
         [
-            (EventKind::ActionFailed, 11, "locked_drawer is closed, not open".into()),
+            (
+                EventKind::ActionFailed,
+                11,
+                "locked_drawer is closed, not open".into()
+            ),
             (EventKind::ActionDone, 12, "open".into()),
             (EventKind::ActionDone, 13, "stow".into()),
         ],

@@ -147,7 +147,10 @@ fn assistant_robot_unfolds_the_bed_table_and_places_the_meal() {
     let last = w.drain_events().into_iter().last().expect("event");
     assert_eq!(
         (last.event_kind(), last.detail.as_str()),
-        (Some(EventKind::ActionFailed), "bed_table is folded, not unfolded")
+        (
+            Some(EventKind::ActionFailed),
+            "bed_table is folded, not unfolded"
+        )
     );
     w.apply(&RobotCommand::act(6, "turtlebot2", "unfold", "bed_table"));
     w.apply(&RobotCommand::act(
