@@ -219,7 +219,7 @@ fn a_recorded_run_replays_identically() {
 fn another_seed_changes_the_run() {
     let dir = tempdir();
     let text = std::fs::read_to_string(scenario("self-sufficient.yaml")).expect("read");
-    let path = dir.join("reseeded.yaml");
+    let path = dir.path().join("reseeded.yaml");
     std::fs::write(&path, text.replace("seed: 11", "seed: 99")).expect("write");
     let mut a = world("self-sufficient.yaml");
     let mut b = adaptask_sim::load_world(&mission_dir(), &path).expect("loads");
@@ -242,7 +242,7 @@ fn another_seed_changes_the_run() {
 #[test]
 fn scenario_errors_name_the_file_line_and_field() {
     let dir = tempdir();
-    let path = dir.join("bad.yaml");
+    let path = dir.path().join("bad.yaml");
     std::fs::write(&path, "seed: 1\nrobots:\n  turtlebot1: { place: home }\npeople:\n  - id: x\n    kind: visitor\n    place: home\n    mood: happy\n").expect("write");
     let err = adaptask_sim::load_world(&mission_dir(), &path).expect_err("unknown field");
     let text = err.to_string();
@@ -255,14 +255,9 @@ fn scenario_errors_name_the_file_line_and_field() {
     assert!(err.to_string().contains("turtlebot9"), "{err}");
 }
 
-fn tempdir() -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!(
-        "adaptask-sim-test-{}-{:?}",
-        std::process::id(),
-        std::thread::current().id()
-    ));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
+/// A temporary folder, removed when dropped.
+fn tempdir() -> tempfile::TempDir {
+    tempfile::tempdir().expect("temp dir")
 }
 
 #[test]

@@ -3,17 +3,14 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use adaptask_sim::{BURGER, Obstacle, RobotSpec, SimError, World, WorldSpec, load_world};
 use common::mission_dir;
 
-fn tempdir(name: &str) -> PathBuf {
-    let dir =
-        std::env::temp_dir().join(format!("adaptask-sim-poses-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
+/// A temporary folder, removed when dropped.
+fn tempdir() -> tempfile::TempDir {
+    tempfile::tempdir().expect("temp dir")
 }
 
 /// `line:col` (1-based) of the first occurrence of `needle` in `text`.
@@ -26,8 +23,9 @@ fn line_col(text: &str, needle: &str) -> (usize, usize) {
 }
 
 /// Loads `scenario` (text) against the food-delivery mission and returns the start-pose error.
-fn refused(name: &str, scenario: &str) -> (SimError, String) {
-    let path = tempdir(name).join("bad.yaml");
+fn refused(scenario: &str) -> (SimError, String) {
+    let dir = tempdir();
+    let path = dir.path().join("bad.yaml");
     std::fs::write(&path, scenario).expect("write");
     let err = load_world(&mission_dir(), &path).expect_err("the pose is refused");
     assert!(matches!(err, SimError::StartPose(_)), "{err}");
@@ -39,7 +37,7 @@ fn refused(name: &str, scenario: &str) -> (SimError, String) {
 fn a_scenario_pose_inside_a_wall_is_refused_at_its_line() {
     let scenario =
         "seed: 1\nrobots:\n  turtlebot1: { place: home }\n  turtlebot3: { x: 3.0, y: -4.0 }\n";
-    let (err, text) = refused("wall", scenario);
+    let (err, text) = refused(scenario);
     let (line, col) = line_col(scenario, "{ x: 3.0");
     assert!(text.contains(&format!("bad.yaml:{line}:{col}: ")), "{text}");
     assert!(
@@ -66,7 +64,7 @@ fn a_scenario_pose_inside_a_wall_is_refused_at_its_line() {
 fn two_robots_sent_to_the_same_place_overlap() {
     let scenario =
         "seed: 1\nrobots:\n  turtlebot1: { place: home }\n  turtlebot4: { place: home }\n";
-    let (_, text) = refused("overlap", scenario);
+    let (_, text) = refused(scenario);
     let (line, col) = line_col(scenario, "{ place: home }\n");
     let (line, col) = (line + 1, col); // turtlebot4's entry, one line below
     assert!(
@@ -82,7 +80,7 @@ fn two_robots_sent_to_the_same_place_overlap() {
 fn a_scenario_pose_on_a_person_is_refused() {
     let scenario = "seed: 1\nrobots:\n  turtlebot1: { x: 1.9, y: 6.9 }\npeople:\n  \
                     - id: visitor\n    kind: visitor\n    position: { x: 1.87, y: 6.66 }\n";
-    let (_, text) = refused("person", scenario);
+    let (_, text) = refused(scenario);
     assert!(text.contains("bad.yaml:3:15: "), "{text}");
     assert!(
         text.ends_with("its footprint overlaps person `visitor` at (1.87, 6.66)"),
@@ -93,7 +91,7 @@ fn a_scenario_pose_on_a_person_is_refused() {
 #[test]
 fn a_pose_outside_every_room_is_refused() {
     let scenario = "seed: 1\nrobots:\n  turtlebot1: { x: 10.0, y: 10.0 }\n";
-    let (_, text) = refused("outside", scenario);
+    let (_, text) = refused(scenario);
     assert!(
         text.contains("bad.yaml:3:15: ") && text.ends_with("lies outside every room of the map"),
         "{text}"
@@ -115,7 +113,8 @@ fn copy_dir(from: &Path, to: &Path) {
 
 #[test]
 fn a_robots_yaml_pose_inside_a_wall_is_refused_at_its_line_in_robots_yaml() {
-    let dir = tempdir("robots-yaml").join("mission");
+    let temp = tempdir();
+    let dir = temp.path().join("mission");
     copy_dir(&mission_dir(), &dir);
     let robots_file = dir.join("robots.yaml");
     let robots = std::fs::read_to_string(&robots_file).expect("robots.yaml");
