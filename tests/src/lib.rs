@@ -331,7 +331,14 @@ pub fn assert_every_scenario_listed_and_alternative_expected(
     mission: &str,
     table: &[Verdicts<'_>],
 ) {
-    let mut listed: Vec<String> = table.iter().map(|(s, _, _)| s.to_string()).collect();
+    let listed: Vec<&str> = table.iter().map(|(s, _, _)| *s).collect();
+    assert_scenarios_listed_and_alternatives_expected(mission, &listed);
+}
+
+/// Asserts that `listed` names exactly the scenarios of `mission` (in any
+/// order) and that every alternative of `mission` is expected by one of them.
+pub fn assert_scenarios_listed_and_alternatives_expected(mission: &str, listed: &[&str]) {
+    let mut listed: Vec<String> = listed.iter().map(|s| s.to_string()).collect();
     listed.sort();
     assert_eq!(scenario_names(mission), listed);
     assert_eq!(alternatives_never_expected(mission), Vec::<String>::new());

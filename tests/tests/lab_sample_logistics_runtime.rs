@@ -9,7 +9,7 @@
 use adaptask_robot::Happening;
 use adaptask_run::{EmbeddedRun, RunReport};
 use adaptask_tests::{
-    alternatives_never_expected, effect_mismatches, robot_at, run_expecting, scenario_names,
+    assert_scenarios_listed_and_alternatives_expected, effect_mismatches, robot_at, run_expecting,
     verdict_mismatches,
 };
 
@@ -77,8 +77,7 @@ fn transporter_done(report: &RunReport, run: &EmbeddedRun, scenario: &str) {
 
 #[test]
 fn the_scenarios_cover_every_alternative() {
-    assert_eq!(scenario_names(MISSION), SCENARIOS);
-    assert_eq!(alternatives_never_expected(MISSION), Vec::<String>::new());
+    assert_scenarios_listed_and_alternatives_expected(MISSION, SCENARIOS);
 }
 
 #[test]

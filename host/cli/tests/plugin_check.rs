@@ -3,11 +3,13 @@
 //! world suits are checked there; every other one with `--mission` of each
 //! shipped mission that names it, with the params that mission gives it.
 
+mod common;
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use adaptask_plugin_artifacts::{Kind, PLUGINS};
+use common::plugin_check;
 
 /// The skills no task of any shipped mission runs, though a `skills.yaml`
 /// names them (`--mission` falls back to the sample world's call), with
@@ -56,22 +58,7 @@ fn check(path: &str, world: Option<&str>) -> (bool, String) {
     if let Some(w) = world {
         args.extend(["--world", w]);
     }
-    run_check(&args)
-}
-
-/// Runs `adaptask plugin check <args>`: (success, stdout + stderr).
-fn run_check(args: &[&str]) -> (bool, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_adaptask"))
-        .args(["plugin", "check"])
-        .args(args)
-        .output()
-        .expect("adaptask runs");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    (out.status.success(), text)
+    plugin_check(&args)
 }
 
 /// The plugins the `plugin:` lines of `file` name.
@@ -164,7 +151,7 @@ fn check_in_missions(plugin: &str, path: &str, kind: Kind, missions: &BTreeMap<S
     let mut run_by_a_task = false;
     for mission in naming {
         let dir = mission.dir.to_str().expect("utf-8 path");
-        let (ok, text) = run_check(&[path, "--mission", dir]);
+        let (ok, text) = plugin_check(&[path, "--mission", dir]);
         let context = format!("{plugin} --mission {dir}");
         if kind == Kind::Trigger {
             assert_passes(&context, ok, &text);

@@ -4,8 +4,10 @@
 //! alternative that names them; a skill is run for the tasks that use it;
 //! bad paths are refused naming the path.
 
+mod common;
+
+use common::plugin_check;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// The food-delivery mission folder of this repository.
 fn mission() -> PathBuf {
@@ -16,21 +18,6 @@ fn component(name: &str) -> &'static str {
     adaptask_plugin_artifacts::by_name(name)
         .unwrap_or_else(|| panic!("plugin `{name}` was built"))
         .path
-}
-
-/// Runs `adaptask plugin check <args>`: (success, stdout + stderr).
-fn check(args: &[&str]) -> (bool, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_adaptask"))
-        .args(["plugin", "check"])
-        .args(args)
-        .output()
-        .expect("adaptask runs");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    (out.status.success(), text)
 }
 
 fn path(p: &Path) -> &str {
@@ -77,7 +64,7 @@ fn each_food_delivery_trigger_decides_each_scenario_as_expected() {
     for (scenario, holds) in EXPECTED {
         let file = scenarios.join(scenario);
         for ((trigger, alternative), expected) in TRIGGERS.iter().zip(holds) {
-            let (ok, text) = check(&[
+            let (ok, text) = plugin_check(&[
                 component(trigger),
                 "--mission",
                 path(&dir),
@@ -108,7 +95,7 @@ fn each_food_delivery_trigger_decides_each_scenario_as_expected() {
 
 /// Whether `trigger` holds in `scenario` according to `plugin check --mission`.
 fn holds_in(trigger: &str, scenario: &Path) -> bool {
-    let (ok, text) = check(&[
+    let (ok, text) = plugin_check(&[
         component(trigger),
         "--mission",
         path(&mission()),
@@ -153,7 +140,7 @@ fn the_verdicts_select_the_alternative_each_scenario_expects() {
 fn reasons_come_from_the_scenario_and_its_clinical_records() {
     let dir = mission();
     let file = dir.join("scenarios/needs-help-with-visitor.yaml");
-    let (ok, text) = check(&[
+    let (ok, text) = plugin_check(&[
         component("trigger-self-care-or-company"),
         "--mission",
         path(&dir),
@@ -174,7 +161,7 @@ fn reasons_come_from_the_scenario_and_its_clinical_records() {
 #[test]
 fn the_default_scenario_is_the_first_by_name() {
     let dir = mission();
-    let (ok, text) = check(&[
+    let (ok, text) = plugin_check(&[
         component("trigger-bedridden-alone"),
         "--mission",
         path(&dir),
@@ -193,7 +180,7 @@ fn a_plugin_no_alternative_names_is_called_in_place_of_each_trigger() {
     let temp = tempfile::tempdir().expect("temp dir");
     let copy = temp.path().join("my-trigger.wasm");
     std::fs::copy(component("trigger-bedridden-alone"), &copy).expect("copies");
-    let (ok, text) = check(&[path(&copy), "--mission", path(&dir)]);
+    let (ok, text) = plugin_check(&[path(&copy), "--mission", path(&dir)]);
     assert!(ok, "{text}");
     assert!(
         text.contains("no alternative of mission `food-delivery` names `my-trigger`"),
@@ -228,7 +215,7 @@ fn a_mission_without_scenarios_has_its_map_alone() {
         )
         .expect("copies");
     }
-    let (ok, text) = check(&[
+    let (ok, text) = plugin_check(&[
         component("trigger-bedridden-alone"),
         "--mission",
         path(&dir),
@@ -252,7 +239,7 @@ fn bad_paths_are_refused_naming_the_path() {
     let temp = tempfile::tempdir().expect("temp dir");
 
     let missing = temp.path().join("no-such-mission");
-    let (ok, text) = check(&[trigger, "--mission", path(&missing)]);
+    let (ok, text) = plugin_check(&[trigger, "--mission", path(&missing)]);
     assert!(!ok);
     assert!(
         text.contains(&format!(
@@ -264,7 +251,7 @@ fn bad_paths_are_refused_naming_the_path() {
 
     let empty = temp.path().join("empty");
     std::fs::create_dir_all(&empty).expect("creates");
-    let (ok, text) = check(&[trigger, "--mission", path(&empty)]);
+    let (ok, text) = plugin_check(&[trigger, "--mission", path(&empty)]);
     assert!(!ok);
     assert!(
         text.contains(&format!("--mission {}", empty.display())),
@@ -277,7 +264,7 @@ fn bad_paths_are_refused_naming_the_path() {
 
     let dir = mission();
     let no_scenario = dir.join("scenarios/no-such-scenario.yaml");
-    let (ok, text) = check(&[
+    let (ok, text) = plugin_check(&[
         trigger,
         "--mission",
         path(&dir),
@@ -295,7 +282,7 @@ fn bad_paths_are_refused_naming_the_path() {
 
     let broken = temp.path().join("broken.yaml");
     std::fs::write(&broken, "people: [ { id: x, kind: dragon } ]\n").expect("writes");
-    let (ok, text) = check(&[
+    let (ok, text) = plugin_check(&[
         trigger,
         "--mission",
         path(&dir),
@@ -305,7 +292,7 @@ fn bad_paths_are_refused_naming_the_path() {
     assert!(!ok);
     assert!(text.contains(&broken.display().to_string()), "{text}");
 
-    let (ok, text) = check(&[trigger, "--scenario", path(&broken)]);
+    let (ok, text) = plugin_check(&[trigger, "--scenario", path(&broken)]);
     assert!(!ok, "--scenario needs --mission:\n{text}");
     assert!(text.contains("--mission"), "{text}");
 }
@@ -324,7 +311,7 @@ fn shipped(name: &str) -> PathBuf {
 #[test]
 fn a_skill_is_run_for_each_task_of_the_mission_that_uses_it() {
     let dir = shipped("lab-sample-logistics");
-    let (ok, text) = check(&[component("skill-operate-drawer"), "--mission", path(&dir)]);
+    let (ok, text) = plugin_check(&[component("skill-operate-drawer"), "--mission", path(&dir)]);
     assert!(ok, "{text}");
     assert!(
         text.contains("mission `lab-sample-logistics`") && text.contains("scenario "),
@@ -354,7 +341,7 @@ fn a_skill_is_run_for_each_task_of_the_mission_that_uses_it() {
     }
 
     // The pick of the lab assistant, a role of an alternative only.
-    let (ok, text) = check(&[component("skill-pick-place"), "--mission", path(&dir)]);
+    let (ok, text) = plugin_check(&[component("skill-pick-place"), "--mission", path(&dir)]);
     assert!(ok, "{text}");
     assert!(
         text.contains(
@@ -364,7 +351,7 @@ fn a_skill_is_run_for_each_task_of_the_mission_that_uses_it() {
     );
 
     // A mission that does not use the plugin: the sample world's call.
-    let (ok, text) = check(&[component("fault-skill-fails"), "--mission", path(&dir)]);
+    let (ok, text) = plugin_check(&[component("fault-skill-fails"), "--mission", path(&dir)]);
     assert!(!ok, "{text}");
     assert!(
         text.contains(
@@ -381,7 +368,7 @@ fn a_skill_is_run_for_each_task_of_the_mission_that_uses_it() {
     let temp = tempfile::tempdir().expect("temp dir");
     let copy = temp.path().join("skill-operate-drawer.wasm");
     std::fs::copy(component("fault-skill-fails"), &copy).expect("copies");
-    let (ok, text) = check(&[path(&copy), "--mission", path(&dir)]);
+    let (ok, text) = plugin_check(&[path(&copy), "--mission", path(&dir)]);
     assert!(!ok, "{text}");
     assert_eq!(smoke_calls(&text).len(), 8, "{text}");
     assert!(

@@ -126,10 +126,16 @@ impl TriggerInstance {
             function,
             f,
         );
+        self.forget_bindings_if_dead();
+        result
+    }
+
+    /// After a failed call the instance is gone, and the bindings its store
+    /// held with it; converted contexts stay valid for the next instance.
+    fn forget_bindings_if_dead(&mut self) {
         if self.live.is_none() {
             self.prepared.retain(|p| matches!(p.call, Call::Context(_)));
         }
-        result
     }
 
     /// Prepares the instance for evaluations in `ctx` (instantiating it if
@@ -206,10 +212,8 @@ impl TriggerInstance {
                 _ => wasmtime::bail!("the prepared context does not fit the instance's world"),
             },
         );
+        self.forget_bindings_if_dead();
         let plugin = &self.plugin;
-        if self.live.is_none() {
-            self.prepared.retain(|p| matches!(p.call, Call::Context(_)));
-        }
         match outcome? {
             Ok(verdict) => {
                 check_output(plugin, function, &verdict.reason)?;
