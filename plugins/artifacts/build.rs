@@ -155,6 +155,9 @@ fn guest_cargo(guests_dir: &Path, target_dir: &Path) -> Command {
     command
         .current_dir(guests_dir)
         .env("CARGO_TARGET_DIR", target_dir)
+        // A host build-dir would be the guests' too: cargo would then wait on
+        // the lock the host build holds.
+        .env_remove("CARGO_BUILD_BUILD_DIR")
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         // `cargo clippy` on the host sets these; the guests are built, not linted.
         .env_remove("RUSTC_WORKSPACE_WRAPPER")
