@@ -124,8 +124,14 @@ fn prepare(dir: &Path, options: &AllMissionsOptions) -> Prepared {
     p.watchdog_steps = (max_sim_s / adaptask_sim::DEFAULT_DT).ceil() as u64;
     if p.needs.is_empty() {
         p.problem = Some("the mission has no adaptable task".into());
-    } else if let Err(errors) = adaptask_run::check_mission_plugins(&folder) {
-        p.problem = Some(format!("it names plugins that do not exist:\n{errors}"));
+    } else if let Err(errors) = adaptask_run::MissionPlugins::load(
+        dir,
+        adaptask_plugin_sdk::BuildOptions::default(),
+        &mut |_| {},
+    )
+    .and_then(|plugins| plugins.check_names(&folder))
+    {
+        p.problem = Some(format!("its plugins do not check:\n{errors}"));
     } else {
         let scenarios = dir.join("scenarios");
         match adaptask_run::scenario_files(&scenarios) {

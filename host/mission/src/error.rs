@@ -88,7 +88,7 @@ pub enum ErrorKind {
     },
     /// A skill or trigger names a plugin that is neither available nor built in.
     #[error(
-        "unknown plugin `{plugin}` ({used_by}); build it, deploy it with the alternative, or use one of: {known}"
+        "unknown plugin `{plugin}` ({used_by}); put its component (`{plugin}.wasm`) or its project (`adaptask plugin new`) into the mission's plugins/, deploy it with the alternative, or use one of: {known}"
     )]
     UnknownPlugin {
         /// The plugin named.
@@ -97,6 +97,49 @@ pub enum ErrorKind {
         used_by: String,
         /// The available and built-in plugins, comma-separated.
         known: String,
+    },
+    /// A plugin is used where its world does not fit: a trigger where a
+    /// skill is needed, or a component that fails its world's check.
+    #[error("plugin `{plugin}` ({used_by}) must be a {expected} plugin: {reason}")]
+    PluginMisfit {
+        /// The plugin named.
+        plugin: String,
+        /// What names it.
+        used_by: String,
+        /// The world its use demands (`trigger`, `skill`).
+        expected: String,
+        /// Why it does not fit: where it comes from and what it is.
+        reason: String,
+    },
+    /// A plugin of the mission folder's `plugins/` cannot be used: the
+    /// folder or a component cannot be read, a project's manifest is
+    /// malformed, or its build failed.
+    #[error("{message}")]
+    FolderPlugin {
+        /// What is wrong and what to do.
+        message: String,
+    },
+    /// Two plugins of `plugins/` have one name.
+    #[error(
+        "a second plugin named `{name}` (the first is {first}); a component is named by its file stem, a project by its adaptask.toml `name`: rename or remove one"
+    )]
+    DuplicatePlugin {
+        /// The shared name.
+        name: String,
+        /// Where the first one is.
+        first: String,
+    },
+    /// A plugin of `plugins/` has the name of a plugin shipped with adaptask.
+    #[error(
+        "plugin `{name}` of the mission folder has the name of the shipped {shipped} plugin `{name}`; rename it{how}"
+    )]
+    ShadowsShippedPlugin {
+        /// The shared name.
+        name: String,
+        /// What the shipped one is (`trigger`, `skill`).
+        shipped: String,
+        /// How to replace the shipped one instead, if this kind of plugin can.
+        how: String,
     },
     /// A task runs a skill whose plugin is a built-in trigger capability.
     #[error(

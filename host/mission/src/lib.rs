@@ -57,5 +57,8 @@ pub use incremental::{IncrementalError, PlanUpdate, RunningMission};
 pub use load::{MAX_TASK_DEPTH, MAX_YAML_DEPTH, load, load_alternative, parse_alternative};
 pub use model::MissionFolder;
 pub use plan::{Plans, RobotPlans, Step, StepKind};
-pub use plugins::{BUILTIN_PLUGINS, check_plugins, is_builtin_plugin};
+pub use plugins::{
+    BUILTIN_PLUGINS, KnownPlugins, PluginFit, PluginLookup, PluginUse, check_plugins,
+    is_builtin_plugin,
+};
 pub use synthesis::synthesize;

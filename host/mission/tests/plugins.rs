@@ -4,11 +4,23 @@
 use std::path::PathBuf;
 
 use adaptask_mission::model::TaskKind;
-use adaptask_mission::{ErrorKind, check_plugins, load};
+use adaptask_mission::{ErrorKind, KnownPlugins, check_plugins, load};
 
 fn food_delivery() -> adaptask_mission::MissionFolder {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
     load(&dir).expect("food delivery loads")
+}
+
+/// The lookup of `names`: `trigger-…` names are triggers, the rest skills.
+fn known(names: &[&str]) -> KnownPlugins {
+    let (triggers, skills): (Vec<&str>, Vec<&str>) = names
+        .iter()
+        .copied()
+        .partition(|n| n.starts_with("trigger-"));
+    KnownPlugins {
+        triggers: triggers.iter().map(|n| n.to_string()).collect(),
+        skills: skills.iter().map(|n| n.to_string()).collect(),
+    }
 }
 
 const SHIPPED: &[&str] = &[
@@ -25,7 +37,7 @@ const SHIPPED: &[&str] = &[
 #[test]
 fn food_delivery_names_only_shipped_or_built_in_plugins() {
     let folder = food_delivery();
-    check_plugins(&folder, &|n| SHIPPED.contains(&n), SHIPPED).expect("every plugin exists");
+    check_plugins(&folder, &known(SHIPPED)).expect("every plugin exists");
 }
 
 #[test]
@@ -36,8 +48,7 @@ fn a_missing_skill_and_trigger_plugin_are_each_located_at_their_name() {
         .copied()
         .filter(|n| *n != "skill-unfold-bed-table" && *n != "trigger-needs-help-alone")
         .collect();
-    let errors = check_plugins(&folder, &|n| available.contains(&n), &available)
-        .expect_err("two plugins are missing");
+    let errors = check_plugins(&folder, &known(&available)).expect_err("two plugins are missing");
     let text = errors.to_string();
     assert_eq!(errors.0.len(), 2, "{text}");
     let skill = errors
@@ -83,8 +94,8 @@ fn a_task_running_a_built_in_capability_is_refused_at_its_skill() {
     }
     let mut folder = food_delivery();
     let task = first_concrete(&mut folder.mission.root).expect("the mission has a robot task");
-    let errors = check_plugins(&folder, &|n| SHIPPED.contains(&n), SHIPPED)
-        .expect_err("a task cannot run builtin-knowledge");
+    let errors =
+        check_plugins(&folder, &known(SHIPPED)).expect_err("a task cannot run builtin-knowledge");
     assert!(
         errors.0.iter().any(|e| matches!(
             &e.kind,
@@ -92,4 +103,25 @@ fn a_task_running_a_built_in_capability_is_refused_at_its_skill() {
         )),
         "{errors}"
     );
+}
+
+#[test]
+fn a_plugin_of_the_wrong_world_is_located_at_its_use() {
+    let folder = food_delivery();
+    // The bed table's skill plugin is known, but as a trigger.
+    let mut plugins = known(SHIPPED);
+    plugins.skills.retain(|n| n != "skill-unfold-bed-table");
+    plugins.triggers.push("skill-unfold-bed-table".into());
+    let errors = check_plugins(&folder, &plugins).expect_err("a trigger used as a skill");
+    assert_eq!(errors.0.len(), 1, "{errors}");
+    let error = &errors.0[0];
+    assert!(error.loc.file.ends_with("skills.yaml"), "{errors}");
+    assert!(
+        matches!(&error.kind, ErrorKind::PluginMisfit { plugin, expected, .. }
+            if plugin == "skill-unfold-bed-table" && expected == "skill"),
+        "{errors}"
+    );
+    let text = errors.to_string();
+    assert!(text.contains("must be a skill plugin"), "{text}");
+    assert!(text.contains("is a trigger plugin"), "{text}");
 }

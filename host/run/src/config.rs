@@ -3,6 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::error::RunError;
+use crate::plugins::PluginSet;
 
 /// How fast simulated time passes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,6 +41,10 @@ pub struct RunConfig {
     /// withhold their other alternatives (`--decide-early`, see
     /// [`crate::decide_early`]).
     pub decide_early: bool,
+    /// The plugins the run starts with, loaded once for many runs of one
+    /// mission (`None`: the shipped plugins and the mission folder's own,
+    /// loaded when the run is set up; [`crate::MissionPlugins::load`]).
+    pub plugins: Option<PluginSet>,
 }
 
 impl RunConfig {
@@ -56,6 +61,7 @@ impl RunConfig {
             heartbeat_timeout_s: 10.0,
             sensing_noise: 0.0,
             decide_early: false,
+            plugins: None,
         }
     }
 

@@ -37,10 +37,10 @@ use adaptask_protocol::{TriggerAnswer, TriggerOutcome};
 use adaptask_sim::World;
 use serde::Serialize;
 
-use crate::catalog::builtin_catalog;
 use crate::config::RunConfig;
 use crate::error::RunError;
 use crate::knowledge::clinical_records;
+use crate::plugins::MissionPlugins;
 
 /// The plugin of the skills that read the clinical record: the robot host's
 /// own knowledge base (a documented built-in, [`adaptask_mission::BUILTIN_PLUGINS`]).
@@ -175,15 +175,17 @@ impl EarlyDecision {
 }
 
 /// Decides every record-only adaptable task of `folder` (see the module
-/// docs) with the trigger components of the built-in catalog, loaded
-/// through `host`, against `knowledge`. A trigger that cannot be loaded or
-/// errs counts as not holding and is reported with its error, as at run time.
+/// docs) with the trigger components of `plugins` (shipped and the
+/// mission folder's), loaded through `host`, against `knowledge`. A trigger
+/// that cannot be loaded or errs counts as not holding and is reported with
+/// its error, as at run time.
 pub fn decide_early(
     folder: &MissionFolder,
+    plugins: &MissionPlugins,
     knowledge: &BTreeMap<String, String>,
     host: &Arc<PluginHost>,
 ) -> Result<EarlyDecision, RunError> {
-    let catalog = builtin_catalog()?;
+    let catalog = plugins.catalog();
     let registry = Arc::new(Registry::new(host.clone()));
     let world = Arc::new(MemoryWorld::new(Snapshot::new(SYNTHESIS_ROBOT)));
     let services = world.services(Arc::new(MemoryKnowledge::with_facts(
@@ -318,13 +320,14 @@ pub fn describe(decision: &EarlyDecision) -> Vec<String> {
 pub(crate) fn apply(
     config: &RunConfig,
     mut folder: MissionFolder,
+    plugins: &MissionPlugins,
     world: &World,
     host: &Arc<PluginHost>,
 ) -> Result<(MissionFolder, Option<EarlyDecision>), RunError> {
     if !config.decide_early {
         return Ok((folder, None));
     }
-    let decision = decide_early(&folder, &clinical_records(world), host)?;
+    let decision = decide_early(&folder, plugins, &clinical_records(world), host)?;
     for line in describe(&decision) {
         tracing::info!("{line}");
     }

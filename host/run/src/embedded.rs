@@ -19,11 +19,11 @@ use adaptask_robot::{Happening, RobotConfig, RobotHost, SensingNoise};
 use adaptask_sim::{Server, World, world_spec};
 use adaptask_sim_ipc::in_process_link;
 
-use crate::catalog::builtin_catalog;
 use crate::config::{Pace, RunConfig};
 use crate::decide_early::EarlyDecision;
 use crate::error::RunError;
 use crate::knowledge::clinical_records;
+use crate::plugins::{MissionPlugins, run_plugins};
 use crate::report::RunReport;
 
 /// Steps run after the outcome is known, so that cancellations reach every robot.
@@ -50,11 +50,24 @@ impl std::fmt::Debug for EmbeddedRun {
     }
 }
 
-/// Loads the mission folder and drops the alternatives named by `without`.
+/// Loads the mission folder and its plugins ([`run_plugins`]), checks the
+/// plugins it names by name and declared world
+/// ([`MissionPlugins::check_names`]), and drops the alternatives named by
+/// `without`.
 pub fn load_mission(config: &RunConfig) -> Result<MissionFolder, RunError> {
+    let plugins = run_plugins(config)?;
+    load_mission_with(config, &plugins)
+}
+
+/// [`load_mission`] with the run's plugins already loaded.
+pub fn load_mission_with(
+    config: &RunConfig,
+    plugins: &MissionPlugins,
+) -> Result<MissionFolder, RunError> {
     let mut folder = adaptask_mission::load(&config.mission_dir)
         .map_err(|errors| RunError::Mission(errors.to_string()))?;
-    crate::catalog::check_mission_plugins(&folder)
+    plugins
+        .check_names(&folder)
         .map_err(|errors| RunError::Mission(errors.to_string()))?;
     for name in &config.without {
         if folder.alternative(name).is_none() {
@@ -104,11 +117,13 @@ pub fn scenario_robots(folder: &MissionFolder, world: &World) -> Vec<String> {
         .collect()
 }
 
-/// The coordinator of a run: the mission, the built-in plugins, the
-/// scenario's clinical records and the tasks `--decide-early` decided,
-/// waiting for the hellos of `robots`.
+/// The coordinator of a run: the mission, its plugins (shipped and the
+/// folder's), the scenario's clinical records and the tasks
+/// `--decide-early` decided, waiting for the hellos of `robots`.
+#[allow(clippy::too_many_arguments)]
 pub fn start_coordinator(
     folder: &MissionFolder,
+    plugins: &MissionPlugins,
     early: Option<&EarlyDecision>,
     world: &World,
     robots: &[String],
@@ -118,7 +133,7 @@ pub fn start_coordinator(
 ) -> Result<Coordinator, RunError> {
     Coordinator::new(
         CoordinatorConfig {
-            catalog: builtin_catalog()?,
+            catalog: plugins.catalog(),
             knowledge: clinical_records(world),
             expected_robots: robots.to_vec(),
             heartbeat_timeout_s,
@@ -153,7 +168,8 @@ impl EmbeddedRun {
     /// Like [`EmbeddedRun::new`], with a plugin host shared with other runs
     /// (one engine per process).
     pub fn with_host(config: &RunConfig, host: Option<Arc<PluginHost>>) -> Result<Self, RunError> {
-        let folder = load_mission(config)?;
+        let plugins = run_plugins(config)?;
+        let folder = load_mission_with(config, &plugins)?;
         let (world, seed) = build_seeded_world(config)?;
         let sensing = SensingNoise::new(config.sensing_noise, seed)
             .map_err(|e| RunError::Process(format!("--sensing-noise: {e}")))?;
@@ -167,12 +183,16 @@ impl EmbeddedRun {
                 .map_err(|e| RunError::PluginHost(e.to_string()))?,
             ),
         };
-        let (folder, early) = crate::decide_early::apply(config, folder, &world, &host)?;
+        plugins
+            .check(&folder, &host)
+            .map_err(|errors| RunError::Mission(errors.to_string()))?;
+        let (folder, early) = crate::decide_early::apply(config, folder, &plugins, &world, &host)?;
         let bus = InProcessBus::new();
         let (sim_link, connector) = in_process_link();
         let ids = scenario_robots(&folder, &world);
         let coordinator = start_coordinator(
             &folder,
+            &plugins,
             early.as_ref(),
             &world,
             &ids,

@@ -6,7 +6,9 @@
 //!
 //! - [`config`] — [`RunConfig`], [`Pace`], the default scenario.
 //! - `error` — [`RunError`].
-//! - `catalog` — the built-in plugins a run starts with.
+//! - `plugins` — [`MissionPlugins`]: the plugins a run starts with, shipped
+//!   and the mission folder's own (`<mission>/plugins/`), checked against
+//!   the worlds their uses demand.
 //! - [`decide_early`] — `--decide-early`: which adaptable tasks need only the
 //!   clinical record ([`classify`]), deciding those at synthesis time.
 //! - `knowledge` — the clinical records every robot is sent.
@@ -17,24 +19,25 @@
 //! - [`processes`] — [`ProcessRun`]: the simulator and each robot as OS
 //!   processes over iceoryx2, the coordinator here; the two child mains.
 
-mod catalog;
 pub mod config;
 pub mod decide_early;
 mod embedded;
 mod error;
 mod knowledge;
 pub mod log_clock;
+mod plugins;
 pub mod processes;
 mod report;
 pub mod watch;
 
-pub use catalog::{builtin_catalog, builtin_plugin_names, check_mission_plugins};
 pub use config::{Pace, RunConfig, default_scenario, scenario_files};
 pub use decide_early::{EarlyChoice, EarlyDecision, TaskNeeds, classify};
 pub use embedded::{
-    EmbeddedRun, build_world, load_mission, robot_config, scenario_robots, start_coordinator,
+    EmbeddedRun, build_world, load_mission, load_mission_with, robot_config, scenario_robots,
+    start_coordinator,
 };
 pub use error::RunError;
 pub use knowledge::clinical_records;
+pub use plugins::{MissionPlugins, PluginSet, run_plugins};
 pub use processes::{ProcessReport, ProcessRun, ProcessesConfig};
 pub use report::RunReport;

@@ -2,12 +2,16 @@
 //! removed from the mission folder while the run goes on are deployed into
 //! it (or retracted), through the same deploy path as `adaptask deploy`.
 //!
-//! Watched: `<mission>/alternatives/*.yaml` and `<mission>/plugins/*.wasm`
-//! (components named by their file stem). A changed alternative is deployed
-//! (added, or updated when its name exists) with every component of
-//! `plugins/`; a changed component redeploys the alternatives whose trigger
-//! names it; a removed alternative file retracts it. Events are debounced;
-//! publish files by writing a temporary name and renaming.
+//! Watched: `<mission>/alternatives/*.yaml`, `<mission>/plugins/*.wasm`
+//! (components named by their file stem) and the published components of
+//! the plugin projects in `plugins/` (`plugins/<project>/build/<name>.wasm`,
+//! which `adaptask plugin build` publishes once it passed its check; the
+//! watch never builds, so a run's ticks do not wait for a compiler). A
+//! changed alternative is deployed (added, or updated when its name exists)
+//! with every component of `plugins/`; a changed component redeploys the
+//! alternatives whose trigger names it; a removed alternative file
+//! retracts it. Events are debounced; publish files by writing a temporary
+//! name and renaming.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -52,8 +56,19 @@ impl std::fmt::Debug for FolderWatch {
 }
 
 fn classify(path: &Path, removed: bool) -> Option<FolderChange> {
-    let dir = path.parent()?.file_name()?.to_str()?;
+    let parent = path.parent()?;
+    let dir = parent.file_name()?.to_str()?;
     let ext = path.extension()?.to_str()?;
+    // plugins/<project>/build/<name>.wasm: a project's published component.
+    let in_project_build = dir == "build"
+        && parent
+            .parent()
+            .and_then(Path::parent)
+            .and_then(Path::file_name)
+            .is_some_and(|n| n == adaptask_plugin_sdk::PLUGINS_DIR);
+    if in_project_build && ext == "wasm" && !removed {
+        return Some(FolderChange::Plugin(path.to_path_buf()));
+    }
     match (dir, ext, removed) {
         ("alternatives", "yaml", false) => Some(FolderChange::Alternative(path.to_path_buf())),
         ("alternatives", "yaml", true) => {
@@ -64,23 +79,10 @@ fn classify(path: &Path, removed: bool) -> Option<FolderChange> {
     }
 }
 
-fn components(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return Vec::new();
-    };
-    let mut files: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "wasm"))
-        .collect();
-    files.sort();
-    files
-        .into_iter()
-        .filter_map(|p| {
-            let name = p.file_stem()?.to_str()?.to_string();
-            let bytes = std::fs::read(&p).ok()?;
-            Some((name, bytes))
-        })
-        .collect()
+/// The components of the mission folder's `plugins/` as they are now: its
+/// `*.wasm` files and its projects' published components (none is built).
+fn components(mission_dir: &Path) -> Vec<(String, Vec<u8>)> {
+    adaptask_plugin_sdk::folder::published_components(mission_dir)
 }
 
 impl FolderWatch {
@@ -111,12 +113,14 @@ impl FolderWatch {
         })
         .map_err(|e| watch_error(&e))?;
         let mission_dir = std::path::absolute(mission_dir).map_err(|e| watch_error(&e))?;
-        for sub in ["alternatives", "plugins"] {
+        for (sub, mode) in [
+            ("alternatives", RecursiveMode::NonRecursive),
+            // Recursive: the projects' build/ folders.
+            (adaptask_plugin_sdk::PLUGINS_DIR, RecursiveMode::Recursive),
+        ] {
             let dir = mission_dir.join(sub);
             if dir.is_dir() {
-                debouncer
-                    .watch(&dir, RecursiveMode::NonRecursive)
-                    .map_err(|e| watch_error(&e))?;
+                debouncer.watch(&dir, mode).map_err(|e| watch_error(&e))?;
             }
         }
         let names = coordinator
@@ -159,7 +163,7 @@ impl FolderWatch {
         let request = DeployRequest {
             path: path.to_path_buf(),
             yaml,
-            plugins: components(&self.mission_dir.join("plugins")),
+            plugins: components(&self.mission_dir),
         };
         match coordinator.deploy(request) {
             Ok(report) => {
@@ -231,5 +235,18 @@ mod tests {
             None
         );
         assert_eq!(classify(Path::new("/m/mission.yaml"), false), None);
+        let published = Path::new("/m/plugins/mine/build/trigger-mine.wasm");
+        assert_eq!(
+            classify(published, false),
+            Some(FolderChange::Plugin(published.into()))
+        );
+        for ignored in [
+            "/m/plugins/mine/build/.trigger-mine.wasm.building",
+            "/m/plugins/mine/build/trigger-mine.wasm.stamp",
+            "/m/plugins/mine/target/wasm32-wasip2/release/trigger_mine.wasm",
+            "/m/plugins/mine/app.py",
+        ] {
+            assert_eq!(classify(Path::new(ignored), false), None, "{ignored}");
+        }
     }
 }

@@ -19,10 +19,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Ok(folder) => folder,
         Err(code) => return Ok(code),
     };
-    if let Err(errors) = adaptask_run::check_mission_plugins(&folder) {
-        eprintln!("{errors}");
-        eprintln!("{} error(s) in {}", errors.0.len(), args.dir.display());
-        return Ok(ExitCode::FAILURE);
+    let plugins = match super::folder::plugins_or_report(&args.dir) {
+        Ok(plugins) => plugins,
+        Err(code) => return Ok(code),
+    };
+    if let Err(code) = super::folder::check_plugins_or_report(&args.dir, &folder, &plugins) {
+        return Ok(code);
     }
     let coalition = match super::folder::form_or_report(&args.dir, &folder) {
         Ok(coalition) => coalition,
@@ -46,14 +48,20 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .sum();
     let plural =
         |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+    let own = plugins.folder_plugins().len();
     println!(
-        "ok: {} — {}, {}, {} filled by {}, {}; plan checks passed",
+        "ok: {} — {}, {}, {} filled by {}, {}{}; plan checks passed",
         folder.mission.name,
         plural(tasks, "leaf task", "leaf tasks"),
         plural(folder.alternatives.len(), "alternative", "alternatives"),
         plural(coalition.assignments.len(), "managed role", "managed roles"),
         plural(plans.robots.len(), "robot", "robots"),
         plural(steps, "plan step", "plan steps"),
+        if own == 0 {
+            String::new()
+        } else {
+            format!(", {} of its own", plural(own, "plugin", "plugins"))
+        },
     );
     Ok(ExitCode::SUCCESS)
 }
@@ -117,7 +125,9 @@ mod tests {
         std::fs::write(&skills, renamed).expect("writes skills.yaml");
 
         let folder = adaptask_mission::load(&mission).expect("loads");
-        let errors = adaptask_run::check_mission_plugins(&folder).expect_err("a plugin is missing");
+        let errors = adaptask_run::MissionPlugins::shipped()
+            .check_names(&folder)
+            .expect_err("a plugin is missing");
         let text = errors.to_string();
         assert!(
             text.contains("unknown plugin `skill-fold-origami`"),
@@ -144,7 +154,7 @@ mod tests {
         ] {
             let folder =
                 adaptask_mission::load(dir(&format!("missions/{mission}"))).expect("loads");
-            if let Err(errors) = adaptask_run::check_mission_plugins(&folder) {
+            if let Err(errors) = adaptask_run::MissionPlugins::shipped().check_names(&folder) {
                 panic!("{mission}: {errors}");
             }
         }

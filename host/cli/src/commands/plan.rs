@@ -22,6 +22,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Ok(folder) => folder,
         Err(code) => return Ok(code),
     };
+    let plugins = match super::folder::plugins_or_report(&args.dir) {
+        Ok(plugins) => plugins,
+        Err(code) => return Ok(code),
+    };
+    if let Err(code) = super::folder::check_plugins_or_report(&args.dir, &folder, &plugins) {
+        return Ok(code);
+    }
     let coalition = match super::folder::form_or_report(&args.dir, &folder) {
         Ok(coalition) => coalition,
         Err(code) => return Ok(code),

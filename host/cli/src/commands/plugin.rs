@@ -35,7 +35,9 @@ enum Command {
     Check(CheckArgs),
     /// Scaffold a plugin project (Rust or Python) outside the repository.
     New(super::plugin_sdk::NewArgs),
-    /// Build a plugin project, check it, and print the component's path.
+    /// Build a plugin project, check it (in a mission's world with
+    /// --mission), and print the component's path; exit 0 only when a
+    /// checked component was published.
     Build(super::plugin_sdk::BuildArgs),
 }
 
@@ -62,6 +64,9 @@ struct CheckArgs {
     /// a mission without scenarios has its map alone).
     #[arg(long, value_name = "FILE", requires = "mission")]
     scenario: Option<PathBuf>,
+    /// The plugin's name (default: the file's name without `.wasm`).
+    #[arg(skip)]
+    name: Option<String>,
 }
 
 /// Runs `adaptask plugin`.
@@ -69,12 +74,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match args.command {
         Command::Check(a) => check(a),
         Command::New(a) => super::plugin_sdk::new(a),
-        Command::Build(a) => super::plugin_sdk::build(a, |file, world| {
+        Command::Build(a) => super::plugin_sdk::build(a, |request| {
             check(CheckArgs {
-                file,
-                world,
-                mission: None,
-                scenario: None,
+                file: request.file,
+                world: request.world,
+                mission: request.mission,
+                scenario: request.scenario,
+                name: Some(request.name),
             })
         }),
     }
@@ -86,8 +92,6 @@ enum Problem {
     Call(CallError),
     /// A trigger call failed in a mission's world.
     MissionCall(CallError),
-    /// A skill's run failed in the sample world.
-    SkillFailed(String),
     /// A skill's runs failed in a mission's world: for each, the task (and
     /// its alternative) and the reason.
     MissionSkillFailed(Vec<(String, String)>),
@@ -100,17 +104,22 @@ fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
         Some(dir) => Some(mission::MissionWorld::load(dir, args.scenario.as_deref())?),
         None => None,
     };
-    let name = args
-        .file
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "plugin".into());
+    let name = args.name.clone().unwrap_or_else(|| {
+        args.file
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "plugin".into())
+    });
     // The run's AOT cache: a checked component then loads without compiling.
     let host = PluginHost::new(HostConfig {
         cache_dir: super::run::default_cache_dir(),
         ..HostConfig::default()
     })?;
-    println!("checking {} ({} bytes)", args.file.display(), bytes.len());
+    match &args.name {
+        // `plugin build`: the file is the staged build, not yet published.
+        Some(name) => println!("checking the new build of `{name}` ({} bytes)", bytes.len()),
+        None => println!("checking {} ({} bytes)", args.file.display(), bytes.len()),
+    }
     let plugin = match host.load(&name, &bytes, args.world) {
         Ok(p) => p,
         Err(e) => return Ok(fail(&Problem::Load(e))),
@@ -135,16 +144,36 @@ fn check(args: CheckArgs) -> anyhow::Result<ExitCode> {
         (PluginKind::Skill, None) => smoke_skill(&plugin),
     };
     match smoke {
-        Ok(()) => {
+        Ok(Smoke::Passed) => {
             println!("OK: `{name}` conforms to the {} world", plugin.kind());
+            Ok(ExitCode::SUCCESS)
+        }
+        Ok(Smoke::Inconclusive(why)) => {
+            println!("warning: {why}");
+            println!(
+                "OK: `{name}` conforms to the {} world and its limits; its answers were not checked: check it with --mission DIR of a mission that uses it",
+                plugin.kind()
+            );
             Ok(ExitCode::SUCCESS)
         }
         Err(e) => Ok(fail(&e)),
     }
 }
 
-/// Evaluates the trigger for each patient mobility, alone in the room.
-fn smoke_trigger(plugin: &Arc<Plugin>) -> Result<(), Problem> {
+/// How the smoke calls went, when nothing failed.
+enum Smoke {
+    /// Every call answered.
+    Passed,
+    /// The calls ran within the limits, but in a world or with params that
+    /// are not the plugin's own (the sample world, another plugin's
+    /// alternatives), where an `err` or a failed run says nothing: why.
+    Inconclusive(String),
+}
+
+/// Evaluates the trigger for each patient mobility, alone in the room. An
+/// `err` answer is inconclusive (the trigger's params are another mission's);
+/// a trap or a limit is a failure.
+fn smoke_trigger(plugin: &Arc<Plugin>) -> Result<Smoke, Problem> {
     let ctx = TriggerContext {
         mission: "food-delivery".into(),
         adaptable_task: "deliver_meal".into(),
@@ -155,18 +184,30 @@ fn smoke_trigger(plugin: &Arc<Plugin>) -> Result<(), Problem> {
             ("room".to_string(), "patient_room".to_string()),
         ],
     };
+    let mut erred = None;
     for mobility in ["self-sufficient", "needs-help", "bedridden"] {
         let (world, knowledge) = sample::food_delivery(mobility);
         let mut instance = plugin
             .instantiate_trigger(world.services(knowledge))
             .map_err(Problem::Call)?;
-        let verdict = instance.evaluate(&ctx).map_err(Problem::Call)?;
+        let answer = match instance.evaluate(&ctx) {
+            Ok(verdict) => format!("{} ({})", verdict.holds, verdict.reason),
+            Err(CallError::TriggerFailed { reason, .. }) => {
+                erred.get_or_insert(reason.clone());
+                format!("err({reason})")
+            }
+            Err(e) => return Err(Problem::Call(e)),
+        };
         println!(
-            "  smoke call: evaluate(patient=inpatient, room=patient_room) with {mobility} patient alone → {} ({})",
-            verdict.holds, verdict.reason
+            "  smoke call: evaluate(patient=inpatient, room=patient_room) with {mobility} patient alone → {answer}"
         );
     }
-    Ok(())
+    Ok(match erred {
+        None => Smoke::Passed,
+        Some(reason) => Smoke::Inconclusive(format!(
+            "the trigger answered err({reason}) in the sample food-delivery world (room patient_room, patient inpatient): its params are probably another mission's"
+        )),
+    })
 }
 
 /// Evaluates the trigger where the mission's run would: once per
@@ -178,7 +219,7 @@ fn smoke_trigger_in(
     plugin: &Arc<Plugin>,
     name: &str,
     world: &mission::MissionWorld,
-) -> Result<(), Problem> {
+) -> Result<Smoke, Problem> {
     print_world(world);
     let calls = world.trigger_calls(name);
     if calls.is_empty() {
@@ -186,9 +227,10 @@ fn smoke_trigger_in(
             "  no smoke call: mission `{}` has no alternatives, so no trigger is evaluated in its run",
             world.folder.mission.name
         );
-        return Ok(());
+        return Ok(Smoke::Passed);
     }
-    if !calls[0].own {
+    let own = calls[0].own;
+    if !own {
         println!(
             "  no alternative of mission `{}` names `{name}` as its trigger: it is called in place of each alternative's trigger",
             world.folder.mission.name
@@ -216,8 +258,12 @@ fn smoke_trigger_in(
         }
     }
     match first_error {
+        Some(CallError::TriggerFailed { reason, .. }) if !own => Ok(Smoke::Inconclusive(format!(
+            "the trigger answered err({reason}) with the params of other plugins' alternatives: no alternative of mission `{}` names `{name}`",
+            world.folder.mission.name
+        ))),
         Some(e) => Err(Problem::MissionCall(e)),
-        None => Ok(()),
+        None => Ok(Smoke::Passed),
     }
 }
 
@@ -274,8 +320,9 @@ fn smoke_run(
 }
 
 /// Starts a run with sample parameters, ticks it while the sample world
-/// settles, and halts it; a run that fails is a problem.
-fn smoke_skill(plugin: &Arc<Plugin>) -> Result<(), Problem> {
+/// settles, and halts it; a run that fails there is inconclusive (the
+/// sample params are food delivery's), a trap or a limit is a failure.
+fn smoke_skill(plugin: &Arc<Plugin>) -> Result<Smoke, Problem> {
     let (world, knowledge) = sample::food_delivery("bedridden");
     let mut skill = plugin
         .instantiate_skill(world.services(knowledge))
@@ -287,10 +334,13 @@ fn smoke_skill(plugin: &Arc<Plugin>) -> Result<(), Problem> {
     let (ticks, status) =
         smoke_run(&mut skill, &params, || world.settle(0.1)).map_err(Problem::Call)?;
     println!("  smoke call: run, {ticks} tick(s) → {status:?}");
-    match status {
-        Status::Failure(reason) => Err(Problem::SkillFailed(reason)),
-        _ => Ok(()),
-    }
+    Ok(match status {
+        Status::Failure(reason) => Smoke::Inconclusive(format!(
+            "the skill's run failed in the sample food-delivery world ({}): {reason}",
+            show_params(&params)
+        )),
+        _ => Smoke::Passed,
+    })
 }
 
 /// Runs the skill where the mission's run would: once per task whose
@@ -304,7 +354,7 @@ fn smoke_skill_in(
     plugin: &Arc<Plugin>,
     name: &str,
     world: &mission::MissionWorld,
-) -> Result<(), Problem> {
+) -> Result<Smoke, Problem> {
     print_world(world);
     let calls = world.skill_calls(name);
     if calls.is_empty() {
@@ -349,7 +399,7 @@ fn smoke_skill_in(
         return Err(Problem::Call(e));
     }
     if failed.is_empty() {
-        Ok(())
+        Ok(Smoke::Passed)
     } else {
         Err(Problem::MissionSkillFailed(failed))
     }
@@ -360,9 +410,6 @@ fn fail(problem: &Problem) -> ExitCode {
     match problem {
         Problem::Load(e) => println!("FAIL: {e}"),
         Problem::Call(e) | Problem::MissionCall(e) => println!("FAIL: {e}"),
-        Problem::SkillFailed(reason) => {
-            println!("FAIL: the skill's run failed in the sample world: {reason}")
-        }
         Problem::MissionSkillFailed(failed) => {
             let runs: Vec<String> = failed
                 .iter()
@@ -420,9 +467,6 @@ fn explain(problem: &Problem) -> &'static str {
         Problem::Call(CallError::WrongKind { .. }) => "pass --world matching the plugin's exports.",
         Problem::Call(CallError::UnknownPlugin(_) | CallError::NoRun { .. }) => {
             "the plugin runtime itself failed; see the message above."
-        }
-        Problem::SkillFailed(_) => {
-            "with the sample parameters (place=patient_room_door, object=meal, role=assistant_robot, action=pick, until=loaded) the run should not fail; a robot would see its task fail. Check the reason above; the sample parameters may not suit this skill; check it with --mission DIR of a mission that uses it."
         }
         Problem::MissionSkillFailed(_) => {
             "the run failed with the params the mission gives the task, as the robot of its role, in the world as the scenario starts (the check does not move it: commands are answered at once and stay under way); the robot would see that task fail. Check the task's params and the scenario's people, objects and knowledge."

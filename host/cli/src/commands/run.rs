@@ -51,9 +51,10 @@ pub struct Args {
     /// mission's `time_bound_s` plus a minute, else 3600).
     #[arg(long)]
     pub max_sim_s: Option<f64>,
-    /// Deploy alternatives (`alternatives/*.yaml`) and plugins (`plugins/*.wasm`)
-    /// added to or changed in the mission folder while the run goes on;
-    /// retract an alternative whose file is removed.
+    /// Deploy alternatives (`alternatives/*.yaml`) and plugins
+    /// (`plugins/*.wasm`, and plugin projects in `plugins/`, rebuilt when
+    /// their sources change) added to or changed in the mission folder while
+    /// the run goes on; retract an alternative whose file is removed.
     #[arg(long)]
     pub watch: bool,
     /// With --processes: wall seconds without a heartbeat after which a
@@ -154,7 +155,12 @@ fn control(mission: &str) -> Option<(ControlServer, ControlCalls)> {
 
 /// Runs `adaptask run`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let config = config(&args);
+    let mut config = config(&args);
+    // The mission folder's own plugins, built first if need be (with a progress line each).
+    match super::folder::plugins_or_report(&args.mission) {
+        Ok(plugins) => config.plugins = Some(adaptask_run::PluginSet(plugins)),
+        Err(code) => return Ok(code),
+    }
     let folder = adaptask_run::load_mission(&config)?;
     let max_sim_s = args
         .max_sim_s

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use super::plugin_sdk::embedded;
+use adaptask_plugin_sdk::embedded;
 
 /// Arguments of `adaptask wit`.
 #[derive(Debug, clap::Args)]

@@ -15,9 +15,10 @@ use adaptask_protocol::{Address, Bus, IceoryxBus};
 
 use crate::config::{Pace, RunConfig};
 use crate::embedded::{
-    build_world, load_mission, robot_config, scenario_robots, start_coordinator,
+    build_world, load_mission_with, robot_config, scenario_robots, start_coordinator,
 };
 use crate::error::RunError;
+use crate::plugins::run_plugins;
 
 /// How long the coordinator blocks on its bus endpoint when nothing arrives
 /// before it looks at the control calls and the watchdogs again.
@@ -118,7 +119,8 @@ impl ProcessRun {
             tracing::warn!("cleaning up stale shared memory failed: {e}");
         }
         let run = &config.run;
-        let folder = load_mission(run)?;
+        let plugins = run_plugins(run)?;
+        let folder = load_mission_with(run, &plugins)?;
         let world = build_world(run)?;
         let ids = scenario_robots(&folder, &world);
         let prefix = unique_prefix();
@@ -130,9 +132,13 @@ impl ProcessRun {
             })
             .map_err(|e| RunError::PluginHost(e.to_string()))?,
         );
-        let (folder, early) = crate::decide_early::apply(run, folder, &world, &host)?;
+        plugins
+            .check(&folder, &host)
+            .map_err(|errors| RunError::Mission(errors.to_string()))?;
+        let (folder, early) = crate::decide_early::apply(run, folder, &plugins, &world, &host)?;
         let coordinator = start_coordinator(
             &folder,
+            &plugins,
             early.as_ref(),
             &world,
             &ids,

@@ -22,7 +22,6 @@ use anyhow::Context as _;
 
 use super::plugins::{instantiate, median, micros, trigger_call};
 use super::report::Figure;
-use crate::commands::plugin_sdk;
 
 /// The plugin measured (named like the shipped Rust trigger it mirrors).
 const NAME: &str = "trigger-bedridden-alone";
@@ -126,6 +125,12 @@ fn build(dir: &Path) -> anyhow::Result<Vec<u8>> {
         }
         std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))?;
     }
-    let component = plugin_sdk::build_project(&dir.join(NAME), None)?;
+    let project = dir.join(NAME);
+    let manifest = adaptask_plugin_sdk::manifest::read(&project)?;
+    let component = adaptask_plugin_sdk::build(
+        &project,
+        &manifest,
+        adaptask_plugin_sdk::BuildOptions::default(),
+    )?;
     std::fs::read(&component).with_context(|| format!("cannot read {}", component.display()))
 }

@@ -11,28 +11,31 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use anyhow::{Context as _, bail};
+use crate::error::{Result, SdkError};
 
 use super::embedded;
 use super::manifest::{self, Lang};
 use super::python;
 
-/// The kind of plugin a world defines, named after the core worlds.
-fn kind_of(world: &str) -> anyhow::Result<&'static str> {
+/// The kind of plugin a world of the embedded WIT defines (`trigger` or
+/// `skill`), named after the core worlds.
+pub fn kind_of(world: &str) -> Result<&'static str> {
     let known = embedded::worlds();
     if !known.contains(&world) {
-        bail!(
+        return Err(SdkError::Invalid(format!(
             "`{world}` is not a world of {}: use one of {}",
             embedded::package(),
             known.join(", ")
-        );
+        )));
     }
     for kind in ["trigger", "skill"] {
         if world == kind || world.ends_with(&format!("-{kind}")) {
             return Ok(kind);
         }
     }
-    bail!("the world `{world}` is neither a trigger nor a skill world")
+    Err(SdkError::Invalid(format!(
+        "the world `{world}` is neither a trigger nor a skill world"
+    )))
 }
 
 /// The path a template file takes in a project of `lang` and `kind`, if it belongs there.
@@ -60,19 +63,19 @@ pub fn scaffold(
     lang: Lang,
     out: &Path,
     tools_dir: Option<&Path>,
-) -> anyhow::Result<PathBuf> {
-    manifest::check_name(name)?;
+) -> Result<PathBuf> {
+    manifest::check_name(name).map_err(SdkError::Invalid)?;
     let kind = kind_of(world)?;
     if out.exists()
         && std::fs::read_dir(out)
-            .with_context(|| format!("cannot read {}", out.display()))?
+            .map_err(SdkError::io("read", out))?
             .next()
             .is_some()
     {
-        bail!(
+        return Err(SdkError::Invalid(format!(
             "{} exists and is not empty: choose another --out",
             out.display()
-        );
+        )));
     }
     let vars = [
         ("{{name}}", name.to_string()),
@@ -96,14 +99,16 @@ pub fn scaffold(
         }
         let path = out.join(&relative);
         if let Some(parent) = path.parent() {
-            std::fs::create_dir_all(parent)
-                .with_context(|| format!("cannot create {}", parent.display()))?;
+            std::fs::create_dir_all(parent).map_err(SdkError::io("create", parent))?;
         }
-        std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))?;
+        std::fs::write(&path, text).map_err(SdkError::io("write", &path))?;
         wrote_any |= relative != "adaptask.toml";
     }
     if !wrote_any {
-        bail!("this adaptask has no {} {kind} template", lang.name());
+        return Err(SdkError::Invalid(format!(
+            "this adaptask has no {} {kind} template",
+            lang.name()
+        )));
     }
     embedded::write_wit(&out.join("wit"))?;
     match lang {
@@ -121,7 +126,7 @@ pub fn scaffold(
 
 /// `componentize-py bindings`: the Python modules of the world, for editors
 /// and type checkers (the build generates its own).
-fn bindings(out: &Path, world: &str, tools_dir: Option<&Path>) -> anyhow::Result<()> {
+fn bindings(out: &Path, world: &str, tools_dir: Option<&Path>) -> Result<()> {
     let exe = python::componentize_py(tools_dir)?;
     python::run(
         Command::new(&exe)

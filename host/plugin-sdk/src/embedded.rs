@@ -1,10 +1,10 @@
 //! What the binary carries for out-of-tree plugins: the WIT package it
 //! speaks (every file of `wit/`) and the project templates
-//! (`plugins/templates/`), embedded at build time by `host/cli/build.rs`.
+//! (`plugins/templates/`), embedded at build time by this crate's `build.rs`.
 
 use std::path::{Path, PathBuf};
 
-use anyhow::Context as _;
+use crate::error::{Result, SdkError};
 
 mod generated {
     include!(concat!(env!("OUT_DIR"), "/embedded.rs"));
@@ -40,12 +40,12 @@ pub fn worlds() -> Vec<&'static str> {
 }
 
 /// Writes the WIT package into `dir` (created if needed); returns the files written.
-pub fn write_wit(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+pub fn write_wit(dir: &Path) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).map_err(SdkError::io("create", dir))?;
     let mut written = Vec::new();
     for (name, text) in WIT_FILES {
         let path = dir.join(name);
-        std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))?;
+        std::fs::write(&path, text).map_err(SdkError::io("write", &path))?;
         written.push(path);
     }
     Ok(written)

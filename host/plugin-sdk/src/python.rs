@@ -15,7 +15,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use anyhow::{Context as _, bail};
+use crate::error::{Result, SdkError};
 
 /// The componentize-py release adaptask builds Python plugins with.
 pub const COMPONENTIZE_PY_VERSION: &str = "0.25.1";
@@ -40,10 +40,11 @@ fn default_tools_dir() -> Option<PathBuf> {
 
 /// The componentize-py executable to use, installing it into the tools
 /// folder first if it is not there.
-pub fn componentize_py(tools_dir: Option<&Path>) -> anyhow::Result<PathBuf> {
+pub fn componentize_py(tools_dir: Option<&Path>) -> Result<PathBuf> {
     if let Some(exe) = std::env::var_os(EXECUTABLE_VAR) {
         let exe = PathBuf::from(exe);
-        check_version(&exe).with_context(|| format!("{EXECUTABLE_VAR}={}", exe.display()))?;
+        check_version(&exe)
+            .map_err(|e| SdkError::Invalid(format!("{EXECUTABLE_VAR}={}: {e}", exe.display())))?;
         return Ok(exe);
     }
     let tools = match tools_dir {
@@ -51,31 +52,30 @@ pub fn componentize_py(tools_dir: Option<&Path>) -> anyhow::Result<PathBuf> {
         None => std::env::var_os(TOOLS_DIR_VAR)
             .map(PathBuf::from)
             .or_else(default_tools_dir)
-            .context(
-                "no tools folder for componentize-py: set ADAPTASK_TOOLS_DIR or HOME, or pass --tools-dir",
-            )?,
+            .ok_or_else(|| {
+                SdkError::Invalid(
+                    "no tools folder for componentize-py: set ADAPTASK_TOOLS_DIR or HOME, or pass --tools-dir"
+                        .into(),
+                )
+            })?,
     };
     install(&tools)
 }
 
 /// `<tools>/componentize-py-<version>`, installed if missing; returns its executable.
-fn install(tools: &Path) -> anyhow::Result<PathBuf> {
-    std::fs::create_dir_all(tools)
-        .with_context(|| format!("cannot create the tools folder {}", tools.display()))?;
+fn install(tools: &Path) -> Result<PathBuf> {
+    std::fs::create_dir_all(tools).map_err(SdkError::io("create the tools folder", tools))?;
     let venv = tools.join(format!("componentize-py-{COMPONENTIZE_PY_VERSION}"));
     let exe = venv.join("bin").join("componentize-py");
     let lock_path = tools.join("componentize-py.lock");
-    let lock = std::fs::File::create(&lock_path)
-        .with_context(|| format!("cannot create {}", lock_path.display()))?;
-    lock.lock()
-        .with_context(|| format!("cannot lock {}", lock_path.display()))?;
+    let lock = std::fs::File::create(&lock_path).map_err(SdkError::io("create", &lock_path))?;
+    lock.lock().map_err(SdkError::io("lock", &lock_path))?;
     if venv.join(INSTALLED_MARK).is_file() && exe.is_file() {
         return Ok(exe);
     }
     if venv.exists() {
         // An interrupted installation: start again.
-        std::fs::remove_dir_all(&venv)
-            .with_context(|| format!("cannot remove the incomplete {}", venv.display()))?;
+        std::fs::remove_dir_all(&venv).map_err(SdkError::io("remove the incomplete", &venv))?;
     }
     let python = std::env::var_os(PYTHON_VAR).unwrap_or_else(|| "python3".into());
     eprintln!(
@@ -103,39 +103,43 @@ fn install(tools: &Path) -> anyhow::Result<PathBuf> {
     )?;
     check_version(&exe)?;
     std::fs::write(venv.join(INSTALLED_MARK), COMPONENTIZE_PY_VERSION)
-        .with_context(|| format!("cannot write into {}", venv.display()))?;
+        .map_err(SdkError::io("write into", &venv))?;
     Ok(exe)
 }
 
 /// Runs `command`; on failure, `what` and the command's output.
-pub(super) fn run(command: &mut Command, what: &str) -> anyhow::Result<()> {
-    let out = command
-        .output()
-        .with_context(|| format!("{what} (cannot start {:?})", command.get_program()))?;
+pub(crate) fn run(command: &mut Command, what: &str) -> Result<()> {
+    let out = command.output().map_err(|e| SdkError::Tool {
+        what: format!("{what} (cannot start {:?}: {e})", command.get_program()),
+        output: String::new(),
+    })?;
     if !out.status.success() {
-        bail!(
-            "{what}:\n{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
+        return Err(SdkError::Tool {
+            what: what.to_string(),
+            output: format!(
+                "{}{}",
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr)
+            ),
+        });
     }
     Ok(())
 }
 
 /// Fails unless `exe --version` reports the pinned version.
-fn check_version(exe: &Path) -> anyhow::Result<()> {
+fn check_version(exe: &Path) -> Result<()> {
     let out = Command::new(exe)
         .arg("--version")
         .output()
-        .with_context(|| format!("cannot run {}", exe.display()))?;
+        .map_err(SdkError::io("run", exe))?;
     let text = String::from_utf8_lossy(&out.stdout);
     let version = text.split_whitespace().nth(1).unwrap_or("");
     if !out.status.success() || version != COMPONENTIZE_PY_VERSION {
-        bail!(
+        return Err(SdkError::Invalid(format!(
             "{} reports `{}`; adaptask needs componentize-py {COMPONENTIZE_PY_VERSION}",
             exe.display(),
             text.trim()
-        );
+        )));
     }
     Ok(())
 }
@@ -144,7 +148,7 @@ fn check_version(exe: &Path) -> anyhow::Result<()> {
 mod tests {
     #[test]
     fn ci_installs_the_pinned_version() {
-        let ci = include_str!("../../../../../.ci/run");
+        let ci = include_str!("../../../.ci/run");
         assert!(
             ci.contains(&format!(
                 "componentize-py=={}",
