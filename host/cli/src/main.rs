@@ -3,9 +3,11 @@
 //! # Layout
 //!
 //! - `main.rs` — argument parsing and dispatch, the tracing subscriber.
+//! - `closed_pipe.rs` — ending quietly when stdout or stderr is a closed pipe.
 //! - `commands/` — one file per subcommand; `commands/bench/` one file per suite
 //!   plus `report.rs`, the shared table / JSON-lines printer.
 
+mod closed_pipe;
 mod commands;
 
 use clap::{Parser, Subcommand};
@@ -61,6 +63,7 @@ enum Command {
 const RUN_LOG: &str = "warn,adaptask_robot=info,adaptask_coordinator=info,adaptask_run=info";
 
 fn main() -> std::process::ExitCode {
+    closed_pipe::end_quietly_on_closed_pipes();
     let cli = Cli::parse();
     let filter = |default: &str| {
         tracing_subscriber::EnvFilter::try_from_default_env()
@@ -74,7 +77,7 @@ fn main() -> std::process::ExitCode {
             .with_ansi(false)
             .event_format(commands::run_log::RunFormat)
             .with_env_filter(filter(RUN_LOG))
-            .with_writer(std::io::stdout)
+            .with_writer(closed_pipe::Stdout)
             .init();
     } else {
         tracing_subscriber::fmt()
@@ -102,6 +105,7 @@ fn main() -> std::process::ExitCode {
     };
     match result {
         Ok(code) => code,
+        Err(err) if closed_pipe::is_closed_pipe(&err) => closed_pipe::EXIT,
         Err(err) => {
             eprintln!("error: {err:#}");
             std::process::ExitCode::FAILURE

@@ -12,16 +12,14 @@ use adaptask_plugin_artifacts::{Kind, PLUGINS};
 use common::plugin_check;
 
 /// The skills no task of any shipped mission runs, though a `skills.yaml`
-/// names them (`--mission` falls back to the sample world's call), with
-/// whether that call passes. `skill-uv-disinfect`: nursing-home-day's
-/// night-time cleaning robot has it and is no candidate for any role;
-/// `act(uv_disinfect, meal)` has no action in the sample world.
-/// `skill-query-lab-status`: lab-sample-logistics names it for its
-/// triggers' costing only.
-const RUN_BY_NO_TASK: [(&str, bool); 2] = [
-    ("skill-query-lab-status", true),
-    ("skill-uv-disinfect", false),
-];
+/// names them (`--mission` falls back to the sample world's call, which
+/// must pass: every shipped plugin passes its own check).
+/// `skill-uv-disinfect`: nursing-home-day's night-time cleaning robot has
+/// it and is no candidate for any role; its sample call `act(pick, meal)`
+/// is answered by the sample world's `pick` action, as every data-action
+/// skill's is. `skill-query-lab-status`: lab-sample-logistics names it for
+/// its triggers' costing only.
+const RUN_BY_NO_TASK: [&str; 2] = ["skill-query-lab-status", "skill-uv-disinfect"];
 
 /// What the check adds when a skill fails in the sample world.
 const SAMPLE_HINT: &str = "the sample parameters may not suit this skill; check it with --mission DIR of a mission that uses it";
@@ -134,7 +132,7 @@ fn ran_mission_tasks(text: &str) -> bool {
 
 /// Checks a plugin the sample world does not suit with `--mission` of each
 /// shipped mission naming it; a skill that no task of them runs must be
-/// listed in [`RUN_BY_NO_TASK`], and its fallback answers as listed.
+/// listed in [`RUN_BY_NO_TASK`], and its fallback must pass.
 fn check_in_missions(plugin: &str, path: &str, kind: Kind, missions: &BTreeMap<String, Shipped>) {
     let naming: Vec<&Shipped> = missions
         .values()
@@ -147,7 +145,7 @@ fn check_in_missions(plugin: &str, path: &str, kind: Kind, missions: &BTreeMap<S
         !naming.is_empty(),
         "{plugin}: no shipped mission names it and the food-delivery sample world does not suit it"
     );
-    let listed = RUN_BY_NO_TASK.iter().find(|(n, _)| *n == plugin);
+    let listed = RUN_BY_NO_TASK.contains(&plugin);
     let mut run_by_a_task = false;
     for mission in naming {
         let dir = mission.dir.to_str().expect("utf-8 path");
@@ -163,19 +161,15 @@ fn check_in_missions(plugin: &str, path: &str, kind: Kind, missions: &BTreeMap<S
             continue;
         }
         assert!(text.contains("no task of mission"), "{context}:\n{text}");
-        let (_, passes) = listed.unwrap_or_else(|| {
-            panic!("{context}: no task runs it; list it in RUN_BY_NO_TASK:\n{text}")
-        });
-        if *passes {
-            assert_passes(&context, ok, &text);
-        } else {
-            assert!(!ok, "{context} should fail in the sample world:\n{text}");
-            assert!(text.contains(SAMPLE_HINT), "{context}:\n{text}");
-        }
+        assert!(
+            listed,
+            "{context}: no task runs it; list it in RUN_BY_NO_TASK:\n{text}"
+        );
+        assert_passes(&context, ok, &text);
     }
     if kind == Kind::Skill {
         assert!(
-            !(run_by_a_task && listed.is_some()),
+            !(run_by_a_task && listed),
             "{plugin}: a shipped mission's task runs it now; drop it from RUN_BY_NO_TASK"
         );
     }

@@ -218,6 +218,7 @@ fn convert_robot(raw: RawRobot, file: &SourceFile, errors: &mut Errors) -> Robot
         .insert("max_speed".into(), file.at(&raw.max_speed));
     field_locs.0.insert("battery".into(), file.at(&raw.battery));
     field_locs.0.insert("state".into(), file.at(&raw.state));
+    field_locs.0.insert("model".into(), file.at(&raw.model));
     for (i, skill) in raw.skills.iter().enumerate() {
         field_locs.0.insert(format!("skills.{i}"), file.at(skill));
     }

@@ -50,6 +50,52 @@ pub enum ErrorKind {
         /// The operating system's reason.
         reason: String,
     },
+    /// A file exists but could not be read.
+    #[error("cannot read the file ({reason})")]
+    Unreadable {
+        /// The operating system's reason.
+        reason: String,
+    },
+    /// The path is a directory, a pipe or a device, not a file.
+    #[error("this is {what}; it must be a YAML file")]
+    NotAFile {
+        /// What it is instead.
+        what: String,
+    },
+    /// A file larger than [`MAX_FILE_BYTES`](crate::yaml::MAX_FILE_BYTES).
+    #[error(
+        "the file is {bytes} bytes, more than the limit of {limit} bytes (1 MiB) for a mission-folder or scenario file; split it or remove what it does not need"
+    )]
+    TooLarge {
+        /// Its size.
+        bytes: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// A file that is not UTF-8 text; located at the first byte that is not.
+    #[error("the file is not UTF-8 text: byte 0x{byte:02x} here is not; save it as UTF-8")]
+    NotUtf8 {
+        /// The first byte that is not UTF-8.
+        byte: u8,
+    },
+    /// A second YAML document (after `---`).
+    #[error(
+        "a second YAML document begins here; a mission-folder or scenario file holds one document: remove this `---` and what follows, or merge it into the first"
+    )]
+    SecondDocument,
+    /// A YAML anchor (`&name`) or alias (`*name`).
+    #[error(
+        "YAML anchors and aliases (`&name`, `*name`) are not supported in mission-folder and scenario files; write the value out"
+    )]
+    Anchor,
+    /// A YAML tag (`!!str`, `!custom`).
+    #[error(
+        "YAML tags (`{tag}`) are not supported in mission-folder and scenario files; remove the tag (quote a value to make it text)"
+    )]
+    Tag {
+        /// The tag as written.
+        tag: String,
+    },
     /// The YAML itself is malformed.
     #[error("YAML syntax error: {message}; fix the YAML here")]
     Syntax {

@@ -5,7 +5,8 @@
 //!
 //! - [`model`] — the validated mission folder: tasks, roles, alternatives, robots, skills.
 //! - [`load`] — reading a mission folder (`load`), located parsing of each file.
-//! - `depth` — the nesting limits, checked on the raw text before any recursive step (private).
+//! - [`yaml`] — reading and parsing one file: size limit, UTF-8, no coercion, finite numbers and coordinates.
+//! - `prescan` — the nesting limits, one document, no anchors / aliases / tags: checked on the raw text before any recursive step (private).
 //! - `raw` — the serde input layer mirroring the YAML files (private).
 //! - `convert` — raw layer → model, with the checks that need one file only (private).
 //! - `validate` — cross-file checks: names, uniqueness, defaults, reachability (private).
@@ -32,7 +33,6 @@
 pub mod check;
 pub mod coalition;
 mod convert;
-mod depth;
 pub mod dot;
 pub mod error;
 pub mod estimate;
@@ -44,11 +44,13 @@ pub mod map;
 pub mod model;
 pub mod plan;
 pub mod plugins;
+mod prescan;
 mod raw;
 mod routes;
 pub mod synthesis;
 mod validate;
 pub mod world_data;
+pub mod yaml;
 
 pub use check::{PlanCheckError, check_plans};
 pub use coalition::{Coalition, CoalitionError, form};

@@ -5,20 +5,18 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use marked_yaml::{LoaderOptions, Marker, Span, Spanned};
+use marked_yaml::{Marker, Span, Spanned};
 use serde::de::DeserializeOwned;
 
 use crate::convert::{
     convert_alternative, convert_map, convert_mission, convert_robots, convert_skills,
 };
-use crate::depth::{self, Depth};
 use crate::error::{ErrorKind, LoadError, LoadErrors};
-use crate::locate;
 use crate::model::{Alternative, Loc, MissionFolder};
 use crate::raw::{RawAlternative, RawMap, RawMission, RawRobots, RawSkills};
 use crate::validate;
 
-pub use crate::depth::{MAX_TASK_DEPTH, MAX_YAML_DEPTH};
+pub use crate::prescan::{MAX_TASK_DEPTH, MAX_YAML_DEPTH};
 
 /// Collects errors while one file is being converted.
 pub(crate) struct Errors {
@@ -216,19 +214,13 @@ fn alternative_files(dir: &Path, errors: &mut Errors) -> Vec<PathBuf> {
 
 fn parse_file<T: DeserializeOwned>(path: &Path, errors: &mut Errors) -> Option<(T, SourceFile)> {
     let file = SourceFile::new(path);
-    let text = match std::fs::read_to_string(path) {
-        Ok(text) => text,
+    match crate::yaml::read(path, &file.name) {
+        Ok(text) => parse_text(&file, &text, errors).map(|raw| (raw, file)),
         Err(err) => {
-            errors.push(
-                file.whole(),
-                ErrorKind::Read {
-                    reason: err.to_string(),
-                },
-            );
-            return None;
+            errors.list.push(err);
+            None
         }
-    };
-    parse_text(&file, &text, errors).map(|raw| (raw, file))
+    }
 }
 
 fn parse_text<T: DeserializeOwned>(
@@ -236,75 +228,17 @@ fn parse_text<T: DeserializeOwned>(
     text: &str,
     errors: &mut Errors,
 ) -> Option<T> {
-    // Before anything that recurses per level of nesting (the YAML loader,
-    // serde, the conversion): a file nested too deeply is rejected here.
-    if let Some(too_deep) = depth::check(text) {
-        let kind = match too_deep.what {
-            Depth::Tasks { task } => ErrorKind::TaskTooDeep {
-                task,
-                limit: MAX_TASK_DEPTH,
-            },
-            Depth::Yaml => ErrorKind::YamlTooDeep {
-                limit: MAX_YAML_DEPTH,
-            },
-        };
-        let loc = Loc {
-            file: file.name.clone(),
-            line: too_deep.line,
-            col: too_deep.col,
-        };
-        tracing::debug!(%loc, "nested too deeply; not parsed");
-        errors.push(loc, kind);
-        return None;
-    }
-    let options = LoaderOptions::default().error_on_duplicate_keys(true);
-    match marked_yaml::from_yaml_with_options::<T>(0, text, options) {
+    match crate::yaml::parse(&file.name, text, FORMAT_DOC) {
         Ok(raw) => Some(raw),
-        Err(marked_yaml::FromYamlError::ParseYaml(err)) => {
-            let (loc, kind) = syntax_error(file, &err);
-            errors.push(loc, kind);
-            None
-        }
-        Err(marked_yaml::FromYamlError::FromNode(err)) => {
-            let loc = file.marker(locate::error_marker(text, &err).as_ref());
-            let kind = match &*err {
-                marked_yaml::Error::UnknownFieldError(field, expected, _) => {
-                    ErrorKind::UnknownField {
-                        field: field.clone(),
-                        expected: expected.join(", "),
-                    }
-                }
-                other => ErrorKind::Shape {
-                    message: format!("{other}; see docs/mission-format.md for this file's format"),
-                },
-            };
-            errors.push(loc, kind);
+        Err(err) => {
+            errors.list.push(err);
             None
         }
     }
 }
 
-fn syntax_error(file: &SourceFile, err: &marked_yaml::LoadError) -> (Loc, ErrorKind) {
-    use marked_yaml::LoadError as E;
-    let marker = match err {
-        E::TopLevelMustBeMapping(m)
-        | E::TopLevelMustBeSequence(m)
-        | E::UnexpectedAnchor(m)
-        | E::MappingKeyMustBeScalar(m)
-        | E::UnexpectedTag(m)
-        | E::ScanError(m, _) => Some(*m),
-        E::DuplicateKey(inner) => inner.key.span().start().copied(),
-    };
-    let text = err.to_string();
-    let message = match &marker {
-        Some(m) => text
-            .strip_prefix(&format!("{m}: "))
-            .unwrap_or(&text)
-            .to_string(),
-        None => text,
-    };
-    (file.marker(marker.as_ref()), ErrorKind::Syntax { message })
-}
+/// The document of the mission-folder format, named in shape errors.
+const FORMAT_DOC: &str = "docs/mission-format.md";
 
 /// Comma-separated names, or `(none)`.
 pub(crate) fn join<'a>(names: impl IntoIterator<Item = &'a String>) -> String {

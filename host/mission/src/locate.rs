@@ -5,6 +5,9 @@
 //! field or variant, the name is searched beneath the node the error's serde
 //! path leads to (the whole document when there is no path), so the error
 //! points at the name itself, whatever features marked-yaml was built with.
+//! An error with neither a span nor a name (a custom error of a field's
+//! check, such as a number that is not finite) is located at the value the
+//! serde path leads to.
 
 use marked_yaml::{FromNodeError, Marker, Node};
 
@@ -18,11 +21,46 @@ pub(crate) fn error_marker(text: &str, err: &FromNodeError) -> Option<Marker> {
         }
         _ => None,
     };
+    let path = err.path().unwrap_or("");
     match name {
-        Some(name) => search(text, err.path().unwrap_or(""), &name).or(given),
-        None => given.or_else(|| {
-            let name = backticked(&(**err).to_string())?;
-            search(text, err.path().unwrap_or(""), &name)
+        Some(name) => search(text, path, &name).or(given),
+        None => given
+            .or_else(|| {
+                let name = backticked(&(**err).to_string())?;
+                search(text, path, &name)
+            })
+            .or_else(|| at_path(text, path)),
+    }
+}
+
+/// Where the node a non-empty serde path leads to starts.
+fn at_path(text: &str, path: &str) -> Option<Marker> {
+    if path.is_empty() {
+        return None;
+    }
+    let root = marked_yaml::parse_yaml(0, text).ok()?;
+    node_at(&root, path).span().start().copied()
+}
+
+/// The scalar written at `marker`, if one starts there.
+pub(crate) fn scalar_at(text: &str, marker: Marker) -> Option<String> {
+    let root = marked_yaml::parse_yaml(0, text).ok()?;
+    find_scalar(&root, marker)
+}
+
+fn find_scalar(node: &Node, marker: Marker) -> Option<String> {
+    let same = |m: Option<&Marker>| {
+        m.is_some_and(|m| m.line() == marker.line() && m.column() == marker.column())
+    };
+    match node {
+        Node::Scalar(s) => same(s.span().start()).then(|| s.as_str().to_string()),
+        Node::Sequence(items) => items.iter().find_map(|n| find_scalar(n, marker)),
+        Node::Mapping(map) => map.iter().find_map(|(k, v)| {
+            if same(k.span().start()) {
+                Some(k.as_str().to_string())
+            } else {
+                find_scalar(v, marker)
+            }
         }),
     }
 }

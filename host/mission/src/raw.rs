@@ -1,11 +1,15 @@
 //! The YAML input layer: serde structs mirroring the files one to one, with
 //! `Spanned` values so every later error can name `file:line:col`.
-//! Unknown fields are errors everywhere (`deny_unknown_fields`).
+//! Unknown fields are errors everywhere (`deny_unknown_fields`); every
+//! number is finite and every coordinate within the map's extent
+//! ([`crate::yaml`]).
 
 use std::collections::BTreeMap;
 
 use marked_yaml::Spanned;
 use serde::{Deserialize, Deserializer};
+
+use crate::yaml;
 
 /// A located string.
 pub(crate) type S = Spanned<String>;
@@ -54,7 +58,9 @@ pub(crate) struct RawMission {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawLimits {
+    #[serde(default, deserialize_with = "yaml::finite_spanned_opt")]
     pub time_bound_s: Option<Spanned<f64>>,
+    #[serde(default, deserialize_with = "yaml::finite_spanned_opt")]
     pub min_battery_pct: Option<Spanned<f64>>,
 }
 
@@ -117,8 +123,10 @@ pub(crate) struct RawRobots {
 pub(crate) struct RawRobot {
     pub id: S,
     pub model: S,
+    #[serde(deserialize_with = "yaml::finite_spanned")]
     pub max_speed: Spanned<f64>,
     pub skills: Vec<S>,
+    #[serde(deserialize_with = "yaml::finite_spanned")]
     pub battery: Spanned<f64>,
     pub pose: RawPose,
     pub state: S,
@@ -129,8 +137,11 @@ pub(crate) struct RawRobot {
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawPose {
     pub place: Option<S>,
+    #[serde(default, deserialize_with = "yaml::coordinate_spanned_opt")]
     pub x: Option<Spanned<f64>>,
+    #[serde(default, deserialize_with = "yaml::coordinate_spanned_opt")]
     pub y: Option<Spanned<f64>>,
+    #[serde(default, deserialize_with = "yaml::finite_spanned_opt")]
     pub theta: Option<Spanned<f64>>,
 }
 
@@ -147,6 +158,7 @@ pub(crate) struct RawSkills {
 pub(crate) struct RawSkill {
     pub plugin: S,
     pub cost: RawCost,
+    #[serde(deserialize_with = "yaml::finite_spanned")]
     pub energy_per_s: Spanned<f64>,
 }
 
@@ -155,7 +167,7 @@ pub(crate) struct RawSkill {
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub(crate) enum RawCost {
     Navigation,
-    ConstantS(Spanned<f64>),
+    ConstantS(#[serde(deserialize_with = "yaml::finite_spanned")] Spanned<f64>),
 }
 
 /// `map.yaml`.
@@ -175,7 +187,9 @@ pub(crate) struct RawMap {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawPlace {
+    #[serde(deserialize_with = "yaml::coordinate")]
     pub x: f64,
+    #[serde(deserialize_with = "yaml::coordinate")]
     pub y: f64,
 }
 
@@ -183,7 +197,9 @@ pub(crate) struct RawPlace {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawWall {
+    #[serde(deserialize_with = "yaml::point")]
     pub from: [f64; 2],
+    #[serde(deserialize_with = "yaml::point")]
     pub to: [f64; 2],
 }
 
@@ -191,6 +207,8 @@ pub(crate) struct RawWall {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawRoom {
+    #[serde(deserialize_with = "yaml::point")]
     pub min: [f64; 2],
+    #[serde(deserialize_with = "yaml::point")]
     pub max: [f64; 2],
 }

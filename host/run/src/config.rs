@@ -86,12 +86,8 @@ pub fn default_scenario(mission_dir: &Path) -> Result<PathBuf, RunError> {
     })
 }
 
-/// The scenario files (`*.yaml`) of a folder, sorted by name.
+/// The scenario files (`*.yaml`) of a folder, sorted by name (the list
+/// `adaptask check` checks too: [`adaptask_sim::scenario_files`]).
 pub fn scenario_files(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    files.sort();
-    Ok(files)
+    adaptask_sim::scenario_files(dir)
 }

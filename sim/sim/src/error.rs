@@ -9,22 +9,6 @@ use crate::placement::Obstacle;
 /// What went wrong while loading or running a simulation.
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
-    /// A file could not be read.
-    #[error("cannot read {path}: {source}")]
-    Read {
-        /// The file.
-        path: PathBuf,
-        /// The I/O error.
-        source: std::io::Error,
-    },
-    /// A YAML file is malformed or has unknown fields; the message starts with line:column.
-    #[error("{path}:{message}")]
-    Yaml {
-        /// The file.
-        path: PathBuf,
-        /// serde-saphyr's message, with line:column.
-        message: String,
-    },
     /// The mission folder did not load (every problem, located).
     #[error("mission folder {dir}: {message}")]
     Mission {
@@ -71,6 +55,10 @@ pub enum SimError {
     /// lies outside the rooms (see [`BadStartPose`]).
     #[error(transparent)]
     StartPose(Box<BadStartPose>),
+    /// A person's start position runs into a wall, lies outside the rooms
+    /// or where walls enclose them (see [`BadPersonStart`]).
+    #[error(transparent)]
+    PersonStart(Box<BadPersonStart>),
     /// A robot or person id, or a data object's name or state, does not fit
     /// the 31 bytes of a world-state name.
     #[error("`{0}` is longer than 31 bytes (a name of the world state)")]
@@ -110,6 +98,30 @@ pub struct BadStartPose {
     /// The robot's footprint radius, metres.
     pub radius: f64,
     /// What it runs into.
+    pub obstacle: Obstacle,
+}
+
+/// A refused start position of a person.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "{}person `{person}` ({posture}, a disc of radius {radius} m) cannot start at ({x:.2}, {y:.2}): {obstacle}",
+    located(.loc)
+)]
+pub struct BadPersonStart {
+    /// Where the person is given in the scenario, `file:line:col`; `None`
+    /// for a [`crate::WorldSpec`] built in code.
+    pub loc: Option<Loc>,
+    /// The person.
+    pub person: String,
+    /// `standing`, `in bed` or `by the table`.
+    pub posture: &'static str,
+    /// Start x.
+    pub x: f64,
+    /// Start y.
+    pub y: f64,
+    /// The person's radius, metres.
+    pub radius: f64,
+    /// What they run into.
     pub obstacle: Obstacle,
 }
 

@@ -4,38 +4,42 @@
 use std::path::Path;
 
 use adaptask_mission::map::Map;
+use adaptask_mission::{ErrorKind, LoadError, yaml};
 use serde::Deserialize;
 
 use crate::error::SimError;
 
-/// Reads a file into a string.
-pub(crate) fn read(path: &Path) -> Result<String, SimError> {
-    std::fs::read_to_string(path).map_err(|source| SimError::Read {
-        path: path.to_path_buf(),
-        source,
-    })
+/// Reads and parses a YAML file of the simulation as the mission loader
+/// reads its own ([`yaml::read`], [`yaml::parse`]): bounded size, UTF-8, one
+/// document, no coercion, located errors.
+pub(crate) fn load_yaml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, SimError> {
+    let name = path.display().to_string();
+    let text = yaml::read(path, &name).map_err(load_error)?;
+    parse_yaml(path, &text)
 }
 
-/// Parses YAML text (marked-yaml, the mission loader's YAML crate); errors
-/// carry `line:column`, unknown fields included.
+/// Parses YAML text named by `path`; errors carry `file:line:col`.
 pub(crate) fn parse_yaml<T: serde::de::DeserializeOwned>(
     path: &Path,
     text: &str,
 ) -> Result<T, SimError> {
-    let options = marked_yaml::LoaderOptions::default().error_on_duplicate_keys(true);
-    marked_yaml::from_yaml_with_options::<T>(0, text, options).map_err(|err| {
-        let message = match &err {
-            marked_yaml::FromYamlError::ParseYaml(inner) => inner.to_string(),
-            marked_yaml::FromYamlError::FromNode(inner) => match inner.start_mark() {
-                Some(mark) => format!("{}:{}: {inner}", mark.line(), mark.column()),
-                None => inner.to_string(),
-            },
-        };
-        SimError::Yaml {
-            path: path.to_path_buf(),
-            message,
-        }
-    })
+    yaml::parse(&path.display().to_string(), text, FORMAT_DOC).map_err(load_error)
+}
+
+/// The document of the scenario format, named in shape errors.
+const FORMAT_DOC: &str = "docs/scenario-format.md";
+
+/// A located error of the mission loader's YAML layer as the simulation's.
+fn load_error(err: LoadError) -> SimError {
+    let message = match err.kind {
+        // Without the mission loader's hint about the folder's four files.
+        ErrorKind::Read { reason } => format!("cannot read the file ({reason})"),
+        other => other.to_string(),
+    };
+    SimError::Located {
+        loc: err.loc,
+        message,
+    }
 }
 
 /// An error located at `span` of file `path`.
@@ -60,13 +64,13 @@ pub struct PoseSpec {
     #[serde(default)]
     pub place: Option<String>,
     /// x, metres.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "yaml::coordinate_opt")]
     pub x: Option<f64>,
     /// y, metres.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "yaml::coordinate_opt")]
     pub y: Option<f64>,
     /// Heading, radians (default 0).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "yaml::finite_opt")]
     pub theta: Option<f64>,
 }
 

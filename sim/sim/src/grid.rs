@@ -98,6 +98,12 @@ pub fn map_bounds(map: &Map) -> ([f64; 2], [f64; 2]) {
 impl Grid {
     /// Builds the grid for a robot of footprint `radius`; `discs` are extra
     /// obstacles. Cells outside every room are blocked when the map has rooms.
+    ///
+    /// A cell is blocked when its centre lies outside every room, within the
+    /// inflation (`radius` + [`CLEARANCE`]) of a wall, or within a disc's
+    /// radius plus the inflation. Each wall and disc visits only the cells
+    /// near it and the rooms are summed in one pass, so building costs the
+    /// grid's size plus what the walls cover, not cells × walls.
     pub fn build(map: &Map, radius: f64, discs: &[Disc]) -> Self {
         let (min, max) = map_bounds(map);
         let width = ((max[0] - min[0]) / RESOLUTION).ceil() as usize + 1;
@@ -107,24 +113,126 @@ impl Grid {
             origin: min,
             width,
             height,
-            blocked: vec![false; width * height],
+            blocked: vec![!map.rooms.is_empty(); width * height],
         };
-        for cy in 0..height {
-            for cx in 0..width {
-                let p = grid.center(cx, cy);
-                let outside =
-                    !map.rooms.is_empty() && !map.rooms.values().any(|r| r.contains(p[0], p[1]));
-                let near_wall = map
-                    .walls
-                    .iter()
-                    .any(|w| segment_distance(p, w.from, w.to) < inflate);
-                let near_disc = discs
-                    .iter()
-                    .any(|d| ((p[0] - d.x).powi(2) + (p[1] - d.y).powi(2)).sqrt() < d.r + inflate);
-                grid.blocked[cy * width + cx] = outside || near_wall || near_disc;
-            }
+        grid.open_rooms(map);
+        for w in &map.walls {
+            grid.block_near_segment(w.from, w.to, inflate);
+        }
+        for d in discs {
+            grid.block_near_segment([d.x, d.y], [d.x, d.y], d.r + inflate);
         }
         grid
+    }
+
+    /// Unblocks every cell whose centre lies in a room (a room's borders
+    /// included), summing the rooms' index rectangles in one pass.
+    fn open_rooms(&mut self, map: &Map) {
+        if map.rooms.is_empty() {
+            return;
+        }
+        let stride = self.width + 1;
+        let mut diff = vec![0i64; stride * (self.height + 1)];
+        for room in map.rooms.values() {
+            let (Some((x0, x1)), Some((y0, y1))) = (
+                self.centres_within(0, room.min[0], room.max[0]),
+                self.centres_within(1, room.min[1], room.max[1]),
+            ) else {
+                continue;
+            };
+            diff[y0 * stride + x0] += 1;
+            diff[y0 * stride + x1 + 1] -= 1;
+            diff[(y1 + 1) * stride + x0] -= 1;
+            diff[(y1 + 1) * stride + x1 + 1] += 1;
+        }
+        for cy in 0..=self.height {
+            for cx in 0..=self.width {
+                let mut v = diff[cy * stride + cx];
+                if cx > 0 {
+                    v += diff[cy * stride + cx - 1];
+                }
+                if cy > 0 {
+                    v += diff[(cy - 1) * stride + cx];
+                }
+                if cx > 0 && cy > 0 {
+                    v -= diff[(cy - 1) * stride + cx - 1];
+                }
+                diff[cy * stride + cx] = v;
+                if cx < self.width && cy < self.height && v > 0 {
+                    self.blocked[cy * self.width + cx] = false;
+                }
+            }
+        }
+    }
+
+    /// The first and last index along `axis` (0: x, 1: y) whose cell centre
+    /// lies in `[lo, hi]`, computed as [`Grid::center`] computes centres;
+    /// `None` when there is none.
+    fn centres_within(&self, axis: usize, lo: f64, hi: f64) -> Option<(usize, usize)> {
+        let n = if axis == 0 { self.width } else { self.height };
+        let c = |i: usize| self.origin[axis] + i as f64 * RESOLUTION;
+        if !(lo <= hi) || n == 0 {
+            return None;
+        }
+        let guess =
+            |v: f64| ((v - self.origin[axis]) / RESOLUTION).clamp(0.0, n as f64 - 1.0) as usize;
+        let mut a = guess(lo);
+        while a > 0 && c(a - 1) >= lo {
+            a -= 1;
+        }
+        while a < n && c(a) < lo {
+            a += 1;
+        }
+        let mut b = guess(hi);
+        while b + 1 < n && c(b + 1) <= hi {
+            b += 1;
+        }
+        loop {
+            if c(b) <= hi {
+                break;
+            }
+            if b == 0 {
+                return None;
+            }
+            b -= 1;
+        }
+        (a < n && a <= b).then_some((a, b))
+    }
+
+    /// Blocks every cell whose centre lies closer than `reach` to the segment
+    /// `a`–`b` (a point when `a` = `b`), visiting row by row only the cells
+    /// the segment's `reach` can cover.
+    fn block_near_segment(&mut self, a: [f64; 2], b: [f64; 2], reach: f64) {
+        let Some((r0, r1)) = self.centres_within(1, a[1].min(b[1]) - reach, a[1].max(b[1]) + reach)
+        else {
+            return;
+        };
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        for cy in r0..=r1 {
+            let y = self.origin[1] + cy as f64 * RESOLUTION;
+            // The part of the segment within `reach` (and a cell, against
+            // rounding) of this row, then the x it spans, widened likewise.
+            let band = reach + RESOLUTION;
+            let (t0, t1) = if dy == 0.0 {
+                (0.0, 1.0)
+            } else {
+                let (ta, tb) = ((y - band - a[1]) / dy, (y + band - a[1]) / dy);
+                (ta.min(tb).max(0.0), ta.max(tb).min(1.0))
+            };
+            if t0 > t1 {
+                continue;
+            }
+            let (xa, xb) = (a[0] + t0 * dx, a[0] + t1 * dx);
+            let Some((c0, c1)) = self.centres_within(0, xa.min(xb) - band, xa.max(xb) + band)
+            else {
+                continue;
+            };
+            for cx in c0..=c1 {
+                if segment_distance(self.center(cx, cy), a, b) < reach {
+                    self.blocked[cy * self.width + cx] = true;
+                }
+            }
+        }
     }
 
     /// Blocks the cells within `r` + the footprint inflation of a point (a temporary obstacle).
@@ -436,6 +544,71 @@ mod tests {
             map.walls.push(Wall { from, to });
         }
         map
+    }
+
+    /// The grid by its definition, cell by cell: outside every room, near a
+    /// wall or near a disc.
+    fn by_definition(map: &Map, radius: f64, discs: &[Disc]) -> Vec<bool> {
+        let grid = Grid::build(map, radius, discs);
+        let inflate = radius + CLEARANCE;
+        let mut blocked = Vec::new();
+        for cy in 0..grid.height {
+            for cx in 0..grid.width {
+                let p = grid.center(cx, cy);
+                let outside =
+                    !map.rooms.is_empty() && !map.rooms.values().any(|r| r.contains(p[0], p[1]));
+                let near_wall = map
+                    .walls
+                    .iter()
+                    .any(|w| segment_distance(p, w.from, w.to) < inflate);
+                let near_disc = discs
+                    .iter()
+                    .any(|d| ((p[0] - d.x).powi(2) + (p[1] - d.y).powi(2)).sqrt() < d.r + inflate);
+                blocked.push(outside || near_wall || near_disc);
+            }
+        }
+        blocked
+    }
+
+    #[test]
+    fn building_visits_only_what_walls_cover_and_gives_the_definition() {
+        use adaptask_mission::map::Room;
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15);
+        for case in 0..40 {
+            let mut map = boxed();
+            for _ in 0..rng.random_range(0..12) {
+                let mut p = || [rng.random_range(-3.0..9.0), rng.random_range(-3.0..7.0)];
+                let (from, to) = (p(), if case % 5 == 0 { [0.5, 0.5] } else { p() });
+                map.walls.push(Wall { from, to });
+            }
+            for i in 0..rng.random_range(0..4) {
+                let (x, y) = (rng.random_range(-2.0..6.0), rng.random_range(-2.0..4.0));
+                let (w, h) = (rng.random_range(0.0..5.0), rng.random_range(0.0..5.0));
+                map.rooms.insert(
+                    format!("r{i}"),
+                    Room {
+                        min: [x, y],
+                        max: [x + w, y + h],
+                    },
+                );
+            }
+            let discs: Vec<Disc> = (0..rng.random_range(0..3))
+                .map(|_| Disc {
+                    x: rng.random_range(0.0..6.0),
+                    y: rng.random_range(0.0..4.0),
+                    r: 0.25,
+                })
+                .collect();
+            for radius in [0.105, 0.22, 0.25] {
+                let grid = Grid::build(&map, radius, &discs);
+                assert_eq!(
+                    grid.blocked,
+                    by_definition(&map, radius, &discs),
+                    "case {case}"
+                );
+            }
+        }
     }
 
     #[test]

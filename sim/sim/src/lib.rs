@@ -12,11 +12,12 @@
 //! # Layout
 //!
 //! - `error` — [`SimError`].
-//! - `files` — YAML parsing with located errors, start poses.
+//! - `files` — YAML parsing with located errors (the mission loader's `yaml` layer), start poses.
 //! - `scenario` — the scenario file format (see `docs/scenario-format.md`).
 //! - `scenario_data` — the scenario's data-object overrides and `expect:`, checked against the folder.
-//! - `setup` — mission folder + scenario → [`WorldSpec`] → [`World`].
-//! - `placement` — start poses that run into walls, people or other robots ([`start_pose_obstacle`]).
+//! - `setup` — mission folder + scenario → [`WorldSpec`] → [`World`] ([`world_spec_in`] on a loaded folder).
+//! - `start` — the start checks `run` and `check` share: capacity, names, placement, located; [`check_starts`] for a whole folder.
+//! - `placement` — start poses that run into walls, people or other robots ([`start_pose_obstacle`]), people in walls ([`person_start_obstacle`]), spots walls enclose.
 //! - `model` — TurtleBot3 burger / waffle limits.
 //! - `world` — rapier bodies, robots, people, objects, the fixed step, the world state.
 //! - `grid` — occupancy grid from the walls (inflated by the footprint) and A*.
@@ -55,19 +56,20 @@ mod scenario_data;
 mod schedule;
 mod serve;
 mod setup;
+mod start;
 pub mod svg;
 mod trace;
 mod world;
 
 pub use actions::ACT_RANGE;
-pub use error::{BadStartPose, SimError};
+pub use error::{BadPersonStart, BadStartPose, SimError};
 pub use files::PoseSpec;
 pub use goals::{GoalOutcome, GoalScript};
 pub use grid::{Grid, map_bounds};
 pub use model::{BURGER, RobotModel, WAFFLE};
 pub use nav::{ARRIVAL_TOLERANCE, BLOCKED_STEPS};
 pub use people::WALK_SPEED;
-pub use placement::{Obstacle, start_pose_obstacle};
+pub use placement::{Obstacle, person_start_obstacle, start_pose_obstacle};
 pub use replay::replay;
 pub use scenario::{
     Expected, ObjectOverride, ObjectsSpec, PersonKind, Scenario, ScenarioFile, load_scenario,
@@ -75,7 +77,8 @@ pub use scenario::{
 };
 pub use schedule::{MoveAction, MoveSpec, ScheduledMove, TargetSpec, settled_humans};
 pub use serve::Server;
-pub use setup::{load_world, world_spec};
+pub use setup::{load_world, world_spec, world_spec_in};
+pub use start::{check_starts, scenario_files};
 pub use trace::{RecordedCommand, read_commands};
 pub use world::{
     DEFAULT_DT, HUMAN_RADIUS, HumanSpec, RobotSpec, WALL_HALF_THICKNESS, WALL_OVERHANG, World,

@@ -1,11 +1,20 @@
-//! Checking robot start poses: a robot's footprint must not touch a wall (the
-//! bed and the table are walls), a person standing or sitting, or another
-//! robot's footprint, and when the map has rooms its centre must lie in one.
+//! Checking where robots and people start: a robot's footprint must not
+//! touch a wall (the bed and the table are walls), a person standing or
+//! sitting, or another robot's footprint; a person's disc must not touch a
+//! wall; when the map has rooms, every centre must lie in one; and nobody
+//! but a person in bed may stand where walls enclose them (inside the bed's
+//! or the table's outline), from where they reach no place of the map.
+//! The one check `run` (through [`World::new`](crate::World::new)) and
+//! `check` (through [`crate::check_starts`]) make.
+
+use std::collections::BTreeMap;
 
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::HumanPosture;
 
-use crate::nav::dist;
+use crate::grid::Grid;
+use crate::nav::{GOAL_TOLERANCE, dist};
+use crate::schedule::enters_later;
 use crate::world::{HUMAN_RADIUS, HumanSpec, RobotSpec, WALL_HALF_THICKNESS, WALL_OVERHANG};
 
 /// What a start pose runs into.
@@ -36,6 +45,9 @@ pub enum Obstacle {
         /// Where it starts.
         at: [f64; 2],
     },
+    /// Walls enclose the spot: from it no place of the map can be reached
+    /// (inside the bed's or the table's outline, or a closed room).
+    Enclosed,
 }
 
 impl std::fmt::Display for Obstacle {
@@ -56,6 +68,10 @@ impl std::fmt::Display for Obstacle {
             Self::Robot { id, at } => {
                 write!(f, "its footprint overlaps robot `{id}` at {}", point(at))
             }
+            Self::Enclosed => write!(
+                f,
+                "walls enclose the spot, so no place of the map can be reached from it (is it inside the bed's or the table's outline?); move it into the open"
+            ),
         }
     }
 }
@@ -121,16 +137,106 @@ pub fn start_pose_obstacle(
         })
 }
 
-/// The first robot (index) of `robots` whose start pose runs into something,
-/// checking each against the map, the people and the robots before it.
-pub(crate) fn first_bad_start_pose(
+/// What a person's disc at their start position runs into, given the map;
+/// `None` when it is free. (Whether walls enclose it is [`Reach`]'s part.)
+pub fn person_start_obstacle(map: &Map, human: &HumanSpec) -> Option<Obstacle> {
+    let p = [human.x, human.y];
+    if !(p[0].is_finite() && p[1].is_finite()) {
+        return Some(Obstacle::NotFinite);
+    }
+    if !map.rooms.is_empty() && !map.rooms.values().any(|r| r.contains(p[0], p[1])) {
+        return Some(Obstacle::OutsideRooms);
+    }
+    map.walls
+        .iter()
+        .find(|w| wall_distance(p, w.from, w.to) < HUMAN_RADIUS)
+        .map(|wall| Obstacle::Wall {
+            from: wall.from,
+            to: wall.to,
+        })
+}
+
+/// Whether spots reach a place of the map, over the walls' occupancy grid
+/// of each footprint radius (built once per radius).
+pub(crate) struct Reach<'a> {
+    map: &'a Map,
+    grids: BTreeMap<u64, Grid>,
+}
+
+impl<'a> Reach<'a> {
+    pub(crate) fn new(map: &'a Map) -> Self {
+        Self {
+            map,
+            grids: BTreeMap::new(),
+        }
+    }
+
+    /// Whether walls enclose `p` for a disc of `radius`: no place of the map
+    /// (within the navigation's goal tolerance) can be reached from it. A
+    /// map without places encloses nothing.
+    pub(crate) fn encloses(&mut self, p: [f64; 2], radius: f64) -> bool {
+        if self.map.places.is_empty() {
+            return false;
+        }
+        let map = self.map;
+        let grid = self
+            .grids
+            .entry(radius.to_bits())
+            .or_insert_with(|| Grid::build(map, radius, &[]));
+        let reached = grid.reachable_from(p);
+        let tolerance = GOAL_TOLERANCE + radius;
+        !map.places.values().any(|place| {
+            reached
+                .nearest_free_point(place.x, place.y, tolerance)
+                .is_some()
+        })
+    }
+}
+
+/// Who starts badly, by index, and what they run into.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum BadStart {
+    /// A robot of the spec.
+    Robot(usize, Obstacle),
+    /// A person of the spec.
+    Person(usize, Obstacle),
+}
+
+/// The first robot whose start pose runs into something (each checked
+/// against the map, the people present at the start and the robots before
+/// it, then for walls enclosing it), else the first person whose start
+/// position does (everyone, also who enters later: that is where they
+/// appear; a person in bed lies inside the bed's outline, so only their disc
+/// is checked).
+pub(crate) fn first_bad_start(
     map: &Map,
     humans: &[HumanSpec],
     robots: &[RobotSpec],
-) -> Option<(usize, Obstacle)> {
-    robots.iter().enumerate().find_map(|(i, robot)| {
-        start_pose_obstacle(map, humans, &robots[..i], robot).map(|obstacle| (i, obstacle))
-    })
+) -> Option<BadStart> {
+    let present: Vec<HumanSpec> = humans
+        .iter()
+        .filter(|h| !enters_later(&h.schedule))
+        .cloned()
+        .collect();
+    let mut reach = Reach::new(map);
+    for (i, robot) in robots.iter().enumerate() {
+        if let Some(obstacle) = start_pose_obstacle(map, &present, &robots[..i], robot) {
+            return Some(BadStart::Robot(i, obstacle));
+        }
+        if reach.encloses([robot.x, robot.y], robot.model.radius) {
+            return Some(BadStart::Robot(i, Obstacle::Enclosed));
+        }
+    }
+    for (i, human) in humans.iter().enumerate() {
+        if let Some(obstacle) = person_start_obstacle(map, human) {
+            return Some(BadStart::Person(i, obstacle));
+        }
+        if human.posture != HumanPosture::InBed && reach.encloses([human.x, human.y], HUMAN_RADIUS)
+        {
+            return Some(BadStart::Person(i, Obstacle::Enclosed));
+        }
+    }
+    None
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use marked_yaml::Spanned;
 use serde::Deserialize;
 
+use adaptask_mission::yaml;
 use adaptask_sim_ipc::HumanKind;
 
 use crate::error::SimError;
@@ -28,9 +29,9 @@ pub struct Scenario {
     /// robots.yaml at its own pose.
     #[serde(default)]
     pub robots: Option<BTreeMap<String, Spanned<PoseSpec>>>,
-    /// People in the world.
+    /// People in the world, each located (for errors about the person).
     #[serde(default)]
-    pub people: Vec<PersonSpec>,
+    pub people: Vec<Spanned<PersonSpec>>,
     /// Object states.
     #[serde(default)]
     pub objects: ObjectsSpec,
@@ -151,8 +152,10 @@ pub enum Posture {
 #[serde(deny_unknown_fields)]
 pub struct Point {
     /// x, metres.
+    #[serde(deserialize_with = "yaml::coordinate")]
     pub x: f64,
     /// y, metres.
+    #[serde(deserialize_with = "yaml::coordinate")]
     pub y: f64,
 }
 
@@ -289,9 +292,11 @@ pub struct ScenarioFile {
     pub scenario: Scenario,
 }
 
-/// Parses a scenario file; unknown fields and bad values are errors with line:column.
+/// Parses a scenario file; unknown fields and bad values are errors with
+/// `file:line:col` (the file is read as the mission loader reads its files:
+/// at most [`yaml::MAX_FILE_BYTES`], UTF-8, one document).
 pub fn load_scenario(path: &Path) -> Result<ScenarioFile, SimError> {
-    let scenario: Scenario = files::parse_yaml(path, &files::read(path)?)?;
+    let scenario: Scenario = files::load_yaml(path)?;
     check(path, &scenario)?;
     Ok(ScenarioFile {
         path: path.to_path_buf(),
@@ -299,7 +304,7 @@ pub fn load_scenario(path: &Path) -> Result<ScenarioFile, SimError> {
     })
 }
 
-/// Parses scenario text (`origin` names it in errors).
+/// Parses scenario text (`origin` names it in errors), as [`load_scenario`] parses a file.
 pub fn parse_scenario(origin: &Path, text: &str) -> Result<Scenario, SimError> {
     let scenario: Scenario = files::parse_yaml(origin, text)?;
     check(origin, &scenario)?;
@@ -307,30 +312,32 @@ pub fn parse_scenario(origin: &Path, text: &str) -> Result<Scenario, SimError> {
 }
 
 fn check(path: &Path, scenario: &Scenario) -> Result<(), SimError> {
-    let mut seen = std::collections::BTreeSet::new();
+    let mut seen: BTreeMap<&str, &Spanned<PersonSpec>> = BTreeMap::new();
     for person in &scenario.people {
-        if !seen.insert(person.id.as_str()) {
-            return Err(SimError::invalid(
-                path,
-                format!("person `{}` appears twice", person.id),
-            ));
+        let at = |message: String| files::located(path, person.span(), message);
+        if let Some(first) = seen.insert(person.id.as_str(), person) {
+            return Err(at(format!(
+                "person `{}` appears twice (first at line {}); give each person their own id",
+                person.id,
+                first.span().start().map_or(0, |m| m.line())
+            )));
+        }
+        if person.id.is_empty() {
+            return Err(at("a person's `id` is empty; give them a name".into()));
         }
         match (person.kind, person.state) {
             (PersonKind::Inpatient, None) => {
-                return Err(SimError::invalid(
-                    path,
-                    format!(
-                        "person `{}`: an inpatient needs `state` (self-sufficient, needs-help or bedridden)",
-                        person.id
-                    ),
-                ));
+                return Err(at(format!(
+                    "person `{}`: an inpatient needs `state` (self-sufficient, needs-help or bedridden)",
+                    person.id
+                )));
             }
             (PersonKind::Inpatient, Some(_)) | (_, None) => {}
             (_, Some(_)) => {
-                return Err(SimError::invalid(
-                    path,
-                    format!("person `{}`: only an inpatient has a `state`", person.id),
-                ));
+                return Err(at(format!(
+                    "person `{}`: only an inpatient has a `state`; give anybody else a `mobility`",
+                    person.id
+                )));
             }
         }
         if let Some(mobility) = &person.mobility
@@ -346,13 +353,10 @@ fn check(path: &Path, scenario: &Scenario) -> Result<(), SimError> {
             ));
         }
         if person.position.is_some() == person.place.is_some() {
-            return Err(SimError::invalid(
-                path,
-                format!(
-                    "person `{}`: give exactly one of `position` and `place`",
-                    person.id
-                ),
-            ));
+            return Err(at(format!(
+                "person `{}`: give exactly one of `position` and `place`",
+                person.id
+            )));
         }
     }
     for (key, value) in &scenario.knowledge {

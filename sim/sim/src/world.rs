@@ -5,20 +5,20 @@ use std::collections::BTreeMap;
 
 use adaptask_mission::map::Map;
 use adaptask_sim_ipc::{
-    CommandKind, Detail, EventKind, HumanKind, HumanPosture, HumanStatus, MAX_HUMANS, MAX_ROBOTS,
-    Name, NavStatus, RobotCommand, SimEvent, WorldState,
+    CommandKind, Detail, EventKind, HumanKind, HumanPosture, HumanStatus, Name, NavStatus,
+    RobotCommand, SimEvent, WorldState,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rapier2d::prelude::*;
 
-use crate::error::{BadStartPose, SimError};
+use crate::error::SimError;
 use crate::grid::{Disc, Grid};
 use crate::make_way::Aside;
 use crate::model::RobotModel;
 use crate::nav::{self, Control, Neighbour, Plan};
 use crate::people::Person;
-use crate::schedule::{ScheduledMove, enters_later};
+use crate::schedule::ScheduledMove;
 use crate::trace::Trace;
 
 /// Default step length, seconds (20 Hz).
@@ -148,51 +148,13 @@ fn name(text: &str) -> Name {
 
 impl World {
     /// Builds the world. Fails when there are more robots or people than a
-    /// world state carries, or when a robot's start pose runs into a wall, a
-    /// person or another robot ([`SimError::StartPose`], unlocated here;
-    /// [`crate::world_spec`] locates it in the files).
+    /// world state carries, a name does not fit it, a robot's start pose runs
+    /// into a wall, a person or another robot ([`SimError::StartPose`]) or a
+    /// person's start position into a wall ([`SimError::PersonStart`]), or
+    /// someone starts outside the rooms or enclosed by walls; unlocated here
+    /// ([`crate::world_spec`] locates them in the files).
     pub fn new(spec: WorldSpec) -> Result<Self, SimError> {
-        if spec.robots.len() > MAX_ROBOTS {
-            return Err(SimError::Capacity {
-                what: "robots",
-                count: spec.robots.len(),
-                max: MAX_ROBOTS,
-            });
-        }
-        if spec.humans.len() > MAX_HUMANS {
-            return Err(SimError::Capacity {
-                what: "people",
-                count: spec.humans.len(),
-                max: MAX_HUMANS,
-            });
-        }
-        let ids = spec
-            .robots
-            .iter()
-            .map(|r| &r.id)
-            .chain(spec.humans.iter().map(|h| &h.id));
-        if let Some(long) = ids.into_iter().find(|id| Name::new(id).is_none()) {
-            return Err(SimError::NameTooLong(long.clone()));
-        }
-        let present: Vec<HumanSpec> = spec
-            .humans
-            .iter()
-            .filter(|h| !enters_later(&h.schedule))
-            .cloned()
-            .collect();
-        if let Some((i, obstacle)) =
-            crate::placement::first_bad_start_pose(&spec.map, &present, &spec.robots)
-        {
-            let r = &spec.robots[i];
-            return Err(SimError::StartPose(Box::new(BadStartPose {
-                loc: None,
-                robot: r.id.clone(),
-                x: r.x,
-                y: r.y,
-                radius: r.model.radius,
-                obstacle,
-            })));
-        }
+        crate::start::check_spec(&spec, &crate::start::StartLocs::default())?;
         let mut physics = PhysicsWorld {
             gravity: Vector::ZERO,
             ..PhysicsWorld::default()

@@ -1,5 +1,6 @@
-//! `adaptask check`: validate a mission folder, form the coalition, synthesize
-//! the plans and run the plan checks.
+//! `adaptask check`: validate a mission folder, check how its runs start
+//! (robots.yaml poses, every scenario: `adaptask_sim::check_starts`), form
+//! the coalition, synthesize the plans and run the plan checks.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -22,6 +23,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Err(errors) = adaptask_run::check_mission_plugins(&folder) {
         eprintln!("{errors}");
         eprintln!("{} error(s) in {}", errors.0.len(), args.dir.display());
+        return Ok(ExitCode::FAILURE);
+    }
+    let starts = adaptask_sim::check_starts(&folder);
+    if !starts.is_empty() {
+        for err in &starts {
+            eprintln!("{err}");
+        }
+        eprintln!("{} error(s) in {}", starts.len(), args.dir.display());
         return Ok(ExitCode::FAILURE);
     }
     let coalition = match super::folder::form_or_report(&args.dir, &folder) {

@@ -4,12 +4,18 @@
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
-use adaptask_plugin_host::memory::{MemoryKnowledge, MemoryWorld, RoomBounds, Snapshot};
+use adaptask_plugin_host::memory::{
+    DataAction, MemoryKnowledge, MemoryWorld, RoomBounds, Snapshot,
+};
 use adaptask_plugin_host::services::{Human, HumanKind, ObjectInfo, Position, Posture};
 
 /// The food-delivery situation of the paper: `inpatient` alone in
 /// `patient_room` with the given mobility (`self-sufficient`, `needs-help`,
-/// `bedridden`), a `meal` on the tray of robot `carrier-1`, a folded `bed_table`.
+/// `bedridden`), a `meal` on the tray of robot `carrier-1`, a folded
+/// `bed_table`, and the data action `pick` on the meal (from the tray into
+/// the robot's hand) as food delivery's map.yaml declares it, so that a
+/// data-action skill's sample call, `act(pick, meal)` (the sample
+/// parameters' `action`), is answered as in that mission's world.
 pub fn food_delivery(mobility: &str) -> (Arc<MemoryWorld>, Arc<MemoryKnowledge>) {
     let mut s = Snapshot::new("carrier-1");
     let at = |x, y| Position { x, y };
@@ -54,6 +60,12 @@ pub fn food_delivery(mobility: &str) -> (Arc<MemoryWorld>, Arc<MemoryKnowledge>)
             position: at(13.0, 7.0),
         },
     );
+    s.actions.push(DataAction {
+        name: "pick".into(),
+        object: "meal".into(),
+        from: vec!["on-tray".into()],
+        to: "held".into(),
+    });
     s.callable_roles.push("assistant_robot".into());
     let knowledge = MemoryKnowledge::with_facts([
         ("inpatient.mobility", mobility),

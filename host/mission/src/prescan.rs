@@ -1,7 +1,9 @@
-//! Nesting limits, checked on the raw YAML text before anything recursive
-//! runs.
+//! The pre-scan of a YAML file's raw text, before anything recursive runs:
+//! the nesting limits, one document per file, and no anchors, aliases or
+//! tags (the YAML loader refuses them too, with a less helpful message; the
+//! billion-laughs alias bomb never gets expanded).
 //!
-//! Everything after this check recurses once per level of nesting: the YAML
+//! Everything after this scan recurses once per level of nesting: the YAML
 //! loader (yaml-rust2's `Parser::load`, under marked-yaml), serde's
 //! deserialization of the task tree, the conversion into the model, and every
 //! walk of the tree. On a 2 MiB thread, serde overflows the stack at a few
@@ -22,20 +24,20 @@ pub const MAX_TASK_DEPTH: usize = 64;
 /// have (a tree of [`MAX_TASK_DEPTH`] levels uses about twice as many).
 pub const MAX_YAML_DEPTH: usize = 256;
 
-/// A file nested beyond a limit: where, and what.
+/// A problem found by the scan: where, and what.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub(crate) struct TooDeep {
+pub(crate) struct Found {
     /// 1-based line.
     pub line: usize,
     /// 1-based column.
     pub col: usize,
-    /// What is too deep.
-    pub what: Depth,
+    /// What is wrong.
+    pub what: Problem,
 }
 
-/// Which limit a file exceeds.
+/// What the scan found.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub(crate) enum Depth {
+pub(crate) enum Problem {
     /// A task at level `MAX_TASK_DEPTH + 1`, named `task` (empty if it has no
     /// `task:` field).
     Tasks {
@@ -44,6 +46,12 @@ pub(crate) enum Depth {
     },
     /// A mapping or sequence at level `MAX_YAML_DEPTH + 1`.
     Yaml,
+    /// A second document (after `---`) begins here.
+    SecondDocument,
+    /// An anchor (`&name`) or an alias (`*name`).
+    Anchor,
+    /// A tag (`!!str`, `!custom`), written as found.
+    Tag(String),
 }
 
 /// One open mapping or sequence of the event stream.
@@ -68,18 +76,20 @@ struct Pending {
     at: Marker,
 }
 
-/// Scans `text` and returns the first place nested beyond [`MAX_TASK_DEPTH`]
-/// levels of tasks or [`MAX_YAML_DEPTH`] levels of YAML, in document order.
+/// Scans `text` and returns, in document order, the first place nested
+/// beyond [`MAX_TASK_DEPTH`] levels of tasks or [`MAX_YAML_DEPTH`] levels
+/// of YAML, the start of a second document, an anchor, alias or tag.
 /// A task's level follows `root:` and `subtasks:` from the top-level mapping.
 /// A YAML syntax error ends the scan quietly: the loader reports it.
-pub(crate) fn check(text: &str) -> Option<TooDeep> {
+pub(crate) fn scan(text: &str) -> Option<Found> {
     let mut parser = Parser::new_from_str(text);
     let mut stack: Vec<Frame> = Vec::new();
     let mut pending: Option<Pending> = None;
+    let mut documents = 0;
     let unnamed = |p: Pending| {
-        TooDeep::at(
+        Found::at(
             p.at,
-            Depth::Tasks {
+            Problem::Tasks {
                 task: String::new(),
             },
         )
@@ -88,11 +98,25 @@ pub(crate) fn check(text: &str) -> Option<TooDeep> {
         let Ok((event, at)) = parser.next_token() else {
             return pending.map(unnamed);
         };
+        if let Some(problem) = unsupported(&event) {
+            return Some(pending.map_or_else(|| Found::at(at, problem), unnamed));
+        }
         match event {
-            Event::StreamEnd | Event::DocumentEnd => return pending.map(unnamed),
+            Event::StreamEnd => return pending.map(unnamed),
+            Event::DocumentEnd => {
+                if let Some(p) = pending.take() {
+                    return Some(unnamed(p));
+                }
+            }
+            Event::DocumentStart => {
+                documents += 1;
+                if documents > 1 {
+                    return Some(Found::at(at, Problem::SecondDocument));
+                }
+            }
             Event::MappingStart(..) | Event::SequenceStart(..) => {
                 if stack.len() >= MAX_YAML_DEPTH {
-                    return Some(pending.map_or_else(|| TooDeep::at(at, Depth::Yaml), unnamed));
+                    return Some(pending.map_or_else(|| Found::at(at, Problem::Yaml), unnamed));
                 }
                 let level = child_task_level(&stack, matches!(event, Event::MappingStart(..)));
                 take_value(&mut stack);
@@ -124,7 +148,7 @@ pub(crate) fn check(text: &str) -> Option<TooDeep> {
                 let in_pending = pending.as_ref().is_some_and(|p| p.frame + 1 == stack.len());
                 match stack.last_mut() {
                     Some(Frame::Mapping { key: Some(key), .. }) if in_pending && key == "task" => {
-                        return Some(TooDeep::at(at, Depth::Tasks { task: value }));
+                        return Some(Found::at(at, Problem::Tasks { task: value }));
                     }
                     Some(Frame::Mapping {
                         key: key @ None, ..
@@ -133,14 +157,29 @@ pub(crate) fn check(text: &str) -> Option<TooDeep> {
                 }
             }
             Event::Alias(_) => take_value(&mut stack),
-            Event::Nothing | Event::StreamStart | Event::DocumentStart => {}
+            Event::Nothing | Event::StreamStart => {}
         }
     }
 }
 
-impl TooDeep {
-    fn at(marker: Marker, what: Depth) -> Self {
-        TooDeep {
+/// The anchor, alias or tag an event carries, if any.
+fn unsupported(event: &Event) -> Option<Problem> {
+    let (anchor, tag) = match event {
+        Event::Alias(_) => return Some(Problem::Anchor),
+        Event::Scalar(_, _, anchor, tag)
+        | Event::MappingStart(anchor, tag)
+        | Event::SequenceStart(anchor, tag) => (*anchor, tag.as_ref()),
+        _ => return None,
+    };
+    if anchor != 0 {
+        return Some(Problem::Anchor);
+    }
+    tag.map(|t| Problem::Tag(format!("{}{}", t.handle, t.suffix)))
+}
+
+impl Found {
+    fn at(marker: Marker, what: Problem) -> Self {
+        Found {
             line: marker.line(),
             col: marker.col() + 1,
             what,
@@ -193,16 +232,16 @@ mod tests {
 
     #[test]
     fn trees_up_to_the_limit_pass() {
-        assert_eq!(check(&flow_chain(MAX_TASK_DEPTH, true)), None);
-        assert_eq!(check("places: { a: { x: 1, y: 2 } }\n"), None);
+        assert_eq!(scan(&flow_chain(MAX_TASK_DEPTH, true)), None);
+        assert_eq!(scan("places: { a: { x: 1, y: 2 } }\n"), None);
     }
 
     #[test]
     fn the_first_task_beyond_the_limit_is_named() {
         let text = flow_chain(MAX_TASK_DEPTH + 1, true);
-        let found = check(&text).expect("too deep");
+        let found = scan(&text).expect("too deep");
         let name = format!("t{}", MAX_TASK_DEPTH + 1);
-        assert_eq!(found.what, Depth::Tasks { task: name.clone() });
+        assert_eq!(found.what, Problem::Tasks { task: name.clone() });
         assert_eq!(found.line, 1);
         assert_eq!(text.find(&name).map(|i| i + 1), Some(found.col));
     }
@@ -210,10 +249,10 @@ mod tests {
     #[test]
     fn a_task_without_a_name_is_located_at_its_mapping() {
         let text = flow_chain(MAX_TASK_DEPTH + 1, false);
-        let found = check(&text).expect("too deep");
+        let found = scan(&text).expect("too deep");
         assert_eq!(
             found.what,
-            Depth::Tasks {
+            Problem::Tasks {
                 task: String::new()
             }
         );
@@ -224,13 +263,47 @@ mod tests {
     fn only_root_and_subtasks_make_task_levels() {
         // Deep nesting under another key is YAML depth, not task depth.
         let text = format!("other: {}1{}\n", "[".repeat(200), "]".repeat(200));
-        assert_eq!(check(&text), None);
+        assert_eq!(scan(&text), None);
         let text = format!("other:\n  {}x\n", "- ".repeat(MAX_YAML_DEPTH));
-        assert_eq!(check(&text).map(|d| d.what), Some(Depth::Yaml));
+        assert_eq!(scan(&text).map(|d| d.what), Some(Problem::Yaml));
+    }
+
+    #[test]
+    fn a_second_document_is_found_where_it_begins() {
+        for text in [
+            "a: 1\n---\nb: 2\n",
+            "a: 1\n---\n",
+            "---\na: 1\n...\n---\nb: 2\n",
+        ] {
+            let found = scan(text).expect("two documents");
+            assert_eq!(found.what, Problem::SecondDocument, "{text:?}");
+            let line = text.lines().position(|l| l == "---").map(|i| i + 1);
+            let line = if text.starts_with("---") {
+                Some(4)
+            } else {
+                line
+            };
+            assert_eq!((Some(found.line), found.col), (line, 1), "{text:?}");
+        }
+        assert_eq!(
+            scan("---\na: 1\n...\n"),
+            None,
+            "one document, markers and all"
+        );
+    }
+
+    #[test]
+    fn anchors_aliases_and_tags_are_found() {
+        let found = scan("a: &x [1]\nb: *x\n").expect("an anchor");
+        assert_eq!((found.what, found.line, found.col), (Problem::Anchor, 1, 4));
+        let found = scan("a: !!str 1\n").expect("a tag");
+        assert_eq!(found.what, Problem::Tag("!!str".into()));
+        let laughs = "a: &a [x, x]\nb: &b [*a, *a]\nc: [*b, *b]\n";
+        assert_eq!(scan(laughs).map(|f| f.line), Some(1));
     }
 
     #[test]
     fn a_syntax_error_is_left_to_the_loader() {
-        assert_eq!(check("root: { task: t1, subtasks: [\n"), None);
+        assert_eq!(scan("root: { task: t1, subtasks: [\n"), None);
     }
 }
