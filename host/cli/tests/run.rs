@@ -226,9 +226,95 @@ fn a_killed_robot_process_fails_the_mission_by_heartbeat_timeout() {
         text.contains("mission failed: robot `turtlebot2` lost"),
         "the reason names the lost robot: {text}"
     );
+    // ... and every coalition robot's state, the lost one's as last reported.
+    let reason = text
+        .lines()
+        .find(|l| l.starts_with("mission failed: robot `turtlebot2` lost"))
+        .unwrap_or_default();
+    assert!(
+        reason.contains(": turtlebot1 ")
+            && reason.contains("; turtlebot2 (lost; last report at ")
+            && reason.contains(
+                "waits in deliver_meal for turtlebot1's choice of an alternative since "
+            ),
+        "the reason names every coalition robot's state: {reason}"
+    );
     // The run cleaned up after the killed process: no dead node is left.
     let stale = adaptask_protocol::IceoryxBus::cleanup_stale().expect("cleanup");
     assert_eq!(stale.cleaned, 0, "stale shared memory was left behind");
+}
+
+/// `adaptask status --json` (with `extra` arguments) of the run in `runtime_dir`.
+fn status_json(runtime_dir: &Path, extra: &[&str]) -> serde_json::Value {
+    let out = adaptask(runtime_dir)
+        .args(["status", "--json"])
+        .args(extra)
+        .output()
+        .expect("adaptask status");
+    serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("status --json: {e}: {}", text(&out)))
+}
+
+/// The names in a status's `plugins`.
+fn plugin_names(status: &serde_json::Value) -> Vec<String> {
+    status["plugins"]
+        .as_array()
+        .map(|plugins| {
+            plugins
+                .iter()
+                .filter_map(|p| p["name"].as_str().map(str::to_string))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// `--explain` names every coalition robot's activity every
+/// `--explain-every` simulated seconds, embedded and across processes.
+#[test]
+fn explain_names_every_robots_activity_periodically() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for processes in [false, true] {
+        let mut command = adaptask(dir.path());
+        command
+            .arg("run")
+            .arg(mission())
+            .args(["--explain", "--explain-every", "20"])
+            .arg("--scenario")
+            .arg(scenario("self-sufficient.yaml"));
+        if processes {
+            command.arg("--processes");
+        }
+        let out = command.output().expect("adaptask run");
+        let text = text(&out);
+        assert!(out.status.success(), "{text}");
+        let explained: Vec<&str> = text.lines().filter(|l| l.contains(" explain: ")).collect();
+        for robot in ["turtlebot1", "turtlebot2"] {
+            assert!(
+                explained
+                    .iter()
+                    .any(|l| l.contains(&format!(" explain: {robot} "))),
+                "processes {processes}: {robot} is explained: {text}"
+            );
+        }
+        assert!(
+            explained.iter().any(|l| l.contains(
+                "explain: turtlebot1 runs navigate_to_kitchen (navigate) since "
+            )),
+            "processes {processes}: {text}"
+        );
+    }
+    let out = adaptask(dir.path())
+        .arg("run")
+        .arg(mission())
+        .args(["--explain", "--explain-every", "0"])
+        .output()
+        .expect("adaptask run");
+    assert!(!out.status.success());
+    assert!(
+        text(&out).contains("`0` is not a positive number of seconds"),
+        "{}",
+        text(&out)
+    );
 }
 
 #[test]
@@ -246,6 +332,31 @@ fn a_deploy_from_another_command_is_selected_in_the_running_mission() {
         l.starts_with("control endpoint:")
     });
     run.wait_for("the coalition", |l| l.contains("coalition formed"));
+    // The plugins the mission uses, not the whole catalog (unless --all).
+    let used = plugin_names(&status_json(dir.path(), &[]));
+    assert!(used.contains(&"skill-navigate".to_string()), "{used:?}");
+    assert!(
+        !used.contains(&"skill-unfold-bed-table".to_string())
+            && !used.contains(&"trigger-bedridden-alone".to_string()),
+        "started without bed_table_service: {used:?}"
+    );
+    let all = plugin_names(&status_json(dir.path(), &["--all"]));
+    assert!(
+        all.len() > used.len() && all.contains(&"skill-unfold-bed-table".to_string()),
+        "--all lists the catalog: {all:?}"
+    );
+    let out = adaptask(dir.path())
+        .arg("status")
+        .output()
+        .expect("adaptask status");
+    let shown = text(&out);
+    assert!(
+        shown.contains(&format!(
+            "({} more in the catalog, which the mission does not use: adaptask status --all)",
+            all.len() - used.len()
+        )),
+        "{shown}"
+    );
     let out = adaptask(dir.path())
         .arg("deploy")
         .arg(mission().join("alternatives/bed_table_service.yaml"))
@@ -262,6 +373,13 @@ fn a_deploy_from_another_command_is_selected_in_the_running_mission() {
         .unwrap_or_else(|e| panic!("status --json: {e}: {}", text(&out)));
     let alternatives = &status["adaptable"][0]["alternatives"];
     assert_eq!(alternatives[0], "bed_table_service", "{status}");
+    // The deployed alternative's plugins are used now.
+    let used = plugin_names(&status);
+    assert!(
+        used.contains(&"skill-unfold-bed-table".to_string())
+            && used.contains(&"trigger-bedridden-alone".to_string()),
+        "{used:?}"
+    );
     let (ok, text) = run.finish();
     assert!(ok, "{text}");
     assert!(text.contains("deliver_meal → bed_table_service"), "{text}");

@@ -113,6 +113,12 @@ pub struct Coordinator {
     pub(crate) now_s: f64,
     /// The largest simulation step any robot reported.
     pub(crate) max_step: u64,
+    /// `run --explain`: name every robot's activity this often (simulated s).
+    pub(crate) explain_every_s: Option<f64>,
+    /// The simulated time of the next explain lines.
+    pub(crate) next_explain_s: f64,
+    /// Plugins given with a deploy whose newest version it brought, by name.
+    pub(crate) deployed_plugins: BTreeSet<String>,
     pub(crate) span: tracing::Span,
 }
 
@@ -175,6 +181,9 @@ impl Coordinator {
             log: LogBook::default(),
             now_s: 0.0,
             max_step: 0,
+            explain_every_s: None,
+            next_explain_s: 0.0,
+            deployed_plugins: BTreeSet::new(),
             span,
         })
     }
@@ -200,6 +209,7 @@ impl Coordinator {
         }
         self.try_form();
         self.watch();
+        self.explain_due();
         Ok(())
     }
 
@@ -437,11 +447,12 @@ impl Coordinator {
             return;
         }
         if let Some((robot, silence)) = self.inventory.lost(self.now_s, self.heartbeat_timeout_s) {
+            let states = self.activities_with_lost(Some(&robot)).join("; ");
             if let Some(record) = self.inventory.get_mut(&robot) {
                 record.phase = RobotPhase::Failed;
             }
             self.fail(
-                format!("robot `{robot}` lost: no heartbeat for {silence:.1} s"),
+                format!("robot `{robot}` lost: no heartbeat for {silence:.1} s: {states}"),
                 Some(&robot),
             );
             return;
@@ -449,9 +460,10 @@ impl Coordinator {
         if let Some(bound) = self.folder().mission.limits.time_bound_s {
             let elapsed = self.max_step as f64 * self.dt_s;
             if elapsed > bound {
+                let states = self.activities().join("; ");
                 self.fail(
                     format!(
-                        "time bound of {bound} s exceeded (a robot reported step {}, {elapsed:.2} s)",
+                        "time bound of {bound} s exceeded (a robot reported step {}, {elapsed:.2} s): {states}",
                         self.max_step
                     ),
                     None,

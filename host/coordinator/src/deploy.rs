@@ -462,6 +462,7 @@ impl Coordinator {
         // Commit.
         self.stage = Stage::Running(Box::new(next));
         self.catalog = catalog;
+        self.deployed_plugins.extend(change.added.iter().cloned());
         let mut updated = Vec::with_capacity(outgoing.len());
         for out in outgoing {
             let sent = out.summary();

@@ -99,6 +99,7 @@ impl Inventory {
                             step: 0,
                             pose: hello.pose,
                             current: "said hello".to_string(),
+                            ..RobotReport::default()
                         },
                         last_seen_s: now_s,
                         phase: RobotPhase::Waiting,

@@ -18,10 +18,13 @@
 //! - `handle` — each robot message: hello, heartbeat, fetch, ready, deciding, decided, done, failed.
 //! - `forming` — coalition formation once every expected robot said hello; assignments and releases.
 //! - `distribution` — what each robot is sent: assignments and plan updates, and the plugins they need.
+//! - `explain` — why a run is stuck: each coalition robot's activity in a
+//!   clause (the time-bound and lost-robot failures, `run --explain`).
 //! - [`deploy`] — hot deployment: [`DeployRequest`], [`DeployReport`], deploy and retract.
 //! - [`inventory`] — the robots that said hello and where each stands ([`RobotPhase`]).
 //! - [`catalog`] — [`PluginCatalog`]: component bytes by name and SHA-256, versioned.
-//! - [`status`] — [`Status`] for `adaptask status` (Serialize, Display).
+//! - [`status`] — [`Status`] for `adaptask status` (Serialize, Display);
+//!   `used_plugins` — the plugins the mission uses, which it lists.
 //! - [`log`] — [`LogLine`]: the live log of what happened.
 //! - [`error`] — [`CoordinatorError`], [`DeployError`].
 //! - [`control`] — the control endpoint: a private Unix socket, its server and client.
@@ -32,11 +35,13 @@ pub mod coordinator;
 pub mod deploy;
 mod distribution;
 pub mod error;
+mod explain;
 mod forming;
 mod handle;
 pub mod inventory;
 pub mod log;
 pub mod status;
+mod used_plugins;
 
 pub use catalog::{CatalogEntry, PluginCatalog, sha256_hex};
 pub use control::{

@@ -1,6 +1,7 @@
 //! [`Status`]: what `adaptask status` shows — the mission's state, the
-//! coalition, each robot's step and plan revisions, the alternatives of each
-//! adaptable task, and the plugin versions.
+//! coalition, each robot's step, activity and plan revisions, the
+//! alternatives of each adaptable task, and the versions of the plugins the
+//! mission uses (and of every plugin in the catalog, for `--all`).
 
 use std::collections::BTreeMap;
 use std::fmt;
@@ -54,6 +55,11 @@ pub struct RobotStatus {
     pub phase: RobotPhase,
     /// The step it is at, as it last reported (`task navigate_to_kitchen [...]`, `done`).
     pub current: String,
+    /// What it runs or waits for and since when, as the failure on the time
+    /// bound says it (`turtlebot1 runs navigate_to_kitchen (navigate) since
+    /// 3.0 s, driving to kitchen`); empty for a robot outside the coalition.
+    #[serde(default)]
+    pub activity: String,
     /// The simulation step it last reported.
     pub step: u64,
     /// Its pose `(x, y, theta)` as it last reported.
@@ -121,8 +127,15 @@ pub struct Status {
     pub robots: Vec<RobotStatus>,
     /// The adaptable tasks, in mission order.
     pub adaptable: Vec<AdaptableStatus>,
-    /// The newest version of every plugin in the catalog, by name.
+    /// The newest version of every plugin the mission uses, by name: the
+    /// skills its tasks and its alternatives' tasks run, its alternatives'
+    /// triggers, and plugins deployed since the start
+    /// ([`Coordinator::used_plugins`]; `adaptask status --all` lists
+    /// [`Status::catalog`] here instead).
     pub plugins: Vec<CatalogEntry>,
+    /// The newest version of every plugin in the coordinator's catalog, by name.
+    #[serde(default)]
+    pub catalog: Vec<CatalogEntry>,
 }
 
 impl Coordinator {
@@ -149,6 +162,11 @@ impl Coordinator {
                 role: r.role.clone(),
                 phase: r.phase,
                 current: r.report.current.clone(),
+                activity: if coalition.values().any(|robot| robot == id) {
+                    self.clause(id, false)
+                } else {
+                    String::new()
+                },
                 step: r.report.step,
                 pose: r.report.pose,
                 battery: r.battery,
@@ -205,7 +223,8 @@ impl Coordinator {
             coalition,
             robots,
             adaptable,
-            plugins: self.catalog.latest_all().cloned().collect(),
+            plugins: self.used_catalog(),
+            catalog: self.catalog.latest_all().cloned().collect(),
         }
     }
 }
@@ -245,6 +264,9 @@ impl fmt::Display for Status {
                     None => write!(f, "; plans r{}, not ready yet", r.revision)?,
                 }
             }
+            if !r.activity.is_empty() {
+                write!(f, "\n    {}", r.activity)?;
+            }
         }
         for task in &self.adaptable {
             write!(
@@ -273,6 +295,17 @@ impl fmt::Display for Status {
                 p.name,
                 p.version,
                 sha_prefix(&p.sha256)
+            )?;
+        }
+        let more = self
+            .catalog
+            .iter()
+            .filter(|c| !self.plugins.iter().any(|p| p.name == c.name))
+            .count();
+        if more > 0 {
+            write!(
+                f,
+                "\n  ({more} more in the catalog, which the mission does not use: adaptask status --all)"
             )?;
         }
         Ok(())

@@ -448,3 +448,65 @@ fn nothing_can_be_deployed_before_the_coalition_forms() {
         .expect_err("forming");
     assert!(error.to_string().contains("still forming"), "{error}");
 }
+
+/// The names of the plugins `status` lists.
+fn listed(run: &Run) -> Vec<String> {
+    run.coordinator
+        .status()
+        .plugins
+        .iter()
+        .map(|p| p.name.clone())
+        .collect()
+}
+
+#[test]
+fn status_lists_the_plugins_the_mission_uses_and_those_deployed_since() {
+    let mut run = without_bed_table();
+    let status = run.coordinator.status();
+    // Skills of the mission's and the alternatives' tasks, the alternatives' triggers.
+    assert_eq!(
+        listed(&run),
+        [
+            "skill-call-robot",
+            "skill-navigate",
+            "skill-pick-place",
+            "skill-wait-tray",
+            "trigger-needs-help-alone",
+            "trigger-self-care-or-company",
+        ]
+    );
+    // The catalog holds every plugin the run started with.
+    assert!(status.catalog.len() > status.plugins.len() + 10, "{status:?}");
+    assert!(
+        status.catalog.iter().all(|p| p.name != "skill-unfold-bed-table"),
+        "started without it"
+    );
+    let text = status.to_string();
+    let more = status.catalog.len() - status.plugins.len();
+    assert!(
+        text.contains(&format!(
+            "({more} more in the catalog, which the mission does not use: adaptask status --all)"
+        )),
+        "{text}"
+    );
+    // A deploy brings its alternative's plugins, the given files among them.
+    run.coordinator
+        .deploy(request(
+            BED_TABLE,
+            &["trigger-bedridden-alone", "skill-unfold-bed-table"],
+        ))
+        .expect("deployed");
+    let now = listed(&run);
+    for name in ["trigger-bedridden-alone", "skill-unfold-bed-table"] {
+        assert!(now.iter().any(|n| n == name), "{name}: {now:?}");
+    }
+    // Retracted, the alternative no longer uses them; the files deployed stay listed.
+    run.coordinator
+        .retract("bed_table_service")
+        .expect("retracted");
+    assert_eq!(listed(&run), now);
+    // The JSON keeps `plugins` and adds `catalog`.
+    let json = serde_json::to_value(run.coordinator.status()).expect("json");
+    assert_eq!(json["plugins"].as_array().map(Vec::len), Some(now.len()));
+    assert!(json["catalog"].as_array().is_some_and(|c| c.len() > now.len()));
+}

@@ -4,7 +4,7 @@
 mod common;
 
 use adaptask_coordinator::{MissionState, Outcome};
-use adaptask_protocol::{CoordinatorToRobot, TriggerAnswer, TriggerOutcome};
+use adaptask_protocol::{Activity, CoordinatorToRobot, Doing, Motion, TriggerAnswer, TriggerOutcome};
 use common::{DT_S, HEARTBEAT_TIMEOUT_S, Run};
 
 fn cancelled(messages: &[CoordinatorToRobot]) -> bool {
@@ -111,18 +111,37 @@ fn a_silent_coalition_robot_is_lost_after_the_heartbeat_timeout() {
     let mut run = Run::formed(&[], &[]);
     run.assignments();
     let steps = (HEARTBEAT_TIMEOUT_S / DT_S) as u64;
+    let driving = Activity {
+        doing: Doing::Runs {
+            skill: "navigate".into(),
+            motion: Motion::DrivesTo {
+                place: "kitchen".into(),
+            },
+        },
+        task: Some("navigate_to_kitchen".into()),
+        alternative: None,
+        since_step: 0,
+    };
+    let choosing = Activity {
+        doing: Doing::WaitsForChoice {
+            task: "deliver_meal".into(),
+        },
+        task: Some("deliver_meal".into()),
+        alternative: None,
+        since_step: 17,
+    };
     for step in 0..steps - 2 {
         run.peer("turtlebot1")
-            .heartbeat(step, "task navigate_to_kitchen");
+            .heartbeat_doing(step, "task navigate_to_kitchen", driving.clone());
         run.peer("turtlebot2")
-            .heartbeat(step, "adaptation-wait deliver_meal");
+            .heartbeat_doing(step, "adaptation-wait deliver_meal", choosing.clone());
         run.tick();
     }
     assert_eq!(run.coordinator.outcome(), None);
     // turtlebot2 goes silent; released robots are not watched.
     for step in steps - 2..2 * steps + 4 {
         run.peer("turtlebot1")
-            .heartbeat(step, "task navigate_to_kitchen");
+            .heartbeat_doing(step, "task navigate_to_kitchen", driving.clone());
         run.tick();
         if run.coordinator.outcome().is_some() {
             break;
@@ -132,6 +151,19 @@ fn a_silent_coalition_robot_is_lost_after_the_heartbeat_timeout() {
     assert!(
         reason.starts_with("robot `turtlebot2` lost: no heartbeat for"),
         "{reason}"
+    );
+    // Every coalition robot's state, the lost one's as last reported (step 37).
+    let (_, states) = reason.split_once(" s: ").expect("the robots' states");
+    let clauses: Vec<&str> = states.split("; ").collect();
+    assert_eq!(clauses.len(), 2, "{reason}");
+    assert!(
+        clauses[0].starts_with("turtlebot1 runs navigate_to_kitchen (navigate) since ")
+            && clauses[0].ends_with(" s, driving to kitchen"),
+        "{reason}"
+    );
+    assert_eq!(
+        clauses[1],
+        "turtlebot2 (lost; last report at 1.9 s) waits in deliver_meal for turtlebot1's choice of an alternative since 1.0 s"
     );
     assert!(cancelled(&run.peer("turtlebot1").inbox()));
 }
@@ -165,17 +197,40 @@ fn exceeding_the_time_bound_fails_the_mission() {
     let mut run = Run::formed(&[], &[]);
     run.assignments();
     // 1800 s at 0.05 s per step.
-    run.peer("turtlebot1").heartbeat(35_990, "task return_home");
+    let loading = Activity {
+        doing: Doing::WaitsForEvent {
+            task: "place_on_tray".into(),
+            role: Some("kitchen_assistant".into()),
+            event: "meal-loaded".into(),
+            timeout_s: None,
+        },
+        task: Some("wait_load".into()),
+        alternative: None,
+        since_step: 35_958,
+    };
+    let choosing = Activity {
+        doing: Doing::WaitsForChoice {
+            task: "deliver_meal".into(),
+        },
+        task: Some("deliver_meal".into()),
+        alternative: None,
+        since_step: 100,
+    };
+    run.peer("turtlebot1")
+        .heartbeat_doing(35_990, "wait place_on_tray", loading.clone());
     run.peer("turtlebot2")
-        .heartbeat(35_990, "adaptation-wait deliver_meal");
+        .heartbeat_doing(35_990, "adaptation-wait deliver_meal", choosing);
     run.tick();
     assert_eq!(run.coordinator.outcome(), None, "within the bound");
-    run.peer("turtlebot1").heartbeat(36_020, "task return_home");
+    run.peer("turtlebot1")
+        .heartbeat_doing(36_020, "wait place_on_tray", loading);
     run.tick();
-    assert!(
-        failure(&run).starts_with("time bound of 1800 s exceeded"),
-        "{}",
-        failure(&run)
+    // Each coalition robot's wait, "since" up to the latest step reported.
+    assert_eq!(
+        failure(&run),
+        "time bound of 1800 s exceeded (a robot reported step 36020, 1801.00 s): \
+         turtlebot1 waits in wait_load for event meal-loaded since 3.1 s (kitchen_assistant's place_on_tray); \
+         turtlebot2 waits in deliver_meal for turtlebot1's choice of an alternative since 1796.0 s"
     );
 }
 

@@ -466,6 +466,9 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
             field_locs.0.insert(field.into(), file.at(v));
         }
     }
+    if let Some(t) = &raw.timeout_s {
+        field_locs.0.insert("timeout_s".into(), file.at(t));
+    }
     let is_abstract = raw.method.is_some() || raw.order.is_some() || raw.subtasks.is_some();
     let is_adaptable = raw.adaptable.as_ref().is_some_and(|a| **a);
     let kind = if is_abstract {
@@ -511,6 +514,14 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
             "abstract",
             "done_when",
             raw.done_when.as_ref().map(|r| r.span()),
+        );
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "abstract",
+            "timeout_s",
+            raw.timeout_s.as_ref().map(|r| r.span()),
         );
         let method = match &raw.method {
             Some(m) => m.to_string(),
@@ -602,6 +613,14 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
             "done_when",
             raw.done_when.as_ref().map(|r| r.span()),
         );
+        forbid(
+            errors,
+            file,
+            &raw.task,
+            "adaptable",
+            "timeout_s",
+            raw.timeout_s.as_ref().map(|r| r.span()),
+        );
         match &raw.role {
             Some(role) => TaskKind::Adaptable {
                 role: role.to_string(),
@@ -648,11 +667,26 @@ fn convert_task(raw: RawTask, file: &SourceFile, errors: &mut Errors) -> Task {
                 },
             );
         }
+        if let Some(t) = &raw.timeout_s
+            && !(**t > 0.0 && t.is_finite())
+        {
+            errors.push(
+                file.at(t),
+                ErrorKind::Invalid {
+                    message: format!(
+                        "`timeout_s: {}` of task `{}` must be a positive number of seconds (how long a robot waits for the task's `done_when` event before it fails the task); give one, or remove it to wait as long as the mission runs",
+                        **t,
+                        raw.task.as_str()
+                    ),
+                },
+            );
+        }
         TaskKind::Concrete {
             role,
             skill: raw.skill.as_ref().map(|s| s.to_string()),
             params: convert_params(raw.params, file, &mut field_locs),
             done_when: raw.done_when.as_ref().map(|e| e.to_string()),
+            timeout_s: raw.timeout_s.as_ref().map(|t| **t),
         }
     };
     Task {

@@ -124,7 +124,8 @@ pub struct Task {
     /// Where the task is declared (its `task:` value).
     #[serde(skip)]
     pub loc: Loc,
-    /// Where its fields are (`role`, `skill`, `method`, `done_when`, `params.<key>`).
+    /// Where its fields are (`role`, `skill`, `method`, `done_when`,
+    /// `timeout_s`, `params.<key>`).
     #[serde(skip)]
     pub field_locs: FieldLocs,
 }
@@ -156,6 +157,11 @@ pub enum TaskKind {
         /// that says the task is done; robots that wait for the task wait for it.
         #[serde(skip_serializing_if = "Option::is_none")]
         done_when: Option<String>,
+        /// Not-managed roles: how many simulated seconds a robot waits for
+        /// the task's `done_when` event before it fails the task (`None`:
+        /// as long as the mission runs).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        timeout_s: Option<f64>,
     },
     /// A leaf bound to a role, refined at run time by one of its alternatives.
     Adaptable {

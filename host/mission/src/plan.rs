@@ -112,6 +112,11 @@ pub struct Step {
     /// is done (the task's `done_when`, e.g. `meal-loaded`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub done_when: Option<String>,
+    /// `wait` on the environment: simulated seconds the robot waits for
+    /// `done_when` before it fails the task (the human task's `timeout_s`;
+    /// `None`: as long as the mission runs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub timeout_s: Option<f64>,
 }
 
 impl Step {
@@ -128,6 +133,7 @@ impl Step {
             alternatives: Vec::new(),
             default: None,
             done_when: None,
+            timeout_s: None,
         }
     }
 }
@@ -153,12 +159,18 @@ impl fmt::Display for Step {
                 self.to.as_deref().unwrap_or("?")
             ),
             StepKind::Wait => match (&self.role, &self.done_when) {
-                (Some(role), Some(event)) => write!(
-                    f,
-                    "wait {} <- {} ({role}, on {event})",
-                    self.name,
-                    self.from.as_deref().unwrap_or("?")
-                ),
+                (Some(role), Some(event)) => {
+                    write!(
+                        f,
+                        "wait {} <- {} ({role}, on {event}",
+                        self.name,
+                        self.from.as_deref().unwrap_or("?")
+                    )?;
+                    if let Some(timeout) = self.timeout_s {
+                        write!(f, ", timeout {timeout} s")?;
+                    }
+                    f.write_str(")")
+                }
                 (Some(role), None) => write!(
                     f,
                     "wait {} <- {} ({role})",

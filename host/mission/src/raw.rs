@@ -78,6 +78,7 @@ pub(crate) struct RawTask {
     pub skill: Option<S>,
     pub params: Option<Params>,
     pub done_when: Option<S>,
+    pub timeout_s: Option<Spanned<f64>>,
     pub adaptable: Option<Spanned<bool>>,
 }
 

@@ -14,8 +14,9 @@
 //!
 //! Tasks of not-managed roles (humans) appear in no plan. A robot whose task
 //! follows one gets a `wait` with `from: "environment"`, `role: <human
-//! role>` and `done_when: <event>` (the task's `done_when`), satisfied when
-//! the robot observes that event in the world. Nothing is sent to humans; a human task relays order: a robot
+//! role>` and `done_when: <event>` (the task's `done_when`, with its
+//! `timeout_s` when it has one), satisfied when the robot observes that event
+//! in the world. Nothing is sent to humans; a human task relays order: a robot
 //! task after it also waits for the robot tasks (of other roles) and human
 //! tasks before it.
 //!
@@ -379,8 +380,14 @@ fn project<'a>(
                 let mut wait = Step::new(StepKind::Wait, &leaf_a.task.name);
                 wait.from = Some(ENVIRONMENT.to_string());
                 wait.role = leaf_a.task.role().map(str::to_string);
-                if let TaskKind::Concrete { done_when, .. } = &leaf_a.task.kind {
+                if let TaskKind::Concrete {
+                    done_when,
+                    timeout_s,
+                    ..
+                } = &leaf_a.task.kind
+                {
                     wait.done_when.clone_from(done_when);
+                    wait.timeout_s = *timeout_s;
                 }
                 before[target].push(wait);
             }

@@ -254,6 +254,7 @@ fn tree(
                 skill,
                 params,
                 done_when,
+                timeout_s,
                 ..
             } => {
                 let leaf = Leaf {
@@ -262,6 +263,7 @@ fn tree(
                     role,
                     skill: skill.as_deref(),
                     done_when: done_when.as_deref(),
+                    timeout_s: *timeout_s,
                 };
                 concrete(folder, &leaf, params, errors);
                 completion(folder, &leaf, errors);
@@ -278,6 +280,7 @@ struct Leaf<'a> {
     role: &'a Role,
     skill: Option<&'a str>,
     done_when: Option<&'a str>,
+    timeout_s: Option<f64>,
 }
 
 /// The skill and parameters of a concrete task.
@@ -293,6 +296,7 @@ fn concrete(
         role,
         skill,
         done_when,
+        ..
     } = *leaf;
     match (role.managed, skill) {
         (true, None) => errors.push(
@@ -367,9 +371,21 @@ fn concrete(
 /// How a concrete task ends: a robot's by its skill, a human's by the world
 /// event `done_when`, which must be one of map.yaml's `events` when the map
 /// declares them. (Its kebab-case form is checked with the file; a name that
-/// is not kebab-case is not looked up again.)
+/// is not kebab-case is not looked up again.) `timeout_s`, how long robots
+/// wait for that event, belongs to human tasks only.
 fn completion(folder: &MissionFolder, leaf: &Leaf<'_>, errors: &mut Errors) {
     let task = leaf.task;
+    if leaf.role.managed && leaf.timeout_s.is_some() {
+        errors.push(
+            task.field_locs.get("timeout_s", &task.loc),
+            ErrorKind::Invalid {
+                message: format!(
+                    "task `{}` belongs to managed role `{}`: `timeout_s` bounds how long robots wait for a human task's `done_when` event, so it does not apply; remove it",
+                    task.name, leaf.role_name
+                ),
+            },
+        );
+    }
     match (leaf.role.managed, leaf.done_when) {
         (true, Some(_)) => errors.push(
             task.field_locs.get("done_when", &task.loc),

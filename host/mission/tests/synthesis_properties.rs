@@ -55,6 +55,7 @@ fn leaf(prefix: &str, counter: &mut usize, role: usize) -> Task {
             skill: (!human).then(|| "work".to_string()),
             params: BTreeMap::new(),
             done_when: human.then(|| format!("{prefix}{counter}-done")),
+            timeout_s: None,
         },
     )
 }

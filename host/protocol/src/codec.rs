@@ -13,8 +13,9 @@ use crate::message::Message;
 
 /// The protocol version this build speaks (3 since the map carries its data
 /// objects and actions, 4 since actions carry their conditions and drawn
-/// durations).
-pub const PROTOCOL_VERSION: u32 = 4;
+/// durations, 5 since a heartbeat carries the robot's activity and a wait on
+/// a human task its `timeout_s`).
+pub const PROTOCOL_VERSION: u32 = 5;
 
 /// The first two bytes of every encoded message.
 pub const MAGIC: [u8; 2] = *b"AT";
@@ -125,7 +126,8 @@ mod tests {
         Assignment, CoordinatorToRobot, PluginOffer, PluginRef, PluginWorld, TriggerRef,
     };
     use crate::robot_to_coordinator::{
-        Hello, RobotReport, RobotToCoordinator, TriggerAnswer, TriggerOutcome,
+        Activity, Doing, Hello, Motion, RobotReport, RobotToCoordinator, TriggerAnswer,
+        TriggerOutcome,
     };
     use crate::robot_to_robot::{RobotToRobot, SyncKey, Tree};
 
@@ -148,6 +150,7 @@ mod tests {
             alternatives: Vec::new(),
             default: None,
             done_when: None,
+            timeout_s: None,
         }
     }
 
@@ -163,6 +166,7 @@ mod tests {
                 from: Some("environment".into()),
                 role: Some("nurse".into()),
                 done_when: Some("meal-loaded".into()),
+                timeout_s: Some(90.5),
                 ..step(StepKind::Wait, "load_meal")
             },
             Step {
@@ -347,6 +351,7 @@ mod tests {
                     step: 1234,
                     pose: (3.0, 4.0, -1.0),
                     current: "task go_to_kitchen".into(),
+                    activity: Activity::default(),
                 },
             },
             RobotToCoordinator::FetchPlugin {
@@ -400,6 +405,20 @@ mod tests {
                 reason: "no path to kitchen".into(),
             },
         ];
+        let r2c: Vec<RobotToCoordinator> = r2c
+            .into_iter()
+            .chain(activities().into_iter().enumerate().map(|(i, activity)| {
+                RobotToCoordinator::Heartbeat {
+                    robot: "r2".into(),
+                    report: RobotReport {
+                        step: 2000 + i as u64,
+                        pose: (0.5, 0.25, 3.0),
+                        current: String::new(),
+                        activity,
+                    },
+                }
+            }))
+            .collect();
         let r2r = vec![
             RobotToRobot::Sync(SyncKey {
                 mission: "deliver_meal".into(),
@@ -425,6 +444,97 @@ mod tests {
             .chain(r2c.into_iter().map(Message::RobotToCoordinator))
             .chain(r2r.into_iter().map(Message::RobotToRobot))
             .collect()
+    }
+
+    /// Every kind of activity and motion, every optional field set somewhere.
+    fn activities() -> Vec<Activity> {
+        let at = |doing, task: Option<&str>| Activity {
+            doing,
+            task: task.map(str::to_string),
+            alternative: Some("help_patient".into()),
+            since_step: 77,
+        };
+        vec![
+            at(Doing::Nothing, None),
+            at(Doing::FetchesPlugins { missing: 3 }, None),
+            at(
+                Doing::Runs {
+                    skill: "navigate".into(),
+                    motion: Motion::None,
+                },
+                Some("go_to_kitchen"),
+            ),
+            at(
+                Doing::Runs {
+                    skill: "navigate".into(),
+                    motion: Motion::DrivesTo {
+                        place: "kitchen".into(),
+                    },
+                },
+                Some("go_to_kitchen"),
+            ),
+            at(
+                Doing::Runs {
+                    skill: "approach".into(),
+                    motion: Motion::DrivesToPoint { x: 1.5, y: -2.0 },
+                },
+                Some("approach"),
+            ),
+            at(
+                Doing::Runs {
+                    skill: "pick".into(),
+                    motion: Motion::Acts {
+                        action: "pick".into(),
+                        object: "meal".into(),
+                    },
+                },
+                Some("pick_meal"),
+            ),
+            at(
+                Doing::WaitsForRobot {
+                    robot: "r1".into(),
+                    task: "go_to_kitchen".into(),
+                },
+                Some("lift"),
+            ),
+            at(
+                Doing::WaitsForEvent {
+                    task: "load_meal".into(),
+                    role: Some("nurse".into()),
+                    event: "meal-loaded".into(),
+                    timeout_s: Some(30.0),
+                },
+                Some("wait_load"),
+            ),
+            at(
+                Doing::WaitsForEvent {
+                    task: "load_meal".into(),
+                    role: None,
+                    event: "meal-loaded".into(),
+                    timeout_s: None,
+                },
+                None,
+            ),
+            at(
+                Doing::WaitsForChoice {
+                    task: "deliver".into(),
+                },
+                Some("deliver"),
+            ),
+            at(
+                Doing::WaitsForDecide {
+                    task: "deliver".into(),
+                },
+                Some("deliver"),
+            ),
+            at(
+                Doing::Sends {
+                    to: "r2".into(),
+                    task: "go_to_kitchen".into(),
+                },
+                Some("return"),
+            ),
+        ]
     }
 
     #[test]

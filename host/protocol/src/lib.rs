@@ -10,7 +10,8 @@
 //! # Layout
 //!
 //! - [`coordinator_to_robot`] — assignment, plan updates, plugin offers, release, cancel.
-//! - [`robot_to_coordinator`] — hello, heartbeat, plugin fetch, deciding / decided, done / failed.
+//! - [`robot_to_coordinator`] — hello, heartbeat (with the robot's activity: what it
+//!   runs or waits for, since when), plugin fetch, deciding / decided, done / failed.
 //! - [`robot_to_robot`] — sync of a send/wait (keyed by mission, tree, task, receiver) and the choice.
 //! - [`message`] — [`Message`], the one type on the wire, and [`Address`].
 //! - [`codec`] — the versioned binary codec (postcard): never panics on any input.
@@ -45,6 +46,6 @@ pub use iceoryx::{IceoryxBus, StaleCleanup};
 pub use in_process::InProcessBus;
 pub use message::{Address, Message};
 pub use robot_to_coordinator::{
-    Hello, RobotReport, RobotToCoordinator, TriggerAnswer, TriggerOutcome,
+    Activity, Doing, Hello, Motion, RobotReport, RobotToCoordinator, TriggerAnswer, TriggerOutcome,
 };
 pub use robot_to_robot::{RobotToRobot, SyncKey, Tree};

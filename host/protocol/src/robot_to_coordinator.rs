@@ -55,6 +55,108 @@ pub struct RobotReport {
     pub pose: (f64, f64, f64),
     /// The step it is at, as text (`task go_to_kitchen`, `wait …`, `done`).
     pub current: String,
+    /// What it does or waits for, since when (protocol version 5).
+    pub activity: Activity,
+}
+
+/// What a robot does now and since which simulation step: what the
+/// coordinator names when a run is stuck (a failure on the time bound or a
+/// lost robot, `run --explain`).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Activity {
+    /// What it does.
+    pub doing: Doing,
+    /// The task of its own plans it is in: the task it runs; for a wait, the
+    /// next task of the plan it is in (the wait holds that task back), or
+    /// the adaptable task at the end of an alternative's local plan; `None`
+    /// at the end of its main plan or before it has one.
+    pub task: Option<String>,
+    /// The alternative whose local adaptation plan it is in, if any.
+    pub alternative: Option<String>,
+    /// The simulation step at which it began.
+    pub since_step: u64,
+}
+
+/// The kinds of [`Activity`].
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub enum Doing {
+    /// Nothing of a plan: not assigned yet, released, done, failed or cancelled.
+    #[default]
+    Nothing,
+    /// Waits for plugins its plans name, fetched from the coordinator.
+    FetchesPlugins {
+        /// How many are still missing.
+        missing: u32,
+    },
+    /// Runs the skill of its task.
+    Runs {
+        /// The mission's skill.
+        skill: String,
+        /// What the skill has the robot do in the world now.
+        motion: Motion,
+    },
+    /// A sync wait: robot `robot` must say that its task `task` is done.
+    WaitsForRobot {
+        /// The robot awaited.
+        robot: String,
+        /// Its task.
+        task: String,
+    },
+    /// A human task: waits for the world event `event`.
+    WaitsForEvent {
+        /// The human task.
+        task: String,
+        /// The not-managed role doing it.
+        role: Option<String>,
+        /// The event that says it is done.
+        event: String,
+        /// The task's `timeout_s`, if it has one.
+        timeout_s: Option<f64>,
+    },
+    /// An adaptation wait: waits for the choice made at adaptable task `task`.
+    WaitsForChoice {
+        /// The adaptable task.
+        task: String,
+    },
+    /// At adaptable task `task`: waits for the coordinator's `Decide`.
+    WaitsForDecide {
+        /// The adaptable task.
+        task: String,
+    },
+    /// Would tell robot `to` that task `task` is done, but `to` does not listen.
+    Sends {
+        /// The robot to tell.
+        to: String,
+        /// The task done.
+        task: String,
+    },
+}
+
+/// What a running skill has the robot do in the world.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub enum Motion {
+    /// Nothing the robot host sees (the skill waits or computes).
+    #[default]
+    None,
+    /// Drives to a place of the map.
+    DrivesTo {
+        /// The place.
+        place: String,
+    },
+    /// Drives to a point.
+    DrivesToPoint {
+        /// x, metres.
+        x: f64,
+        /// y, metres.
+        y: f64,
+    },
+    /// Does a data action of the map on an object, awaiting the world's answer.
+    Acts {
+        /// The action (`pick`, `open`, …).
+        action: String,
+        /// The object.
+        object: String,
+    },
 }
 
 /// A message from a robot to the coordinator.

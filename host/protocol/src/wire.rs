@@ -105,6 +105,7 @@ struct StepRef<'a> {
     alternatives: &'a [String],
     default: &'a Option<String>,
     done_when: &'a Option<String>,
+    timeout_s: &'a Option<f64>,
 }
 
 impl<'a> From<&'a Step> for StepRef<'a> {
@@ -121,6 +122,7 @@ impl<'a> From<&'a Step> for StepRef<'a> {
             alternatives,
             default,
             done_when,
+            timeout_s,
         } = step;
         StepRef {
             kind: *kind,
@@ -133,6 +135,7 @@ impl<'a> From<&'a Step> for StepRef<'a> {
             alternatives,
             default,
             done_when,
+            timeout_s,
         }
     }
 }
@@ -150,6 +153,7 @@ struct WireStep {
     alternatives: Vec<String>,
     default: Option<String>,
     done_when: Option<String>,
+    timeout_s: Option<f64>,
 }
 
 impl From<WireStep> for Step {
@@ -165,6 +169,7 @@ impl From<WireStep> for Step {
             alternatives: w.alternatives,
             default: w.default,
             done_when: w.done_when,
+            timeout_s: w.timeout_s,
         }
     }
 }

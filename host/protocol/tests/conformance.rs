@@ -15,7 +15,8 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use adaptask_mission::{Step, StepKind};
 use adaptask_protocol::{
-    Address, Assignment, Bus, BusError, CoordinatorToRobot, Endpoint, Hello, IceoryxBus,
+    Activity, Address, Assignment, Bus, BusError, CoordinatorToRobot, Doing, Endpoint, Hello,
+    IceoryxBus,
     InProcessBus, MAX_MESSAGE_BYTES, Message, PROTOCOL_VERSION, PluginOffer, PluginRef,
     PluginWorld, RobotReport, RobotToCoordinator, RobotToRobot, SyncKey, Tree, TriggerAnswer,
     TriggerOutcome, TriggerRef,
@@ -68,6 +69,15 @@ fn heartbeat(robot: &str, step: u64) -> Message {
             step,
             pose: (1.0, 2.0, 0.5),
             current: format!("task step_{step}"),
+            activity: Activity {
+                doing: Doing::WaitsForRobot {
+                    robot: "r0".into(),
+                    task: format!("step_{step}"),
+                },
+                task: Some("next".into()),
+                alternative: None,
+                since_step: step / 2,
+            },
         },
     })
 }
@@ -117,6 +127,7 @@ fn plan() -> Vec<Step> {
         alternatives: vec![],
         default: None,
         done_when: None,
+        timeout_s: None,
     };
     vec![
         Step {

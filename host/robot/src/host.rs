@@ -7,24 +7,25 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::Arc;
 
-use adaptask_mission::plan::ENVIRONMENT;
-use adaptask_mission::{Step, StepKind};
-use adaptask_plugin_host::services::{ActionStatus, NavigationStatus, Perception};
-use adaptask_plugin_host::{Param, PluginHost, RegistrySkill, Services, Status};
+use adaptask_plugin_host::{PluginHost, RegistrySkill, Services};
 use adaptask_protocol::{
-    Address, Assignment, BusError, CoordinatorToRobot, Endpoint, Hello, Message, PROTOCOL_VERSION,
-    PlanRevision, RobotReport, RobotToCoordinator, RobotToRobot, SyncKey, Tree, TriggerRef,
+    Activity, Address, Assignment, BusError, CoordinatorToRobot, Endpoint, Hello, Message,
+    PROTOCOL_VERSION, PlanRevision, RobotReport, RobotToCoordinator, RobotToRobot, SyncKey,
+    TriggerRef,
 };
 use adaptask_sim_ipc::{RobotLink, SimEvent};
 
+use crate::activity::Tracker;
 use crate::config::RobotConfig;
-use crate::decision::{Triggers, Where};
+use crate::decision::Triggers;
 use crate::error::RobotError;
 use crate::happening::Happening;
 use crate::knowledge::KnowledgeBase;
 use crate::plugins::PluginStore;
 use crate::sequencer::Sequencer;
 use crate::world_view::WorldView;
+
+mod steps;
 
 /// Where a robot is in its life.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -90,6 +91,8 @@ pub struct RobotHost {
     happenings: Vec<Happening>,
     ticks: u64,
     events: Vec<SimEvent>,
+    /// What it does now, since when (its heartbeats carry it).
+    activity: Tracker,
 }
 
 impl std::fmt::Debug for RobotHost {
@@ -138,6 +141,7 @@ impl RobotHost {
             happenings: Vec::new(),
             ticks: 0,
             events: Vec::new(),
+            activity: Tracker::default(),
             config,
         }
     }
@@ -436,6 +440,10 @@ impl RobotHost {
                 Phase::Cancelled(reason) => format!("cancelled: {reason}"),
                 Phase::Connecting | Phase::Refused(_) => String::new(),
             },
+            activity: match &self.phase {
+                Phase::Running => self.activity.report(self.view.motion()),
+                _ => Activity::default(),
+            },
         };
         self.report(RobotToCoordinator::Heartbeat {
             robot: self.config.id.clone(),
@@ -480,267 +488,13 @@ impl RobotHost {
     fn fail(&mut self, reason: String) -> Result<(), RobotError> {
         tracing::error!("fails: {reason}");
         self.stop_skill();
+        self.activity.clear(self.view.step());
         self.phase = Phase::Failed(reason.clone());
         self.report(RobotToCoordinator::Failed {
             robot: self.config.id.clone(),
             reason,
         })?;
         Ok(())
-    }
-
-    /// Ticks the running skill, then takes steps until one needs time.
-    fn advance(&mut self) -> Result<(), RobotError> {
-        if let Some((task, mut skill)) = self.running.take() {
-            let span = tracing::debug_span!("task", name = %task);
-            let ticked = span.in_scope(|| skill.tick());
-            match ticked {
-                Ok(Status::Running) => {
-                    self.running = Some((task, skill));
-                    return Ok(());
-                }
-                Ok(status) => {
-                    if !self.finished(&task, status)? {
-                        return Ok(());
-                    }
-                }
-                Err(e) => return self.fail(format!("task `{task}`: {e}")),
-            }
-        }
-        if !self.plugins.complete() {
-            return Ok(()); // a new step may need a plugin still on its way
-        }
-        while self.phase == Phase::Running {
-            let Some((tree, step)) = self.sequencer.current() else {
-                tracing::info!("done");
-                self.phase = Phase::Done;
-                self.report(RobotToCoordinator::Done {
-                    robot: self.config.id.clone(),
-                })?;
-                return Ok(());
-            };
-            let (tree, step) = (tree.clone(), step.clone());
-            if !self.take(&tree, &step)? {
-                return Ok(());
-            }
-        }
-        Ok(())
-    }
-
-    /// Takes one step; `false` when the robot must wait (a skill runs, a
-    /// message or event has not come yet).
-    fn take(&mut self, tree: &Tree, step: &Step) -> Result<bool, RobotError> {
-        match step.kind {
-            StepKind::Task => {
-                self.sequencer.advance();
-                self.start(step)
-            }
-            StepKind::Send => {
-                let to = step.to.clone().unwrap_or_default();
-                let key = SyncKey {
-                    mission: self.mission.clone(),
-                    tree: tree.clone(),
-                    task: step.name.clone(),
-                    receiver: to.clone(),
-                };
-                let sent = self.send(
-                    &Address::robot(to),
-                    Message::RobotToRobot(RobotToRobot::Sync(key)),
-                )?;
-                if sent {
-                    self.sequencer.advance();
-                }
-                Ok(sent)
-            }
-            StepKind::Wait if step.from.as_deref() == Some(ENVIRONMENT) => {
-                let Some(event) = step.done_when.as_deref() else {
-                    self.fail(format!(
-                        "human task `{}` declares no `done_when` event, so nothing can tell it is done",
-                        step.name
-                    ))?;
-                    return Ok(false);
-                };
-                match self.environment.iter().position(|e| e == event) {
-                    Some(at) => {
-                        self.environment.remove(at);
-                        tracing::info!(task = %step.name, event, "sees the human task done");
-                        self.sequencer.advance();
-                        Ok(true)
-                    }
-                    None => Ok(false),
-                }
-            }
-            StepKind::Wait => {
-                let key = SyncKey {
-                    mission: self.mission.clone(),
-                    tree: tree.clone(),
-                    task: step.name.clone(),
-                    receiver: self.config.id.clone(),
-                };
-                let done = self.syncs.remove(&key);
-                if done {
-                    self.sequencer.advance();
-                }
-                Ok(done)
-            }
-            StepKind::Adaptable => self.adapt(step),
-            StepKind::AdaptationWait => match self.choices.get(&step.name).cloned() {
-                Some(alternative) => {
-                    self.sequencer.advance();
-                    if self.sequencer.enter(&alternative) {
-                        tracing::info!(task = %step.name, alternative = %alternative, "runs its part of the alternative");
-                    }
-                    Ok(true)
-                }
-                None => Ok(false),
-            },
-        }
-    }
-
-    /// At an adaptable task: ask the coordinator to mark it decided, then
-    /// (once it agrees) evaluate the triggers, tell everyone, run the plan.
-    fn adapt(&mut self, step: &Step) -> Result<bool, RobotError> {
-        let task = step.name.clone();
-        match &self.deciding {
-            Some(Deciding::Cleared(t)) if *t == task => {}
-            Some(Deciding::Asked(t)) if *t == task => return Ok(false),
-            _ => {
-                tracing::info!(task = %task, "reaches the adaptable task; deciding");
-                // While the coordinator answers, get the triggers ready.
-                let at = Where {
-                    mission: &self.mission,
-                    task: &task,
-                    robot: &self.config.id,
-                };
-                self.trigger_handles
-                    .prepare(&at, &self.triggers, &step.alternatives);
-                self.report(RobotToCoordinator::Deciding {
-                    robot: self.config.id.clone(),
-                    task: task.clone(),
-                })?;
-                self.deciding = Some(Deciding::Asked(task));
-                return Ok(false);
-            }
-        }
-        self.deciding = None;
-        let decision = self.trigger_handles.decide(
-            &Where {
-                mission: &self.mission,
-                task: &task,
-                robot: &self.config.id,
-            },
-            &self.triggers,
-            &step.alternatives,
-            step.default.as_deref(),
-            self.config.explain,
-        );
-        for answer in &decision.answers {
-            tracing::debug!(task = %task, alternative = %answer.alternative, reason = %answer.reason, "trigger: {:?}", answer.outcome);
-        }
-        self.happenings.push(Happening::Chose {
-            step: self.view.step(),
-            task: task.clone(),
-            answers: decision.answers.clone(),
-            alternative: decision.chosen.clone(),
-        });
-        self.sequencer.advance();
-        self.report(RobotToCoordinator::Decided {
-            robot: self.config.id.clone(),
-            task: task.clone(),
-            alternative: decision.chosen.clone(),
-            answers: decision.answers,
-        })?;
-        let Some(alternative) = decision.chosen else {
-            self.fail(format!("no applicable alternative for `{task}`"))?;
-            return Ok(false);
-        };
-        tracing::info!(task = %task, alternative = %alternative, "chooses");
-        let peers: Vec<String> = self
-            .coalition
-            .values()
-            .filter(|r| **r != self.config.id)
-            .cloned()
-            .collect();
-        for peer in peers {
-            let choice = RobotToRobot::Choice {
-                mission: self.mission.clone(),
-                task: task.clone(),
-                alternative: alternative.clone(),
-                from: self.config.id.clone(),
-            };
-            if !self.send(&Address::robot(peer.clone()), Message::RobotToRobot(choice))? {
-                tracing::warn!(peer = %peer, "could not tell the choice: nobody listens");
-            }
-        }
-        self.choices.insert(task, alternative.clone());
-        self.sequencer.enter(&alternative);
-        Ok(true)
-    }
-
-    /// Starts a task's skill; `true` when it finished at once with success.
-    fn start(&mut self, step: &Step) -> Result<bool, RobotError> {
-        let skill_name = step.skill.clone().unwrap_or_default();
-        let Some(plugin) = self.skills.get(&skill_name).cloned() else {
-            self.fail(format!(
-                "task `{}`: no plugin was sent for skill `{skill_name}`",
-                step.name
-            ))?;
-            return Ok(false);
-        };
-        let mut skill = self.plugins.registry().skill(&plugin, self.services());
-        let mut params: Vec<Param> = step
-            .params
-            .iter()
-            .map(|(k, v)| (k.clone(), v.clone()))
-            .collect();
-        params.push(("skill".into(), skill_name.clone()));
-        tracing::info!(task = %step.name, skill = %skill_name, "starts");
-        self.happenings.push(Happening::Started {
-            step: self.view.step(),
-            task: step.name.clone(),
-            skill: skill_name,
-        });
-        let span = tracing::debug_span!("task", name = %step.name);
-        let started = span.in_scope(|| skill.start(&params));
-        match started {
-            Ok(Status::Running) => {
-                self.running = Some((step.name.clone(), skill));
-                Ok(false)
-            }
-            Ok(status) => self.finished(&step.name, status),
-            Err(e) => {
-                self.fail(format!("task `{}`: {e}", step.name))?;
-                Ok(false)
-            }
-        }
-    }
-
-    /// Records a finished skill; `true` on success (the plan goes on).
-    fn finished(&mut self, task: &str, status: Status) -> Result<bool, RobotError> {
-        let success = status == Status::Success;
-        tracing::info!(task = %task, success, "finishes");
-        self.happenings.push(Happening::Finished {
-            step: self.view.step(),
-            task: task.to_string(),
-            success,
-        });
-        if success {
-            return Ok(true);
-        }
-        let mut why = Vec::new();
-        if let Status::Failure(reason) = status {
-            why.push(reason);
-        }
-        if let NavigationStatus::Failed(reason) = self.view.navigation() {
-            why.push(format!("navigation: {reason}"));
-        }
-        if let ActionStatus::Failed(reason) = self.view.action() {
-            why.push(format!("action: {reason}"));
-        }
-        if why.is_empty() {
-            why.push("the skill reported failure".into());
-        }
-        self.fail(format!("task `{task}` failed ({})", why.join("; ")))?;
-        Ok(false)
     }
 }
 

@@ -21,9 +21,14 @@
 //! - `decision` — trigger evaluation at an adaptable task.
 //! - [`sensing`] — [`SensingNoise`]: seeded, stateless errors in perceiving people.
 //! - `sequencer` — the local plans as a stack of frames; one step at a time.
-//! - `host` — [`RobotHost`]: messages in, plan advanced, commands and reports out.
+//! - `host` — [`RobotHost`]: messages in, plan advanced, commands and reports
+//!   out; `host/steps` takes the plan's steps (skills, sends, waits with a
+//!   human task's `timeout_s`, decisions).
+//! - `activity` — what the robot does or waits for, since which step (its
+//!   heartbeats carry it, so the coordinator can say why a run is stuck).
 //! - [`happening`] — [`Happening`]: what the robot did, in order.
 
+mod activity;
 pub mod config;
 mod decision;
 mod error;

@@ -75,6 +75,11 @@ impl PluginStore {
         missing
     }
 
+    /// How many needed plugins are not deployed at the needed version yet.
+    pub(crate) fn missing_count(&self) -> usize {
+        self.needed.values().filter(|r| !self.holds(r)).count()
+    }
+
     /// Whether every needed plugin is deployed at the needed version.
     pub(crate) fn complete(&self) -> bool {
         self.needed.values().all(|r| self.holds(r))

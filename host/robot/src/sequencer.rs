@@ -20,6 +20,8 @@ pub(crate) struct Frame {
     pub(crate) steps: Vec<Step>,
     /// The next step to take.
     pub(crate) next: usize,
+    /// The adaptable task whose alternative this plan runs (`None`: the main plan).
+    pub(crate) within: Option<String>,
 }
 
 /// The robot's plans and its position in them.
@@ -37,6 +39,7 @@ impl Sequencer {
             tree: Tree::Main,
             steps: main,
             next: 0,
+            within: None,
         }];
     }
 
@@ -114,19 +117,49 @@ impl Sequencer {
         }
     }
 
-    /// Starts the local adaptation plan of `alternative`, if this robot takes part in it.
-    pub(crate) fn enter(&mut self, alternative: &str) -> bool {
+    /// Starts the local adaptation plan of `alternative`, chosen at
+    /// adaptable task `task`, if this robot takes part in it.
+    pub(crate) fn enter(&mut self, alternative: &str, task: &str) -> bool {
         match self.alternatives.get(alternative) {
             Some(steps) => {
                 self.frames.push(Frame {
                     tree: Tree::Alternative(alternative.to_string()),
                     steps: steps.clone(),
                     next: 0,
+                    within: Some(task.to_string()),
                 });
                 true
             }
             None => false,
         }
+    }
+
+    /// The task of the robot's own plan the current step belongs to: the
+    /// first task, adaptable task or adaptation wait from the current step
+    /// on in the plan being run, else the adaptable task whose alternative
+    /// that plan is; with the alternative, if the plan is one.
+    pub(crate) fn holding(&self) -> (Option<String>, Option<String>) {
+        let Some(frame) = self.frames.last() else {
+            return (None, None);
+        };
+        let task = frame
+            .steps
+            .get(frame.next..)
+            .unwrap_or_default()
+            .iter()
+            .find(|s| {
+                matches!(
+                    s.kind,
+                    StepKind::Task | StepKind::Adaptable | StepKind::AdaptationWait
+                )
+            })
+            .map(|s| s.name.clone())
+            .or_else(|| frame.within.clone());
+        let alternative = match &frame.tree {
+            Tree::Main => None,
+            Tree::Alternative(name) => Some(name.clone()),
+        };
+        (task, alternative)
     }
 
     /// Whether a main plan was assigned and every plan has been run to its end.
@@ -170,11 +203,12 @@ mod tests {
             Some("adapt".into())
         );
         s.advance();
-        assert!(s.enter("alt"));
+        assert!(s.enter("alt", "adapt"));
         assert_eq!(
             s.current().map(|(t, st)| (t.clone(), st.name.clone())),
             Some((Tree::Alternative("alt".into()), "inside".into()))
         );
+        assert_eq!(s.holding(), (Some("inside".into()), Some("alt".into())));
         s.advance();
         assert_eq!(
             s.current().map(|(t, st)| (t.clone(), st.name.clone())),
@@ -182,7 +216,30 @@ mod tests {
         );
         s.advance();
         assert!(s.finished());
-        assert!(!s.enter("unknown"));
+        assert!(!s.enter("unknown", "adapt"));
+    }
+
+    #[test]
+    fn a_wait_holds_the_next_task_back() {
+        let mut s = Sequencer::default();
+        let mut wait = Step::new(StepKind::Wait, "theirs");
+        wait.from = Some("r2".into());
+        s.assign(
+            vec![task("mine"), wait.clone(), task("after"), wait.clone()],
+            BTreeMap::from([("alt".to_string(), vec![wait])]),
+        );
+        assert_eq!(s.holding(), (Some("mine".into()), None));
+        s.advance();
+        assert_eq!(s.holding(), (Some("after".into()), None));
+        s.advance();
+        s.advance();
+        assert_eq!(s.holding(), (None, None), "the end of the main plan");
+        assert!(s.enter("alt", "adapt"));
+        assert_eq!(
+            s.holding(),
+            (Some("adapt".into()), Some("alt".into())),
+            "the join at an alternative's end holds its adaptable task"
+        );
     }
 
     #[test]

@@ -13,9 +13,10 @@ use std::sync::{Mutex, PoisonError, RwLock};
 
 use adaptask_mission::map::Map;
 use adaptask_plugin_host::services::{
-    ActionStatus, Clock, CommandOutcome, Fleet, Human, Motion, NavigationStatus, ObjectInfo,
-    Perception, Pose, Position,
+    ActionStatus, Clock, CommandOutcome, Fleet, Human, Motion as MotionService, NavigationStatus,
+    ObjectInfo, Perception, Pose, Position,
 };
+use adaptask_protocol::Motion;
 use adaptask_sim::perception;
 use adaptask_sim_ipc::{CommandKind, EventKind, NavStatus, RobotCommand, SimEvent, WorldState};
 
@@ -40,6 +41,8 @@ pub(crate) struct WorldView {
     seq: AtomicU64,
     navigation: Mutex<Track<NavigationStatus>>,
     action: Mutex<Track<ActionStatus>>,
+    /// Where the last navigation command goes, what the last action does.
+    goal: Mutex<(Motion, Motion)>,
     calls: Mutex<Vec<(String, String)>>,
     sensing: crate::sensing::SensingNoise,
 }
@@ -60,6 +63,7 @@ impl WorldView {
             seq: AtomicU64::new(1_000),
             navigation: Mutex::new(Track::Idle),
             action: Mutex::new(Track::Idle),
+            goal: Mutex::new((Motion::None, Motion::None)),
             calls: Mutex::new(Vec::new()),
             sensing,
         }
@@ -169,6 +173,12 @@ impl WorldView {
     fn navigate(&self, kind: CommandKind, target: &str, x: f64, y: f64) -> CommandOutcome {
         let seq = self.command(kind, target, x, y);
         *lock(&self.navigation) = Track::Pending(seq);
+        lock(&self.goal).0 = match kind {
+            CommandKind::GoToPlace => Motion::DrivesTo {
+                place: target.to_string(),
+            },
+            _ => Motion::DrivesToPoint { x, y },
+        };
         CommandOutcome::Accepted
     }
 
@@ -180,7 +190,20 @@ impl WorldView {
 
     /// Stops the robot (the mission ended for it).
     pub(crate) fn halt(&self) {
-        Motion::stop(self);
+        MotionService::stop(self);
+    }
+
+    /// What the robot's commands have it do now: the action awaiting its
+    /// answer, else the navigation awaiting its arrival, else nothing.
+    pub(crate) fn motion(&self) -> Motion {
+        let (driving, acting) = lock(&self.goal).clone();
+        if matches!(*lock(&self.action), Track::Pending(_)) {
+            acting
+        } else if matches!(*lock(&self.navigation), Track::Pending(_)) {
+            driving
+        } else {
+            Motion::None
+        }
     }
 }
 
@@ -256,7 +279,7 @@ impl Perception for WorldView {
     }
 }
 
-impl Motion for WorldView {
+impl MotionService for WorldView {
     fn go_to_place(&self, place: &str) -> CommandOutcome {
         let known = self
             .map
@@ -318,6 +341,10 @@ impl Motion for WorldView {
         // answers ActionDone / ActionFailed (with its reason) to this seq.
         let seq = self.seq.fetch_add(1, Ordering::Relaxed);
         lock(&self.outbox).push(RobotCommand::act(seq, &self.id, action, object));
+        lock(&self.goal).1 = Motion::Acts {
+            action: action.to_string(),
+            object: object.to_string(),
+        };
         self.track_action(seq)
     }
 }

@@ -35,9 +35,21 @@ pub struct Args {
     /// Run the simulator and each robot as an OS process, over iceoryx2.
     #[arg(long)]
     pub processes: bool,
-    /// Evaluate every trigger at an adaptable task and report each answer.
+    /// Evaluate every trigger at an adaptable task and report each answer,
+    /// and name every coalition robot's activity (what it runs or waits for,
+    /// since when) every --explain-every simulated seconds.
     #[arg(long)]
     pub explain: bool,
+    /// With --explain: simulated seconds between the lines naming every
+    /// coalition robot's activity.
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        default_value_t = 10.0,
+        value_parser = positive_seconds,
+        requires = "explain"
+    )]
+    pub explain_every: f64,
     /// Write the simulation trace (JSON lines) here.
     #[arg(long)]
     pub trace: Option<PathBuf>,
@@ -70,6 +82,27 @@ pub struct Args {
     /// plans carry only the chosen alternative. Other tasks are left to the robots.
     #[arg(long, conflicts_with = "watch")]
     pub decide_early: bool,
+}
+
+/// A positive, finite number of seconds.
+fn positive_seconds(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(s) if s > 0.0 && s.is_finite() => Ok(s),
+        _ => Err(format!("`{text}` is not a positive number of seconds")),
+    }
+}
+
+/// `--explain`: the coordinator names every robot's activity every `--explain-every` seconds.
+fn explain_activities(
+    args: &Args,
+    coordinator: &mut adaptask_coordinator::Coordinator,
+) -> anyhow::Result<()> {
+    if args.explain {
+        coordinator
+            .explain_every(Some(args.explain_every))
+            .map_err(|s| anyhow::anyhow!("--explain-every {s}: give a positive number of seconds"))?;
+    }
+    Ok(())
 }
 
 /// The default cache of compiled plugins: `$XDG_CACHE_HOME/adaptask/aot`,
@@ -182,6 +215,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         return run_processes(&args, config, max_sim_s, calls);
     }
     let mut run = EmbeddedRun::new(&config)?;
+    explain_activities(&args, run.coordinator())?;
     let mut watch = match args.watch {
         true => Some(FolderWatch::start(&args.mission, run.coordinator())?),
         false => None,
@@ -237,6 +271,7 @@ fn run_processes(
         svg: args.svg.clone(),
         echo: true,
     })?;
+    explain_activities(args, run.coordinator())?;
     let mut watch = match args.watch {
         true => Some(FolderWatch::start(&args.mission, run.coordinator())?),
         false => None,

@@ -1,8 +1,9 @@
-//! `adaptask status [--json] [--mission NAME]`: a running mission's state
-//! (forming, running, completed, failed with the reason), its coalition,
-//! each robot's current step and plan revisions, the alternatives of each
-//! adaptable task (in selection order, the choice once decided) and the
-//! plugin versions.
+//! `adaptask status [--json] [--all] [--mission NAME]`: a running mission's
+//! state (forming, running, completed, failed with the reason), its
+//! coalition, each robot's current step, activity and plan revisions, the
+//! alternatives of each adaptable task (in selection order, the choice once
+//! decided) and the versions of the plugins the mission uses — of every
+//! plugin in the run's catalog with `--all`.
 
 use std::process::ExitCode;
 
@@ -15,6 +16,9 @@ pub struct Args {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// List every plugin of the run's catalog, not only those the mission uses.
+    #[arg(long)]
+    pub all: bool,
     /// The running mission (default: the only one running).
     #[arg(long, value_name = "NAME")]
     pub mission: Option<String>,
@@ -24,7 +28,10 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let socket = find_socket(args.mission.as_deref())?;
     match call(&socket, &ControlRequest::Status)? {
-        ControlReply::Status(status) => {
+        ControlReply::Status(mut status) => {
+            if args.all {
+                status.plugins = status.catalog.clone();
+            }
             if args.json {
                 println!("{}", serde_json::to_string(&status)?);
             } else {

@@ -14,7 +14,7 @@ use adaptask_mission::{MissionFolder, load};
 use adaptask_plugin_artifacts::{Kind, PLUGINS};
 use adaptask_plugin_host::{HostConfig, PluginHost};
 use adaptask_protocol::{
-    Address, Assignment, Bus, CoordinatorToRobot, Endpoint, Hello, InProcessBus, Message,
+    Activity, Address, Assignment, Bus, CoordinatorToRobot, Endpoint, Hello, InProcessBus, Message,
     PROTOCOL_VERSION, RobotReport, RobotToCoordinator, TriggerAnswer,
 };
 
@@ -113,12 +113,18 @@ impl Peer {
     }
 
     pub fn heartbeat(&mut self, step: u64, current: &str) {
+        self.heartbeat_doing(step, current, Activity::default());
+    }
+
+    /// A heartbeat that reports what the robot does, since when.
+    pub fn heartbeat_doing(&mut self, step: u64, current: &str, activity: Activity) {
         self.send(RobotToCoordinator::Heartbeat {
             robot: self.id.clone(),
             report: RobotReport {
                 step,
                 pose: (0.0, 0.0, 0.0),
                 current: current.to_string(),
+                activity,
             },
         });
     }

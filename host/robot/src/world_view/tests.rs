@@ -187,3 +187,52 @@ fn world_events_of_data_actions_reach_the_environment_of_every_robot() {
         assert_eq!(environment, ["sample-deposited", "meal-loaded"], "{robot}");
     }
 }
+
+#[test]
+fn the_motion_is_the_command_awaiting_its_answer() {
+    use adaptask_protocol::Motion as Moves;
+    let v = view("carrier-1");
+    v.set_map(Map {
+        places: [(
+            "kitchen".to_string(),
+            adaptask_mission::map::Place { x: 1.0, y: 1.0 },
+        )]
+        .into(),
+        ..Map::default()
+    });
+    assert_eq!(v.motion(), Moves::None);
+    assert_eq!(v.go_to_place("kitchen"), CommandOutcome::Accepted);
+    let drive = v.take_commands()[0];
+    assert_eq!(
+        v.motion(),
+        Moves::DrivesTo {
+            place: "kitchen".into()
+        }
+    );
+    assert_eq!(v.act("open", "locked_drawer"), CommandOutcome::Accepted);
+    let act = v.take_commands()[0];
+    assert_eq!(
+        v.motion(),
+        Moves::Acts {
+            action: "open".into(),
+            object: "locked_drawer".into()
+        },
+        "the action is awaited first"
+    );
+    v.absorb(&[event(EventKind::ActionDone, act.seq, "carrier-1", "")]);
+    assert_eq!(
+        v.motion(),
+        Moves::DrivesTo {
+            place: "kitchen".into()
+        }
+    );
+    v.absorb(&[event(EventKind::Arrived, drive.seq, "carrier-1", "")]);
+    assert_eq!(v.motion(), Moves::None);
+    assert_eq!(
+        v.go_to_point(Position { x: 2.5, y: -1.0 }),
+        CommandOutcome::Accepted
+    );
+    assert_eq!(v.motion(), Moves::DrivesToPoint { x: 2.5, y: -1.0 });
+    v.halt();
+    assert_eq!(v.motion(), Moves::None, "stopped");
+}
