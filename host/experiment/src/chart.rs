@@ -1,6 +1,6 @@
 //! [`Chart`]: Table 1 as grouped bars like the paper's Figure 7 (adaptask
-//! beside the paper's 40 Gazebo runs, as a percentage of each one's cases,
-//! counts on the bars), and with a sensing-noise sweep a second panel: the
+//! beside the figures of the mission's `experiment.yaml`, if it gives any,
+//! as a percentage of each one's cases, counts on the bars), and with a sensing-noise sweep a second panel: the
 //! selection accuracy against the noise. Drawn with plotters, once for SVG
 //! and once for PNG; the PNG's text uses DejaVu Sans embedded in the binary
 //! (the `dejavu` crate), so no system font is needed.
@@ -12,7 +12,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::ExperimentError;
-use crate::table::{Counts, ExperimentTable, PAPER};
+use crate::table::{Counts, ExperimentTable};
 
 /// One panel's size in pixels.
 const PANEL: (u32, u32) = (820, 460);
@@ -158,10 +158,10 @@ impl<'a> Chart<'a> {
     ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
         let ours = self.table.counts();
         let ours_rows = rows(&ours);
-        let mut caption = format!(
-            "Table 1: adaptask ({} cases) beside the paper (40 in Gazebo)",
-            ours.total
-        );
+        let mut caption = format!("Table 1: adaptask ({} cases)", ours.total);
+        if let Some(paper) = &self.table.paper {
+            caption.push_str(&format!(" beside the {}", paper.label));
+        }
         if self.table.sensing_noise > 0.0 {
             caption.push_str(&format!(", noise {}", self.table.sensing_noise));
         }
@@ -197,11 +197,24 @@ impl<'a> Chart<'a> {
             .draw()?;
         let pct = |n: usize, total: usize| 100.0 * n as f64 / total.max(1) as f64;
         let width = 0.36;
-        for (who, rows, total, colour) in [
-            ("adaptask", ours_rows, ours.total, OURS),
-            ("paper", rows(&PAPER), PAPER.total, THEIRS),
-        ] {
-            let offset = if who == "adaptask" { -width } else { 0.0 };
+        let mut groups = vec![("adaptask".to_string(), ours_rows, ours.total, OURS)];
+        if let Some(paper) = &self.table.paper {
+            groups.push((
+                paper.label.clone(),
+                rows(&paper.counts),
+                paper.counts.total,
+                THEIRS,
+            ));
+        }
+        let single = groups.len() == 1;
+        for (who, rows, total, colour) in groups {
+            let offset = if single {
+                -width / 2.0
+            } else if who == "adaptask" {
+                -width
+            } else {
+                0.0
+            };
             chart
                 .draw_series(rows.iter().enumerate().map(|(i, (_, n))| {
                     let x0 = i as f64 + offset;
@@ -289,22 +302,41 @@ mod tests {
     fn empty() -> ExperimentTable {
         ExperimentTable {
             cases: Vec::new(),
+            tasks: vec!["t".into()],
+            observations: Vec::new(),
             alternatives: Vec::new(),
             loaded: Vec::new(),
             hot_deploy: None,
             sensing_noise: 0.0,
+            paper: None,
             wall: Duration::ZERO,
             workers: 1,
+            timings: crate::table::Timings::default(),
         }
     }
 
     #[test]
-    fn an_empty_table_draws_the_paper_bars() {
-        let svg = empty().svg_chart().expect("drawn");
+    fn the_figures_of_the_experiment_file_are_drawn_beside_ours_only_when_given() {
+        let mut table = empty();
+        let svg = table.svg_chart().expect("drawn");
         assert!(svg.starts_with("<svg"), "{svg}");
         assert!(svg.trim_end().ends_with("</svg>"));
-        assert!(svg.contains("\n33\n</text>"), "the paper's completed count");
         assert!(svg.contains("right choice"), "a group's name");
+        assert!(!svg.contains("beside"), "no figures to draw beside ours");
+        table.paper = Some(crate::spec::PaperFigures {
+            label: "paper (40 in Gazebo)".into(),
+            counts: Counts {
+                total: 40,
+                completed: 33,
+                failures_before: 3,
+                failures_after: 4,
+                adaptation_successes: 37,
+                adaptation_failures: 0,
+            },
+        });
+        let svg = table.svg_chart().expect("drawn");
+        assert!(svg.contains("\n33\n</text>"), "the paper's completed count");
+        assert!(svg.contains("beside the paper (40 in Gazebo)"), "{svg}");
     }
 
     #[test]

@@ -9,16 +9,18 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use adaptask_coordinator::DeployRequest;
+use adaptask_mission::map::Map;
 use adaptask_plugin_host::{HostConfig, PluginHost};
 use adaptask_protocol::TriggerAnswer;
 use adaptask_robot::Happening;
 use adaptask_run::{EmbeddedRun, RunConfig, RunReport};
 
 use crate::cases::CaseSpec;
-use crate::decision::DecisionTable;
 use crate::error::ExperimentError;
 use crate::hot_deploy::{DeployRecord, deploy_request, deploy_when_under_way};
-use crate::table::ExperimentTable;
+use crate::observe::View;
+use crate::spec::ExperimentSpec;
+use crate::table::{ExperimentTable, Timings};
 
 /// How an experiment runs.
 #[derive(Debug, Clone, Default)]
@@ -100,15 +102,15 @@ impl FailureKind {
 /// How one case ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CaseOutcome {
-    /// Completed with the expected alternative.
+    /// Completed with the expected alternatives.
     Success,
     /// Completed with another alternative (an adaptation failure).
     WrongAlternative,
     /// Completed, but the hot deployment was refused or never made.
     CompletedWithoutDeploy,
-    /// Failed before the adaptable task was decided.
+    /// Failed before an adaptable task was decided.
     FailedBefore,
-    /// Failed after it was decided.
+    /// Failed after one was decided.
     FailedAfter,
 }
 
@@ -125,17 +127,27 @@ impl CaseOutcome {
     }
 }
 
-/// One case's result.
+/// What one decision of a case did.
 #[derive(Debug, Clone, PartialEq)]
-pub struct CaseResult {
-    /// The case.
-    pub case: CaseSpec,
-    /// Whether the adaptable task was decided (a `Chose` happening exists).
+pub struct DecisionResult {
+    /// The adaptable task.
+    pub task: String,
+    /// Whether it was decided (a `Chose` happening exists).
     pub decided: bool,
     /// The alternative chosen, if one was.
     pub selected: Option<String>,
     /// Every trigger's answer and its reason, in selection order.
     pub answers: Vec<TriggerAnswer>,
+}
+
+/// One case's result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseResult {
+    /// The case, with its observations and expectations at the moment of
+    /// its decisions.
+    pub case: CaseSpec,
+    /// Each decision of the experiment, in its order.
+    pub decisions: Vec<DecisionResult>,
     /// Whether the mission completed.
     pub completed: bool,
     /// How the case ended.
@@ -148,24 +160,45 @@ pub struct CaseResult {
     pub deploy: Option<DeployRecord>,
     /// Simulated seconds.
     pub sim_time_s: f64,
-    /// Wall time of the run.
+    /// Wall time of the run's steps.
     pub wall: Duration,
+    /// Wall time of setting the run up (mission, scenario, world, robots).
+    pub setup: Duration,
 }
 
 impl CaseResult {
-    /// Whether the selection was right (`None`: nothing was selected).
+    /// Whether any adaptable task was decided.
+    pub fn decided(&self) -> bool {
+        self.decisions.iter().any(|d| d.decided)
+    }
+
+    /// The alternative the first decision selected.
+    pub fn selected(&self) -> Option<&str> {
+        self.decisions.first().and_then(|d| d.selected.as_deref())
+    }
+
+    /// Whether every decision taken selected its expected alternative
+    /// (`None`: nothing was decided).
     pub fn correct_selection(&self) -> Option<bool> {
-        if !self.decided {
+        if !self.decided() {
             return None;
         }
-        Some(self.selected.as_deref() == self.case.expected_alternative())
+        Some(
+            self.decisions
+                .iter()
+                .enumerate()
+                .filter(|(_, d)| d.decided)
+                .all(|(i, d)| d.selected.as_deref() == self.case.expected_alternative(i)),
+        )
     }
 }
 
 /// What every case of one experiment shares.
-struct Setup {
-    /// The decision table, for the conditions at the moment of the decision.
-    table: DecisionTable,
+struct Setup<'a> {
+    /// The experiment: its decisions and observations.
+    spec: &'a ExperimentSpec,
+    /// The map, for the observations.
+    map: &'a Map,
     /// The alternatives the mission has at the decision (loaded or hot-deployed).
     available: Vec<String>,
     /// Alternatives removed from the mission as loaded.
@@ -226,35 +259,39 @@ pub fn run_experiment(
     cases: &[CaseSpec],
     options: &ExperimentOptions,
 ) -> Result<ExperimentTable, ExperimentError> {
+    let folder = crate::load_folder(mission_dir)?;
+    let spec = ExperimentSpec::load(mission_dir, &folder)?;
+    run_cases(mission_dir, &folder, &spec, cases, options)
+}
+
+/// [`run_experiment`] for a loaded folder and experiment.
+pub fn run_cases(
+    mission_dir: &Path,
+    folder: &adaptask_mission::MissionFolder,
+    spec: &ExperimentSpec,
+    cases: &[CaseSpec],
+    options: &ExperimentOptions,
+) -> Result<ExperimentTable, ExperimentError> {
     let started = Instant::now();
     let mission = |reason: String| ExperimentError::Mission {
         dir: mission_dir.to_path_buf(),
         reason,
     };
-    let folder = adaptask_mission::load(mission_dir).map_err(|e| mission(e.to_string()))?;
-    let alternatives = by_priority(&folder);
+    let alternatives = by_priority(folder);
     let loaded = loaded_alternatives(&alternatives, options).map_err(mission)?;
     adaptask_robot::SensingNoise::new(options.sensing_noise, 0)
         .map_err(|e| mission(format!("--sensing-noise: {e}")))?;
     let deploy = match &options.hot_deploy {
-        Some(name) => Some(deploy_request(mission_dir, &folder, name)?),
+        Some(name) => Some(deploy_request(mission_dir, folder, name)?),
         None => None,
     };
-    // The expected alternative among those the mission has at the decision.
-    let table = DecisionTable::load(mission_dir)?;
+    // The expected alternatives among those the mission has at the decision.
     let at_decision = |name: &str| {
         loaded.iter().any(|a| a == name) || options.hot_deploy.as_deref() == Some(name)
     };
     let cases: Vec<CaseSpec> = cases
         .iter()
-        .map(|c| {
-            let mut c = c.clone();
-            c.expected = table
-                .expect_among(c.mobility, c.company, &at_decision)
-                .unwrap_or_default()
-                .to_string();
-            c
-        })
+        .map(|c| c.at_decisions(spec, &[], &at_decision))
         .collect();
     let cases = &cases[..];
     let max_sim_s = options
@@ -262,12 +299,13 @@ pub fn run_experiment(
         .or(folder.mission.limits.time_bound_s.map(|t| t + 60.0))
         .unwrap_or(3600.0);
     let setup = Setup {
+        spec,
+        map: &folder.map,
         available: loaded
             .iter()
             .cloned()
             .chain(options.hot_deploy.clone())
             .collect(),
-        table: table.clone(),
         without: alternatives
             .iter()
             .filter(|a| !loaded.contains(a))
@@ -348,14 +386,25 @@ pub fn run_experiment(
     if let Some(e) = first_error {
         return Err(e);
     }
+    let cases: Vec<CaseResult> = results.into_iter().flatten().collect();
+    let timings = Timings {
+        cases: Duration::ZERO,
+        loading: cases.iter().map(|c| c.setup).sum(),
+        running: cases.iter().map(|c| c.wall).sum(),
+        wall: started.elapsed(),
+    };
     Ok(ExperimentTable {
-        cases: results.into_iter().flatten().collect(),
+        cases,
+        tasks: spec.decisions.iter().map(|d| d.task.clone()).collect(),
+        observations: spec.observations.iter().map(|o| o.name.clone()).collect(),
         alternatives,
         loaded,
         hot_deploy: options.hot_deploy.clone(),
         sensing_noise: options.sensing_noise,
+        paper: spec.paper.clone(),
         wall: started.elapsed(),
         workers,
+        timings,
     })
 }
 
@@ -364,8 +413,9 @@ fn run_case(
     case: &CaseSpec,
     cache_dir: &Path,
     host: Arc<PluginHost>,
-    setup: &Setup,
+    setup: &Setup<'_>,
 ) -> Result<CaseResult, ExperimentError> {
+    let loading = Instant::now();
     let mut config = RunConfig::new(mission_dir);
     config.scenario = Some(case.path.clone());
     config.cache_dir = Some(cache_dir.to_path_buf());
@@ -378,38 +428,47 @@ fn run_case(
         reason: e.to_string(),
     };
     let mut run = EmbeddedRun::with_host(&config, Some(host)).map_err(error)?;
+    let setup_time = loading.elapsed();
     let deploy = match &setup.deploy {
         Some(request) => deploy_when_under_way(&mut run, request, setup.watchdog).map_err(error)?,
         None => None,
     };
-    // Step as `run` does, looking at the world when the adaptable task's
-    // robot reports that it is deciding: the conditions that count are
+    // Step as `run` does, looking at the world when an adaptable task's
+    // robot reports that it is deciding: the observations that count are
     // those of that moment (people may have come or gone).
-    let mut in_room = None;
+    let decisions = &setup.spec.decisions;
+    let mut moments: Vec<Option<Vec<String>>> = vec![None; decisions.len()];
     while run.outcome().is_none() && run.steps() < setup.watchdog {
         run.step().map_err(error)?;
-        if in_room.is_none() && run.coordinator().decision(&setup.table.task).0 {
-            let state = run.world().state();
-            in_room = adaptask_sim::perception::humans_in_room(
-                &state,
-                run.world().map(),
-                &setup.table.room,
-            )
-            .ok();
+        if moments.iter().any(Option::is_none) {
+            observe(&mut run, setup, &mut moments);
         }
     }
     let report = run.run(setup.watchdog).map_err(error)?;
-    let case = match &in_room {
-        Some(people) => case.at_decision(&setup.table, people, &|n| {
-            setup.available.iter().any(|a| a == n)
-        }),
-        None => case.clone(),
-    };
-    let mut result = tabulate(&case, &report);
+    let case = case.at_decisions(setup.spec, &moments, &|n| {
+        setup.available.iter().any(|a| a == n)
+    });
+    let tasks: Vec<&str> = decisions.iter().map(|d| d.task.as_str()).collect();
+    let mut result = tabulate(&case, &tasks, &report);
+    result.setup = setup_time;
     if setup.deploy.is_some() {
         with_deploy(&mut result, deploy);
     }
     Ok(result)
+}
+
+/// The observations of every decision that its robot has just reported
+/// it is deciding, read from the world state of this step.
+fn observe(run: &mut EmbeddedRun, setup: &Setup<'_>, moments: &mut [Option<Vec<String>>]) {
+    for (i, d) in setup.spec.decisions.iter().enumerate() {
+        if moments[i].is_none() && run.coordinator().decision(&d.task).0 {
+            let view = View::of_state(
+                &run.world().state(),
+                adaptask_run::clinical_records(run.world()),
+            );
+            moments[i] = Some(view.read_all(setup.map, &setup.spec.observations));
+        }
+    }
 }
 
 /// Records a case's hot deployment: a refused one is the case's failure
@@ -424,22 +483,36 @@ fn with_deploy(result: &mut CaseResult, deploy: Option<DeployRecord>) {
     result.deploy = deploy;
 }
 
-/// One case's row from its run report.
-pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
-    let chose = report.happenings.values().flatten().find_map(|h| match h {
-        Happening::Chose {
-            answers,
-            alternative,
-            ..
-        } => Some((answers, alternative)),
-        _ => None,
-    });
-    let decided = chose.is_some();
-    let selected = chose.and_then(|(_, a)| a.clone());
-    let answers = chose
-        .map(|(answers, _)| answers.clone())
-        .unwrap_or_default();
-    let right = selected.as_deref() == case.expected_alternative();
+/// One case's row from its run report: each of `tasks` (the experiment's
+/// decisions, in order) with what its robot chose.
+pub fn tabulate(case: &CaseSpec, tasks: &[&str], report: &RunReport) -> CaseResult {
+    let decisions: Vec<DecisionResult> = tasks
+        .iter()
+        .map(|task| {
+            let chose = report.happenings.values().flatten().find_map(|h| match h {
+                Happening::Chose {
+                    task: t,
+                    answers,
+                    alternative,
+                    ..
+                } if t == task => Some((answers, alternative)),
+                _ => None,
+            });
+            DecisionResult {
+                task: task.to_string(),
+                decided: chose.is_some(),
+                selected: chose.and_then(|(_, a)| a.clone()),
+                answers: chose.map(|(a, _)| a.clone()).unwrap_or_default(),
+            }
+        })
+        .collect();
+    let decided = decisions.iter().any(|d| d.decided);
+    let wrong: Vec<(usize, &DecisionResult)> = decisions
+        .iter()
+        .enumerate()
+        .filter(|(i, d)| d.decided && d.selected.as_deref() != case.expected_alternative(*i))
+        .collect();
+    let right = wrong.is_empty();
     let (outcome, failure_kind) = match (report.completed, decided) {
         (true, _) if right => (CaseOutcome::Success, None),
         (true, _) => (
@@ -452,8 +525,8 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
                 .as_deref()
                 .map_or(FailureKind::Other, FailureKind::classify);
             // A wrong choice is the first thing that went wrong: what failed
-            // after it (e.g. a patient who cannot take the tray, so the time
-            // bound ran out) stays in the failure text.
+            // after it (e.g. a person who cannot take what the robot
+            // brings, so the time bound ran out) stays in the failure text.
             let kind = if d && !right && kind != FailureKind::NoAlternative {
                 FailureKind::WrongAlternative
             } else {
@@ -481,11 +554,23 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
     };
     // A wrong choice says what was chosen and expected, then what followed.
     let failure = if decided && !right {
-        let choice = format!(
-            "selected {}, expected {}",
-            selected.as_deref().unwrap_or("none"),
-            case.expected_alternative().unwrap_or("none")
-        );
+        let several = decisions.len() > 1;
+        let choice = wrong
+            .iter()
+            .map(|(i, d)| {
+                format!(
+                    "{}selected {}, expected {}",
+                    if several {
+                        format!("{}: ", d.task)
+                    } else {
+                        String::new()
+                    },
+                    d.selected.as_deref().unwrap_or("none"),
+                    case.expected_alternative(*i).unwrap_or("none")
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("; ");
         Some(match &report_failure {
             Some(then) => format!("{choice}; then {then}"),
             None => choice,
@@ -495,9 +580,7 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
     };
     CaseResult {
         case: case.clone(),
-        decided,
-        selected,
-        answers,
+        decisions,
         completed: report.completed,
         outcome,
         failure,
@@ -505,11 +588,12 @@ pub fn tabulate(case: &CaseSpec, report: &RunReport) -> CaseResult {
         deploy: None,
         sim_time_s: report.sim_time_s,
         wall: report.wall,
+        setup: Duration::ZERO,
     }
 }
 
 /// Each robot's task started and not finished, with when it started
-/// (`turtlebot1 wait_load since 76.20 s, …`).
+/// (`robot1 wait_load since 76.20 s, …`).
 fn unfinished(report: &RunReport) -> String {
     let dt = report.sim_time_s / report.steps.max(1) as f64;
     let mut out = Vec::new();
@@ -534,22 +618,22 @@ fn unfinished(report: &RunReport) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::decision::{Company, Mobility};
+    use crate::expect::Expected;
 
     fn completed_case() -> CaseResult {
         CaseResult {
             case: CaseSpec {
                 name: "case-001.yaml".into(),
                 path: PathBuf::new(),
-                mobility: Mobility::Bedridden,
-                posture: adaptask_sim_ipc::HumanPosture::InBed,
-                companions: "none".into(),
-                company: Company::Alone,
-                expected: "assistant_places_meal".into(),
+                observed: vec!["a".into()],
+                expected: vec![Expected::Alternative("alt_b".into())],
             },
-            decided: true,
-            selected: Some("assistant_places_meal".into()),
-            answers: Vec::new(),
+            decisions: vec![DecisionResult {
+                task: "t".into(),
+                decided: true,
+                selected: Some("alt_b".into()),
+                answers: Vec::new(),
+            }],
             completed: true,
             outcome: CaseOutcome::Success,
             failure: None,
@@ -557,6 +641,7 @@ mod tests {
             deploy: None,
             sim_time_s: 100.0,
             wall: Duration::ZERO,
+            setup: Duration::ZERO,
         }
     }
 
@@ -586,14 +671,32 @@ mod tests {
     }
 
     #[test]
+    fn a_case_is_right_when_every_decision_taken_chose_its_expected_alternative() {
+        let mut case = completed_case();
+        case.case.expected.push(Expected::None);
+        case.decisions.push(DecisionResult {
+            task: "u".into(),
+            decided: false,
+            selected: None,
+            answers: Vec::new(),
+        });
+        assert_eq!(case.correct_selection(), Some(true), "an undecided task does not count");
+        case.decisions[1].decided = true;
+        case.decisions[1].selected = Some("alt_c".into());
+        assert_eq!(case.correct_selection(), Some(false));
+        case.decisions.iter_mut().for_each(|d| d.decided = false);
+        assert_eq!(case.correct_selection(), None);
+    }
+
+    #[test]
     fn failure_texts_are_classified() {
         let cases = [
             (
-                "robot `turtlebot2`: task `navigate_to_room` failed (navigation: failed-no-path)",
+                "robot `r2`: task `navigate_to_room` failed (navigation: failed-no-path)",
                 FailureKind::NoPath,
             ),
             (
-                "robot `turtlebot1`: task `return_home` failed (navigation: failed-blocked)",
+                "robot `r1`: task `return_home` failed (navigation: failed-blocked)",
                 FailureKind::Blocked,
             ),
             (
@@ -605,14 +708,11 @@ mod tests {
                 FailureKind::TimeBound,
             ),
             (
-                "robot `turtlebot1`: no applicable alternative for `deliver_meal`",
+                "robot `r1`: no applicable alternative for `deliver`",
                 FailureKind::NoAlternative,
             ),
-            (
-                "robot `turtlebot2`: plugin `skill-pick-place` trapped",
-                FailureKind::PluginError,
-            ),
-            ("robot `turtlebot1` lost", FailureKind::Other),
+            ("robot `r2`: plugin `skill-x` trapped", FailureKind::PluginError),
+            ("robot `r1` lost", FailureKind::Other),
         ];
         for (text, kind) in cases {
             assert_eq!(FailureKind::classify(text), kind, "{text}");

@@ -8,7 +8,8 @@ use std::path::Path;
 use crate::cases::CaseSpec;
 use crate::chart::AccuracyPoint;
 use crate::error::ExperimentError;
-use crate::experiment::{ExperimentOptions, run_experiment};
+use crate::experiment::{ExperimentOptions, run_cases};
+use crate::spec::ExperimentSpec;
 use crate::table::ExperimentTable;
 
 /// One table per sensing-noise level, in the order asked.
@@ -25,6 +26,20 @@ pub fn run_noise_sweep(
     options: &ExperimentOptions,
     noise: &[f64],
 ) -> Result<NoiseSweep, ExperimentError> {
+    let folder = crate::load_folder(mission_dir)?;
+    let spec = ExperimentSpec::load(mission_dir, &folder)?;
+    sweep_cases(mission_dir, &folder, &spec, cases, options, noise)
+}
+
+/// [`run_noise_sweep`] for a loaded folder and experiment.
+pub fn sweep_cases(
+    mission_dir: &Path,
+    folder: &adaptask_mission::MissionFolder,
+    spec: &ExperimentSpec,
+    cases: &[CaseSpec],
+    options: &ExperimentOptions,
+    noise: &[f64],
+) -> Result<NoiseSweep, ExperimentError> {
     let tables = noise
         .iter()
         .map(|&p| {
@@ -32,7 +47,7 @@ pub fn run_noise_sweep(
                 sensing_noise: p,
                 ..options.clone()
             };
-            run_experiment(mission_dir, cases, &options)
+            run_cases(mission_dir, folder, spec, cases, &options)
         })
         .collect::<Result<_, _>>()?;
     Ok(NoiseSweep { tables })

@@ -1,19 +1,27 @@
-//! [`ExperimentTable`]: the paper's Table 1 of an experiment's results, the
-//! lines beyond the paper (loaded alternatives, hot deployment, the priority
-//! rule, sensing noise, the real-time factor) and the per-case CSV.
+//! [`ExperimentTable`]: the paper's Table 1 of an experiment's results
+//! (beside the figures the mission's `experiment.yaml` gives, if any), the
+//! lines beyond the paper (loaded alternatives, hot deployment, the
+//! priority rule, sensing noise, the real-time factor, where the time
+//! went) and the per-case CSV.
 
 use std::fmt::Write as _;
 use std::time::Duration;
 
 use adaptask_protocol::{TriggerAnswer, TriggerOutcome};
 
+use crate::cases::quote;
 use crate::experiment::{CaseOutcome, CaseResult, FailureKind};
+use crate::spec::PaperFigures;
 
 /// The paper's Table 1 and the per-case results behind it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExperimentTable {
     /// Every case, in case order.
     pub cases: Vec<CaseResult>,
+    /// The adaptable tasks whose choices are checked (the experiment's decisions).
+    pub tasks: Vec<String>,
+    /// The observations' names (the CSV's condition columns).
+    pub observations: Vec<String>,
     /// Every alternative of the mission, high priority first (the CSV's trigger columns).
     pub alternatives: Vec<String>,
     /// The alternatives each case started with, high priority first.
@@ -22,10 +30,29 @@ pub struct ExperimentTable {
     pub hot_deploy: Option<String>,
     /// The probability of a perception error about people (0: perfect sensing).
     pub sensing_noise: f64,
-    /// Wall time of the whole experiment.
+    /// The figures printed beside ours (`experiment.yaml`'s `paper`).
+    pub paper: Option<PaperFigures>,
+    /// Wall time of the runs.
     pub wall: Duration,
     /// Worker threads used.
     pub workers: usize,
+    /// Where the time went.
+    pub timings: Timings,
+}
+
+/// Where an experiment's time went.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Timings {
+    /// Making the cases: generating them (and writing their files), or
+    /// reading `--cases-dir` (wall time; set by the caller).
+    pub cases: Duration,
+    /// Setting up each case's run (mission, scenario, world, coordinator,
+    /// robots), summed over the cases.
+    pub loading: Duration,
+    /// Stepping each case's run to its end, summed over the cases.
+    pub running: Duration,
+    /// Wall time of the runs (all workers).
+    pub wall: Duration,
 }
 
 /// Table 1's counts.
@@ -39,28 +66,18 @@ pub struct Counts {
     pub failures_before: usize,
     /// Failures after the adaptation.
     pub failures_after: usize,
-    /// Selections of the expected alternative.
+    /// Cases whose decisions selected the expected alternatives.
     pub adaptation_successes: usize,
-    /// Selections of another alternative (or none).
+    /// Cases in which a decision selected another alternative (or none).
     pub adaptation_failures: usize,
 }
 
-/// The paper's figures (Filippone et al., SEAMS 2024, Table 1; 40 cases).
-pub const PAPER: Counts = Counts {
-    total: 40,
-    completed: 33,
-    failures_before: 3,
-    failures_after: 4,
-    adaptation_successes: 37,
-    adaptation_failures: 0,
-};
-
-/// How the priority rule decided the cases where several triggers held.
+/// How the priority rule decided the decisions where several triggers held.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct PriorityCounts {
-    /// Decided cases in which two or more triggers held.
+    /// Decisions in which two or more triggers held.
     pub several_held: usize,
-    /// Of those, the cases whose selection is the highest-priority holding one.
+    /// Of those, the decisions whose selection is the highest-priority holding one.
     pub decided_by_priority: usize,
 }
 
@@ -82,22 +99,22 @@ impl ExperimentTable {
         Counts {
             total: self.cases.len(),
             completed: count(&|c| c.completed),
-            failures_before: count(&|c| !c.completed && !c.decided),
-            failures_after: count(&|c| !c.completed && c.decided),
+            failures_before: count(&|c| !c.completed && !c.decided()),
+            failures_after: count(&|c| !c.completed && c.decided()),
             adaptation_successes: count(&|c| c.correct_selection() == Some(true)),
             adaptation_failures: count(&|c| c.correct_selection() == Some(false)),
         }
     }
 
-    /// The cases where two or more triggers held (every trigger is
+    /// The decisions where two or more triggers held (every trigger is
     /// evaluated, in selection order) and whether the priority rule decided.
     pub fn priority(&self) -> PriorityCounts {
         let mut counts = PriorityCounts {
             several_held: 0,
             decided_by_priority: 0,
         };
-        for case in self.cases.iter().filter(|c| c.decided) {
-            let mut holding = case
+        for d in self.cases.iter().flat_map(|c| &c.decisions).filter(|d| d.decided) {
+            let mut holding = d
                 .answers
                 .iter()
                 .filter(|a| a.outcome == TriggerOutcome::Holds)
@@ -107,7 +124,7 @@ impl ExperimentTable {
             };
             if holding.next().is_some() {
                 counts.several_held += 1;
-                if case.selected.as_deref() == Some(first) {
+                if d.selected.as_deref() == Some(first) {
                     counts.decided_by_priority += 1;
                 }
             }
@@ -125,7 +142,7 @@ impl ExperimentTable {
             selected: self
                 .cases
                 .iter()
-                .filter(|c| c.selected.as_deref() == Some(name))
+                .filter(|c| c.decisions.iter().any(|d| d.selected.as_deref() == Some(name)))
                 .count(),
         })
     }
@@ -136,37 +153,38 @@ impl ExperimentTable {
         sim / self.wall.as_secs_f64().max(1e-9)
     }
 
-    /// Table 1 beside the paper's figures, then the lines beyond the paper
-    /// and every case that did not succeed.
+    /// Table 1 (beside the experiment's `paper` figures, if any), then the
+    /// lines beyond the paper and every case that did not succeed.
     pub fn render(&self) -> String {
         let c = self.counts();
-        let rows = [
-            ("total", c.total, PAPER.total),
-            ("completed", c.completed, PAPER.completed),
+        let p = self.paper.as_ref().map(|p| p.counts);
+        let rows: [(&str, usize, Option<usize>); 7] = [
+            ("total", c.total, p.map(|p| p.total)),
+            ("completed", c.completed, p.map(|p| p.completed)),
             (
                 "failures",
                 c.failures_before + c.failures_after,
-                PAPER.failures_before + PAPER.failures_after,
+                p.map(|p| p.failures_before + p.failures_after),
             ),
             (
                 "  before the adaptation",
                 c.failures_before,
-                PAPER.failures_before,
+                p.map(|p| p.failures_before),
             ),
             (
                 "  after the adaptation",
                 c.failures_after,
-                PAPER.failures_after,
+                p.map(|p| p.failures_after),
             ),
             (
                 "adaptation successes",
                 c.adaptation_successes,
-                PAPER.adaptation_successes,
+                p.map(|p| p.adaptation_successes),
             ),
             (
                 "adaptation failures",
                 c.adaptation_failures,
-                PAPER.adaptation_failures,
+                p.map(|p| p.adaptation_failures),
             ),
         ];
         let mut out = String::new();
@@ -178,13 +196,23 @@ impl ExperimentTable {
         if self.sensing_noise > 0.0 {
             let _ = writeln!(out, "sensing noise: P = {}", self.sensing_noise);
         }
-        let _ = writeln!(
-            out,
-            "{:<26} {:>9} {:>22}",
-            "Table 1", "adaptask", "paper (40 in Gazebo)"
-        );
-        for (name, ours, paper) in rows {
-            let _ = writeln!(out, "{name:<26} {ours:>9} {paper:>22}");
+        match &self.paper {
+            Some(paper) => {
+                let _ = writeln!(out, "{:<26} {:>9} {:>22}", "Table 1", "adaptask", paper.label);
+            }
+            None => {
+                let _ = writeln!(out, "{:<26} {:>9}", "Table 1", "adaptask");
+            }
+        }
+        for (name, ours, theirs) in rows {
+            match theirs {
+                Some(theirs) => {
+                    let _ = writeln!(out, "{name:<26} {ours:>9} {theirs:>22}");
+                }
+                None => {
+                    let _ = writeln!(out, "{name:<26} {ours:>9}");
+                }
+            }
         }
         if let Some(d) = self.deploys() {
             let _ = writeln!(
@@ -226,14 +254,33 @@ impl ExperimentTable {
         out
     }
 
+    /// One line of where the time went: making the cases, loading and
+    /// running them (each summed over the cases), the runs' wall time.
+    pub fn render_timings(&self) -> String {
+        let t = &self.timings;
+        format!(
+            "time: cases {:.2} s, loading {:.2} s and running {:.2} s (summed over {} cases on {} workers), runs {:.2} s wall\n",
+            t.cases.as_secs_f64(),
+            t.loading.as_secs_f64(),
+            t.running.as_secs_f64(),
+            self.cases.len(),
+            self.workers,
+            t.wall.as_secs_f64()
+        )
+    }
+
     /// The header of the per-case CSV.
     pub fn csv_header(&self) -> String {
-        let mut out = String::from(
-            "case,sensing noise,mobility,posture,companions,company,expected,selected",
-        );
-        for alt in &self.alternatives {
-            let _ = write!(out, ",trigger {alt}");
-        }
+        let mut fields = vec!["case".to_string(), "sensing noise".to_string()];
+        fields.extend(self.observations.iter().map(|o| quote(o)));
+        let headings = |word: &str| match self.tasks.as_slice() {
+            [_] => vec![word.to_string()],
+            many => many.iter().map(|t| format!("{word} {t}")).collect(),
+        };
+        fields.extend(headings("expected"));
+        fields.extend(headings("selected"));
+        fields.extend(self.alternatives.iter().map(|a| format!("trigger {a}")));
+        let mut out = fields.join(",");
         out.push_str(
             ",deployed at s,deploy,outcome,failure reason,failure,sim time s,wall time s\n",
         );
@@ -249,11 +296,15 @@ impl ExperimentTable {
                 fields.find(',').unwrap_or(fields.len()),
                 &format!(",{}", self.sensing_noise),
             );
-            let _ = write!(out, "{fields},{}", c.selected.as_deref().unwrap_or(""));
+            out.push_str(&fields);
+            for d in &c.decisions {
+                let _ = write!(out, ",{}", quote(d.selected.as_deref().unwrap_or("")));
+            }
             for alt in &self.alternatives {
                 let answer = c
-                    .answers
+                    .decisions
                     .iter()
+                    .flat_map(|d| &d.answers)
                     .find(|a| a.alternative == *alt)
                     .map(answer_str)
                     .unwrap_or_default();
@@ -289,8 +340,7 @@ impl ExperimentTable {
     }
 }
 
-/// A trigger's answer with the trigger's own reason: `holds: inpatient
-/// bedridden, alone in patient_room`.
+/// A trigger's answer with the trigger's own reason: `holds: <its reason>`.
 fn answer_str(a: &TriggerAnswer) -> String {
     let verdict = match &a.outcome {
         TriggerOutcome::Holds => "holds".to_string(),
@@ -302,13 +352,5 @@ fn answer_str(a: &TriggerAnswer) -> String {
         verdict
     } else {
         format!("{verdict}: {}", a.reason)
-    }
-}
-
-fn quote(field: &str) -> String {
-    if field.contains([',', '"', '\n']) {
-        format!("\"{}\"", field.replace('"', "\"\""))
-    } else {
-        field.to_string()
     }
 }

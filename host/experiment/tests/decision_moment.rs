@@ -4,7 +4,10 @@
 
 use std::path::{Path, PathBuf};
 
-use adaptask_experiment::{CaseOutcome, ExperimentOptions, read_cases_dir, run_experiment};
+use adaptask_experiment::{
+    CaseOutcome, ExperimentOptions, ExperimentSpec, Expected, load_folder, read_cases_dir,
+    run_experiment,
+};
 
 fn mission() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery")
@@ -40,22 +43,26 @@ people:
 fn a_visitor_who_comes_after_the_decision_does_not_count() {
     let dir = tempfile::tempdir().expect("temp dir");
     std::fs::write(dir.path().join("late-visitor.yaml"), LATE_VISITOR).expect("written");
+    let folder = load_folder(&mission()).expect("loads");
+    let spec = ExperimentSpec::load(&mission(), &folder).expect("experiment.yaml");
+    let company = spec.observation("company").expect("observed");
     let cases = read_cases_dir(&mission(), dir.path()).expect("read");
     // Counted once every move is made, the visitor is there: accompanied.
-    assert_eq!(cases[0].expected, "tray_handover");
+    assert_eq!(cases[0].observed[company], "accompanied");
+    assert_eq!(cases[0].expected, [Expected::Alternative("tray_handover".into())]);
     let options = ExperimentOptions {
         progress: false,
         ..ExperimentOptions::default()
     };
     let table = run_experiment(&mission(), &cases, &options).expect("runs");
     let case = &table.cases[0];
-    assert_eq!(case.case.company.as_str(), "alone", "{}", table.csv());
+    assert_eq!(case.case.observed[company], "alone", "{}", table.csv());
     assert_eq!(
         case.case.expected,
-        "assistant_places_meal",
+        [Expected::Alternative("assistant_places_meal".into())],
         "{}",
         table.csv()
     );
-    assert_eq!(case.selected.as_deref(), Some("assistant_places_meal"));
+    assert_eq!(case.selected(), Some("assistant_places_meal"));
     assert_eq!(case.outcome, CaseOutcome::Success, "{}", table.csv());
 }

@@ -1,15 +1,21 @@
-//! A small seeded experiment (8 cases) through the product runtime, and the
-//! generator's promises: free start poses, consistent people, determinism.
+//! Food delivery's experiment: a small seeded experiment (8 cases) through
+//! the product runtime, and the generator's promises: free start poses,
+//! consistent people, determinism.
 
 use std::path::{Path, PathBuf};
 
 use adaptask_experiment::{
-    CaseOutcome, Company, Counts, ExperimentOptions, Mobility, generate, read_cases_dir,
-    run_experiment, write_cases,
+    CaseOutcome, Counts, ExperimentOptions, ExperimentSpec, Expected, generate, load_folder,
+    read_cases_dir, run_experiment, write_cases,
 };
 
 fn mission() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery")
+}
+
+fn spec() -> ExperimentSpec {
+    let folder = load_folder(&mission()).expect("mission loads");
+    ExperimentSpec::load(&mission(), &folder).expect("experiment.yaml loads")
 }
 
 #[test]
@@ -41,8 +47,19 @@ fn the_same_seed_gives_byte_identical_files_and_another_seed_others() {
 
 #[test]
 fn generated_cases_are_consistent_and_cover_every_alternative() {
+    let spec = spec();
+    let column = |name: &str| spec.observation(name).expect("an observation");
+    let (mobility, posture, companions, company) = (
+        column("mobility"),
+        column("posture"),
+        column("companions"),
+        column("company"),
+    );
     let cases = generate(&mission(), 60, 3).expect("generated");
-    let mut expected: Vec<&str> = cases.iter().map(|c| c.spec.expected.as_str()).collect();
+    let mut expected: Vec<String> = cases
+        .iter()
+        .map(|c| c.spec.expected[0].to_string())
+        .collect();
     expected.sort_unstable();
     expected.dedup();
     assert_eq!(
@@ -54,15 +71,16 @@ fn generated_cases_are_consistent_and_cover_every_alternative() {
         ]
     );
     for case in &cases {
-        let s = &case.spec;
-        let posture = s.posture.as_str();
-        match s.mobility {
-            Mobility::Bedridden => assert_eq!(posture, "in-bed", "{}", case.yaml),
-            Mobility::NeedsHelp => assert!(posture == "in-bed" || posture == "by-table"),
+        let o = &case.spec.observed;
+        match o[mobility].as_str() {
+            "bedridden" => assert_eq!(o[posture], "in-bed", "{}", case.yaml),
+            "needs-help" => assert!(o[posture] == "in-bed" || o[posture] == "by-table"),
             // In bed, a self-sufficient patient gets up when the meal comes.
-            Mobility::SelfSufficient => {}
+            "self-sufficient" => {}
+            other => panic!("mobility {other}"),
         }
-        assert_eq!(s.company == Company::Alone, s.companions == "none");
+        assert_eq!(o[company] == "alone", o[companions] == "none", "{o:?}");
+        assert!(case.yaml.contains(&format!("description: {} inpatient {}, ", o[mobility], o[posture])));
     }
     // Read back from the files, the conditions are the world's.
     let dir = tempfile::tempdir().expect("temp dir");
@@ -115,23 +133,32 @@ fn a_small_seeded_experiment_completes_every_case_with_its_expected_alternative(
         );
     }
     assert_eq!(table.csv().lines().count(), 9);
+    // The time split covers every case.
+    assert!(table.timings.loading > std::time::Duration::ZERO);
+    assert!(table.timings.running > table.timings.loading);
 }
 
 #[test]
 fn the_shipped_scenarios_expect_what_the_runtime_tests_expect() {
     let cases = read_cases_dir(&mission(), &mission().join("scenarios")).expect("read");
-    let expected: Vec<(&str, &str)> = cases
+    let expected: Vec<(&str, Expected)> = cases
         .iter()
-        .map(|c| (c.name.as_str(), c.expected.as_str()))
+        .map(|c| (c.name.as_str(), c.expected[0].clone()))
         .collect();
+    let alt = |n: &str| Expected::Alternative(n.into());
     assert_eq!(
         expected,
         [
-            ("bedridden-alone.yaml", "bed_table_service"),
-            ("bedridden-with-nurse.yaml", "tray_handover"),
-            ("needs-help-alone.yaml", "assistant_places_meal"),
-            ("needs-help-with-visitor.yaml", "tray_handover"),
-            ("self-sufficient.yaml", "tray_handover"),
+            ("bedridden-alone.yaml", alt("bed_table_service")),
+            ("bedridden-with-nurse.yaml", alt("tray_handover")),
+            ("needs-help-alone.yaml", alt("assistant_places_meal")),
+            ("needs-help-with-visitor.yaml", alt("tray_handover")),
+            ("self-sufficient.yaml", alt("tray_handover")),
         ]
     );
+    // Each agrees with the scenario's own `expect:`.
+    for case in &cases {
+        let expect = adaptask_experiment::expect::read_expect(&case.path).expect("parses");
+        assert_eq!(expect.get("deliver_meal"), Some(&case.expected[0]), "{}", case.name);
+    }
 }

@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use adaptask_experiment::{Company, generate};
+use adaptask_experiment::{ExperimentSpec, generate, load_folder};
 
 fn mission_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery")
@@ -14,7 +14,10 @@ fn mission_dir() -> PathBuf {
 #[test]
 fn generated_cases_have_schedules_beds_and_starts_on_places() {
     let dir = mission_dir();
-    let folder = adaptask_mission::load(&dir).expect("mission loads");
+    let folder = load_folder(&dir).expect("mission loads");
+    let spec = ExperimentSpec::load(&dir, &folder).expect("experiment.yaml loads");
+    let company = spec.observation("company").expect("observed");
+    let companions = spec.observation("companions").expect("observed");
     let cases = generate(&dir, 120, 7).expect("cases");
     let leaves: Vec<_> = cases.iter().filter(|c| c.yaml.contains("leave:")).collect();
     let walks_in: Vec<_> = cases
@@ -24,12 +27,12 @@ fn generated_cases_have_schedules_beds_and_starts_on_places() {
     assert!(!leaves.is_empty() && !walks_in.is_empty());
     // Whoever leaves is gone at the decision; whoever walks in is there.
     for c in &leaves {
-        assert_eq!(c.spec.company, Company::Alone, "{}", c.yaml);
-        assert_eq!(c.spec.companions, "none");
+        assert_eq!(c.spec.observed[company], "alone", "{}", c.yaml);
+        assert_eq!(c.spec.observed[companions], "none");
     }
     for c in &walks_in {
-        assert_eq!(c.spec.company, Company::Accompanied, "{}", c.yaml);
-        assert_eq!(c.spec.companions, "nurse");
+        assert_eq!(c.spec.observed[company], "accompanied", "{}", c.yaml);
+        assert_eq!(c.spec.observed[companions], "nurse");
     }
     assert!(
         cases.iter().any(|c| c

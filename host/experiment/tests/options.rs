@@ -34,7 +34,7 @@ fn count_selected(table: &ExperimentTable, name: &str) -> usize {
     table
         .cases
         .iter()
-        .filter(|c| c.selected.as_deref() == Some(name))
+        .filter(|c| c.selected() == Some(name))
         .count()
 }
 
@@ -72,7 +72,8 @@ fn a_subset_of_alternatives_is_loaded_and_the_expectation_follows_it() {
     for case in &subset.cases {
         assert_eq!(case.outcome, CaseOutcome::Success, "{case:?}");
         assert!(
-            case.answers
+            case.decisions[0]
+                .answers
                 .iter()
                 .all(|a| a.alternative != "bed_table_service"),
             "an alternative not loaded has no trigger: {case:?}"
@@ -128,8 +129,8 @@ fn a_hot_deployed_alternative_is_accepted_selected_and_changes_no_outcome() {
             "{deploy:?}"
         );
         assert_eq!(h.outcome, CaseOutcome::Success, "{h:?}");
-        assert_eq!((&h.selected, h.completed), (&l.selected, l.completed));
-        assert_eq!(h.answers, l.answers, "{}", h.case.name);
+        assert_eq!((h.selected(), h.completed), (l.selected(), l.completed));
+        assert_eq!(h.decisions, l.decisions, "{}", h.case.name);
     }
     let csv = hot.csv();
     assert!(
@@ -164,8 +165,8 @@ fn sensing_noise_0_changes_nothing_and_noise_1_makes_wrong_selections() {
     let (zero, one) = (&sweep.tables[0], &sweep.tables[1]);
     for (z, p) in zero.cases.iter().zip(&plain.cases) {
         assert_eq!(
-            (&z.selected, &z.answers, z.outcome, z.sim_time_s),
-            (&p.selected, &p.answers, p.outcome, p.sim_time_s)
+            (&z.decisions, z.outcome, z.sim_time_s),
+            (&p.decisions, p.outcome, p.sim_time_s)
         );
     }
     // With P = 1 every patient seems accompanied: the tray handover is chosen.
@@ -176,7 +177,7 @@ fn sensing_noise_0_changes_nothing_and_noise_1_makes_wrong_selections() {
         .collect();
     assert!(!wrong.is_empty(), "{}", one.render());
     for case in &one.cases {
-        assert_eq!(case.selected.as_deref(), Some("tray_handover"), "{case:?}");
+        assert_eq!(case.selected(), Some("tray_handover"), "{case:?}");
     }
     for case in &wrong {
         assert_eq!(

@@ -1,5 +1,9 @@
-//! The paper's Table 1 at its own size: 40 seeded cases (`adaptask experiment
-//! missions/food-delivery --cases 40 --seed 1`), printed with `--nocapture`.
+//! The paper's Table 1 at its own size, and a regression guard on it: the
+//! 40 cases of seed 1 (`adaptask experiment missions/food-delivery --cases
+//! 40 --seed 1`) are the cases the built-in food-delivery generator made
+//! before the generator read `experiment.yaml` (issue 15), and their table
+//! and per-case CSV (everything but the wall times) are the ones it gave.
+//! Printed with `--nocapture`.
 
 use std::path::{Path, PathBuf};
 
@@ -9,18 +13,44 @@ fn mission() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery")
 }
 
+fn data(name: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// FNV-1a over the bytes, a stable fingerprint of the generated files.
+fn fnv1a(bytes: impl IntoIterator<Item = u8>) -> u64 {
+    bytes.into_iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
 #[test]
-fn table_1_with_40_cases() {
+fn table_1_of_seed_1_is_the_table_it_was() {
     let dir = tempfile::tempdir().expect("temp dir");
     let cases = write_cases(&mission(), 40, 1, dir.path()).expect("generated");
+    // The scenario files and cases.csv, byte for byte.
+    let mut files = Vec::new();
+    for case in &cases {
+        files.extend(std::fs::read(&case.path).expect("scenario file"));
+    }
+    assert_eq!(
+        fnv1a(files),
+        0x9266_a1d4_91f2_106b,
+        "the 40 scenario files of seed 1 changed"
+    );
+    let cases_csv = std::fs::read_to_string(dir.path().join("cases.csv")).expect("cases.csv");
+    assert_eq!(cases_csv, data("food-delivery-seed-1-cases.csv"));
     let table = run_experiment(&mission(), &cases, &ExperimentOptions::default()).expect("runs");
     println!("{}", table.render());
     if let Some(path) = std::env::var_os("ADAPTASK_TABLE_1_SVG") {
         std::fs::write(path, table.svg_chart().expect("drawn")).expect("chart written");
     }
-    // Measured: every case completes with its expected alternative (the
-    // paper: 33 completed, 3 failures before and 4 after the adaptation,
-    // 37 correct selections, 0 wrong).
+    // Every case completes with its expected alternative (the paper: 33
+    // completed, 3 failures before and 4 after the adaptation, 37 correct
+    // selections, 0 wrong).
     assert_eq!(
         table.counts(),
         Counts {
@@ -34,12 +64,22 @@ fn table_1_with_40_cases() {
         "{}",
         table.csv()
     );
-    // Each trigger column carries the trigger's verdict and its own reason.
-    let csv = table.csv();
-    assert!(
-        csv.lines()
-            .skip(1)
-            .all(|row| row.contains("holds: ") && row.contains("patient_room")),
-        "{csv}"
-    );
+    // The table without its wall-time line, and the CSV without its wall-time column.
+    let text: String = table
+        .render()
+        .lines()
+        .filter(|l| !l.contains(" wall"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_eq!(text, data("food-delivery-seed-1.txt"));
+    let csv: String = table
+        .csv()
+        .lines()
+        .map(|l| format!("{}\n", l.rsplit_once(',').map_or(l, |(rest, _)| rest)))
+        .collect();
+    let expected = data("food-delivery-seed-1.csv");
+    for (ours, theirs) in csv.lines().zip(expected.lines()) {
+        assert_eq!(ours, theirs);
+    }
+    assert_eq!(csv, expected);
 }

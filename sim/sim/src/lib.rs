@@ -63,15 +63,15 @@ pub use actions::ACT_RANGE;
 pub use error::{BadStartPose, SimError};
 pub use files::PoseSpec;
 pub use goals::{GoalOutcome, GoalScript};
-pub use grid::{Grid, map_bounds};
+pub use grid::{Disc, Grid, map_bounds};
 pub use model::{BURGER, RobotModel, WAFFLE};
-pub use nav::{ARRIVAL_TOLERANCE, BLOCKED_STEPS};
+pub use nav::{ARRIVAL_TOLERANCE, BLOCKED_STEPS, GOAL_TOLERANCE};
 pub use people::WALK_SPEED;
 pub use placement::{Obstacle, start_pose_obstacle};
 pub use replay::replay;
 pub use scenario::{
-    Expected, ObjectOverride, ObjectsSpec, PersonKind, Scenario, ScenarioFile, load_scenario,
-    parse_scenario,
+    Expected, MobilityField, ObjectOverride, ObjectsSpec, PersonKind, Scenario, ScenarioFile,
+    load_scenario, mobility_field, parse_scenario,
 };
 pub use schedule::{MoveAction, MoveSpec, ScheduledMove, TargetSpec, settled_humans};
 pub use serve::Server;

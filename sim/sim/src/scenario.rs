@@ -121,6 +121,32 @@ impl PersonKind {
     }
 }
 
+/// How a scenario file gives a person's mobility (the record
+/// `<id>.mobility`): the field's name and whether the person must have one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MobilityField {
+    /// `state` or `mobility`.
+    pub name: &'static str,
+    /// Whether a person of the kind must give it.
+    pub required: bool,
+}
+
+/// The field that carries the mobility of a person of `kind` in a scenario
+/// file: an inpatient's required `state`, anybody else's optional `mobility`.
+pub fn mobility_field(kind: HumanKind) -> MobilityField {
+    if kind == HumanKind::Inpatient {
+        MobilityField {
+            name: "state",
+            required: true,
+        }
+    } else {
+        MobilityField {
+            name: "mobility",
+            required: false,
+        }
+    }
+}
+
 /// The inpatient's clinical state, and any person's `mobility`.
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]

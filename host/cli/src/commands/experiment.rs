@@ -1,24 +1,27 @@
-//! `adaptask experiment`: the paper's Table 1 as one command. Runs seeded
-//! generated cases (or the scenario files of `--cases-dir`) through the
-//! runtime on every core, with a chosen set of alternatives, an optional hot
-//! deployment and sensing noise; prints Table 1 beside the paper's figures
-//! and writes the per-case CSV and the chart (SVG and PNG). With
-//! `--all-missions`: the paper's Table 2 over every mission folder
-//! (`--decide-early`: record-only tasks also decided at synthesis time).
+//! `adaptask experiment`: the paper's Table 1 as one command, for any
+//! mission with an `experiment.yaml`. Runs seeded cases generated from it
+//! (or the scenario files of `--cases-dir`) through the runtime on every
+//! core, with a chosen set of alternatives, an optional hot deployment and
+//! sensing noise; prints Table 1 (beside the figures the file gives, if
+//! any) and where the time went, and writes the per-case CSV and the chart
+//! (SVG and PNG). With `--all-missions`: the paper's Table 2 over every
+//! mission folder (`--decide-early`: record-only tasks also decided at
+//! synthesis time).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::time::{Duration, Instant};
 
 use adaptask_experiment::{
-    AllMissionsOptions, CaseOutcome, Chart, ExperimentOptions, read_cases_dir, run_noise_sweep,
-    write_cases,
+    AllMissionsOptions, CaseOutcome, Chart, ExperimentOptions, ExperimentSpec, generate_from,
+    read_scenarios, sweep_cases, write_generated,
 };
 use anyhow::Context;
 
 /// Arguments of `adaptask experiment`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The mission folder (with `decision-table.yaml`).
+    /// The mission folder (with `experiment.yaml`, see docs/experiment.md).
     #[arg(required_unless_present = "all_missions")]
     pub mission: Option<PathBuf>,
     /// The paper's Table 2: every mission folder of `--missions-dir`, each
@@ -45,8 +48,9 @@ pub struct Args {
     /// Run the scenario files (`*.yaml`) of this folder instead of generated cases.
     #[arg(long)]
     pub cases_dir: Option<PathBuf>,
-    /// Keep the generated scenario files (and `cases.csv`) in this folder
-    /// (default: a temporary folder).
+    /// Keep the generated scenario files (and `cases.csv`) in this folder,
+    /// each checked to build a world (default: a temporary folder, unchecked:
+    /// each run builds its world anyway).
     #[arg(long, conflicts_with = "cases_dir")]
     pub out: Option<PathBuf>,
     /// The alternatives the mission starts with: `all`, or names separated by commas.
@@ -149,6 +153,7 @@ fn run_all_missions(args: &Args) -> anyhow::Result<ExitCode> {
 
 /// Runs `adaptask experiment`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let started = Instant::now();
     if args.all_missions {
         return run_all_missions(&args);
     }
@@ -165,21 +170,30 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         hot_deploy: args.hot_deploy.clone(),
         sensing_noise: 0.0,
     };
+    let folder = adaptask_experiment::load_folder(&mission)?;
+    let spec = ExperimentSpec::load(&mission, &folder)?;
+    let making = Instant::now();
     let temp;
     let cases = match (&args.cases_dir, &args.out) {
-        (Some(dir), _) => read_cases_dir(&mission, dir)?,
-        (None, Some(out)) => write_cases(&mission, args.cases, args.seed, out)?,
-        (None, None) => {
-            temp = tempfile::tempdir().context("cannot create a temporary folder")?;
-            write_cases(&mission, args.cases, args.seed, temp.path())?
+        (Some(dir), _) => read_scenarios(&mission, &spec, dir, args.workers)?,
+        (None, out) => {
+            let generated = generate_from(&folder, &spec, args.cases, args.seed, args.workers)?;
+            match out {
+                Some(out) => write_generated(&mission, &spec, generated, out, true)?,
+                None => {
+                    temp = tempfile::tempdir().context("cannot create a temporary folder")?;
+                    write_generated(&mission, &spec, generated, temp.path(), false)?
+                }
+            }
         }
     };
+    let made = making.elapsed();
     let source = match &args.cases_dir {
         Some(dir) => format!("the scenarios of {}", dir.display()),
         None => format!("{} cases of seed {}", cases.len(), args.seed),
     };
     println!("experiment: {} — {source}", mission.display());
-    let sweep = run_noise_sweep(&mission, &cases, &options, &noise)?;
+    let sweep = sweep_cases(&mission, &folder, &spec, &cases, &options, &noise)?;
     for table in &sweep.tables {
         print!("{}", table.render());
     }
@@ -197,6 +211,24 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .unwrap_or_else(|| args.chart.with_extension("png"));
     write(&png, &chart.png()?)?;
     println!("chart: {} and {}", args.chart.display(), png.display());
+    let runs = sweep.tables.iter().map(|t| t.cases.len()).sum::<usize>();
+    let sum = |f: &dyn Fn(&adaptask_experiment::Timings) -> Duration| -> f64 {
+        sweep.tables.iter().map(|t| f(&t.timings)).sum::<Duration>().as_secs_f64()
+    };
+    println!(
+        "time: cases {:.2} s ({}), loading {:.2} s and running {:.2} s (each summed over {runs} runs on {} workers), runs {:.2} s wall, {:.2} s wall in all",
+        made.as_secs_f64(),
+        if args.cases_dir.is_some() {
+            "read"
+        } else {
+            "generated"
+        },
+        sum(&|t| t.loading),
+        sum(&|t| t.running),
+        sweep.tables[0].workers,
+        sum(&|t| t.wall),
+        started.elapsed().as_secs_f64()
+    );
     // Noisy levels are measurements: only perfect sensing must succeed.
     let all_succeeded = sweep
         .tables
