@@ -22,9 +22,9 @@ observe:
 description: "inpatient {mobility} in bed, conditions {conditions}"
 
 areas:
-  # Inside the bed's frame (x 8.6..10.4, y 4.9..6.1), within reach of the
-  # robot at `bed_side`.
-  in_bed: { min: [8.8, 5.1], max: [9.3, 5.9] }
+  # Inside the bed's frame (x 8.6..10.4, y 4.9..6.1), the 0.25 m disc 0.05 m
+  # off its walls, within reach of the robot at `bed_side`.
+  in_bed: { min: [8.9, 5.2], max: [9.3, 5.8] }
 
 people:
   - id: inpatient

@@ -259,6 +259,38 @@ fn a_mission_with_its_own_plugins_checks_and_runs_with_no_other_step() {
         assert_eq!(build_lines(&out), Vec::<String>::new(), "run built nothing");
     }
 
+    // The mission's own experiment.yaml, with its own plugins: the table,
+    // the CSV and the chart, every case as expected.
+    let out_dir = home.path().join("experiment-out");
+    std::fs::create_dir_all(&out_dir).expect("out dir");
+    let out = succeed(
+        adaptask(home.path())
+            .arg("experiment")
+            .arg(&mission)
+            .args(["--cases", "8", "--seed", "1", "--quiet"])
+            .arg("--csv")
+            .arg(out_dir.join("results.csv"))
+            .arg("--chart")
+            .arg(out_dir.join("chart.svg")),
+        "experiment",
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains("8 cases of seed 1") && stdout.contains("completed"),
+        "{stdout}"
+    );
+    assert_eq!(
+        build_lines(&out),
+        Vec::<String>::new(),
+        "experiment built nothing"
+    );
+    let csv = std::fs::read_to_string(out_dir.join("results.csv")).expect("csv");
+    assert_eq!(csv.lines().count(), 9, "{csv}");
+    for alternative in ["give_to_nurse", "stow_in_cupboard"] {
+        assert!(csv.contains(alternative), "{alternative} in:\n{csv}");
+    }
+    assert!(out_dir.join("chart.svg").is_file() && out_dir.join("chart.png").is_file());
+
     // An edit is a rebuild of that project only, at the next command.
     let app = mission.join("plugins/cupboard-free/src/lib.rs");
     let source = std::fs::read_to_string(&app).expect("source");

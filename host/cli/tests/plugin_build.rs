@@ -54,7 +54,14 @@ fn only_a_checked_component_is_left_and_foreign_params_are_a_warning() {
     let project = home.path().join("cupboard-free");
     let component = project.join("build/trigger-cupboard-free.wasm");
     let (out, text) = run(adaptask(home.path())
-        .args(["plugin", "new", "trigger-cupboard-free", "--world", "trigger", "--out"])
+        .args([
+            "plugin",
+            "new",
+            "trigger-cupboard-free",
+            "--world",
+            "trigger",
+            "--out",
+        ])
         .arg(&project));
     assert!(out.status.success(), "{text}");
 
@@ -66,13 +73,20 @@ fn only_a_checked_component_is_left_and_foreign_params_are_a_warning() {
     let info = perception::object_state(object).ok_or_else(|| format!("no object `{object}`"))?;
     Ok(Verdict { holds: info.state == wanted, reason: format!("{object} is {}", info.state) })"#,
     );
-    let (out, text) = run(adaptask(home.path()).args(["plugin", "build"]).arg(&project));
+    let (out, text) = run(adaptask(home.path())
+        .args(["plugin", "build"])
+        .arg(&project));
     assert!(out.status.success(), "a warning, not a failure:\n{text}");
-    assert!(text.contains("warning: the trigger answered err("), "{text}");
+    assert!(
+        text.contains("warning: the trigger answered err("),
+        "{text}"
+    );
     assert!(text.contains("--mission"), "{text}");
     assert!(component.is_file(), "published:\n{text}");
     assert!(
-        project.join("build/trigger-cupboard-free.wasm.stamp").is_file(),
+        project
+            .join("build/trigger-cupboard-free.wasm.stamp")
+            .is_file(),
         "with its stamp"
     );
 
@@ -92,7 +106,9 @@ fn only_a_checked_component_is_left_and_foreign_params_are_a_warning() {
 
     // A trap fails the check: no component is left, not even the earlier one.
     set_decide(&project, r#"    panic!("boom: {}", ctx.alternative)"#);
-    let (out, text) = run(adaptask(home.path()).args(["plugin", "build"]).arg(&project));
+    let (out, text) = run(adaptask(home.path())
+        .args(["plugin", "build"])
+        .arg(&project));
     assert!(!out.status.success(), "{text}");
     assert!(text.contains("FAIL:"), "{text}");
     assert!(text.contains("no component was published"), "{text}");

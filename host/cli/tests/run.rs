@@ -215,6 +215,23 @@ fn a_killed_robot_process_fails_the_mission_by_heartbeat_timeout() {
     run.wait_for("the assistant robot being ready", |l| {
         l.contains("turtlebot2: holds plan revision")
     });
+    // Its first report of the wait reaches the coordinator a heartbeat
+    // later: ask the control endpoint until it has (a watchdog of tries).
+    let waits = "waits in deliver_meal for turtlebot1's choice of an alternative";
+    let reported = (0..400).any(|_| {
+        let status = status_json(dir.path(), &[]);
+        let known = status["robots"].as_array().is_some_and(|robots| {
+            robots.iter().any(|r| {
+                r["robot"] == "turtlebot2"
+                    && r["activity"].as_str().is_some_and(|a| a.contains(waits))
+            })
+        });
+        if !known {
+            std::thread::sleep(std::time::Duration::from_millis(25));
+        }
+        known
+    });
+    assert!(reported, "turtlebot2 never reported its wait");
     let killed = Command::new("kill")
         .args(["-9", &pid.to_string()])
         .status()
@@ -234,9 +251,8 @@ fn a_killed_robot_process_fails_the_mission_by_heartbeat_timeout() {
     assert!(
         reason.contains(": turtlebot1 ")
             && reason.contains("; turtlebot2 (lost; last report at ")
-            && reason.contains(
-                "waits in deliver_meal for turtlebot1's choice of an alternative since "
-            ),
+            && reason
+                .contains("waits in deliver_meal for turtlebot1's choice of an alternative since "),
         "the reason names every coalition robot's state: {reason}"
     );
     // The run cleaned up after the killed process: no dead node is left.
@@ -297,9 +313,10 @@ fn explain_names_every_robots_activity_periodically() {
             );
         }
         assert!(
-            explained.iter().any(|l| l.contains(
-                "explain: turtlebot1 runs navigate_to_kitchen (navigate) since "
-            )),
+            explained
+                .iter()
+                .any(|l| l
+                    .contains("explain: turtlebot1 runs navigate_to_kitchen (navigate) since ")),
             "processes {processes}: {text}"
         );
     }
@@ -356,6 +373,22 @@ fn a_deploy_from_another_command_is_selected_in_the_running_mission() {
             all.len() - used.len()
         )),
         "{shown}"
+    );
+    // `adaptask status --all | head -0`: the reader is gone before the
+    // first line; the command ends quietly and with success.
+    let (reader, writer) = std::io::pipe().expect("pipe");
+    drop(reader);
+    let out = adaptask(dir.path())
+        .args(["status", "--all"])
+        .stdout(writer)
+        .stderr(Stdio::piped())
+        .output()
+        .expect("adaptask status");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success() && stderr.is_empty(),
+        "status into a closed pipe: {:?}: {stderr}",
+        out.status
     );
     let out = adaptask(dir.path())
         .arg("deploy")

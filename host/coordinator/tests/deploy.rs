@@ -476,9 +476,15 @@ fn status_lists_the_plugins_the_mission_uses_and_those_deployed_since() {
         ]
     );
     // The catalog holds every plugin the run started with.
-    assert!(status.catalog.len() > status.plugins.len() + 10, "{status:?}");
     assert!(
-        status.catalog.iter().all(|p| p.name != "skill-unfold-bed-table"),
+        status.catalog.len() > status.plugins.len() + 10,
+        "{status:?}"
+    );
+    assert!(
+        status
+            .catalog
+            .iter()
+            .all(|p| p.name != "skill-unfold-bed-table"),
         "started without it"
     );
     let text = status.to_string();
@@ -508,5 +514,9 @@ fn status_lists_the_plugins_the_mission_uses_and_those_deployed_since() {
     // The JSON keeps `plugins` and adds `catalog`.
     let json = serde_json::to_value(run.coordinator.status()).expect("json");
     assert_eq!(json["plugins"].as_array().map(Vec::len), Some(now.len()));
-    assert!(json["catalog"].as_array().is_some_and(|c| c.len() > now.len()));
+    assert!(
+        json["catalog"]
+            .as_array()
+            .is_some_and(|c| c.len() > now.len())
+    );
 }

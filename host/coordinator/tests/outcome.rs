@@ -4,7 +4,9 @@
 mod common;
 
 use adaptask_coordinator::{MissionState, Outcome};
-use adaptask_protocol::{Activity, CoordinatorToRobot, Doing, Motion, TriggerAnswer, TriggerOutcome};
+use adaptask_protocol::{
+    Activity, CoordinatorToRobot, Doing, Motion, TriggerAnswer, TriggerOutcome,
+};
 use common::{DT_S, HEARTBEAT_TIMEOUT_S, Run};
 
 fn cancelled(messages: &[CoordinatorToRobot]) -> bool {
@@ -133,8 +135,11 @@ fn a_silent_coalition_robot_is_lost_after_the_heartbeat_timeout() {
     for step in 0..steps - 2 {
         run.peer("turtlebot1")
             .heartbeat_doing(step, "task navigate_to_kitchen", driving.clone());
-        run.peer("turtlebot2")
-            .heartbeat_doing(step, "adaptation-wait deliver_meal", choosing.clone());
+        run.peer("turtlebot2").heartbeat_doing(
+            step,
+            "adaptation-wait deliver_meal",
+            choosing.clone(),
+        );
         run.tick();
     }
     assert_eq!(run.coordinator.outcome(), None);

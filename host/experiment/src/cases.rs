@@ -70,7 +70,13 @@ pub fn conditions_header(spec: &ExperimentSpec) -> String {
 
 impl CaseSpec {
     /// The case of a scenario whose world (once every move is made) is `view`.
-    pub fn from_view(name: String, path: PathBuf, spec: &ExperimentSpec, map: &adaptask_mission::map::Map, view: &View) -> Self {
+    pub fn from_view(
+        name: String,
+        path: PathBuf,
+        spec: &ExperimentSpec,
+        map: &adaptask_mission::map::Map,
+        view: &View,
+    ) -> Self {
         let observed = view.read_all(map, &spec.observations);
         let expected = expectations(spec, &observed, &|_| true);
         Self {
@@ -97,8 +103,18 @@ impl CaseSpec {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
-        let view = View::settled(&world.humans, View::objects_of(&world.map), &scenario.facts());
-        Ok(Self::from_view(name, path.to_path_buf(), spec, &world.map, &view))
+        let view = View::settled(
+            &world.humans,
+            View::objects_of(&world.map),
+            &scenario.facts(),
+        );
+        Ok(Self::from_view(
+            name,
+            path.to_path_buf(),
+            spec,
+            &world.map,
+            &view,
+        ))
     }
 
     /// The expected outcome of decision `i`.
@@ -125,7 +141,10 @@ impl CaseSpec {
             .iter()
             .enumerate()
             .map(|(i, d)| {
-                let values = moments.get(i).and_then(Option::as_ref).unwrap_or(&self.observed);
+                let values = moments
+                    .get(i)
+                    .and_then(Option::as_ref)
+                    .unwrap_or(&self.observed);
                 match d.expect(values, loaded) {
                     Some(name) => Expected::Alternative(name),
                     None => Expected::None,

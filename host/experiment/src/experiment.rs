@@ -42,6 +42,9 @@ pub struct ExperimentOptions {
     /// Probability (0..=1) of each perception error about people
     /// (`adaptask_robot::SensingNoise`); 0: perfect sensing.
     pub sensing_noise: f64,
+    /// The plugins of every case (`None`: the shipped ones and the mission
+    /// folder's, loaded once, building stale projects quietly).
+    pub plugins: Option<adaptask_run::PluginSet>,
 }
 
 /// Why a run did not succeed.
@@ -205,6 +208,8 @@ struct Setup<'a> {
     without: Vec<String>,
     /// The hot deployment, if any.
     deploy: Option<DeployRequest>,
+    /// The plugins of every case.
+    plugins: adaptask_run::PluginSet,
     /// The sensing noise.
     sensing_noise: f64,
     /// Steps after which a run is stopped.
@@ -281,8 +286,21 @@ pub fn run_cases(
     let loaded = loaded_alternatives(&alternatives, options).map_err(mission)?;
     adaptask_robot::SensingNoise::new(options.sensing_noise, 0)
         .map_err(|e| mission(format!("--sensing-noise: {e}")))?;
+    let plugins = match &options.plugins {
+        Some(plugins) => plugins.clone(),
+        None => adaptask_run::MissionPlugins::load(
+            mission_dir,
+            adaptask_plugin_sdk::BuildOptions {
+                quiet: true,
+                ..Default::default()
+            },
+            &mut |_| {},
+        )
+        .map(|p| adaptask_run::PluginSet(Arc::new(p)))
+        .map_err(|errors| mission(format!("its plugins do not load:\n{errors}")))?,
+    };
     let deploy = match &options.hot_deploy {
-        Some(name) => Some(deploy_request(mission_dir, folder, name)?),
+        Some(name) => Some(deploy_request(folder, &plugins.0, name).map_err(mission)?),
         None => None,
     };
     // The expected alternatives among those the mission has at the decision.
@@ -312,6 +330,7 @@ pub fn run_cases(
             .cloned()
             .collect(),
         deploy,
+        plugins,
         sensing_noise: options.sensing_noise,
         watchdog: (max_sim_s / adaptask_sim::DEFAULT_DT).ceil() as u64,
     };
@@ -388,7 +407,6 @@ pub fn run_cases(
     }
     let cases: Vec<CaseResult> = results.into_iter().flatten().collect();
     let timings = Timings {
-        cases: Duration::ZERO,
         loading: cases.iter().map(|c| c.setup).sum(),
         running: cases.iter().map(|c| c.wall).sum(),
         wall: started.elapsed(),
@@ -419,6 +437,7 @@ fn run_case(
     let mut config = RunConfig::new(mission_dir);
     config.scenario = Some(case.path.clone());
     config.cache_dir = Some(cache_dir.to_path_buf());
+    config.plugins = Some(setup.plugins.clone());
     config.without = setup.without.clone();
     config.sensing_noise = setup.sensing_noise;
     // Every trigger is evaluated, so the CSV shows when several hold.
@@ -680,7 +699,11 @@ mod tests {
             selected: None,
             answers: Vec::new(),
         });
-        assert_eq!(case.correct_selection(), Some(true), "an undecided task does not count");
+        assert_eq!(
+            case.correct_selection(),
+            Some(true),
+            "an undecided task does not count"
+        );
         case.decisions[1].decided = true;
         case.decisions[1].selected = Some("alt_c".into());
         assert_eq!(case.correct_selection(), Some(false));
@@ -711,7 +734,10 @@ mod tests {
                 "robot `r1`: no applicable alternative for `deliver`",
                 FailureKind::NoAlternative,
             ),
-            ("robot `r2`: plugin `skill-x` trapped", FailureKind::PluginError),
+            (
+                "robot `r2`: plugin `skill-x` trapped",
+                FailureKind::PluginError,
+            ),
             ("robot `r1` lost", FailureKind::Other),
         ];
         for (text, kind) in cases {

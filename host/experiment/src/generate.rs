@@ -14,7 +14,7 @@ use adaptask_mission::map::Map;
 use adaptask_mission::model::Pose;
 use adaptask_sim::{
     Disc, GOAL_TOLERANCE, Grid, HUMAN_RADIUS, HumanSpec, MoveAction, RobotModel, RobotSpec,
-    ScheduledMove, start_pose_obstacle,
+    ScheduledMove, person_start_obstacle, start_pose_obstacle,
 };
 use adaptask_sim_ipc::{HumanPosture, HumanStatus};
 use rand::{Rng, SeedableRng};
@@ -100,16 +100,20 @@ impl<'a> Generator<'a> {
             let Some(entry) = folder.robot(id) else {
                 continue;
             };
-            let model = RobotModel::named(&entry.model).ok_or_else(|| ExperimentError::Mission {
-                dir: folder.dir.clone(),
-                reason: format!("robot `{id}`: unknown model `{}`", entry.model),
-            })?;
+            let model =
+                RobotModel::named(&entry.model).ok_or_else(|| ExperimentError::Mission {
+                    dir: folder.dir.clone(),
+                    reason: format!("robot `{id}`: unknown model `{}`", entry.model),
+                })?;
             let pose = match &entry.pose {
                 Pose::Place { place } => {
-                    let p = map.places.get(place).ok_or_else(|| ExperimentError::Mission {
-                        dir: folder.dir.clone(),
-                        reason: format!("robot `{id}`: unknown place `{place}`"),
-                    })?;
+                    let p = map
+                        .places
+                        .get(place)
+                        .ok_or_else(|| ExperimentError::Mission {
+                            dir: folder.dir.clone(),
+                            reason: format!("robot `{id}`: unknown place `{place}`"),
+                        })?;
                     (p.x, p.y, 0.0)
                 }
                 Pose::Coordinates { x, y, theta } => (*x, *y, *theta),
@@ -245,7 +249,11 @@ impl<'a> Generator<'a> {
             &spec,
             &humans,
             &placed,
-            &self.robots.iter().map(|r| matches!(r.start, RobotStart::Fixed)).collect::<Vec<_>>(),
+            &self
+                .robots
+                .iter()
+                .map(|r| matches!(r.start, RobotStart::Fixed))
+                .collect::<Vec<_>>(),
             &knowledge,
             &objects,
         );
@@ -261,9 +269,16 @@ impl<'a> Generator<'a> {
     /// succeeds exactly when the start and the place's goal cell are
     /// connected).
     fn reach_grid(&self, radius: f64, humans: &[HumanSpec]) -> Option<Grid> {
-        let walls = self.walls.iter().find(|(r, _)| *r == radius).map(|(_, g)| g)?;
+        let walls = self
+            .walls
+            .iter()
+            .find(|(r, _)| *r == radius)
+            .map(|(_, g)| g)?;
         let mut grid = walls.clone();
-        for h in humans.iter().filter(|h| !enters_later(h) && h.posture != HumanPosture::InBed) {
+        for h in humans
+            .iter()
+            .filter(|h| !enters_later(h) && h.posture != HumanPosture::InBed)
+        {
             grid.block_disc(
                 Disc {
                     x: h.x,
@@ -328,7 +343,10 @@ impl Sampler<'_, '_> {
             .spot
             .draw(&mut self.rng)
             .ok_or_else(|| self.no_spot(what.clone()))?;
-        let posture = *spot.posture.draw(&mut self.rng).unwrap_or(&HumanPosture::Standing);
+        let posture = *spot
+            .posture
+            .draw(&mut self.rng)
+            .unwrap_or(&HumanPosture::Standing);
         let (min, max) = *spot
             .area
             .draw(&mut self.rng)
@@ -338,8 +356,22 @@ impl Sampler<'_, '_> {
         for _ in 0..(if fixed { 1 } else { TRIES }) {
             let p = if fixed { min } else { self.point(min, max) };
             if !spot.free {
-                found = Some(p);
-                break;
+                // Only what the simulator demands of every person: the
+                // centre in a room and the disc off every wall.
+                let probe = HumanSpec {
+                    id: person.id.clone(),
+                    kind: person.kind,
+                    status,
+                    posture,
+                    x: p[0],
+                    y: p[1],
+                    schedule: Vec::new(),
+                };
+                if person_start_obstacle(map, &probe).is_none() {
+                    found = Some(p);
+                    break;
+                }
+                continue;
             }
             let probe = RobotSpec {
                 id: "probe".into(),

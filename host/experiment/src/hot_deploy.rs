@@ -3,16 +3,15 @@
 //! the call behind the control endpoint and `run --watch`) at a fixed
 //! moment: the first step at which a robot has started a task of its main
 //! plan. The request is what `adaptask deploy A.yaml --plugin <trigger>.wasm`
-//! sends: the alternative file and its trigger plugin's component.
+//! sends: the alternative file and its trigger plugin's component (shipped,
+//! or the mission folder's own).
 
 use std::path::Path;
 
 use adaptask_coordinator::DeployRequest;
 use adaptask_mission::MissionFolder;
 use adaptask_robot::Happening;
-use adaptask_run::{EmbeddedRun, RunError};
-
-use crate::error::ExperimentError;
+use adaptask_run::{EmbeddedRun, MissionPlugins, RunError};
 
 /// What happened to a case's hot deployment.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,45 +24,31 @@ pub struct DeployRecord {
     pub refusal: Option<String>,
 }
 
-/// The deploy request of alternative `name` of the mission `folder`, read
-/// from `mission_dir`: its file and its trigger's component (a built-in
-/// plugin, or `<mission>/plugins/<trigger>.wasm`).
+/// The deploy request of alternative `name` of the mission `folder`: its
+/// file and its trigger's component, taken from the mission's plugins
+/// (shipped, or the folder's own: a component in `plugins/` or a plugin
+/// project's build), as `adaptask deploy A.yaml --plugin` would send it.
 pub fn deploy_request(
-    mission_dir: &Path,
     folder: &MissionFolder,
+    plugins: &MissionPlugins,
     name: &str,
-) -> Result<DeployRequest, ExperimentError> {
-    let mission = |reason: String| ExperimentError::Mission {
-        dir: mission_dir.to_path_buf(),
-        reason,
-    };
+) -> Result<DeployRequest, String> {
     let alt = folder
         .alternative(name)
-        .ok_or_else(|| mission(format!("--hot-deploy: no alternative `{name}`")))?;
+        .ok_or_else(|| format!("--hot-deploy: no alternative `{name}`"))?;
     let path = Path::new(&*alt.loc.file).to_path_buf();
-    let yaml = std::fs::read_to_string(&path).map_err(|e| ExperimentError::Io {
-        path: path.clone(),
-        reason: e.to_string(),
-    })?;
+    let yaml = std::fs::read_to_string(&path)
+        .map_err(|e| format!("--hot-deploy {name}: {}: {e}", path.display()))?;
     let plugin = alt.trigger.plugin.clone();
-    let bytes = match adaptask_plugin_artifacts::by_name(&plugin) {
-        Some(built) => built.bytes().map_err(|e| {
-            mission(format!(
-                "--hot-deploy {name}: cannot read the built plugin `{plugin}`: {e}"
-            ))
-        })?,
-        None => {
-            let file = mission_dir.join("plugins").join(format!("{plugin}.wasm"));
-            std::fs::read(&file).map_err(|e| ExperimentError::Io {
-                path: file.clone(),
-                reason: format!("--hot-deploy {name}: no component for trigger `{plugin}`: {e}"),
-            })?
-        }
-    };
+    let bytes = plugins.bytes(&plugin).ok_or_else(|| {
+        format!(
+            "--hot-deploy {name}: no plugin `{plugin}` among the shipped ones and the mission's plugins/"
+        )
+    })?;
     Ok(DeployRequest {
         path,
         yaml,
-        plugins: vec![(plugin, bytes)],
+        plugins: vec![(plugin, bytes.to_vec())],
     })
 }
 

@@ -54,7 +54,9 @@ pub use experiment::{
     CaseOutcome, CaseResult, DecisionResult, ExperimentOptions, FailureKind, run_cases,
     run_experiment, tabulate,
 };
-pub use generate::{GeneratedCase, Generator, generate, generate_from, write_cases, write_generated};
+pub use generate::{
+    GeneratedCase, Generator, generate, generate_from, write_cases, write_generated,
+};
 pub use hot_deploy::DeployRecord;
 pub use observe::View;
 pub use spec::{EXPERIMENT_FILE, ExperimentSpec};

@@ -114,9 +114,9 @@ impl View {
         kinds: &'a [HumanKind],
     ) -> impl Iterator<Item = &'a Seen> + 'a {
         let area = map.rooms.get(room).copied();
-        self.people.iter().filter(move |p| {
-            area.is_some_and(|a| a.contains(p.x, p.y)) && kinds.contains(&p.kind)
-        })
+        self.people
+            .iter()
+            .filter(move |p| area.is_some_and(|a| a.contains(p.x, p.y)) && kinds.contains(&p.kind))
     }
 
     /// The value of one observation.
@@ -139,8 +139,10 @@ impl View {
                     .map_or_else(|| NONE.into(), |(name, _)| name.clone()),
             },
             Reading::KindsIn { room, kinds } => {
-                let mut present: Vec<&str> =
-                    self.in_room(map, room, kinds).map(|p| p.kind.as_str()).collect();
+                let mut present: Vec<&str> = self
+                    .in_room(map, room, kinds)
+                    .map(|p| p.kind.as_str())
+                    .collect();
                 present.sort_unstable();
                 present.dedup();
                 if present.is_empty() {

@@ -30,7 +30,12 @@ fn text(line: &str) -> String {
         .chars()
         .next()
         .is_none_or(|c| "-?:,[]{}#&*!|>'\"%@`".contains(c) || c.is_whitespace());
-    if special_start || line.contains(": ") || line.contains(" #") || line.ends_with(':') || line.ends_with(' ') {
+    if special_start
+        || line.contains(": ")
+        || line.contains(" #")
+        || line.ends_with(':')
+        || line.ends_with(' ')
+    {
         format!("\"{}\"", line.replace('\\', "\\\\").replace('"', "\\\""))
     } else {
         line.to_string()
@@ -57,7 +62,10 @@ pub(crate) fn scenario(
     let expected = match spec.decisions.as_slice() {
         [_] => format!(
             "expected alternative {}",
-            case.expected.first().map(ToString::to_string).unwrap_or_default()
+            case.expected
+                .first()
+                .map(ToString::to_string)
+                .unwrap_or_default()
         ),
         decisions => format!(
             "expected alternatives {}",

@@ -43,9 +43,6 @@ pub struct ExperimentTable {
 /// Where an experiment's time went.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Timings {
-    /// Making the cases: generating them (and writing their files), or
-    /// reading `--cases-dir` (wall time; set by the caller).
-    pub cases: Duration,
     /// Setting up each case's run (mission, scenario, world, coordinator,
     /// robots), summed over the cases.
     pub loading: Duration,
@@ -113,7 +110,12 @@ impl ExperimentTable {
             several_held: 0,
             decided_by_priority: 0,
         };
-        for d in self.cases.iter().flat_map(|c| &c.decisions).filter(|d| d.decided) {
+        for d in self
+            .cases
+            .iter()
+            .flat_map(|c| &c.decisions)
+            .filter(|d| d.decided)
+        {
             let mut holding = d
                 .answers
                 .iter()
@@ -142,7 +144,11 @@ impl ExperimentTable {
             selected: self
                 .cases
                 .iter()
-                .filter(|c| c.decisions.iter().any(|d| d.selected.as_deref() == Some(name)))
+                .filter(|c| {
+                    c.decisions
+                        .iter()
+                        .any(|d| d.selected.as_deref() == Some(name))
+                })
                 .count(),
         })
     }
@@ -198,7 +204,11 @@ impl ExperimentTable {
         }
         match &self.paper {
             Some(paper) => {
-                let _ = writeln!(out, "{:<26} {:>9} {:>22}", "Table 1", "adaptask", paper.label);
+                let _ = writeln!(
+                    out,
+                    "{:<26} {:>9} {:>22}",
+                    "Table 1", "adaptask", paper.label
+                );
             }
             None => {
                 let _ = writeln!(out, "{:<26} {:>9}", "Table 1", "adaptask");
@@ -252,21 +262,6 @@ impl ExperimentTable {
             );
         }
         out
-    }
-
-    /// One line of where the time went: making the cases, loading and
-    /// running them (each summed over the cases), the runs' wall time.
-    pub fn render_timings(&self) -> String {
-        let t = &self.timings;
-        format!(
-            "time: cases {:.2} s, loading {:.2} s and running {:.2} s (summed over {} cases on {} workers), runs {:.2} s wall\n",
-            t.cases.as_secs_f64(),
-            t.loading.as_secs_f64(),
-            t.running.as_secs_f64(),
-            self.cases.len(),
-            self.workers,
-            t.wall.as_secs_f64()
-        )
     }
 
     /// The header of the per-case CSV.

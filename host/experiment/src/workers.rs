@@ -65,7 +65,9 @@ pub(crate) fn map<T: Send, E: Send>(
             });
         }
     });
-    let mut all = done.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let mut all = done
+        .into_inner()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     all.sort_by_key(|(i, _)| *i);
     all.into_iter().map(|(_, r)| r).collect()
 }
@@ -86,8 +88,8 @@ mod tests {
     fn map_keeps_the_job_order_and_reports_the_first_failure() {
         let squares = map(Some(3), 50, |i| Ok::<_, String>(i * i)).expect("all succeed");
         assert_eq!(squares, (0..50).map(|i| i * i).collect::<Vec<_>>());
-        let err = map(Some(2), 50, |i| if i % 7 == 3 { Err(i) } else { Ok(i) })
-            .expect_err("some fail");
+        let err =
+            map(Some(2), 50, |i| if i % 7 == 3 { Err(i) } else { Ok(i) }).expect_err("some fail");
         assert_eq!(err, 3);
         assert_eq!(map(None, 0, |i| Ok::<_, ()>(i)), Ok(Vec::new()));
     }

@@ -1,7 +1,7 @@
 //! The paper's Table 2 (`adaptask experiment --all-missions --decide-early`):
 //! every mission folder whose scenarios state an `expect:` has every
 //! alternative selected as expected and completed, food delivery's rows are
-//! the ones its decision table gives, the record-only classification comes
+//! the ones its experiment.yaml rules give, the record-only classification comes
 //! from the mission files, and the synthesis-time decision chooses as the
 //! robots do at run time. Printed with `--nocapture`.
 

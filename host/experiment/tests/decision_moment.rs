@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use adaptask_experiment::{
-    CaseOutcome, ExperimentOptions, ExperimentSpec, Expected, load_folder, read_cases_dir,
+    CaseOutcome, Expected, ExperimentOptions, ExperimentSpec, load_folder, read_cases_dir,
     run_experiment,
 };
 
@@ -49,7 +49,10 @@ fn a_visitor_who_comes_after_the_decision_does_not_count() {
     let cases = read_cases_dir(&mission(), dir.path()).expect("read");
     // Counted once every move is made, the visitor is there: accompanied.
     assert_eq!(cases[0].observed[company], "accompanied");
-    assert_eq!(cases[0].expected, [Expected::Alternative("tray_handover".into())]);
+    assert_eq!(
+        cases[0].expected,
+        [Expected::Alternative("tray_handover".into())]
+    );
     let options = ExperimentOptions {
         progress: false,
         ..ExperimentOptions::default()

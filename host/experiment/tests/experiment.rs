@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use adaptask_experiment::{
-    CaseOutcome, Counts, ExperimentOptions, ExperimentSpec, Expected, generate, load_folder,
+    CaseOutcome, Counts, Expected, ExperimentOptions, ExperimentSpec, generate, load_folder,
     read_cases_dir, run_experiment, write_cases,
 };
 
@@ -80,7 +80,10 @@ fn generated_cases_are_consistent_and_cover_every_alternative() {
             other => panic!("mobility {other}"),
         }
         assert_eq!(o[company] == "alone", o[companions] == "none", "{o:?}");
-        assert!(case.yaml.contains(&format!("description: {} inpatient {}, ", o[mobility], o[posture])));
+        assert!(case.yaml.contains(&format!(
+            "description: {} inpatient {}, ",
+            o[mobility], o[posture]
+        )));
     }
     // Read back from the files, the conditions are the world's.
     let dir = tempfile::tempdir().expect("temp dir");
@@ -159,6 +162,11 @@ fn the_shipped_scenarios_expect_what_the_runtime_tests_expect() {
     // Each agrees with the scenario's own `expect:`.
     for case in &cases {
         let expect = adaptask_experiment::expect::read_expect(&case.path).expect("parses");
-        assert_eq!(expect.get("deliver_meal"), Some(&case.expected[0]), "{}", case.name);
+        assert_eq!(
+            expect.get("deliver_meal"),
+            Some(&case.expected[0]),
+            "{}",
+            case.name
+        );
     }
 }

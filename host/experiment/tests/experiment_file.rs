@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use adaptask_experiment::{
-    ExperimentError, ExperimentOptions, ExperimentSpec, Expected, generate, load_folder,
+    Expected, ExperimentError, ExperimentOptions, ExperimentSpec, generate, load_folder,
     read_cases_dir, run_experiment, write_cases,
 };
 
@@ -50,7 +50,10 @@ fn without_experiment_yaml_every_entry_point_refuses_and_says_what_to_write() {
         run_experiment(dir.path(), &[], &ExperimentOptions::default()).expect_err("no file"),
     ];
     for error in errors {
-        assert!(matches!(error, ExperimentError::NoExperimentFile { .. }), "{error:?}");
+        assert!(
+            matches!(error, ExperimentError::NoExperimentFile { .. }),
+            "{error:?}"
+        );
         let text = error.to_string();
         for needle in [
             "has no experiment.yaml",
@@ -114,29 +117,44 @@ fn a_bad_experiment_yaml_is_refused_with_every_problem_located() {
         let needle = format!("{}:{line}:{col}: {what}", file.display());
         assert!(text.contains(&needle), "`{needle}` missing from:\n{text}");
     };
-    at(2, 11, "unknown adaptable task `deliver_food` (known: deliver_meal)");
+    at(
+        2,
+        11,
+        "unknown adaptable task `deliver_food` (known: deliver_meal)",
+    );
     at(7, 27, "`mobility` never reads `sleepy`");
     at(
         8,
-        36,
-        "unknown alternative of `deliver_meal` `teleport` (known: bed_table_service, assistant_places_meal, tray_handover, none)",
+        37,
+        "`teleport` is not an alternative of `deliver_meal` (its alternatives: bed_table_service, assistant_places_meal, tray_handover; or `none`)",
     );
-    at(11, 26, "unknown room of map.yaml `patient_ward`");
+    at(11, 25, "unknown room of map.yaml `patient_ward`");
     at(16, 11, "unknown kind of person `patient`");
-    at(18, 18, "unknown area (see `areas`) `sofa` (known: bed)");
+    at(18, 17, "unknown area `sofa` (known: bed)");
     at(19, 5, "unknown field `colour` in a person");
     at(21, 3, "unknown robot of robots.yaml `turtlebot9`");
     at(23, 9, "object `meal` has no state `cold`");
-    at(24, 8, "`paper`: completed + failures_before + failures_after is 39, not the total 40");
+    at(
+        24,
+        8,
+        "`paper`: completed + failures_before + failures_after is 39, not the total 40",
+    );
     // Every problem, in file order, and nothing generated from the file.
-    assert!(problems.windows(2).all(|w| (w[0].line, w[0].col) <= (w[1].line, w[1].col)));
+    assert!(
+        problems
+            .windows(2)
+            .all(|w| (w[0].line, w[0].col) <= (w[1].line, w[1].col))
+    );
     assert!(problems.len() >= 10, "{text}");
     assert!(generate(dir.path(), 2, 1).is_err());
 }
 
 #[test]
 fn a_syntax_error_and_a_missing_field_are_located_too() {
-    let dir = mission_copy("food-delivery", Some("decisions:\n  - task: deliver_meal\n    rules: [\n"));
+    let dir = mission_copy(
+        "food-delivery",
+        Some("decisions:\n  - task: deliver_meal\n    rules: [\n"),
+    );
     let folder = load_folder(dir.path()).expect("loads");
     let text = ExperimentSpec::load(dir.path(), &folder)
         .expect_err("refused")
@@ -183,15 +201,16 @@ fn every_other_mission_writes_scenarios_that_build_worlds() {
     for (name, tasks, observations) in OTHERS {
         let mission = missions().join(name);
         let folder = load_folder(&mission).expect("mission loads");
-        let spec = ExperimentSpec::load(&mission, &folder)
-            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let spec =
+            ExperimentSpec::load(&mission, &folder).unwrap_or_else(|e| panic!("{name}: {e}"));
         let decisions: Vec<&str> = spec.decisions.iter().map(|d| d.task.as_str()).collect();
         assert_eq!(decisions, tasks, "{name}");
         let names: Vec<&str> = spec.observations.iter().map(|o| o.name.as_str()).collect();
         assert_eq!(names, observations, "{name}");
         // write_cases builds every file into a world (adaptask_run::build_world).
         let out = tempfile::tempdir().expect("temp dir");
-        let cases = write_cases(&mission, 12, 5, out.path()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let cases =
+            write_cases(&mission, 12, 5, out.path()).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(cases.len(), 12);
         let csv = std::fs::read_to_string(out.path().join("cases.csv")).expect("cases.csv");
         let header = csv.lines().next().expect("header");
@@ -204,12 +223,24 @@ fn every_other_mission_writes_scenarios_that_build_worlds() {
         assert_eq!(header, expected_header.join(","), "{name}");
         assert_eq!(csv.lines().count(), 13);
         // What is written reads back the same.
-        assert_eq!(read_cases_dir(&mission, out.path()).expect("read back"), cases, "{name}");
+        assert_eq!(
+            read_cases_dir(&mission, out.path()).expect("read back"),
+            cases,
+            "{name}"
+        );
         for case in &cases {
             assert_eq!(case.expected.len(), tasks.len());
-            assert!(case.expected.iter().all(|e| matches!(e, Expected::Alternative(_))), "{name}: {case:?}");
+            assert!(
+                case.expected
+                    .iter()
+                    .all(|e| matches!(e, Expected::Alternative(_))),
+                "{name}: {case:?}"
+            );
             let text = std::fs::read_to_string(&case.path).expect("file");
-            assert!(text.starts_with("# Generated by `adaptask scenarios`"), "{text}");
+            assert!(
+                text.starts_with("# Generated by `adaptask scenarios`"),
+                "{text}"
+            );
         }
     }
 }

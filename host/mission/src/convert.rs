@@ -69,20 +69,33 @@ pub(crate) fn convert_map(raw: RawMap, file: &SourceFile, errors: &mut Errors) -
             to: w.to,
         })
         .collect();
-    let rooms = raw
-        .rooms
-        .unwrap_or_default()
-        .into_iter()
-        .map(|(k, r)| {
-            (
-                k.0.to_string(),
-                Room {
-                    min: r.min,
-                    max: r.max,
+    let mut rooms = BTreeMap::new();
+    for (key, r) in raw.rooms.unwrap_or_default() {
+        // A room is the rectangle from its lower-left to its upper-right
+        // corner; one with min ≥ max on an axis holds no point at all.
+        if let Some(axis) = (0..2).find(|&a| r.min[a] >= r.max[a]) {
+            let name = ["x", "y"][axis];
+            errors.push(
+                file.at(&key.0),
+                ErrorKind::Shape {
+                    message: format!(
+                        "room `{}` is empty: its min {name} {} is not below its max {name} {}; `min` is the lower-left corner, `max` the upper-right",
+                        key.0.as_str(),
+                        r.min[axis],
+                        r.max[axis]
+                    ),
                 },
-            )
-        })
-        .collect();
+            );
+            continue;
+        }
+        rooms.insert(
+            key.0.to_string(),
+            Room {
+                min: r.min,
+                max: r.max,
+            },
+        );
+    }
     let events = convert_events(raw.events.unwrap_or_default(), file, errors);
     let data = crate::world_data::convert(
         raw.objects,

@@ -122,15 +122,13 @@ fn bad_timeouts_are_located_errors() {
         ("infinite", ".inf", 60),
         ("nan", ".nan", 60),
     ] {
-        let errors = loaded(tag, &mission(&format!(", timeout_s: {value}"), "", ""))
-            .expect_err("refused");
+        let errors =
+            loaded(tag, &mission(&format!(", timeout_s: {value}"), "", "")).expect_err("refused");
         assert_eq!(
             errors,
             [format!(
                 "mission.yaml:10:{col}: `timeout_s: {}` of task `load` must be a positive number of seconds (how long a robot waits for the task's `done_when` event before it fails the task); give one, or remove it to wait as long as the mission runs",
-                value
-                    .replace(".inf", "inf")
-                    .replace(".nan", "NaN")
+                value.replace(".inf", "inf").replace(".nan", "NaN")
             )],
             "{tag}"
         );
@@ -148,12 +146,15 @@ fn a_timeout_belongs_to_human_tasks_only() {
     let errors = loaded("managed", &mission("", ", timeout_s: 10", "")).expect_err("refused");
     assert_eq!(
         errors,
-        ["mission.yaml:11:56: task `work` belongs to managed role `robot`: `timeout_s` bounds how long robots wait for a human task's `done_when` event, so it does not apply; remove it"]
+        [
+            "mission.yaml:11:56: task `work` belongs to managed role `robot`: `timeout_s` bounds how long robots wait for a human task's `done_when` event, so it does not apply; remove it"
+        ]
     );
-    let errors =
-        loaded("abstract", &mission("", "", "\n  timeout_s: 10")).expect_err("refused");
+    let errors = loaded("abstract", &mission("", "", "\n  timeout_s: 10")).expect_err("refused");
     assert_eq!(
         errors,
-        ["mission.yaml:9:14: abstract task `all` cannot have `timeout_s`; remove it (see docs/mission-format.md, task kinds)"]
+        [
+            "mission.yaml:9:14: abstract task `all` cannot have `timeout_s`; remove it (see docs/mission-format.md, task kinds)"
+        ]
     );
 }

@@ -16,8 +16,7 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 use adaptask_mission::{Step, StepKind};
 use adaptask_protocol::{
     Activity, Address, Assignment, Bus, BusError, CoordinatorToRobot, Doing, Endpoint, Hello,
-    IceoryxBus,
-    InProcessBus, MAX_MESSAGE_BYTES, Message, PROTOCOL_VERSION, PluginOffer, PluginRef,
+    IceoryxBus, InProcessBus, MAX_MESSAGE_BYTES, Message, PROTOCOL_VERSION, PluginOffer, PluginRef,
     PluginWorld, RobotReport, RobotToCoordinator, RobotToRobot, SyncKey, Tree, TriggerAnswer,
     TriggerOutcome, TriggerRef,
 };

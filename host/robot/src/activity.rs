@@ -108,10 +108,13 @@ mod tests {
         t.note(wait, Some("deliver".into()), Some("alt".into()), 40);
         assert_eq!(t.since_step(), 40, "another plan is another activity");
         t.clear(50);
-        assert_eq!(t.report(Motion::None), Activity {
-            since_step: 50,
-            ..Activity::default()
-        });
+        assert_eq!(
+            t.report(Motion::None),
+            Activity {
+                since_step: 50,
+                ..Activity::default()
+            }
+        );
     }
 
     #[test]

@@ -68,10 +68,27 @@ impl RunConfig {
     /// The scenario file this run uses.
     pub fn scenario_path(&self) -> Result<PathBuf, RunError> {
         match &self.scenario {
-            Some(path) => Ok(path.clone()),
+            Some(path) => Ok(named_scenario(&self.mission_dir, path)),
             None => default_scenario(&self.mission_dir),
         }
     }
+}
+
+/// The scenario file `given` names: the path itself when it exists, else
+/// the mission's `scenarios/<given>` or `scenarios/<given>.yaml` (so
+/// `--scenario bedridden-alone` works from anywhere), else `given` as it is
+/// (reading it then says that it is missing).
+pub fn named_scenario(mission_dir: &Path, given: &Path) -> PathBuf {
+    if given.exists() || given.components().count() != 1 {
+        return given.to_path_buf();
+    }
+    let dir = mission_dir.join("scenarios");
+    let mut with_yaml = given.as_os_str().to_owned();
+    with_yaml.push(".yaml");
+    [dir.join(given), dir.join(with_yaml)]
+        .into_iter()
+        .find(|p| p.is_file())
+        .unwrap_or_else(|| given.to_path_buf())
 }
 
 /// A mission's default scenario: `scenarios/default.yaml` if there is one,

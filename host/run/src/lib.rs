@@ -30,7 +30,7 @@ pub mod processes;
 mod report;
 pub mod watch;
 
-pub use config::{Pace, RunConfig, default_scenario, scenario_files};
+pub use config::{Pace, RunConfig, default_scenario, named_scenario, scenario_files};
 pub use decide_early::{EarlyChoice, EarlyDecision, TaskNeeds, classify};
 pub use embedded::{
     EmbeddedRun, build_world, load_mission, load_mission_with, robot_config, scenario_robots,

@@ -40,7 +40,11 @@ fn lab_mission(dir: &Path, bound_s: u32, timeout_s: Option<u32>) -> (PathBuf, Pa
     let mission = dir.join("lab-sample-logistics");
     copy_dir(&source, &mission);
     let file = mission.join("mission.yaml");
-    edit(&file, "time_bound_s: 1800", &format!("time_bound_s: {bound_s}"));
+    edit(
+        &file,
+        "time_bound_s: 1800",
+        &format!("time_bound_s: {bound_s}"),
+    );
     if let Some(t) = timeout_s {
         edit(
             &file,

@@ -75,8 +75,7 @@ fn publish(path: &Path, bytes: &[u8]) {
 }
 
 #[test]
-fn a_component_and_its_alternative_added_while_running_are_deployed_and_the_folder_still_checks()
-{
+fn a_component_and_its_alternative_added_while_running_are_deployed_and_the_folder_still_checks() {
     let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
     let dir = tempfile::tempdir().expect("temp dir");
     let mission = dir.path().join("food-delivery");
@@ -109,7 +108,10 @@ fn a_component_and_its_alternative_added_while_running_are_deployed_and_the_fold
     let component = adaptask_plugin_artifacts::by_name("trigger-bedridden-alone")
         .expect("shipped")
         .embedded;
-    publish(&mission.join("plugins/trigger-my-bed-table.wasm"), component);
+    publish(
+        &mission.join("plugins/trigger-my-bed-table.wasm"),
+        component,
+    );
     publish(&alternative, renamed.as_bytes());
     let deadline = Instant::now() + Duration::from_secs(30);
     loop {

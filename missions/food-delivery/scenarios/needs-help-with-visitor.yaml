@@ -22,5 +22,5 @@ people:
 objects:
   meal: in-kitchen
   bed_table: folded
-# What the carrier must choose (decision-table.yaml gives the same).
+# What the carrier must choose (the rules of experiment.yaml give the same).
 expect: { deliver_meal: tray_handover }

@@ -161,6 +161,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         anyhow::bail!("name a mission folder, or pass --all-missions");
     };
     let noise = noise_levels(&args.sensing_noise)?;
+    let folder = adaptask_experiment::load_folder(&mission)?;
+    let plugins = match super::folder::plugins_or_report(&mission) {
+        Ok(plugins) => plugins,
+        Err(code) => return Ok(code),
+    };
+    if let Err(code) = super::folder::check_plugins_or_report(&mission, &folder, &plugins) {
+        return Ok(code);
+    }
     let options = ExperimentOptions {
         workers: args.workers,
         cache_dir: args.cache_dir.clone(),
@@ -169,8 +177,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         alternatives: alternatives(&args.alternatives)?,
         hot_deploy: args.hot_deploy.clone(),
         sensing_noise: 0.0,
+        plugins: Some(adaptask_run::PluginSet(plugins)),
     };
-    let folder = adaptask_experiment::load_folder(&mission)?;
     let spec = ExperimentSpec::load(&mission, &folder)?;
     let making = Instant::now();
     let temp;
@@ -213,7 +221,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     println!("chart: {} and {}", args.chart.display(), png.display());
     let runs = sweep.tables.iter().map(|t| t.cases.len()).sum::<usize>();
     let sum = |f: &dyn Fn(&adaptask_experiment::Timings) -> Duration| -> f64 {
-        sweep.tables.iter().map(|t| f(&t.timings)).sum::<Duration>().as_secs_f64()
+        sweep
+            .tables
+            .iter()
+            .map(|t| f(&t.timings))
+            .sum::<Duration>()
+            .as_secs_f64()
     };
     println!(
         "time: cases {:.2} s ({}), loading {:.2} s and running {:.2} s (each summed over {runs} runs on {} workers), runs {:.2} s wall, {:.2} s wall in all",

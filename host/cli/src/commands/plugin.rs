@@ -59,7 +59,8 @@ struct CheckArgs {
     /// role; if none does, in the sample world.
     #[arg(long, value_name = "DIR")]
     mission: Option<PathBuf>,
-    /// The scenario of `--mission` (default: the one `adaptask run` picks:
+    /// The scenario of `--mission`, a file or a name of its `scenarios/`
+    /// (default: the one `adaptask run` picks:
     /// `scenarios/default.yaml`, else the first `scenarios/*.yaml` by name;
     /// a mission without scenarios has its map alone).
     #[arg(long, value_name = "FILE", requires = "mission")]
@@ -92,6 +93,9 @@ enum Problem {
     Call(CallError),
     /// A trigger call failed in a mission's world.
     MissionCall(CallError),
+    /// A skill's run failed in the sample world, for a reason that names no
+    /// parameter.
+    SkillFailed(String),
     /// A skill's runs failed in a mission's world: for each, the task (and
     /// its alternative) and the reason.
     MissionSkillFailed(Vec<(String, String)>),
@@ -171,8 +175,9 @@ enum Smoke {
 }
 
 /// Evaluates the trigger for each patient mobility, alone in the room. An
-/// `err` answer is inconclusive (the trigger's params are another mission's);
-/// a trap or a limit is a failure.
+/// `err` that names a parameter is inconclusive (the trigger's params are
+/// another mission's, see [`names_a_parameter`]); any other `err`, a trap or
+/// a limit is a failure.
 fn smoke_trigger(plugin: &Arc<Plugin>) -> Result<Smoke, Problem> {
     let ctx = TriggerContext {
         mission: "food-delivery".into(),
@@ -192,9 +197,13 @@ fn smoke_trigger(plugin: &Arc<Plugin>) -> Result<Smoke, Problem> {
             .map_err(Problem::Call)?;
         let answer = match instance.evaluate(&ctx) {
             Ok(verdict) => format!("{} ({})", verdict.holds, verdict.reason),
-            Err(CallError::TriggerFailed { reason, .. }) => {
-                erred.get_or_insert(reason.clone());
-                format!("err({reason})")
+            Err(e @ CallError::TriggerFailed { .. }) => {
+                let CallError::TriggerFailed { reason, .. } = &e else {
+                    unreachable!()
+                };
+                let answer = format!("err({reason})");
+                erred.get_or_insert(e);
+                answer
             }
             Err(e) => return Err(Problem::Call(e)),
         };
@@ -202,12 +211,23 @@ fn smoke_trigger(plugin: &Arc<Plugin>) -> Result<Smoke, Problem> {
             "  smoke call: evaluate(patient=inpatient, room=patient_room) with {mobility} patient alone → {answer}"
         );
     }
-    Ok(match erred {
-        None => Smoke::Passed,
-        Some(reason) => Smoke::Inconclusive(format!(
-            "the trigger answered err({reason}) in the sample food-delivery world (room patient_room, patient inpatient): its params are probably another mission's"
-        )),
-    })
+    match erred {
+        None => Ok(Smoke::Passed),
+        Some(CallError::TriggerFailed { reason, .. }) if names_a_parameter(&reason) => {
+            Ok(Smoke::Inconclusive(format!(
+                "the trigger answered err({reason}) in the sample food-delivery world (params patient=inpatient, room=patient_room): its params are another mission's"
+            )))
+        }
+        Some(e) => Err(Problem::Call(e)),
+    }
+}
+
+/// Whether a plugin's error names a parameter (`missing parameter `object``,
+/// the convention of the templates and the shipped plugins): then the sample
+/// world's params are not the plugin's own, and its answers there say
+/// nothing about it.
+fn names_a_parameter(reason: &str) -> bool {
+    reason.to_lowercase().contains("parameter")
 }
 
 /// Evaluates the trigger where the mission's run would: once per
@@ -320,8 +340,9 @@ fn smoke_run(
 }
 
 /// Starts a run with sample parameters, ticks it while the sample world
-/// settles, and halts it; a run that fails there is inconclusive (the
-/// sample params are food delivery's), a trap or a limit is a failure.
+/// settles, and halts it; a run that fails for a reason that names a
+/// parameter is inconclusive (the sample params are food delivery's), any
+/// other failure, a trap or a limit is a failure.
 fn smoke_skill(plugin: &Arc<Plugin>) -> Result<Smoke, Problem> {
     let (world, knowledge) = sample::food_delivery("bedridden");
     let mut skill = plugin
@@ -334,13 +355,14 @@ fn smoke_skill(plugin: &Arc<Plugin>) -> Result<Smoke, Problem> {
     let (ticks, status) =
         smoke_run(&mut skill, &params, || world.settle(0.1)).map_err(Problem::Call)?;
     println!("  smoke call: run, {ticks} tick(s) → {status:?}");
-    Ok(match status {
-        Status::Failure(reason) => Smoke::Inconclusive(format!(
+    match status {
+        Status::Failure(reason) if names_a_parameter(&reason) => Ok(Smoke::Inconclusive(format!(
             "the skill's run failed in the sample food-delivery world ({}): {reason}",
             show_params(&params)
-        )),
-        _ => Smoke::Passed,
-    })
+        ))),
+        Status::Failure(reason) => Err(Problem::SkillFailed(reason)),
+        _ => Ok(Smoke::Passed),
+    }
 }
 
 /// Runs the skill where the mission's run would: once per task whose
@@ -410,6 +432,9 @@ fn fail(problem: &Problem) -> ExitCode {
     match problem {
         Problem::Load(e) => println!("FAIL: {e}"),
         Problem::Call(e) | Problem::MissionCall(e) => println!("FAIL: {e}"),
+        Problem::SkillFailed(reason) => {
+            println!("FAIL: the skill's run failed in the sample world: {reason}")
+        }
         Problem::MissionSkillFailed(failed) => {
             let runs: Vec<String> = failed
                 .iter()
@@ -467,6 +492,9 @@ fn explain(problem: &Problem) -> &'static str {
         Problem::Call(CallError::WrongKind { .. }) => "pass --world matching the plugin's exports.",
         Problem::Call(CallError::UnknownPlugin(_) | CallError::NoRun { .. }) => {
             "the plugin runtime itself failed; see the message above."
+        }
+        Problem::SkillFailed(_) => {
+            "with the sample parameters (place=patient_room_door, object=meal, role=assistant_robot, action=pick, until=loaded) the run should not fail; a robot would see its task fail. Check the reason above; the sample parameters may not suit this skill; check it with --mission DIR of a mission that uses it."
         }
         Problem::MissionSkillFailed(_) => {
             "the run failed with the params the mission gives the task, as the robot of its role, in the world as the scenario starts (the check does not move it: commands are answered at once and stay under way); the robot would see that task fail. Check the task's params and the scenario's people, objects and knowledge."

@@ -17,7 +17,8 @@ use anyhow::Context;
 pub struct Args {
     /// The mission folder.
     pub mission: PathBuf,
-    /// The scenario file (default: `scenarios/default.yaml`, else the first scenario by name).
+    /// The scenario: a file, or a name of the mission's `scenarios/` (`bedridden-alone`)
+    /// (default: `scenarios/default.yaml`, else the first scenario by name).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
     /// Overrides the scenario's seed.
@@ -101,7 +102,9 @@ fn explain_activities(
     if args.explain {
         coordinator
             .explain_every(Some(args.explain_every))
-            .map_err(|s| anyhow::anyhow!("--explain-every {s}: give a positive number of seconds"))?;
+            .map_err(|s| {
+                anyhow::anyhow!("--explain-every {s}: give a positive number of seconds")
+            })?;
     }
     Ok(())
 }

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use adaptask_experiment::{ExperimentSpec, Expected, generate_from, write_generated};
+use adaptask_experiment::{Expected, ExperimentSpec, generate_from, write_generated};
 
 /// Arguments of `adaptask scenarios`.
 #[derive(Debug, clap::Args)]

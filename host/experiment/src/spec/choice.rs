@@ -78,7 +78,10 @@ mod tests {
             let i: usize = plain.random_range(0..3);
             assert_eq!(three.draw(&mut ours), Some(&["a", "b", "c"][i]));
             let first = plain.random_bool(1.0 / 3.0);
-            assert_eq!(two.draw(&mut ours), Some(if first { &"in" } else { &"out" }));
+            assert_eq!(
+                two.draw(&mut ours),
+                Some(if first { &"in" } else { &"out" })
+            );
         }
         let weighted = Choice {
             options: vec![(1, 0), (1, 1), (1, 2), (1, 3), (2, 4)],

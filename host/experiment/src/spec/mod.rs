@@ -274,7 +274,11 @@ impl ExperimentSpec {
     }
 
     /// Parses experiment text (`origin` names it in errors) against `folder`.
-    pub fn parse(origin: &Path, text: &str, folder: &MissionFolder) -> Result<Self, ExperimentError> {
+    pub fn parse(
+        origin: &Path,
+        text: &str,
+        folder: &MissionFolder,
+    ) -> Result<Self, ExperimentError> {
         parse::parse(origin, text, folder).map_err(|problems| ExperimentError::ExperimentFile {
             path: origin.to_path_buf(),
             problems,

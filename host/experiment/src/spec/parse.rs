@@ -166,10 +166,12 @@ pub(super) fn parse(
     let robots = read_robots(&mut cx, field("robots"));
     // The ids of everyone a case can have, for the observations and the records.
     let mut ids: Vec<(&str, bool)> = Vec::new();
-    for person in people
-        .iter()
-        .chain(factors.iter().flat_map(|f| f.levels.values()).flat_map(|l| &l.people))
-    {
+    for person in people.iter().chain(
+        factors
+            .iter()
+            .flat_map(|f| f.levels.values())
+            .flat_map(|l| &l.people),
+    ) {
         let has_mobility = person
             .mobility
             .values()
@@ -191,16 +193,19 @@ pub(super) fn parse(
             Vec::new()
         }
     };
-    let description = field("description").and_then(|n| read_description(&mut cx, n, &observations));
+    let description =
+        field("description").and_then(|n| read_description(&mut cx, n, &observations));
     let words = match field("words") {
         Some(node) => read_words(&mut cx, node, &observations),
         None => vec![Vec::new(); observations.len()],
     };
     let paper = field("paper").and_then(|n| read_paper(&mut cx, n));
-    for (key, _) in knowledge
-        .iter()
-        .chain(factors.iter().flat_map(|f| f.levels.values()).flat_map(|l| &l.knowledge))
-    {
+    for (key, _) in knowledge.iter().chain(
+        factors
+            .iter()
+            .flat_map(|f| f.levels.values())
+            .flat_map(|l| &l.knowledge),
+    ) {
         if let Some((id, _)) = ids
             .iter()
             .find(|(id, m)| *m && *key == format!("{id}.mobility"))
@@ -227,8 +232,7 @@ pub(super) fn parse(
             paper,
         })
     } else {
-        cx.r.problems
-            .sort_by_key(|p| (p.line, p.col));
+        cx.r.problems.sort_by_key(|p| (p.line, p.col));
         Err(cx.r.problems)
     }
 }
@@ -282,7 +286,10 @@ fn read_decisions(cx: &mut Ctx<'_>, node: &Node, observations: &[Observation]) -
             continue;
         };
         let Some(task) = map.get("task").and_then(|n| cx.r.name(n, "`task`")) else {
-            cx.r.problem(At::of(item.span()), "a decision needs `task: <adaptable task>`");
+            cx.r.problem(
+                At::of(item.span()),
+                "a decision needs `task: <adaptable task>`",
+            );
             continue;
         };
         if !tasks.iter().any(|(t, _)| *t == task.text) {
@@ -295,7 +302,13 @@ fn read_decisions(cx: &mut Ctx<'_>, node: &Node, observations: &[Observation]) -
             continue;
         }
         if !seen.insert(task.text.clone()) {
-            cx.r.problem(task.at, format!("task `{}` has two decisions; give its rules once", task.text));
+            cx.r.problem(
+                task.at,
+                format!(
+                    "task `{}` has two decisions; give its rules once",
+                    task.text
+                ),
+            );
         }
         let (alternatives, _) = adaptask_mission::synthesis::selection(cx.folder, &task.text);
         let rules = match map.get("rules") {
@@ -421,7 +434,11 @@ fn read_match(cx: &mut Ctx<'_>, node: &Node, observation: &Observation) -> Optio
             {
                 cx.r.problem(
                     At::of(op.span()),
-                    format!("`{}` reads a fact's comma-separated list; `{}` is not a `fact`", op.as_str(), observation.name),
+                    format!(
+                        "`{}` reads a fact's comma-separated list; `{}` is not a `fact`",
+                        op.as_str(),
+                        observation.name
+                    ),
                 );
                 return None;
             }
@@ -466,8 +483,10 @@ fn check_value(cx: &mut Ctx<'_>, value: &Located, observation: &Observation) {
         }
         Reading::PostureOf(_) => {
             if v != ABSENT && HumanPosture::parse(v).is_none() {
-                let mut known: Vec<String> =
-                    HumanPosture::ALL.iter().map(|p| p.as_str().to_string()).collect();
+                let mut known: Vec<String> = HumanPosture::ALL
+                    .iter()
+                    .map(|p| p.as_str().to_string())
+                    .collect();
                 known.push(ABSENT.into());
                 bad(cx, known);
             }
@@ -488,9 +507,7 @@ fn check_value(cx: &mut Ctx<'_>, value: &Located, observation: &Observation) {
             let mut sorted = parts.clone();
             sorted.sort_unstable();
             sorted.dedup();
-            let known = parts
-                .iter()
-                .all(|p| kinds.iter().any(|k| k.as_str() == *p));
+            let known = parts.iter().all(|p| kinds.iter().any(|k| k.as_str() == *p));
             if !known {
                 let mut names: Vec<String> = kinds.iter().map(|k| k.as_str().to_string()).collect();
                 names.push(NONE.into());
@@ -504,13 +521,19 @@ fn check_value(cx: &mut Ctx<'_>, value: &Located, observation: &Observation) {
             } else if sorted != parts {
                 cx.r.problem(
                     value.at,
-                    format!("`{name}` lists kinds sorted by name and once each: write `{}`", sorted.join("+")),
+                    format!(
+                        "`{name}` lists kinds sorted by name and once each: write `{}`",
+                        sorted.join("+")
+                    ),
                 );
             }
         }
         Reading::CountIn { .. } => {
             if v.parse::<u32>().is_err() {
-                cx.r.problem(value.at, format!("`{name}` reads a number of people, not `{v}`"));
+                cx.r.problem(
+                    value.at,
+                    format!("`{name}` reads a number of people, not `{v}`"),
+                );
             }
         }
         Reading::AnyoneIn { yes, no, .. } => {
@@ -569,7 +592,10 @@ fn read_observations(cx: &mut Ctx<'_>, node: &Node, ids: &[(&str, bool)]) -> Vec
     for (key, value) in map.iter() {
         let name = key.as_str().to_string();
         let at = At::of(key.span());
-        if name.is_empty() || name.contains([',', '{', '}', '"']) || name.chars().any(char::is_whitespace) {
+        if name.is_empty()
+            || name.contains([',', '{', '}', '"'])
+            || name.chars().any(char::is_whitespace)
+        {
             cx.r.problem(at, format!("observation name `{name}` must be a name without spaces, commas or braces (it is a CSV column)"));
             continue;
         }
@@ -613,7 +639,11 @@ fn read_observations(cx: &mut Ctx<'_>, node: &Node, ids: &[(&str, bool)]) -> Vec
         let extra_ok = match *reading {
             "kinds_in" | "count_in" => fields.get("yes").is_none() && fields.get("no").is_none(),
             "anyone_in" => true,
-            _ => fields.get("kinds").is_none() && fields.get("yes").is_none() && fields.get("no").is_none(),
+            _ => {
+                fields.get("kinds").is_none()
+                    && fields.get("yes").is_none()
+                    && fields.get("no").is_none()
+            }
         };
         if !extra_ok {
             cx.r.problem(
@@ -631,8 +661,12 @@ fn read_observations(cx: &mut Ctx<'_>, node: &Node, ids: &[(&str, bool)]) -> Vec
             "mobility_of" => person(cx).map(Reading::MobilityOf),
             "posture_of" => person(cx).map(Reading::PostureOf),
             "room_of" => person(cx).map(Reading::RoomOf),
-            "kinds_in" => room(cx).zip(kinds(cx)).map(|(room, kinds)| Reading::KindsIn { room, kinds }),
-            "count_in" => room(cx).zip(kinds(cx)).map(|(room, kinds)| Reading::CountIn { room, kinds }),
+            "kinds_in" => room(cx)
+                .zip(kinds(cx))
+                .map(|(room, kinds)| Reading::KindsIn { room, kinds }),
+            "count_in" => room(cx)
+                .zip(kinds(cx))
+                .map(|(room, kinds)| Reading::CountIn { room, kinds }),
             "anyone_in" => {
                 let label = |cx: &mut Ctx<'_>, key: &str, default: &str| match fields.get(key) {
                     None => Some(default.to_string()),
@@ -641,25 +675,45 @@ fn read_observations(cx: &mut Ctx<'_>, node: &Node, ids: &[(&str, bool)]) -> Vec
                 let yes = label(cx, "yes", "yes");
                 let no = label(cx, "no", "no");
                 match (room(cx), kinds(cx), yes, no) {
-                    (Some(room), Some(kinds), Some(yes), Some(no)) if yes != no => Some(Reading::AnyoneIn { room, kinds, yes, no }),
+                    (Some(room), Some(kinds), Some(yes), Some(no)) if yes != no => {
+                        Some(Reading::AnyoneIn {
+                            room,
+                            kinds,
+                            yes,
+                            no,
+                        })
+                    }
                     (Some(_), Some(_), Some(_), Some(_)) => {
-                        cx.r.problem(At::of(value.span()), format!("{what}: `yes` and `no` must differ"));
+                        cx.r.problem(
+                            At::of(value.span()),
+                            format!("{what}: `yes` and `no` must differ"),
+                        );
                         None
                     }
                     _ => None,
                 }
             }
-            "fact" => cx.r.name(arg, &format!("{what}'s fact")).map(|k| Reading::Fact(k.text)),
+            "fact" => {
+                cx.r.name(arg, &format!("{what}'s fact"))
+                    .map(|k| Reading::Fact(k.text))
+            }
             _ => {
                 let object = cx.r.name(arg, &format!("{what}'s object"));
                 object.and_then(|o| match cx.folder.map.objects.get(&o.text) {
                     Some(obj) if obj.per_robot => {
-                        cx.r.problem(o.at, format!("object `{}` has one instance per robot; observe a shared object", o.text));
+                        cx.r.problem(
+                            o.at,
+                            format!(
+                                "object `{}` has one instance per robot; observe a shared object",
+                                o.text
+                            ),
+                        );
                         None
                     }
                     Some(_) => Some(Reading::Object(o.text)),
                     None => {
-                        let known: Vec<&str> = cx.folder.map.objects.keys().map(String::as_str).collect();
+                        let known: Vec<&str> =
+                            cx.folder.map.objects.keys().map(String::as_str).collect();
                         cx.unknown(o.at, "object of map.yaml", &o.text, known);
                         None
                     }
@@ -695,17 +749,30 @@ fn read_description(cx: &mut Ctx<'_>, node: &Node, observations: &[Observation])
     Some(text.text)
 }
 
-fn read_words(cx: &mut Ctx<'_>, node: &Node, observations: &[Observation]) -> Vec<Vec<(String, String)>> {
+fn read_words(
+    cx: &mut Ctx<'_>,
+    node: &Node,
+    observations: &[Observation],
+) -> Vec<Vec<(String, String)>> {
     let mut out = vec![Vec::new(); observations.len()];
-    let Some(map) = cx.r.any_mapping(node, "`words` (observation: { value: text })") else {
+    let Some(map) =
+        cx.r.any_mapping(node, "`words` (observation: { value: text })")
+    else {
         return out;
     };
     for (key, value) in map.iter() {
         let Some(i) = observations.iter().position(|o| o.name == key.as_str()) else {
-            cx.unknown(At::of(key.span()), "observation", key.as_str(), observations.iter().map(|o| o.name.as_str()));
+            cx.unknown(
+                At::of(key.span()),
+                "observation",
+                key.as_str(),
+                observations.iter().map(|o| o.name.as_str()),
+            );
             continue;
         };
-        let Some(words) = cx.r.any_mapping(value, &format!("`words` of `{}`", key.as_str())) else {
+        let Some(words) =
+            cx.r.any_mapping(value, &format!("`words` of `{}`", key.as_str()))
+        else {
             continue;
         };
         for (v, text) in words.iter() {
@@ -728,11 +795,17 @@ pub(super) fn read_scalar_choice(
         Node::Mapping(map) => {
             let mut options = Vec::new();
             for (value, weight) in map.iter() {
-                let w = cx.r.weight(weight, &format!("the weight of {what} `{}`", value.as_str()))?;
+                let w = cx.r.weight(
+                    weight,
+                    &format!("the weight of {what} `{}`", value.as_str()),
+                )?;
                 options.push((w, (!is_null(value)).then(|| value.as_str().to_string())));
             }
             if options.iter().all(|(w, _)| *w == 0) {
-                cx.r.problem(At::of(node.span()), format!("{what}: give at least one a weight above 0"));
+                cx.r.problem(
+                    At::of(node.span()),
+                    format!("{what}: give at least one a weight above 0"),
+                );
                 return None;
             }
             Some(Choice { options })
@@ -747,7 +820,10 @@ pub(super) fn read_scalar_choice(
     }
 }
 
-pub(super) fn read_knowledge(cx: &mut Ctx<'_>, node: &Node) -> Vec<(String, Choice<Option<String>>)> {
+pub(super) fn read_knowledge(
+    cx: &mut Ctx<'_>,
+    node: &Node,
+) -> Vec<(String, Choice<Option<String>>)> {
     let Some(map) = cx.r.any_mapping(node, "`knowledge` (fact: value)") else {
         return Vec::new();
     };
@@ -757,7 +833,9 @@ pub(super) fn read_knowledge(cx: &mut Ctx<'_>, node: &Node) -> Vec<(String, Choi
         if k.is_empty() || k.chars().any(char::is_whitespace) {
             cx.r.problem(
                 At::of(key.span()),
-                format!("knowledge key `{k}` is not a key; write `<subject>.<fact>` without spaces"),
+                format!(
+                    "knowledge key `{k}` is not a key; write `<subject>.<fact>` without spaces"
+                ),
             );
             continue;
         }
@@ -827,7 +905,12 @@ fn read_robots(cx: &mut Ctx<'_>, node: Option<&Node>) -> Vec<(String, RobotStart
         .map
         .rooms
         .values()
-        .map(|r| ((r.min, r.max), (r.max[0] - r.min[0]) * (r.max[1] - r.min[1])))
+        .map(|r| {
+            (
+                (r.min, r.max),
+                (r.max[0] - r.min[0]) * (r.max[1] - r.min[1]),
+            )
+        })
         .collect();
     for (key, value) in map.iter() {
         let id = key.as_str();
@@ -838,7 +921,9 @@ fn read_robots(cx: &mut Ctx<'_>, node: Option<&Node>) -> Vec<(String, RobotStart
         };
         let what = format!("the start of robot `{id}`");
         let start = match value {
-            Node::Scalar(s) if s.as_str() == "anywhere" => Some(RobotStart::Rooms(all_rooms.clone())),
+            Node::Scalar(s) if s.as_str() == "anywhere" => {
+                Some(RobotStart::Rooms(all_rooms.clone()))
+            }
             Node::Scalar(s) if s.as_str() == "fixed" => Some(RobotStart::Fixed),
             Node::Mapping(_) => {
                 let Some(fields) = cx.r.mapping(value, &what, &["rooms"]) else {
@@ -865,18 +950,29 @@ fn read_robots(cx: &mut Ctx<'_>, node: Option<&Node>) -> Vec<(String, RobotStart
     starts
 }
 
-fn read_robot_rooms(cx: &mut Ctx<'_>, node: &Node, what: &str) -> Option<Vec<(([f64; 2], [f64; 2]), f64)>> {
+fn read_robot_rooms(
+    cx: &mut Ctx<'_>,
+    node: &Node,
+    what: &str,
+) -> Option<Vec<(([f64; 2], [f64; 2]), f64)>> {
     let mut out = Vec::new();
     match node {
         Node::Mapping(map) => {
             for (room, weight) in map.iter() {
-                let name = Located { text: room.as_str().to_string(), at: At::of(room.span()) };
+                let name = Located {
+                    text: room.as_str().to_string(),
+                    at: At::of(room.span()),
+                };
                 let rect = cx.room(&name);
-                let w = cx.r.number(weight, &format!("{what}: the weight of `{}`", name.text));
+                let w =
+                    cx.r.number(weight, &format!("{what}: the weight of `{}`", name.text));
                 match (rect, w) {
                     (Some(rect), Some(w)) if w >= 0.0 => out.push((rect, w)),
                     (_, Some(_)) => {
-                        cx.r.problem(At::of(weight.span()), format!("{what}: a weight is 0 or more"));
+                        cx.r.problem(
+                            At::of(weight.span()),
+                            format!("{what}: a weight is 0 or more"),
+                        );
                         return None;
                     }
                     _ => return None,
@@ -892,7 +988,10 @@ fn read_robot_rooms(cx: &mut Ctx<'_>, node: &Node, what: &str) -> Option<Vec<(([
         }
     }
     if out.iter().all(|(_, w)| *w <= 0.0) {
-        cx.r.problem(At::of(node.span()), format!("{what}: no room with a weight above 0"));
+        cx.r.problem(
+            At::of(node.span()),
+            format!("{what}: no room with a weight above 0"),
+        );
         return None;
     }
     Some(out)
@@ -922,12 +1021,18 @@ fn read_paper(cx: &mut Ctx<'_>, node: &Node) -> Option<PaperFigures> {
                 Some(v) => values[i] = v,
                 None => {
                     ok = false;
-                    cx.r.problem(At::of(n.span()), format!("`paper`'s `{key}` must be a whole number"));
+                    cx.r.problem(
+                        At::of(n.span()),
+                        format!("`paper`'s `{key}` must be a whole number"),
+                    );
                 }
             },
             None => {
                 ok = false;
-                cx.r.problem(At::of(node.span()), format!("`paper` needs `{key}` (all of: {})", COUNTS.join(", ")));
+                cx.r.problem(
+                    At::of(node.span()),
+                    format!("`paper` needs `{key}` (all of: {})", COUNTS.join(", ")),
+                );
             }
         }
     }
@@ -953,7 +1058,9 @@ fn read_paper(cx: &mut Ctx<'_>, node: &Node) -> Option<PaperFigures> {
         );
         return None;
     }
-    if counts.adaptation_successes + counts.adaptation_failures + counts.failures_before != counts.total {
+    if counts.adaptation_successes + counts.adaptation_failures + counts.failures_before
+        != counts.total
+    {
         cx.r.problem(
             At::of(node.span()),
             format!(

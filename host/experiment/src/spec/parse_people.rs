@@ -50,7 +50,10 @@ pub(super) fn read_areas(cx: &mut Ctx<'_>, node: &Node) -> Areas {
                     Some(n) => match cx.r.number(n, &format!("{what}'s `inset`")) {
                         Some(v) if v >= 0.0 => v,
                         Some(_) => {
-                            cx.r.problem(At::of(n.span()), format!("{what}: `inset` is 0 or more metres"));
+                            cx.r.problem(
+                                At::of(n.span()),
+                                format!("{what}: `inset` is 0 or more metres"),
+                            );
                             continue;
                         }
                         None => continue,
@@ -70,7 +73,10 @@ pub(super) fn read_areas(cx: &mut Ctx<'_>, node: &Node) -> Areas {
                 if rect.0[0] > rect.1[0] || rect.0[1] > rect.1[1] {
                     cx.r.problem(
                         At::of(value.span()),
-                        format!("{what}: an inset of {inset} m leaves nothing of room `{}`", room.text),
+                        format!(
+                            "{what}: an inset of {inset} m leaves nothing of room `{}`",
+                            room.text
+                        ),
                     );
                     continue;
                 }
@@ -101,7 +107,13 @@ pub(super) fn read_areas(cx: &mut Ctx<'_>, node: &Node) -> Areas {
             }
         };
         let centre = [(rect.0[0] + rect.1[0]) / 2.0, (rect.0[1] + rect.1[1]) / 2.0];
-        if !cx.folder.map.rooms.values().any(|r| r.contains(centre[0], centre[1])) {
+        if !cx
+            .folder
+            .map
+            .rooms
+            .values()
+            .any(|r| r.contains(centre[0], centre[1]))
+        {
             cx.r.problem(
                 At::of(value.span()),
                 format!("{what} lies outside every room of map.yaml: nobody could be put there"),
@@ -147,7 +159,10 @@ fn read_person(
     let id = match map.get("id") {
         Some(n) => cx.r.name(n, "a person's `id`"),
         None => {
-            cx.r.problem(At::of(node.span()), "a person needs an `id` (the scenario's)");
+            cx.r.problem(
+                At::of(node.span()),
+                "a person needs an `id` (the scenario's)",
+            );
             None
         }
     };
@@ -181,7 +196,11 @@ fn read_person(
     };
     if let (Some(kind), Some(m)) = (kind, &mobility) {
         let field = adaptask_sim::mobility_field(kind);
-        if field.required && m.options.iter().any(|(w, s)| *w > 0 && *s == HumanStatus::NotApplicable) {
+        if field.required
+            && m.options
+                .iter()
+                .any(|(w, s)| *w > 0 && *s == HumanStatus::NotApplicable)
+        {
             cx.r.problem(
                 id.at,
                 format!(
@@ -195,7 +214,10 @@ fn read_person(
     let spot = match map.get("at") {
         Some(n) => read_spots(cx, n, areas, &what),
         None => {
-            cx.r.problem(id.at, format!("{what} needs `at`: where they are (an area, a position or a place)"));
+            cx.r.problem(
+                id.at,
+                format!("{what} needs `at`: where they are (an area, a position or a place)"),
+            );
             None
         }
     };
@@ -203,7 +225,10 @@ fn read_person(
         Some(n) => match cx.r.range(n, &format!("{what}'s `moves_at_s`")) {
             Some((a, b)) if a >= 0.0 => Some(Some((a, b))),
             Some(_) => {
-                cx.r.problem(At::of(n.span()), format!("{what}: `moves_at_s` starts at 0 s or later"));
+                cx.r.problem(
+                    At::of(n.span()),
+                    format!("{what}: `moves_at_s` starts at 0 s or later"),
+                );
                 None
             }
             None => None,
@@ -229,7 +254,10 @@ fn read_person(
         _ => {
             cx.r.problem(
                 id.at,
-                format!("{what}: give one of `comes`, `goes` and `walks_to`, not {}", moves.join(" and ")),
+                format!(
+                    "{what}: give one of `comes`, `goes` and `walks_to`, not {}",
+                    moves.join(" and ")
+                ),
             );
             return None;
         }
@@ -309,14 +337,18 @@ fn read_named_choice<T: Clone>(
                     at: At::of(key.span()),
                 };
                 let value = one(cx, &name);
-                let w = cx.r.weight(weight, &format!("the weight of {what} `{}`", name.text));
+                let w =
+                    cx.r.weight(weight, &format!("the weight of {what} `{}`", name.text));
                 match (value, w) {
                     (Some(v), Some(w)) => options.push((w, v)),
                     _ => ok = false,
                 }
             }
             if ok && options.iter().all(|(w, _)| *w == 0) {
-                cx.r.problem(At::of(node.span()), format!("{what}: give one a weight above 0"));
+                cx.r.problem(
+                    At::of(node.span()),
+                    format!("{what}: give one a weight above 0"),
+                );
                 return None;
             }
             ok.then_some(Choice { options })
@@ -333,7 +365,10 @@ fn read_spots(cx: &mut Ctx<'_>, node: &Node, areas: &Areas, who: &str) -> Option
     match node {
         Node::Sequence(items) => {
             if items.is_empty() {
-                cx.r.problem(At::of(node.span()), format!("{who}'s `at` is an empty list"));
+                cx.r.problem(
+                    At::of(node.span()),
+                    format!("{who}'s `at` is an empty list"),
+                );
                 return None;
             }
             let mut options = Vec::new();
@@ -355,7 +390,10 @@ fn read_spots(cx: &mut Ctx<'_>, node: &Node, areas: &Areas, who: &str) -> Option
                 }
             }
             if ok && options.iter().all(|(w, _)| *w == 0) {
-                cx.r.problem(At::of(node.span()), format!("{who}: give one spot a weight above 0"));
+                cx.r.problem(
+                    At::of(node.span()),
+                    format!("{who}: give one spot a weight above 0"),
+                );
                 return None;
             }
             ok.then_some(Choice { options })
@@ -386,17 +424,21 @@ fn read_spot(cx: &mut Ctx<'_>, node: &Node, areas: &Areas, who: &str) -> Option<
     let clear_of_places = flag(cx, "clear_of_places");
     let posture = match map.get("posture") {
         None => Some(Choice::fixed(HumanPosture::Standing)),
-        Some(n) => read_named_choice(cx, n, &format!("{who}'s posture"), &HumanPosture::parse, &|| {
-            HumanPosture::ALL.iter().map(|p| p.as_str()).collect()
-        }),
+        Some(n) => read_named_choice(
+            cx,
+            n,
+            &format!("{who}'s posture"),
+            &HumanPosture::parse,
+            &|| HumanPosture::ALL.iter().map(|p| p.as_str()).collect(),
+        ),
     };
     let reachable_from = match map.get("reachable_from") {
         None => Some(None),
-        Some(n) => cx
-            .r
-            .name(n, &format!("{what}'s `reachable_from`"))
-            .and_then(|p| cx.place(&p))
-            .map(Some),
+        Some(n) => {
+            cx.r.name(n, &format!("{what}'s `reachable_from`"))
+                .and_then(|p| cx.place(&p))
+                .map(Some)
+        }
     };
     let given: Vec<&str> = ["area", "position", "place"]
         .into_iter()
@@ -406,13 +448,17 @@ fn read_spot(cx: &mut Ctx<'_>, node: &Node, areas: &Areas, who: &str) -> Option<
         ["area"] => read_area_choice(cx, &map["area"], areas, &what),
         ["position"] => {
             let n = &map["position"];
-            let fields = cx.r.mapping(n, &format!("{what}'s `position`"), &["x", "y"])?;
+            let fields =
+                cx.r.mapping(n, &format!("{what}'s `position`"), &["x", "y"])?;
             let x = fields.get("x").and_then(|v| cx.r.number(v, "`x`"));
             let y = fields.get("y").and_then(|v| cx.r.number(v, "`y`"));
             match (x, y) {
                 (Some(x), Some(y)) => Some(Choice::fixed(([x, y], [x, y]))),
                 _ => {
-                    cx.r.problem(At::of(n.span()), format!("{what}: `position` needs `x` and `y`"));
+                    cx.r.problem(
+                        At::of(n.span()),
+                        format!("{what}: `position` needs `x` and `y`"),
+                    );
                     None
                 }
             }
@@ -445,7 +491,11 @@ fn read_area_choice(
     what: &str,
 ) -> Option<Choice<([f64; 2], [f64; 2])>> {
     let lookup = |cx: &mut Ctx<'_>, name: &Located| -> Option<([f64; 2], [f64; 2])> {
-        let found = areas.0.iter().find(|(n, _)| *n == name.text).map(|(_, r)| *r);
+        let found = areas
+            .0
+            .iter()
+            .find(|(n, _)| *n == name.text)
+            .map(|(_, r)| *r);
         if found.is_none() {
             cx.unknown(
                 name.at,
@@ -466,14 +516,20 @@ fn read_area_choice(
                     at: At::of(key.span()),
                 };
                 let rect = lookup(cx, &name);
-                let w = cx.r.weight(weight, &format!("{what}: the weight of area `{}`", name.text));
+                let w = cx.r.weight(
+                    weight,
+                    &format!("{what}: the weight of area `{}`", name.text),
+                );
                 match (rect, w) {
                     (Some(r), Some(w)) => options.push((w, r)),
                     _ => ok = false,
                 }
             }
             if ok && options.iter().all(|(w, _)| *w == 0) {
-                cx.r.problem(At::of(node.span()), format!("{what}: give one area a weight above 0"));
+                cx.r.problem(
+                    At::of(node.span()),
+                    format!("{what}: give one area a weight above 0"),
+                );
                 return None;
             }
             ok.then_some(Choice { options })
@@ -502,7 +558,10 @@ pub(super) fn read_factors(cx: &mut Ctx<'_>, node: &Node, areas: &Areas) -> Vec<
             None => format!("{}", i + 1),
         };
         if out.iter().any(|f: &Factor| f.name == name) {
-            cx.r.problem(At::of(item.span()), format!("two factors are named `{name}`"));
+            cx.r.problem(
+                At::of(item.span()),
+                format!("two factors are named `{name}`"),
+            );
         }
         let Some(levels) = map.get("levels") else {
             cx.r.problem(
@@ -511,14 +570,17 @@ pub(super) fn read_factors(cx: &mut Ctx<'_>, node: &Node, areas: &Areas) -> Vec<
             );
             continue;
         };
-        let Some(level_items) = cx.r.sequence(levels, &format!("factor `{name}`'s `levels`")) else {
+        let Some(level_items) =
+            cx.r.sequence(levels, &format!("factor `{name}`'s `levels`"))
+        else {
             continue;
         };
         let mut options = Vec::new();
         let mut ok = true;
         for (l, level) in level_items.iter().enumerate() {
             let what = format!("a level of factor `{name}`");
-            let Some(fields) = cx.r.mapping(level, &what, &["weight", "people", "knowledge", "objects"])
+            let Some(fields) =
+                cx.r.mapping(level, &what, &["weight", "people", "knowledge", "objects"])
             else {
                 ok = false;
                 continue;
@@ -534,8 +596,14 @@ pub(super) fn read_factors(cx: &mut Ctx<'_>, node: &Node, areas: &Areas) -> Vec<
                 .get("people")
                 .map(|n| read_person_list(cx, n, areas, Some(&name), l))
                 .unwrap_or_default();
-            let knowledge = fields.get("knowledge").map(|n| read_knowledge(cx, n)).unwrap_or_default();
-            let objects = fields.get("objects").map(|n| read_objects(cx, n)).unwrap_or_default();
+            let knowledge = fields
+                .get("knowledge")
+                .map(|n| read_knowledge(cx, n))
+                .unwrap_or_default();
+            let objects = fields
+                .get("objects")
+                .map(|n| read_objects(cx, n))
+                .unwrap_or_default();
             match weight {
                 Some(w) => options.push((
                     w,
@@ -549,7 +617,10 @@ pub(super) fn read_factors(cx: &mut Ctx<'_>, node: &Node, areas: &Areas) -> Vec<
             }
         }
         if ok && options.iter().all(|(w, _)| *w == 0) {
-            cx.r.problem(At::of(levels.span()), format!("factor `{name}`: give one level a weight above 0"));
+            cx.r.problem(
+                At::of(levels.span()),
+                format!("factor `{name}`: give one level a weight above 0"),
+            );
             continue;
         }
         if ok {

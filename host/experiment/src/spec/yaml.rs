@@ -129,7 +129,10 @@ impl Reader {
                 at: At::of(s.span()),
             }),
             None => {
-                self.problem(At::of(node.span()), format!("{what} must be a name or text"));
+                self.problem(
+                    At::of(node.span()),
+                    format!("{what} must be a name or text"),
+                );
                 None
             }
         }
@@ -221,7 +224,10 @@ impl Reader {
         if pair.0 > pair.1 {
             self.problem(
                 At::of(node.span()),
-                format!("{what}: [{}, {}] goes down; write [low, high]", pair.0, pair.1),
+                format!(
+                    "{what}: [{}, {}] goes down; write [low, high]",
+                    pair.0, pair.1
+                ),
             );
             return None;
         }
@@ -342,7 +348,9 @@ mod tests {
     fn deep_nesting_and_syntax_errors_are_located() {
         let deep = "a: ".to_string() + &"[".repeat(100) + &"]".repeat(100) + "\n";
         let err = load(&deep).expect_err("too deep");
-        assert_eq!((err.line, err.col), (1, 4 + MAX_DEPTH));
+        // The root mapping is level 1, so the 64th `[` (column 3 + 64) is
+        // the first level beyond MAX_DEPTH.
+        assert_eq!((err.line, err.col), (1, 3 + MAX_DEPTH));
         let err = load("a: [1, 2\n").expect_err("syntax");
         assert!(err.line >= 1, "{err:?}");
         let err = load("a: 1\na: 2\n").expect_err("duplicate");

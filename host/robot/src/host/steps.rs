@@ -7,9 +7,7 @@ use adaptask_mission::plan::ENVIRONMENT;
 use adaptask_mission::{Step, StepKind};
 use adaptask_plugin_host::services::{ActionStatus, NavigationStatus, Perception};
 use adaptask_plugin_host::{Param, Status};
-use adaptask_protocol::{
-    Address, Doing, Message, RobotToCoordinator, RobotToRobot, SyncKey, Tree,
-};
+use adaptask_protocol::{Address, Doing, Message, RobotToCoordinator, RobotToRobot, SyncKey, Tree};
 
 use super::{Deciding, Phase, RobotHost};
 use crate::activity::waiting_at;
@@ -74,8 +72,7 @@ impl RobotHost {
     fn hold(&mut self, step: &Step) -> Result<(), RobotError> {
         let (task, alternative) = self.sequencer.holding();
         let now = self.view.step();
-        self.activity
-            .note(waiting_at(step), task, alternative, now);
+        self.activity.note(waiting_at(step), task, alternative, now);
         let Doing::WaitsForEvent {
             event,
             timeout_s: Some(timeout),

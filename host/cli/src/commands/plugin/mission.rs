@@ -84,11 +84,12 @@ impl MissionWorld {
         let folder = adaptask_mission::load(dir)
             .map_err(|errors| anyhow::anyhow!("--mission {}: {errors}", dir.display()))?;
         let scenario = match scenario {
-            Some(file) => {
+            Some(given) => {
+                let file = adaptask_run::named_scenario(dir, given);
                 if !file.is_file() {
                     anyhow::bail!("--scenario {}: no such scenario file", file.display());
                 }
-                Some(file.to_path_buf())
+                Some(file)
             }
             None => default_scenario(dir)?,
         };
