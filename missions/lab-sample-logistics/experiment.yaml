@@ -24,10 +24,13 @@ observe:
 description: "lab {lab_status}, technician {technician} when the transporter decides"
 
 areas:
+  # A person's actions on the robot need them within 1.5 m of it, and the
+  # robot stops up to 0.3 m short of its place: so every point of an area
+  # lies within 1.2 m of the place the robot drives to.
   # By the nurse's bed in PC room 2, beside where the transporter stops (pc_room_2).
-  by_the_bed: { min: [5.6, 4.4], max: [6.3, 5.0] }
-  # At the reception desk, within 2.5 m of the transporter at `laboratory`.
-  at_the_desk: { min: [14.2, 0.8], max: [15.8, 1.5] }
+  by_the_bed: { min: [5.6, 4.3], max: [5.9, 4.8] }
+  # At the reception desk, beside the transporter at `laboratory`.
+  at_the_desk: { min: [14.5, 0.75], max: [15.5, 1.05] }
 
 people:
   - id: nurse

@@ -62,6 +62,9 @@ enum Command {
 /// The runtime's crates, whose info events are the live log of `adaptask run`.
 const RUN_LOG: &str = "warn,adaptask_robot=info,adaptask_coordinator=info,adaptask_run=info";
 
+/// `adaptask experiment`: warnings, but none of the cases' runtime logs.
+const EXPERIMENT_LOG: &str = "warn,adaptask_robot=off,adaptask_coordinator=off";
+
 fn main() -> std::process::ExitCode {
     closed_pipe::end_quietly_on_closed_pipes();
     let cli = Cli::parse();
@@ -80,8 +83,14 @@ fn main() -> std::process::ExitCode {
             .with_writer(closed_pipe::Stdout)
             .init();
     } else {
+        // An experiment's summary and CSV say how each case ended: the
+        // cases' own robot and coordinator warnings would say it again.
+        let default = match cli.command {
+            Command::Experiment(_) => EXPERIMENT_LOG,
+            _ => "warn",
+        };
         tracing_subscriber::fmt()
-            .with_env_filter(filter("warn"))
+            .with_env_filter(filter(default))
             .with_writer(std::io::stderr)
             .init();
     }

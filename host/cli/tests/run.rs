@@ -250,7 +250,7 @@ fn a_killed_robot_process_fails_the_mission_by_heartbeat_timeout() {
         .unwrap_or_default();
     assert!(
         reason.contains(": turtlebot1 ")
-            && reason.contains("; turtlebot2 (lost; last report at ")
+            && reason.contains("; turtlebot2 (lost, last report at ")
             && reason
                 .contains("waits in deliver_meal for turtlebot1's choice of an alternative since "),
         "the reason names every coalition robot's state: {reason}"

@@ -3,9 +3,9 @@
 //! `transporter1 waits in close_drawer for event sample-deposited since 3.1 s`,
 //! `turtlebot1 runs navigate_to_kitchen (navigate) since 12.0 s, driving to
 //! kitchen`, `turtlebot2 waits in deliver_meal for turtlebot1's choice of an
-//! alternative since 40.0 s`. "since" is simulated seconds: from the step the
-//! activity began to the latest step any robot reported (to the robot's own
-//! last report for a lost robot, whose last known state it is).
+//! alternative since 40.0 s`. "since" is the simulated time the activity
+//! began at (its step); a lost robot is described by its last report, whose
+//! time the clause also says.
 //!
 //! The failure on the time bound and on a lost robot carries these clauses;
 //! with [`Coordinator::explain_every`] (`adaptask run --explain`) they are
@@ -42,19 +42,16 @@ impl Coordinator {
             return format!("{robot} never said hello");
         };
         let dt = self.dt_s;
-        let (who, now_step) = if lost {
-            (
-                format!(
-                    "{robot} (lost; last report at {:.1} s)",
-                    record.report.step as f64 * dt
-                ),
-                record.report.step,
+        let who = if lost {
+            format!(
+                "{robot} (lost, last report at {:.1} s)",
+                record.report.step as f64 * dt
             )
         } else {
-            (robot.to_string(), self.max_step.max(record.report.step))
+            robot.to_string()
         };
         let activity = &record.report.activity;
-        let since = now_step.saturating_sub(activity.since_step) as f64 * dt;
+        let since = activity.since_step as f64 * dt;
         match record.phase {
             RobotPhase::Done => format!("{who} is done"),
             RobotPhase::Released => format!("{who} is released (not needed by the coalition)"),

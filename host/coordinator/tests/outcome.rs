@@ -168,7 +168,7 @@ fn a_silent_coalition_robot_is_lost_after_the_heartbeat_timeout() {
     );
     assert_eq!(
         clauses[1],
-        "turtlebot2 (lost; last report at 1.9 s) waits in deliver_meal for turtlebot1's choice of an alternative since 1.0 s"
+        "turtlebot2 (lost, last report at 1.9 s) waits in deliver_meal for turtlebot1's choice of an alternative since 0.9 s"
     );
     assert!(cancelled(&run.peer("turtlebot1").inbox()));
 }
@@ -230,12 +230,12 @@ fn exceeding_the_time_bound_fails_the_mission() {
     run.peer("turtlebot1")
         .heartbeat_doing(36_020, "wait place_on_tray", loading);
     run.tick();
-    // Each coalition robot's wait, "since" up to the latest step reported.
+    // Each coalition robot's wait, "since" the step it began at.
     assert_eq!(
         failure(&run),
         "time bound of 1800 s exceeded (a robot reported step 36020, 1801.00 s): \
-         turtlebot1 waits in wait_load for event meal-loaded since 3.1 s (kitchen_assistant's place_on_tray); \
-         turtlebot2 waits in deliver_meal for turtlebot1's choice of an alternative since 1796.0 s"
+         turtlebot1 waits in wait_load for event meal-loaded since 1797.9 s (kitchen_assistant's place_on_tray); \
+         turtlebot2 waits in deliver_meal for turtlebot1's choice of an alternative since 5.0 s"
     );
 }
 

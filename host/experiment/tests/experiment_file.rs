@@ -167,6 +167,28 @@ fn a_syntax_error_and_a_missing_field_are_located_too() {
     assert!(text.contains("no `decisions`"), "{text}");
 }
 
+#[test]
+fn a_check_that_free_false_turns_off_is_refused_where_written() {
+    let text = "\
+decisions:
+  - task: deliver_meal
+    rules:
+      - expect: tray_handover
+people:
+  - id: inpatient
+    kind: inpatient
+    mobility: bedridden
+    at: { position: { x: 1.0, y: 2.0 }, free: false, reachable_from: patient_room_door }
+";
+    let dir = mission_copy("food-delivery", Some(text));
+    let folder = load_folder(dir.path()).expect("loads");
+    let error = ExperimentSpec::load(dir.path(), &folder)
+        .expect_err("refused")
+        .to_string();
+    let needle = "experiment.yaml:9:70: person `inpatient`'s spot: `reachable_from` is not checked with `free: false`; drop one of the two";
+    assert!(error.contains(needle), "`{needle}` missing from:\n{error}");
+}
+
 /// Every mission beside food delivery, its decisions and its observations.
 const OTHERS: [(&str, &[&str], &[&str]); 5] = [
     (

@@ -324,6 +324,15 @@ pub enum ErrorKind {
         /// The limit.
         limit: usize,
     },
+    /// A file nests flow collections deeper than the YAML scanner reads
+    /// ([`MAX_FLOW_DEPTH`](crate::load::MAX_FLOW_DEPTH)).
+    #[error(
+        "YAML flow collections (`[...]`, `{{...}}`) nested more than {limit} levels deep, more than the YAML parser reads; no mission-folder file needs that many: use block style, or check the brackets here"
+    )]
+    FlowTooDeep {
+        /// The limit.
+        limit: usize,
+    },
     /// Any other inconsistency, described with what to do.
     #[error("{message}")]
     Invalid {

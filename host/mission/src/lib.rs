@@ -56,7 +56,9 @@ pub use check::{PlanCheckError, check_plans};
 pub use coalition::{Coalition, CoalitionError, form};
 pub use error::{ErrorKind, LoadError, LoadErrors};
 pub use incremental::{IncrementalError, PlanUpdate, RunningMission};
-pub use load::{MAX_TASK_DEPTH, MAX_YAML_DEPTH, load, load_alternative, parse_alternative};
+pub use load::{
+    MAX_FLOW_DEPTH, MAX_TASK_DEPTH, MAX_YAML_DEPTH, load, load_alternative, parse_alternative,
+};
 pub use model::MissionFolder;
 pub use plan::{Plans, RobotPlans, Step, StepKind};
 pub use plugins::{

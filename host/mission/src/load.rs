@@ -16,7 +16,7 @@ use crate::model::{Alternative, Loc, MissionFolder};
 use crate::raw::{RawAlternative, RawMap, RawMission, RawRobots, RawSkills};
 use crate::validate;
 
-pub use crate::prescan::{MAX_TASK_DEPTH, MAX_YAML_DEPTH};
+pub use crate::prescan::{MAX_FLOW_DEPTH, MAX_TASK_DEPTH, MAX_YAML_DEPTH};
 
 /// Collects errors while one file is being converted.
 pub(crate) struct Errors {

@@ -24,6 +24,10 @@ pub const MAX_TASK_DEPTH: usize = 64;
 /// have (a tree of [`MAX_TASK_DEPTH`] levels uses about twice as many).
 pub const MAX_YAML_DEPTH: usize = 256;
 
+/// The deepest nesting of flow collections the YAML scanner reads
+/// (yaml-rust2 counts them in a `u8`).
+pub const MAX_FLOW_DEPTH: usize = 255;
+
 /// A problem found by the scan: where, and what.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub(crate) struct Found {
@@ -46,6 +50,9 @@ pub(crate) enum Problem {
     },
     /// A mapping or sequence at level `MAX_YAML_DEPTH + 1`.
     Yaml,
+    /// Flow collections (`[..]`, `{..}`) nested deeper than the YAML
+    /// scanner reads ([`MAX_FLOW_DEPTH`]).
+    Flow,
     /// A second document (after `---`) begins here.
     SecondDocument,
     /// An anchor (`&name`) or an alias (`*name`).
@@ -95,11 +102,20 @@ pub(crate) fn scan(text: &str) -> Option<Found> {
         )
     };
     loop {
-        let Ok((event, at)) = parser.next_token() else {
-            return pending.map(unnamed);
+        let (event, at) = match parser.next_token() {
+            Ok(next) => next,
+            // The scanner reads at most 255 nested flow collections (and
+            // reads ahead while a flow key may still follow, so the events
+            // of a task beyond MAX_TASK_DEPTH may never come).
+            Err(e) if e.info() == "recursion limit exceeded" => {
+                return Some(
+                    pending.map_or_else(|| Found::at(*e.marker(), Problem::Flow), unnamed),
+                );
+            }
+            Err(_) => return pending.map(unnamed),
         };
         if let Some(problem) = unsupported(&event) {
-            return Some(pending.map_or_else(|| Found::at(at, problem), unnamed));
+            return Some(pending.map_or_else(|| Found::at_property(text, at, problem), unnamed));
         }
         match event {
             Event::StreamEnd => return pending.map(unnamed),
@@ -184,6 +200,44 @@ impl Found {
             col: marker.col() + 1,
             what,
         }
+    }
+
+    /// An anchor or a tag, located at its `&` or `!` rather than at the node
+    /// it precedes (the parser's marker) when both are on one line.
+    fn at_property(text: &str, marker: Marker, what: Problem) -> Self {
+        let mut found = Self::at(marker, what);
+        let sigil = match &found.what {
+            Problem::Anchor => '&',
+            Problem::Tag(_) => '!',
+            _ => return found,
+        };
+        let Some(line) = text.lines().nth(marker.line().saturating_sub(1)) else {
+            return found;
+        };
+        let before: Vec<char> = line.chars().take(marker.col()).collect();
+        // The properties are the whitespace-separated words right before the node.
+        let mut end = before.len();
+        while end > 0 {
+            while end > 0 && before[end - 1].is_whitespace() {
+                end -= 1;
+            }
+            let mut start = end;
+            while start > 0 && !before[start - 1].is_whitespace() {
+                start -= 1;
+            }
+            match before.get(start) {
+                Some(&c) if c == sigil => {
+                    found.col = start + 1;
+                    if let Problem::Tag(tag) = &mut found.what {
+                        *tag = before[start..end].iter().collect(); // as written
+                    }
+                    return found;
+                }
+                Some('&' | '!') => end = start,
+                _ => return found,
+            }
+        }
+        found
     }
 }
 

@@ -25,7 +25,7 @@ use crate::error::{ErrorKind, LoadError};
 use crate::locate;
 use crate::model::Loc;
 use crate::prescan::{self, Problem};
-use crate::{MAX_TASK_DEPTH, MAX_YAML_DEPTH};
+use crate::{MAX_FLOW_DEPTH, MAX_TASK_DEPTH, MAX_YAML_DEPTH};
 
 /// The largest file (mission-folder file or scenario) read, in bytes: 1 MiB.
 /// The shipped files are under 10 KiB; parsing takes a few dozen times a
@@ -130,6 +130,9 @@ pub fn parse<T: DeserializeOwned>(name: &str, text: &str, format: &str) -> Resul
             },
             Problem::Yaml => ErrorKind::YamlTooDeep {
                 limit: MAX_YAML_DEPTH,
+            },
+            Problem::Flow => ErrorKind::FlowTooDeep {
+                limit: MAX_FLOW_DEPTH,
             },
             Problem::SecondDocument => ErrorKind::SecondDocument,
             Problem::Anchor => ErrorKind::Anchor,

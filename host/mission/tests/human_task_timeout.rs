@@ -116,21 +116,25 @@ fn a_human_tasks_timeout_reaches_the_robots_wait() {
 
 #[test]
 fn bad_timeouts_are_located_errors() {
-    for (tag, value, col) in [
-        ("zero", "0", 60),
-        ("negative", "-3", 60),
-        ("infinite", ".inf", 60),
-        ("nan", ".nan", 60),
-    ] {
+    for (tag, value) in [("zero", "0"), ("negative", "-3"), ("overflowing", "1e999")] {
         let errors =
             loaded(tag, &mission(&format!(", timeout_s: {value}"), "", "")).expect_err("refused");
+        let shown = if tag == "overflowing" { "inf" } else { value };
+        let expected = format!(
+            "mission.yaml:10:64: `timeout_s: {shown}` of task `load` must be a positive number of seconds (how long a robot waits for the task's `done_when` event before it fails the task); give one, or remove it to wait as long as the mission runs"
+        );
+        assert_eq!(errors.len(), 1, "{tag}: {errors:?}");
+        assert!(errors[0].starts_with(&expected), "{tag}: {errors:?}");
+    }
+    // `.inf` and `.nan` are not numbers of a mission file at all.
+    for value in [".inf", ".nan"] {
+        let errors =
+            loaded(value, &mission(&format!(", timeout_s: {value}"), "", "")).expect_err("refused");
         assert_eq!(
             errors,
             [format!(
-                "mission.yaml:10:{col}: `timeout_s: {}` of task `load` must be a positive number of seconds (how long a robot waits for the task's `done_when` event before it fails the task); give one, or remove it to wait as long as the mission runs",
-                value.replace(".inf", "inf").replace(".nan", "NaN")
-            )],
-            "{tag}"
+                "mission.yaml:10:64: `{value}` is not a number; write a number such as `1.5`; see docs/mission-format.md for this file's format"
+            )]
         );
     }
     let errors = loaded("text", &mission(", timeout_s: soon", "", "")).expect_err("refused");
@@ -147,7 +151,7 @@ fn a_timeout_belongs_to_human_tasks_only() {
     assert_eq!(
         errors,
         [
-            "mission.yaml:11:56: task `work` belongs to managed role `robot`: `timeout_s` bounds how long robots wait for a human task's `done_when` event, so it does not apply; remove it"
+            "mission.yaml:11:58: task `work` belongs to managed role `robot`: `timeout_s` bounds how long robots wait for a human task's `done_when` event, so it does not apply; remove it"
         ]
     );
     let errors = loaded("abstract", &mission("", "", "\n  timeout_s: 10")).expect_err("refused");

@@ -7,7 +7,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use adaptask_mission::{
-    MAX_TASK_DEPTH, MAX_YAML_DEPTH, check_plans, dot, form, load, parse_alternative, synthesize,
+    MAX_FLOW_DEPTH, MAX_TASK_DEPTH, MAX_YAML_DEPTH, check_plans, dot, form, load,
+    parse_alternative, synthesize,
 };
 
 const STACK: usize = 2 * 1024 * 1024;
@@ -138,10 +139,33 @@ fn one_level_beyond_the_limit_is_a_located_error() {
 
 #[test]
 fn three_thousand_levels_are_an_error_not_a_stack_overflow() {
-    let folder = Folder::new("3000", &block_chain(3_000, false));
+    // In flow style (in block style 3,000 levels are 36 MB of indentation,
+    // beyond the 1 MiB file limit that refuses them first): about 180 kB,
+    // 6,000 nested flow collections. The YAML scanner reads ahead through
+    // them and stops at its limit before any task's event is read: that is
+    // the one error, where the 256th collection opens.
+    let mut tree = "{task: t3000, role: r, skill: work}".to_string();
+    for i in (1..3_000).rev() {
+        tree = format!("{{task: t{i}, method: m{i}, order: sequential, subtasks: [{tree}]}}");
+    }
+    let mission = format!("name: deep\nroles:\n  r: {{ managed: true }}\nroot: {tree}\n");
+    assert!(mission.len() < 1 << 20, "{} bytes", mission.len());
+    let line = mission.lines().nth(3).expect("line 4");
+    let col = line
+        .char_indices()
+        .filter(|(_, c)| matches!(c, '[' | '{'))
+        .nth(MAX_FLOW_DEPTH)
+        .map(|(i, _)| i + 1)
+        .expect("the 256th bracket");
+    let folder = Folder::new("3000", &mission);
     let dir = folder.0.clone();
     let report = on_small_stack(move || load(&dir).expect_err("too deep").to_string());
-    expect_too_deep(&report, &folder.file("mission.yaml"));
+    let expected = format!(
+        "{}:4:{col}: YAML flow collections (`[...]`, `{{...}}`) nested more than {MAX_FLOW_DEPTH} levels deep",
+        folder.file("mission.yaml"),
+    );
+    assert!(report.starts_with(&expected), "{expected}\n{report}");
+    assert_eq!(report.lines().count(), 1, "one error: {report}");
 }
 
 #[test]

@@ -91,10 +91,10 @@ fn the_time_bound_names_every_coalition_robots_wait() {
     let reason = report.failure.expect("the mission fails");
     assert_eq!(
         reason,
-        "time bound of 300 s exceeded (a robot reported step 6020, 301.00 s): \
-         transporter1 waits in close_drawer_after_deposit for event sample-deposited since 0.0 s (nurse's deposit_sample); \
-         lab_arm1 waits in unload_sample for transporter1's choice of an alternative since 301.0 s; \
-         lab_rover1 waits in unload_sample for transporter1's choice of an alternative since 301.0 s"
+        "time bound of 300 s exceeded (a robot reported step 6001, 300.05 s): \
+         lab_arm1 waits in unload_sample for transporter1's choice of an alternative since 0.2 s; \
+         lab_rover1 waits in unload_sample for transporter1's choice of an alternative since 0.2 s; \
+         transporter1 waits in close_drawer_after_deposit for event sample-deposited since 37.0 s (nurse's deposit_sample)"
     );
 }
 
@@ -117,5 +117,17 @@ fn explain_names_every_robots_activity_every_period() {
     let (mission, scenario) = lab_mission(dir.path(), 300, None);
     let (_, log) = run(&mission, &scenario, Some(50.0));
     let explained: Vec<&String> = log.iter().filter(|l| l.contains(" explain: ")).collect();
-    assert_eq!(explained, Vec::<&String>::new(), "{log:#?}");
+    // Every 50 simulated seconds until the bound, one line per coalition
+    // robot, by id; the waits keep the step they began at.
+    let clauses = [
+        "lab_arm1 waits in unload_sample for transporter1's choice of an alternative since 0.2 s",
+        "lab_rover1 waits in unload_sample for transporter1's choice of an alternative since 0.2 s",
+        "transporter1 waits in close_drawer_after_deposit for event sample-deposited since 37.0 s (nurse's deposit_sample)",
+    ];
+    let expected: Vec<String> = [50, 100, 150, 200, 250]
+        .iter()
+        .flat_map(|t| clauses.iter().map(move |c| format!("{t}.05 explain: {c}")))
+        .collect();
+    let explained: Vec<String> = explained.into_iter().cloned().collect();
+    assert_eq!(explained, expected, "{log:#?}");
 }

@@ -69,7 +69,7 @@ pub use grid::{Disc, Grid, map_bounds};
 pub use model::{BURGER, RobotModel, WAFFLE};
 pub use nav::{ARRIVAL_TOLERANCE, BLOCKED_STEPS, GOAL_TOLERANCE};
 pub use people::WALK_SPEED;
-pub use placement::{Obstacle, person_start_obstacle, start_pose_obstacle};
+pub use placement::{Obstacle, person_start_obstacle, start_pose_obstacle, walls_enclose};
 pub use replay::replay;
 pub use scenario::{
     Expected, MobilityField, ObjectOverride, ObjectsSpec, PersonKind, Scenario, ScenarioFile,

@@ -156,6 +156,13 @@ pub fn person_start_obstacle(map: &Map, human: &HumanSpec) -> Option<Obstacle> {
         })
 }
 
+/// Whether walls enclose a disc of `radius` at `p`: it can reach no place
+/// of the map (a map without places encloses nothing). The check a world
+/// makes of every start pose, for a caller that draws poses of its own.
+pub fn walls_enclose(map: &Map, p: [f64; 2], radius: f64) -> bool {
+    Reach::new(map).encloses(p, radius)
+}
+
 /// Whether spots reach a place of the map, over the walls' occupancy grid
 /// of each footprint radius (built once per radius).
 pub(crate) struct Reach<'a> {

@@ -9,6 +9,7 @@ use std::collections::BTreeSet;
 use adaptask_mission::map::Map;
 use adaptask_sim::{
     DEFAULT_DT, HumanSpec, RobotModel, RobotSpec, World, WorldSpec, start_pose_obstacle,
+    walls_enclose,
 };
 use adaptask_sim_ipc::{CommandKind, EventKind, NavStatus, RobotCommand};
 use rand::{Rng, SeedableRng};
@@ -77,6 +78,7 @@ fn start_pose(
         };
         if start_pose_obstacle(map, humans, placed, &robot).is_none()
             && empty.is_free_for(model.radius, x, y)
+            && !walls_enclose(map, [x, y], model.radius)
         {
             return robot;
         }

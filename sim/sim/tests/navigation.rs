@@ -68,7 +68,9 @@ fn every_reachable_goal_is_reached_from_200_random_start_poses() {
             y,
             theta,
         };
-        if adaptask_sim::start_pose_obstacle(&map, &humans, &[], &robot).is_some() {
+        if adaptask_sim::start_pose_obstacle(&map, &humans, &[], &robot).is_some()
+            || adaptask_sim::walls_enclose(&map, [x, y], model.radius)
+        {
             continue; // the world refuses it as a start pose
         }
         let mut world = one_robot(&map, &humans, robot, cases);

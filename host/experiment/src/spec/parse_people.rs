@@ -204,7 +204,12 @@ fn read_person(
             cx.r.problem(
                 id.at,
                 format!(
-                    "{what}: a {} needs a `mobility` ({})",
+                    "{what}: {} {} needs a `mobility` ({})",
+                    if kind.as_str().starts_with(['a', 'e', 'i', 'o', 'u']) {
+                        "an"
+                    } else {
+                        "a"
+                    },
                     kind.as_str(),
                     mobility_names().collect::<Vec<_>>().join(", ")
                 ),
@@ -440,6 +445,19 @@ fn read_spot(cx: &mut Ctx<'_>, node: &Node, areas: &Areas, who: &str) -> Option<
                 .map(Some)
         }
     };
+    if free == Some(false) {
+        // `free: false` makes none of the other checks: asking for one is a mistake.
+        for key in ["clear_of_places", "reachable_from"] {
+            if let Some(n) = map.get(key) {
+                cx.r.problem(
+                    At::of(n.span()),
+                    format!(
+                        "{what}: `{key}` is not checked with `free: false`; drop one of the two"
+                    ),
+                );
+            }
+        }
+    }
     let given: Vec<&str> = ["area", "position", "place"]
         .into_iter()
         .filter(|k| map.get(*k).is_some())
