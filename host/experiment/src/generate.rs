@@ -23,6 +23,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::cases::{CASES_CSV, CaseSpec, conditions_header};
 use crate::error::ExperimentError;
 use crate::observe::View;
+use crate::spec::Rect;
 use crate::spec::{ExperimentSpec, Level, Move, PersonSpec, RobotStart};
 
 /// Tries to find a free spot for one person or robot before giving up.
@@ -441,7 +442,7 @@ impl Sampler<'_, '_> {
     fn robot(
         &mut self,
         robot: &Robot,
-        rooms: &[(([f64; 2], [f64; 2]), f64)],
+        rooms: &[(Rect, f64)],
         humans: &[HumanSpec],
         placed: &[RobotSpec],
         reach: Option<&Grid>,

@@ -91,7 +91,7 @@ mod tests {
         let err =
             map(Some(2), 50, |i| if i % 7 == 3 { Err(i) } else { Ok(i) }).expect_err("some fail");
         assert_eq!(err, 3);
-        assert_eq!(map(None, 0, |i| Ok::<_, ()>(i)), Ok(Vec::new()));
+        assert_eq!(map(None, 0, Ok::<_, ()>), Ok(Vec::new()));
     }
 
     #[test]

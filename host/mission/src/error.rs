@@ -153,7 +153,7 @@ pub enum ErrorKind {
         /// What names it.
         used_by: String,
         /// The world its use demands (`trigger`, `skill`).
-        expected: String,
+        expected: crate::plugins::PluginUse,
         /// Why it does not fit: where it comes from and what it is.
         reason: String,
     },
@@ -201,17 +201,15 @@ pub enum ErrorKind {
     },
     /// `leaves_early` names a role that does not wait at the alternative's end.
     #[error(
-        "`leaves_early` names role `{role}`, but only `{adaptable_role}` (the role of adaptable task `{task}`) waits at the end of alternative `{alternative}`; the other roles never wait there, so remove `{role}`"
+        "`leaves_early` names role `{role}`, but only {waiting} waits at the end of alternative `{alternative}`; the other roles never wait there, so remove `{role}`"
     )]
     LeavesEarlyNotAdaptableRole {
         /// The alternative.
         alternative: String,
         /// The role named.
         role: String,
-        /// The adaptable task refined.
-        task: String,
-        /// Its role.
-        adaptable_role: String,
+        /// The role that waits: "`r` (the role of adaptable task `t`)".
+        waiting: String,
     },
     /// A task, robot or route names a place missing from map.yaml.
     #[error("unknown place `{place}`; add it under `places:` in map.yaml or use one of: {known}")]

@@ -125,7 +125,7 @@ pub fn check_plugins(folder: &MissionFolder, plugins: &dyn PluginLookup) -> Resu
             PluginFit::Misfits(reason) => ErrorKind::PluginMisfit {
                 plugin: name.to_string(),
                 used_by,
-                expected: use_.to_string(),
+                expected: use_,
                 reason,
             },
         };

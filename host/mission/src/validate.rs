@@ -488,8 +488,10 @@ fn leaves_early(folder: &MissionFolder, alt: &Alternative, errors: &mut Errors) 
                 ErrorKind::LeavesEarlyNotAdaptableRole {
                     alternative: alt.name.clone(),
                     role: role.clone(),
-                    task: alt.refines.clone(),
-                    adaptable_role: adaptable_role.to_string(),
+                    waiting: format!(
+                        "`{adaptable_role}` (the role of adaptable task `{}`)",
+                        alt.refines
+                    ),
                 },
             );
         }

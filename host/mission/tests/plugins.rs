@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use adaptask_mission::model::TaskKind;
-use adaptask_mission::{ErrorKind, KnownPlugins, check_plugins, load};
+use adaptask_mission::{ErrorKind, KnownPlugins, PluginUse, check_plugins, load};
 
 fn food_delivery() -> adaptask_mission::MissionFolder {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
@@ -118,7 +118,7 @@ fn a_plugin_of_the_wrong_world_is_located_at_its_use() {
     assert!(error.loc.file.ends_with("skills.yaml"), "{errors}");
     assert!(
         matches!(&error.kind, ErrorKind::PluginMisfit { plugin, expected, .. }
-            if plugin == "skill-unfold-bed-table" && expected == "skill"),
+            if plugin == "skill-unfold-bed-table" && *expected == PluginUse::Skill),
         "{errors}"
     );
     let text = errors.to_string();

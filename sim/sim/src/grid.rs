@@ -171,7 +171,12 @@ impl Grid {
     fn centres_within(&self, axis: usize, lo: f64, hi: f64) -> Option<(usize, usize)> {
         let n = if axis == 0 { self.width } else { self.height };
         let c = |i: usize| self.origin[axis] + i as f64 * RESOLUTION;
-        if !(lo <= hi) || n == 0 {
+        // Also `None` for a NaN bound (no order between lo and hi).
+        if !matches!(
+            lo.partial_cmp(&hi),
+            Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+        ) || n == 0
+        {
             return None;
         }
         let guess =

@@ -23,6 +23,9 @@ pub use yaml::Problem;
 use crate::error::ExperimentError;
 use crate::table::Counts;
 
+/// An axis-aligned rectangle: its min and max corners `[x, y]`.
+pub type Rect = ([f64; 2], [f64; 2]);
+
 /// The experiment file of a mission folder.
 pub const EXPERIMENT_FILE: &str = "experiment.yaml";
 
@@ -224,7 +227,7 @@ pub struct Spot {
     /// Their posture.
     pub posture: Choice<HumanPosture>,
     /// The rectangle the position is drawn in (min, max; equal for a fixed point).
-    pub area: Choice<([f64; 2], [f64; 2])>,
+    pub area: Choice<Rect>,
     /// The person's disc must be free of walls and of the people placed before.
     pub free: bool,
     /// The person keeps clear of every place of the map.
@@ -239,7 +242,7 @@ pub enum RobotStart {
     /// Its robots.yaml pose.
     Fixed,
     /// Anywhere in these rooms (min, max), each chosen with its weight.
-    Rooms(Vec<(([f64; 2], [f64; 2]), f64)>),
+    Rooms(Vec<(Rect, f64)>),
 }
 
 /// Figures printed beside the table (and drawn beside the chart's bars).

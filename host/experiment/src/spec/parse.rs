@@ -15,7 +15,7 @@ use super::parse_people::{Areas, read_areas, read_factors, read_people};
 use super::yaml::{At, Located, Problem, Reader, is_null};
 use super::{
     ABSENT, Choice, Decision, Expect, ExperimentSpec, Match, NONE, Observation, PaperFigures,
-    Reading, RobotStart, Rule,
+    Reading, Rect, RobotStart, Rule,
 };
 use crate::table::Counts;
 
@@ -80,7 +80,7 @@ impl Ctx<'_> {
     }
 
     /// `name` if it is a room of map.yaml.
-    pub(super) fn room(&mut self, name: &Located) -> Option<([f64; 2], [f64; 2])> {
+    pub(super) fn room(&mut self, name: &Located) -> Option<Rect> {
         match self.folder.map.rooms.get(&name.text) {
             Some(room) => Some((room.min, room.max)),
             None => {
@@ -900,7 +900,7 @@ fn read_robots(cx: &mut Ctx<'_>, node: Option<&Node>) -> Vec<(String, RobotStart
     let Some(map) = cx.r.any_mapping(node, "`robots` (robot: where it starts)") else {
         return starts;
     };
-    let all_rooms: Vec<(([f64; 2], [f64; 2]), f64)> = cx
+    let all_rooms: Vec<(Rect, f64)> = cx
         .folder
         .map
         .rooms
@@ -950,11 +950,7 @@ fn read_robots(cx: &mut Ctx<'_>, node: Option<&Node>) -> Vec<(String, RobotStart
     starts
 }
 
-fn read_robot_rooms(
-    cx: &mut Ctx<'_>,
-    node: &Node,
-    what: &str,
-) -> Option<Vec<(([f64; 2], [f64; 2]), f64)>> {
+fn read_robot_rooms(cx: &mut Ctx<'_>, node: &Node, what: &str) -> Option<Vec<(Rect, f64)>> {
     let mut out = Vec::new();
     match node {
         Node::Mapping(map) => {

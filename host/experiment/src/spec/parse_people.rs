@@ -6,11 +6,11 @@ use marked_yaml::Node;
 
 use super::parse::{Ctx, SeenId, mobility, mobility_names, read_knowledge, read_objects};
 use super::yaml::{At, Located};
-use super::{Choice, Factor, Level, Move, PersonSpec, Spot};
+use super::{Choice, Factor, Level, Move, PersonSpec, Rect, Spot};
 
 /// The named areas of the file.
 #[derive(Debug, Default)]
-pub(super) struct Areas(Vec<(String, ([f64; 2], [f64; 2]))>);
+pub(super) struct Areas(Vec<(String, Rect)>);
 
 const PERSON: &[&str] = &[
     "id",
@@ -507,8 +507,8 @@ fn read_area_choice(
     node: &Node,
     areas: &Areas,
     what: &str,
-) -> Option<Choice<([f64; 2], [f64; 2])>> {
-    let lookup = |cx: &mut Ctx<'_>, name: &Located| -> Option<([f64; 2], [f64; 2])> {
+) -> Option<Choice<Rect>> {
+    let lookup = |cx: &mut Ctx<'_>, name: &Located| -> Option<Rect> {
         let found = areas
             .0
             .iter()
