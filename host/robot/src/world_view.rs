@@ -76,7 +76,10 @@ impl WorldView {
 
     /// Takes a received world state as the latest.
     pub(crate) fn receive(&self, world: &WorldState) {
-        **self.state.write().unwrap_or_else(PoisonError::into_inner) = *world;
+        self.state
+            .write()
+            .unwrap_or_else(PoisonError::into_inner)
+            .copy_from(world);
     }
 
     /// The step of the latest world state.

@@ -125,7 +125,7 @@ impl InProcessSim {
     pub(crate) fn publish_world(&self, fill: impl FnOnce(&mut WorldState)) -> usize {
         let mut buffer = self.hub.lock().spare.take().unwrap_or_default();
         match Arc::get_mut(&mut buffer) {
-            Some(world) => *world = WorldState::default(),
+            Some(world) => world.reset(),
             // A robot end still holds it: take a fresh one.
             None => buffer = Arc::default(),
         }

@@ -293,6 +293,59 @@ impl Default for WorldState {
 }
 
 impl WorldState {
+    /// Resets `self` to [`WorldState::default`], writing only the entries
+    /// that may differ from it: the valid ones. (Every writer starts from a
+    /// default state and writes only valid entries, so the entries past the
+    /// counts are default already.) The state is about 30 kB, of which a
+    /// mission uses a few hundred bytes.
+    pub fn reset(&mut self) {
+        let (robots, humans, objects) = self.counts();
+        self.robots[..robots].fill(RobotState::default());
+        self.humans[..humans].fill(HumanState::default());
+        self.objects[..objects].fill(ObjectState::default());
+        self.step = 0;
+        self.dt = 0.0;
+        self.robot_count = 0;
+        self.human_count = 0;
+        self.object_count = 0;
+        self.reserved = 0;
+    }
+
+    /// Makes `self` equal to `other`, copying only the valid entries of
+    /// `other` and resetting those of `self` beyond them (both with default
+    /// entries past their counts, as [`WorldState::reset`] says).
+    pub fn copy_from(&mut self, other: &WorldState) {
+        let (old_robots, old_humans, old_objects) = self.counts();
+        let (robots, humans, objects) = other.counts();
+        self.robots[..robots].copy_from_slice(&other.robots[..robots]);
+        self.humans[..humans].copy_from_slice(&other.humans[..humans]);
+        self.objects[..objects].copy_from_slice(&other.objects[..objects]);
+        if old_robots > robots {
+            self.robots[robots..old_robots].fill(RobotState::default());
+        }
+        if old_humans > humans {
+            self.humans[humans..old_humans].fill(HumanState::default());
+        }
+        if old_objects > objects {
+            self.objects[objects..old_objects].fill(ObjectState::default());
+        }
+        self.step = other.step;
+        self.dt = other.dt;
+        self.robot_count = other.robot_count;
+        self.human_count = other.human_count;
+        self.object_count = other.object_count;
+        self.reserved = other.reserved;
+    }
+
+    /// The counts, each capped at its array's length.
+    fn counts(&self) -> (usize, usize, usize) {
+        (
+            (self.robot_count as usize).min(MAX_ROBOTS),
+            (self.human_count as usize).min(MAX_HUMANS),
+            (self.object_count as usize).min(MAX_OBJECTS),
+        )
+    }
+
     /// The valid robots.
     pub fn robots(&self) -> &[RobotState] {
         &self.robots[..(self.robot_count as usize).min(MAX_ROBOTS)]
@@ -413,6 +466,47 @@ mod tests {
             assert_eq!(EventKind::from_code(k.code()), Some(*k));
         }
         assert_eq!(CommandKind::from_code(200), None);
+    }
+
+    /// A state with `robots` and `humans` valid entries, told apart by `seed`.
+    fn state_with(robots: usize, humans: usize, seed: f64) -> Box<WorldState> {
+        let mut state = Box::<WorldState>::default();
+        state.step = seed as u64;
+        state.dt = 0.05;
+        state.robot_count = robots as u32;
+        state.human_count = humans as u32;
+        for (i, r) in state.robots[..robots].iter_mut().enumerate() {
+            r.id = Name::new(&format!("r{i}")).expect("a short name");
+            r.x = seed + i as f64;
+            r.nav = 2;
+        }
+        for (i, h) in state.humans[..humans].iter_mut().enumerate() {
+            h.id = Name::new(&format!("h{i}")).expect("a short name");
+            h.y = seed - i as f64;
+        }
+        state
+    }
+
+    #[test]
+    fn reset_and_copy_from_touch_only_valid_entries_and_equal_the_full_ones() {
+        let mut state = state_with(5, 3, 1.0);
+        state.reset();
+        assert!(
+            *state == WorldState::default(),
+            "reset is the default state"
+        );
+        // Copying a smaller state over a larger one clears what it leaves.
+        let (big, small) = (state_with(6, 4, 2.0), state_with(2, 1, 3.0));
+        let mut view = Box::<WorldState>::default();
+        view.copy_from(&big);
+        assert!(*view == *big);
+        view.copy_from(&small);
+        assert!(
+            *view == *small,
+            "the entries past the new counts are default again"
+        );
+        view.copy_from(&big);
+        assert!(*view == *big);
     }
 
     #[test]

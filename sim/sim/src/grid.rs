@@ -388,6 +388,57 @@ impl Grid {
         }
     }
 
+    /// The cells [`Grid::nearest_free_point`] looks at around each of
+    /// `points` within `reach` metres, as a mask over the cells: the goal of
+    /// [`Grid::reaches_any`].
+    pub fn goal_mask(&self, points: impl IntoIterator<Item = [f64; 2]>, reach: f64) -> Vec<bool> {
+        let mut mask = vec![false; self.blocked.len()];
+        let cells = (reach / RESOLUTION).ceil() as i64;
+        for [x, y] in points {
+            let Some((cx, cy)) = self.cell_of(x, y) else {
+                continue;
+            };
+            for dy in -cells..=cells {
+                for dx in -cells..=cells {
+                    let (nx, ny) = (cx as i64 + dx, cy as i64 + dy);
+                    if nx < 0 || ny < 0 || nx >= self.width as i64 || ny >= self.height as i64 {
+                        continue;
+                    }
+                    if dx * dx + dy * dy <= cells * cells {
+                        mask[ny as usize * self.width + nx as usize] = true;
+                    }
+                }
+            }
+        }
+        mask
+    }
+
+    /// Whether the free cells reachable from `from` (as
+    /// [`Grid::reachable_from`] reaches them) include a cell of `goal` (a
+    /// [`Grid::goal_mask`]): the same answer as asking `nearest_free_point`
+    /// of each point on the reached grid, but the search stops at the first
+    /// goal cell instead of flooding the whole map.
+    pub fn reaches_any(&self, from: [f64; 2], goal: &[bool]) -> bool {
+        let Some(start) = self.nearest_free(from[0], from[1], 0.3) else {
+            return false;
+        };
+        let mut reached = vec![false; self.blocked.len()];
+        let mut stack = vec![start];
+        reached[start] = true;
+        while let Some(cell) = stack.pop() {
+            if goal.get(cell).copied().unwrap_or(false) {
+                return true;
+            }
+            for (next, _) in self.neighbours(cell) {
+                if !reached[next] {
+                    reached[next] = true;
+                    stack.push(next);
+                }
+            }
+        }
+        false
+    }
+
     /// The cells from `start` to `end` along `parent` links.
     fn chain(&self, parent: &[usize], start: usize, end: usize) -> Vec<usize> {
         let mut path = vec![end];

@@ -167,7 +167,9 @@ pub fn walls_enclose(map: &Map, p: [f64; 2], radius: f64) -> bool {
 /// of each footprint radius (built once per radius).
 pub(crate) struct Reach<'a> {
     map: &'a Map,
-    grids: BTreeMap<u64, Grid>,
+    /// Per footprint radius (its bits): the walls' grid and the cells near
+    /// the places (the goal of [`Grid::reaches_any`]).
+    grids: BTreeMap<u64, (Grid, Vec<bool>)>,
 }
 
 impl<'a> Reach<'a> {
@@ -186,17 +188,13 @@ impl<'a> Reach<'a> {
             return false;
         }
         let map = self.map;
-        let grid = self
-            .grids
-            .entry(radius.to_bits())
-            .or_insert_with(|| Grid::build(map, radius, &[]));
-        let reached = grid.reachable_from(p);
-        let tolerance = GOAL_TOLERANCE + radius;
-        !map.places.values().any(|place| {
-            reached
-                .nearest_free_point(place.x, place.y, tolerance)
-                .is_some()
-        })
+        let (grid, goal) = self.grids.entry(radius.to_bits()).or_insert_with(|| {
+            let grid = Grid::build(map, radius, &[]);
+            let places = map.places.values().map(|place| [place.x, place.y]);
+            let goal = grid.goal_mask(places, GOAL_TOLERANCE + radius);
+            (grid, goal)
+        });
+        !grid.reaches_any(p, goal)
     }
 }
 
@@ -260,5 +258,48 @@ mod tests {
         // A vertical wall, and a degenerate one.
         assert!((wall_distance([0.5, 1.0], [0.0, 0.0], [0.0, 2.0]) - 0.47).abs() < 1e-12);
         assert!(wall_distance([0.0, 0.0], [0.0, 0.0], [0.0, 0.0]) == 0.0);
+    }
+
+    #[test]
+    fn enclosure_stops_early_with_the_flood_fills_answer() {
+        use adaptask_mission::map::{Place, Wall};
+        // A 10 x 6 m room with a closed 2 x 2 m box in it and two places.
+        let mut map = Map::default();
+        let square = |map: &mut Map, [x0, y0]: [f64; 2], [x1, y1]: [f64; 2]| {
+            for (from, to) in [
+                ([x0, y0], [x1, y0]),
+                ([x1, y0], [x1, y1]),
+                ([x1, y1], [x0, y1]),
+                ([x0, y1], [x0, y0]),
+            ] {
+                map.walls.push(Wall { from, to });
+            }
+        };
+        square(&mut map, [0.0, 0.0], [10.0, 6.0]);
+        square(&mut map, [6.0, 2.0], [8.0, 4.0]);
+        map.places.insert("a".into(), Place { x: 1.0, y: 1.0 });
+        map.places.insert("b".into(), Place { x: 4.0, y: 5.0 });
+        let mut reach = Reach::new(&map);
+        let (mut inside, mut outside) = (0, 0);
+        for radius in [0.105, 0.22] {
+            let grid = Grid::build(&map, radius, &[]);
+            for i in 0..50 {
+                for j in 0..30 {
+                    let p = [0.1 + i as f64 * 0.2, 0.1 + j as f64 * 0.2];
+                    let reached = grid.reachable_from(p);
+                    let flood = !map.places.values().any(|q| {
+                        reached
+                            .nearest_free_point(q.x, q.y, GOAL_TOLERANCE + radius)
+                            .is_some()
+                    });
+                    assert_eq!(reach.encloses(p, radius), flood, "{p:?} radius {radius}");
+                    if flood { inside += 1 } else { outside += 1 }
+                }
+            }
+        }
+        assert!(
+            inside > 0 && outside > 0,
+            "{inside} enclosed, {outside} not"
+        );
     }
 }
