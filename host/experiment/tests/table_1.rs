@@ -83,3 +83,48 @@ fn table_1_of_seed_1_is_the_table_it_was() {
     }
     assert_eq!(csv, expected);
 }
+
+/// Seed 7 too: the 40 scenario files and `cases.csv` fingerprinted here
+/// are byte for byte those the built-in generator of commit 69379af wrote
+/// (`adaptask scenarios missions/food-delivery --cases 40 --seed 7`, both
+/// binaries, 22 December 2026), and its table was the same: 40 completed,
+/// 8 decisions with two triggers holding, all decided by priority.
+#[test]
+fn table_1_of_seed_7_is_the_table_it_was() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = write_cases(&mission(), 40, 7, dir.path()).expect("generated");
+    let mut files = Vec::new();
+    for case in &cases {
+        files.extend(std::fs::read(&case.path).expect("scenario file"));
+    }
+    assert_eq!(
+        fnv1a(files),
+        0x5f63_a6de_c1bb_3e71,
+        "the 40 scenario files of seed 7 changed"
+    );
+    let cases_csv = std::fs::read(dir.path().join("cases.csv")).expect("cases.csv");
+    assert_eq!(
+        fnv1a(cases_csv),
+        0x50f4_6efd_46e5_3998,
+        "cases.csv of seed 7 changed"
+    );
+    let table = run_experiment(&mission(), &cases, &ExperimentOptions::default()).expect("runs");
+    assert_eq!(
+        table.counts(),
+        Counts {
+            total: 40,
+            completed: 40,
+            failures_before: 0,
+            failures_after: 0,
+            adaptation_successes: 40,
+            adaptation_failures: 0,
+        },
+        "{}",
+        table.csv()
+    );
+    let priority = table.priority();
+    assert_eq!(
+        (priority.several_held, priority.decided_by_priority),
+        (8, 8)
+    );
+}
