@@ -4,11 +4,10 @@
 //! ends a command quietly.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
+use common::{copy_folder, repo, text};
 
 fn adaptask(home: &Path) -> Command {
     let mut command = Command::new(env!("CARGO_BIN_EXE_adaptask"));
@@ -17,27 +16,6 @@ fn adaptask(home: &Path) -> Command {
         .env("XDG_CACHE_HOME", home.join("cache"))
         .env_remove("RUST_LOG");
     command
-}
-
-fn text(out: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    )
-}
-
-fn copy_folder(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).expect("mkdir");
-    for entry in std::fs::read_dir(from).expect("read_dir") {
-        let entry = entry.expect("entry");
-        let target = to.join(entry.file_name());
-        if entry.file_type().expect("type").is_dir() {
-            copy_folder(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), &target).expect("copy");
-        }
-    }
 }
 
 /// A copy of food delivery in `home`, with `file` edited by replacing `from`

@@ -18,12 +18,11 @@
 //! `target/`, so repeated runs are fast. Every run is bounded by the
 //! mission's time bound (simulated) and the binary's watchdog.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
+use common::{copy_folder, repo, text};
 
 /// The `adaptask` binary with a private run and cache folder (`home`), the
 /// scaffolded crates' shared target folder and the shared tools folder.
@@ -42,33 +41,11 @@ fn output(command: &mut Command, what: &str) -> Output {
     command.output().unwrap_or_else(|e| panic!("{what}: {e}"))
 }
 
-fn text(out: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    )
-}
-
 /// Runs a command to its end; panics with its output unless it succeeds.
 fn succeed(command: &mut Command, what: &str) -> Output {
     let out = output(command, what);
     assert!(out.status.success(), "{what} failed:\n{}", text(&out));
     out
-}
-
-/// Copies `from` (files and subfolders) into `to`.
-fn copy_folder(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).expect("creates the copy");
-    for entry in std::fs::read_dir(from).expect("reads the folder") {
-        let entry = entry.expect("reads an entry");
-        let target = to.join(entry.file_name());
-        if entry.file_type().expect("file type").is_dir() {
-            copy_folder(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), &target).expect("copies a file");
-        }
-    }
 }
 
 /// Replaces the function starting at `start` in `file` (through its closing

@@ -353,51 +353,7 @@ impl Sampler<'_, '_> {
             .draw(&mut self.rng)
             .ok_or_else(|| self.no_spot(what.clone()))?;
         let fixed = min == max;
-        let mut found = None;
-        for _ in 0..(if fixed { 1 } else { TRIES }) {
-            let p = if fixed { min } else { self.point(min, max) };
-            if !spot.free {
-                // Only what the simulator demands of every person: the
-                // centre in a room and the disc off every wall.
-                let probe = HumanSpec {
-                    id: person.id.clone(),
-                    kind: person.kind,
-                    status,
-                    posture,
-                    x: p[0],
-                    y: p[1],
-                    schedule: Vec::new(),
-                };
-                if person_start_obstacle(map, &probe).is_none() {
-                    found = Some(p);
-                    break;
-                }
-                continue;
-            }
-            let probe = RobotSpec {
-                id: "probe".into(),
-                model: person_model(),
-                x: p[0],
-                y: p[1],
-                theta: 0.0,
-            };
-            let ok = start_pose_obstacle(map, humans, &[], &probe).is_none()
-                && (!spot.clear_of_places
-                    || map
-                        .places
-                        .values()
-                        .all(|q| dist(p, [q.x, q.y]) >= HUMAN_RADIUS + PLACE_CLEARANCE))
-                && spot.reachable_from.is_none_or(|from| {
-                    self.g.walking.is_free(p[0], p[1])
-                        && self.g.walking.plan(from, p, WALK_TOLERANCE).is_some()
-                });
-            if ok {
-                found = Some(p);
-                break;
-            }
-        }
-        let p = found.ok_or_else(|| self.no_spot(what))?;
-        let mut human = HumanSpec {
+        let person_at = |p: [f64; 2]| HumanSpec {
             id: person.id.clone(),
             kind: person.kind,
             status,
@@ -406,6 +362,39 @@ impl Sampler<'_, '_> {
             y: p[1],
             schedule: Vec::new(),
         };
+        let mut found = None;
+        for _ in 0..(if fixed { 1 } else { TRIES }) {
+            let p = if fixed { min } else { self.point(min, max) };
+            let ok = if spot.free {
+                let probe = RobotSpec {
+                    id: "probe".into(),
+                    model: person_model(),
+                    x: p[0],
+                    y: p[1],
+                    theta: 0.0,
+                };
+                start_pose_obstacle(map, humans, &[], &probe).is_none()
+                    && (!spot.clear_of_places
+                        || map
+                            .places
+                            .values()
+                            .all(|q| dist(p, [q.x, q.y]) >= HUMAN_RADIUS + PLACE_CLEARANCE))
+                    && spot.reachable_from.is_none_or(|from| {
+                        self.g.walking.is_free(p[0], p[1])
+                            && self.g.walking.plan(from, p, WALK_TOLERANCE).is_some()
+                    })
+            } else {
+                // Only what the simulator demands of every person: the
+                // centre in a room and the disc off every wall.
+                person_start_obstacle(map, &person_at(p)).is_none()
+            };
+            if ok {
+                found = Some(p);
+                break;
+            }
+        }
+        let p = found.ok_or_else(|| self.no_spot(what))?;
+        let mut human = person_at(p);
         if let Some((a, b)) = person.moves_at_s {
             let at_s = round2(self.rng.random_range(a..=b));
             human.schedule = match person.moves {

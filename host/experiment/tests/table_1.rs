@@ -7,7 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
-use adaptask_experiment::{Counts, ExperimentOptions, run_experiment, write_cases};
+use adaptask_experiment::{CaseSpec, Counts, ExperimentOptions, run_experiment, write_cases};
 
 fn mission() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery")
@@ -27,17 +27,22 @@ fn fnv1a(bytes: impl IntoIterator<Item = u8>) -> u64 {
     })
 }
 
+/// The fingerprint of the cases' scenario files, in case order.
+fn scenario_fingerprint(cases: &[CaseSpec]) -> u64 {
+    fnv1a(
+        cases
+            .iter()
+            .flat_map(|case| std::fs::read(&case.path).expect("scenario file")),
+    )
+}
+
 #[test]
 fn table_1_of_seed_1_is_the_table_it_was() {
     let dir = tempfile::tempdir().expect("temp dir");
     let cases = write_cases(&mission(), 40, 1, dir.path()).expect("generated");
     // The scenario files and cases.csv, byte for byte.
-    let mut files = Vec::new();
-    for case in &cases {
-        files.extend(std::fs::read(&case.path).expect("scenario file"));
-    }
     assert_eq!(
-        fnv1a(files),
+        scenario_fingerprint(&cases),
         0x9266_a1d4_91f2_106b,
         "the 40 scenario files of seed 1 changed"
     );
@@ -93,12 +98,8 @@ fn table_1_of_seed_1_is_the_table_it_was() {
 fn table_1_of_seed_7_is_the_table_it_was() {
     let dir = tempfile::tempdir().expect("temp dir");
     let cases = write_cases(&mission(), 40, 7, dir.path()).expect("generated");
-    let mut files = Vec::new();
-    for case in &cases {
-        files.extend(std::fs::read(&case.path).expect("scenario file"));
-    }
     assert_eq!(
-        fnv1a(files),
+        scenario_fingerprint(&cases),
         0x5f63_a6de_c1bb_3e71,
         "the 40 scenario files of seed 7 changed"
     );

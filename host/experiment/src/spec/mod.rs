@@ -10,6 +10,7 @@
 mod choice;
 mod parse;
 mod parse_people;
+mod parse_rules;
 mod yaml;
 
 use std::path::{Path, PathBuf};
