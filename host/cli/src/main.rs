@@ -49,6 +49,12 @@ enum Command {
     Wit(commands::wit::Args),
     /// Run the hospital simulation and draw it.
     Sim(commands::sim::Args),
+    /// The coordinator of a mission whose robots run on hosts of their own (Zenoh router).
+    Coordinator(commands::coordinator::Args),
+    /// The simulated hospital of a distributed mission, connected to its coordinator.
+    Simulator(commands::simulator::Args),
+    /// One robot host, connected to the coordinator of a distributed mission.
+    Robot(commands::robot::Args),
     /// Run a benchmark suite and print its figures.
     Bench(commands::bench::Args),
     /// The simulator process of `run --processes` (internal).
@@ -74,7 +80,12 @@ fn main() -> std::process::ExitCode {
     };
     if matches!(
         cli.command,
-        Command::Run(_) | Command::RobotHost(_) | Command::SimHost(_)
+        Command::Run(_)
+            | Command::RobotHost(_)
+            | Command::SimHost(_)
+            | Command::Coordinator(_)
+            | Command::Simulator(_)
+            | Command::Robot(_)
     ) {
         tracing_subscriber::fmt()
             .with_ansi(false)
@@ -108,6 +119,9 @@ fn main() -> std::process::ExitCode {
         Command::Plugin(args) => commands::plugin::run(args),
         Command::Wit(args) => commands::wit::run(args),
         Command::Sim(args) => commands::sim::run(args),
+        Command::Coordinator(args) => commands::coordinator::run(args),
+        Command::Simulator(args) => commands::simulator::run(args),
+        Command::Robot(args) => commands::robot::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::SimHost(args) => commands::sim_host::run(args),
         Command::RobotHost(args) => commands::robot_host::run(args),

@@ -441,6 +441,31 @@ impl Coordinator {
         }
     }
 
+    /// The transport says robot `robot` is gone (its presence ended: the
+    /// process died, or it was frozen or cut off for a whole lease). A
+    /// coalition robot that had not finished fails the mission, named with
+    /// its last report, as a lost heartbeat does; any other robot is only
+    /// logged. `why` says how the transport knew.
+    pub fn robot_left(&mut self, robot: &str, why: &str) {
+        let span = self.span.clone();
+        let _entered = span.enter();
+        let Some(record) = self.inventory.get(robot) else {
+            return;
+        };
+        if self.outcome.is_some() || record.phase != RobotPhase::Assigned {
+            self.info(Some(robot), format!("left the mission ({why})"));
+            return;
+        }
+        let states = self.activities_with_lost(Some(robot)).join("; ");
+        if let Some(record) = self.inventory.get_mut(robot) {
+            record.phase = RobotPhase::Failed;
+        }
+        self.fail(
+            format!("robot `{robot}` lost: {why}: {states}"),
+            Some(robot),
+        );
+    }
+
     /// The heartbeat watch and the time bound.
     fn watch(&mut self) {
         if self.outcome.is_some() || self.running().is_none() {

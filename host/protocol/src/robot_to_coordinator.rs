@@ -217,3 +217,19 @@ pub enum RobotToCoordinator {
         reason: String,
     },
 }
+
+impl RobotToCoordinator {
+    /// The robot that sends it (each message names its robot).
+    pub fn robot(&self) -> &str {
+        match self {
+            RobotToCoordinator::Hello(hello) => &hello.robot,
+            RobotToCoordinator::Heartbeat { robot, .. }
+            | RobotToCoordinator::FetchPlugin { robot, .. }
+            | RobotToCoordinator::Ready { robot, .. }
+            | RobotToCoordinator::Deciding { robot, .. }
+            | RobotToCoordinator::Decided { robot, .. }
+            | RobotToCoordinator::Done { robot }
+            | RobotToCoordinator::Failed { robot, .. } => robot,
+        }
+    }
+}

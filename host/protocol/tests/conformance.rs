@@ -1,9 +1,13 @@
 //! One conformance suite for every [`Bus`] backend.
 //!
 //! Each `suite_*` function is written once, generic over the backend, and the
-//! `conformance!` macro instantiates all of them for [`InProcessBus`] and
+//! `conformance!` macro instantiates all of them for [`InProcessBus`],
 //! [`IceoryxBus`] (a unique service prefix per test: iceoryx2 names are global
-//! to the machine). Timeouts are watchdogs only: no case asserts a wall-clock
+//! to the machine) and [`ZenohBus`] (a Zenoh router of the test's own on a
+//! loopback port, every endpoint a client session of its own, as separate
+//! hosts are). Knowledge of a peer that arrives or leaves travels over a
+//! network, so the cases say "eventually" where a network cannot say "at
+//! once" (a send right after the receiver left may still go out). Timeouts are watchdogs only: no case asserts a wall-clock
 //! maximum. The iceoryx2 cases at the end re-execute this test binary as a
 //! child process (`iceoryx_child`, selected by an environment variable).
 
@@ -20,6 +24,7 @@ use adaptask_protocol::{
     PluginWorld, RobotReport, RobotToCoordinator, RobotToRobot, SyncKey, Tree, TriggerAnswer,
     TriggerOutcome, TriggerRef,
 };
+use adaptask_zenoh::{SessionConfig, ZenohBus};
 
 /// How long any case waits for something that should arrive.
 const WATCHDOG: Duration = Duration::from_secs(60);
@@ -52,6 +57,54 @@ fn next(endpoint: &mut dyn Endpoint) -> Message {
         Ok(Some(message)) => message,
         Ok(None) => panic!("nothing reached {} within {WATCHDOG:?}", endpoint.address()),
         Err(err) => panic!("receive at {}: {err}", endpoint.address()),
+    }
+}
+
+/// Sends `message` until the bus says nobody listens at `to` (the watchdog
+/// fails the test): a receiver that went away is eventually reported.
+fn eventually_no_receiver(endpoint: &mut dyn Endpoint, to: &Address, message: &Message) {
+    let started = Instant::now();
+    loop {
+        match endpoint.send(to, message) {
+            Err(BusError::NoReceiver(address)) => {
+                assert_eq!(&address, to);
+                return;
+            }
+            Ok(()) => {}
+            Err(err) => panic!("send to {to}: {err}"),
+        }
+        assert!(started.elapsed() < WATCHDOG, "{to} still listens");
+        thread::sleep(Duration::from_millis(10));
+    }
+}
+
+/// Sends `message` until the bus takes it (a receiver that arrived is
+/// eventually known); the watchdog fails the test.
+fn eventually_send(endpoint: &mut dyn Endpoint, to: &Address, message: &Message) {
+    let started = Instant::now();
+    loop {
+        match endpoint.send(to, message) {
+            Ok(()) => return,
+            Err(BusError::NoReceiver(_)) => {}
+            Err(err) => panic!("send to {to}: {err}"),
+        }
+        assert!(started.elapsed() < WATCHDOG, "{to} never listened");
+        thread::sleep(Duration::from_millis(10));
+    }
+}
+
+/// Opens `address` once the bus no longer knows an endpoint that was just
+/// dropped there (the watchdog fails the test).
+fn eventually_open<B: Bus>(bus: &B, address: &Address) -> Box<dyn Endpoint> {
+    let started = Instant::now();
+    loop {
+        match bus.open(address) {
+            Ok(endpoint) => return endpoint,
+            Err(BusError::AddressInUse(_)) => {}
+            Err(err) => panic!("open {address}: {err}"),
+        }
+        assert!(started.elapsed() < WATCHDOG, "{address} stays in use");
+        thread::sleep(Duration::from_millis(10));
     }
 }
 
@@ -397,10 +450,51 @@ fn suite_no_receiver<B: Bus>(bus: &B) {
     let r1 = open(bus, &robot("r1"));
     send(&mut *coordinator, &robot("r1"), &cancel());
     drop(r1);
-    match coordinator.send(&robot("r1"), &cancel()) {
-        Err(BusError::NoReceiver(address)) => assert_eq!(address, robot("r1")),
-        other => panic!("expected NoReceiver after the drop, got {other:?}"),
+    eventually_no_receiver(&mut *coordinator, &robot("r1"), &cancel());
+}
+
+fn suite_peer_that_connects_late<B: Bus>(bus: &B) {
+    let mut coordinator = open(bus, &Address::Coordinator);
+    let (go, wait) = std::sync::mpsc::channel::<()>();
+    thread::scope(|scope| {
+        scope.spawn(move || {
+            // Starts once the coordinator found nobody there, then says
+            // hello until answered, as a robot does.
+            wait.recv().expect("the go-ahead");
+            let mut late = open(bus, &robot("late"));
+            eventually_send(&mut *late, &Address::Coordinator, &hello("late"));
+            assert_eq!(next(&mut *late), cancel());
+        });
+        match coordinator.send(&robot("late"), &cancel()) {
+            Err(BusError::NoReceiver(_)) => {}
+            other => panic!("expected NoReceiver before the robot started, got {other:?}"),
+        }
+        go.send(()).expect("the robot waits");
+        assert_eq!(next(&mut *coordinator), hello("late"));
+        send(&mut *coordinator, &robot("late"), &cancel());
+    });
+}
+
+fn suite_peer_that_leaves_and_comes_back<B: Bus>(bus: &B) {
+    let mut coordinator = open(bus, &Address::Coordinator);
+    let mut r1 = open(bus, &robot("r1"));
+    send(&mut *r1, &Address::Coordinator, &hello("r1"));
+    assert_eq!(next(&mut *coordinator), hello("r1"));
+    drop(r1);
+    eventually_no_receiver(&mut *coordinator, &robot("r1"), &cancel());
+    let mut back = eventually_open(bus, &robot("r1"));
+    send(&mut *back, &Address::Coordinator, &heartbeat("r1", 7));
+    assert_eq!(next(&mut *coordinator), heartbeat("r1", 7));
+    // Once the coordinator knows it is back, messages arrive in order and
+    // none of those sent while it was away.
+    eventually_send(&mut *coordinator, &robot("r1"), &heartbeat("c", 0));
+    for step in 1..20 {
+        send(&mut *coordinator, &robot("r1"), &heartbeat("c", step));
     }
+    for step in 0..20 {
+        assert_eq!(next(&mut *back), heartbeat("c", step));
+    }
+    assert_eq!(back.try_receive().expect("try_receive"), None);
 }
 
 fn suite_address_in_use_and_reopen<B: Bus>(bus: &B) {
@@ -413,18 +507,15 @@ fn suite_address_in_use_and_reopen<B: Bus>(bus: &B) {
     drop(first);
     let mut coordinator = open(bus, &Address::Coordinator);
     // Sent while nobody listens: reported, and not kept for a later endpoint.
-    assert!(matches!(
-        coordinator.send(&robot("r1"), &cancel()),
-        Err(BusError::NoReceiver(_))
-    ));
-    let mut again = open(bus, &robot("r1"));
+    eventually_no_receiver(&mut *coordinator, &robot("r1"), &cancel());
+    let mut again = eventually_open(bus, &robot("r1"));
     assert_eq!(again.try_receive().expect("try_receive"), None);
-    send(&mut *coordinator, &robot("r1"), &cancel());
+    eventually_send(&mut *coordinator, &robot("r1"), &cancel());
     assert_eq!(next(&mut *again), cancel());
     // Reopen while a sender has been talking to the old endpoint.
     drop(again);
-    let mut third = open(bus, &robot("r1"));
-    send(&mut *coordinator, &robot("r1"), &heartbeat("x", 3));
+    let mut third = eventually_open(bus, &robot("r1"));
+    eventually_send(&mut *coordinator, &robot("r1"), &heartbeat("x", 3));
     assert_eq!(next(&mut *third), heartbeat("x", 3));
 }
 
@@ -593,12 +684,50 @@ macro_rules! conformance {
             fn broadcast() {
                 suite_broadcast(&$bus);
             }
+            #[test]
+            fn peer_that_connects_late() {
+                suite_peer_that_connects_late(&$bus);
+            }
+            #[test]
+            fn peer_that_leaves_and_comes_back() {
+                suite_peer_that_leaves_and_comes_back(&$bus);
+            }
         }
     };
 }
 
 conformance!(in_process, InProcessBus::new());
 conformance!(iceoryx, IceoryxBus::new(&unique_prefix()));
+conformance!(zenoh, ZenohOnLoopback::start());
+
+/// A Zenoh router of the test's own on a free loopback port, and a bus whose
+/// every endpoint is a client session of its own.
+struct ZenohOnLoopback {
+    bus: ZenohBus,
+    _router: adaptask_zenoh::Session,
+}
+
+impl ZenohOnLoopback {
+    fn start() -> Self {
+        let port = adaptask_zenoh::config::free_loopback_port().expect("a free port");
+        let endpoint = format!("tcp/127.0.0.1:{port}");
+        let router = SessionConfig::router(vec![endpoint.clone()])
+            .open()
+            .expect("the router opens");
+        let bus = ZenohBus::per_endpoint(SessionConfig::client(vec![endpoint]), "conformance")
+            .without_sender_checks();
+        Self {
+            bus,
+            _router: router,
+        }
+    }
+}
+
+impl Bus for ZenohOnLoopback {
+    fn open(&self, address: &Address) -> Result<Box<dyn Endpoint>, BusError> {
+        self.bus.open(address)
+    }
+}
 
 // ------------------------------------------------ iceoryx2 across processes
 

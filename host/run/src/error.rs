@@ -47,6 +47,15 @@ pub enum RunError {
     /// A process of a multi-process run failed.
     #[error("{0}")]
     Process(String),
+    /// A Zenoh session or one of its parts failed.
+    #[error("{0}")]
+    Network(adaptask_zenoh::ZenohError),
+}
+
+impl From<adaptask_zenoh::ZenohError> for RunError {
+    fn from(e: adaptask_zenoh::ZenohError) -> Self {
+        Self::Network(e)
+    }
 }
 
 impl From<adaptask_sim::SimError> for RunError {

@@ -18,9 +18,12 @@
 //! - [`log_clock`] — the simulated time the live log is stamped with.
 //! - [`processes`] — [`ProcessRun`]: the simulator and each robot as OS
 //!   processes over iceoryx2, the coordinator here; the two child mains.
+//! - [`distributed`] — over Zenoh: the coordinator, simulator and robot
+//!   services, each able to run on a host of its own, and `run --zenoh`.
 
 pub mod config;
 pub mod decide_early;
+pub mod distributed;
 mod embedded;
 mod error;
 mod knowledge;
@@ -32,6 +35,7 @@ pub mod watch;
 
 pub use config::{Pace, RunConfig, default_scenario, named_scenario, scenario_files};
 pub use decide_early::{EarlyChoice, EarlyDecision, TaskNeeds, classify};
+pub use distributed::{ZenohRun, ZenohRunConfig};
 pub use embedded::{
     EmbeddedRun, build_world, load_mission, load_mission_with, robot_config, scenario_robots,
     start_coordinator,

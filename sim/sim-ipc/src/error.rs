@@ -27,6 +27,14 @@ pub enum LinkError {
         /// How long, in milliseconds.
         millis: u128,
     },
+    /// A transport of another crate (Zenoh) failed.
+    #[error("link transport: {what} failed: {reason}")]
+    Transport {
+        /// The operation, e.g. `put world state`.
+        what: &'static str,
+        /// The transport's error text.
+        reason: String,
+    },
     /// The in-process peer was dropped.
     #[error("the in-process peer of this link is gone")]
     PeerGone,

@@ -19,9 +19,12 @@
 //! - `services` — [`ServiceNames`], the iceoryx2 service names derived from one prefix.
 //! - `ipc` — the iceoryx2 endpoints (publish/subscribe plus event wake-ups).
 //! - `in_process` — the same endpoints over a mutex and condition variables, one simulator to many robot ends.
-//! - `link` — [`SimLink`] / [`RobotLink`], choosing one of the two backends.
+//! - `remote` — [`SimTransport`] / [`RobotTransport`]: a link's transport provided by another crate (Zenoh).
+//! - [`bytes`] — the payloads' compact byte form for such transports (valid entries only, never panics).
+//! - `link` — [`SimLink`] / [`RobotLink`], choosing one of the backends.
 //! - `error` — [`LinkError`].
 
+pub mod bytes;
 mod detail;
 mod error;
 mod in_process;
@@ -29,6 +32,7 @@ mod ipc;
 mod link;
 mod name;
 mod payload;
+mod remote;
 mod services;
 
 pub use detail::{DETAIL_CAPACITY, Detail};
@@ -40,4 +44,5 @@ pub use payload::{
     MAX_OBJECTS, MAX_ROBOTS, NavStatus, ObjectState, RobotCommand, RobotState, SimEvent,
     WorldState,
 };
+pub use remote::{RobotTransport, SimTransport};
 pub use services::ServiceNames;

@@ -6,16 +6,23 @@ use crate::error::LinkError;
 use crate::in_process::{self, Connector, InProcessRobot, InProcessSim};
 use crate::ipc::{IpcRobot, IpcSim};
 use crate::payload::{CommandKind, EventKind, RobotCommand, SimEvent, WorldState};
+use crate::remote::{RobotTransport, SimTransport};
 use crate::services::ServiceNames;
 
 enum SimBackend {
     Ipc(Box<IpcSim>),
     InProcess(InProcessSim),
+    Remote {
+        transport: Box<dyn SimTransport>,
+        /// The state `publish_world` fills before it is handed over.
+        scratch: std::sync::Mutex<Box<WorldState>>,
+    },
 }
 
 enum RobotBackend {
     Ipc(Box<IpcRobot>),
     InProcess(InProcessRobot),
+    Remote(Box<dyn RobotTransport>),
 }
 
 /// The simulator's end of a link: publishes world state and events, receives commands.
@@ -92,6 +99,16 @@ impl SimLink {
         })
     }
 
+    /// A link over a transport of another crate (Zenoh, between hosts).
+    pub fn remote(transport: Box<dyn SimTransport>) -> Self {
+        Self {
+            backend: SimBackend::Remote {
+                transport,
+                scratch: std::sync::Mutex::new(Box::default()),
+            },
+        }
+    }
+
     /// Loans a world-state sample, lets `fill` write it in place and sends it.
     /// `fill` starts from a default state (iceoryx2's loan; the in-process
     /// backend resets a recycled buffer). Returns how many robot ends received it.
@@ -99,6 +116,14 @@ impl SimLink {
         match &self.backend {
             SimBackend::Ipc(ipc) => ipc.publish_world(fill),
             SimBackend::InProcess(local) => Ok(local.publish_world(fill)),
+            SimBackend::Remote { transport, scratch } => {
+                let mut state = scratch
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner);
+                state.reset();
+                fill(&mut state);
+                transport.publish_world(&state)
+            }
         }
     }
 
@@ -107,6 +132,7 @@ impl SimLink {
         match &self.backend {
             SimBackend::Ipc(ipc) => ipc.publish_event(event),
             SimBackend::InProcess(local) => Ok(local.publish_event(event)),
+            SimBackend::Remote { transport, .. } => transport.publish_event(&event),
         }
     }
 
@@ -115,6 +141,8 @@ impl SimLink {
         match &self.backend {
             SimBackend::Ipc(ipc) => ipc.wake(),
             SimBackend::InProcess(local) => Ok(local.wake()),
+            // A remote robot end wakes on the world state itself.
+            SimBackend::Remote { .. } => Ok(0),
         }
     }
 
@@ -126,6 +154,7 @@ impl SimLink {
                 local.receive_commands(out);
                 Ok(())
             }
+            SimBackend::Remote { transport, .. } => transport.receive_commands(out),
         }
     }
 
@@ -135,6 +164,7 @@ impl SimLink {
         match &self.backend {
             SimBackend::Ipc(ipc) => ipc.wait_commands(timeout),
             SimBackend::InProcess(local) => Ok(local.wait_commands(timeout)),
+            SimBackend::Remote { transport, .. } => transport.wait_commands(timeout),
         }
     }
 }
@@ -148,6 +178,14 @@ impl RobotLink {
         })
     }
 
+    /// A link over a transport of another crate (Zenoh, between hosts).
+    pub fn remote(transport: Box<dyn RobotTransport>) -> Self {
+        Self {
+            backend: RobotBackend::Remote(transport),
+            pending: Vec::new(),
+        }
+    }
+
     /// Calls `visit` on every world state received since the last call, in
     /// place (no copy); returns how many there were. iceoryx2 buffers at most
     /// the 2 newest; the in-process backend hands over only the newest. The
@@ -156,6 +194,10 @@ impl RobotLink {
         match &mut self.backend {
             RobotBackend::Ipc(ipc) => ipc.receive_world(visit),
             RobotBackend::InProcess(local) => Ok(local.receive_world(visit)),
+            RobotBackend::Remote(remote) => {
+                let mut visit = visit;
+                remote.receive_world(&mut visit)
+            }
         }
     }
 
@@ -175,18 +217,20 @@ impl RobotLink {
         match &self.backend {
             RobotBackend::Ipc(ipc) => ipc.newest(),
             RobotBackend::InProcess(local) => local.newest(),
+            RobotBackend::Remote(remote) => remote.newest(),
         }
     }
 
     /// Appends every event received since the last call to `out`.
     pub fn receive_events(&mut self, out: &mut Vec<SimEvent>) -> Result<(), LinkError> {
         out.append(&mut self.pending);
-        match &self.backend {
+        match &mut self.backend {
             RobotBackend::Ipc(ipc) => ipc.receive_events(out),
             RobotBackend::InProcess(local) => {
                 local.receive_events(out);
                 Ok(())
             }
+            RobotBackend::Remote(remote) => remote.receive_events(out),
         }
     }
 
@@ -196,6 +240,7 @@ impl RobotLink {
         match &self.backend {
             RobotBackend::Ipc(ipc) => ipc.send_command(command),
             RobotBackend::InProcess(local) => local.send_command(command),
+            RobotBackend::Remote(remote) => remote.send_command(&command),
         }
     }
 
@@ -207,10 +252,11 @@ impl RobotLink {
     }
 
     /// Blocks until the simulator publishes (or `timeout` passes); returns whether it was woken.
-    pub fn wait_world(&self, timeout: Duration) -> Result<bool, LinkError> {
-        match &self.backend {
+    pub fn wait_world(&mut self, timeout: Duration) -> Result<bool, LinkError> {
+        match &mut self.backend {
             RobotBackend::Ipc(ipc) => ipc.wait_world(timeout),
             RobotBackend::InProcess(local) => Ok(local.wait_world(timeout)),
+            RobotBackend::Remote(remote) => remote.wait_world(timeout),
         }
     }
 

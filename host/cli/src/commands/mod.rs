@@ -2,20 +2,24 @@
 
 pub mod bench;
 pub mod check;
+pub mod coordinator;
 pub mod deploy;
 pub mod experiment;
 pub mod folder;
 pub mod graph;
 pub mod import;
+pub mod network;
 pub mod plan;
 pub mod plugin;
 pub mod plugin_sdk;
 pub mod retract;
+pub mod robot;
 pub mod robot_host;
 pub mod run;
 pub mod run_log;
 pub mod scenarios;
 pub mod sim;
 pub mod sim_host;
+pub mod simulator;
 pub mod status;
 pub mod wit;

@@ -34,8 +34,17 @@ pub struct Args {
     #[arg(long)]
     pub fast: bool,
     /// Run the simulator and each robot as an OS process, over iceoryx2.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "zenoh")]
     pub processes: bool,
+    /// Run the coordinator, the simulator and each robot as the services of
+    /// a distributed mission (`adaptask coordinator`, `simulator`, `robot`)
+    /// over Zenoh on loopback; prints the coordinator's endpoint. There is
+    /// no lock step: the simulator runs at --speed (default 1, real time).
+    #[arg(long, conflicts_with = "fast")]
+    pub zenoh: bool,
+    /// With --zenoh: the link lease in milliseconds.
+    #[arg(long, value_name = "MS", default_value_t = adaptask_zenoh::DEFAULT_LEASE_MS, requires = "zenoh")]
+    pub lease_ms: u64,
     /// Evaluate every trigger at an adaptable task and report each answer,
     /// and name every coalition robot's activity (what it runs or waits for,
     /// since when) every --explain-every simulated seconds.
@@ -70,13 +79,13 @@ pub struct Args {
     /// the run goes on; retract an alternative whose file is removed.
     #[arg(long)]
     pub watch: bool,
-    /// With --processes: wall seconds without a heartbeat after which a
-    /// robot process counts as lost.
+    /// With --processes or --zenoh: wall seconds without a heartbeat after
+    /// which a robot process counts as lost.
     #[arg(long, default_value_t = 5.0)]
     pub heartbeat_timeout_s: f64,
     /// Probability that perception misses a person present in a room or
     /// reports an absent one (embedded run only; default 0: perfect sensing).
-    #[arg(long, default_value_t = 0.0, conflicts_with = "processes")]
+    #[arg(long, default_value_t = 0.0, conflicts_with_all = ["processes", "zenoh"])]
     pub sensing_noise: f64,
     /// Decide the adaptable tasks whose triggers read only the clinical
     /// record at synthesis time, before the coalition is formed: their
@@ -170,9 +179,18 @@ fn print_outcome(report: &RunReport) -> ExitCode {
     }
 }
 
+/// The async runtime the control endpoint's server runs on.
+pub(crate) fn control_runtime() -> anyhow::Result<tokio::runtime::Runtime> {
+    tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(1)
+        .enable_all()
+        .build()
+        .context("cannot start the async runtime")
+}
+
 /// Starts the control endpoint (`adaptask deploy`, `retract`, `status`).
 /// Without one the run still goes on, with a warning.
-fn control(mission: &str) -> Option<(ControlServer, ControlCalls)> {
+pub(crate) fn control(mission: &str) -> Option<(ControlServer, ControlCalls)> {
     let started = run_dir(mission).and_then(|dir| ControlServer::start(&dir));
     match started {
         Ok((server, calls)) => {
@@ -208,20 +226,21 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         config.scenario_path()?.display(),
         if args.processes {
             " (simulator and robots as processes, over iceoryx2)"
+        } else if args.zenoh {
+            " (coordinator, simulator and robots as services, over Zenoh)"
         } else {
             ""
         }
     );
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(1)
-        .enable_all()
-        .build()
-        .context("cannot start the async runtime")?;
+    let runtime = control_runtime()?;
     let _entered = runtime.enter();
     let endpoint = control(&folder.mission.name);
     let calls = endpoint.as_ref().map(|(_, calls)| calls);
     if args.processes {
         return run_processes(&args, config, max_sim_s, calls);
+    }
+    if args.zenoh {
+        return run_zenoh(&args, config, max_sim_s, calls);
     }
     let mut run = EmbeddedRun::new(&config)?;
     explain_activities(&args, run.coordinator())?;
@@ -314,4 +333,70 @@ fn run_processes(
             ExitCode::FAILURE
         }
     })
+}
+
+fn run_zenoh(
+    args: &Args,
+    config: RunConfig,
+    max_sim_s: f64,
+    calls: Option<&ControlCalls>,
+) -> anyhow::Result<ExitCode> {
+    let speed = args.speed.unwrap_or(1.0);
+    let mut run = adaptask_run::ZenohRun::start(&adaptask_run::ZenohRunConfig {
+        run: config,
+        speed,
+        executable: std::env::current_exe().context("cannot find the adaptask executable")?,
+        lease_ms: args.lease_ms,
+        heartbeat_timeout_s: args.heartbeat_timeout_s,
+        trace: args.trace.clone(),
+        svg: args.svg.clone(),
+    })?;
+    println!("coordinator endpoint: {}", run.endpoint());
+    explain_activities(args, run.service().coordinator())?;
+    let mut watch = match args.watch {
+        true => Some(FolderWatch::start(
+            &args.mission,
+            run.service().coordinator(),
+        )?),
+        false => None,
+    };
+    let max_wall = Duration::from_secs_f64(max_sim_s / speed.max(1e-6) + 60.0);
+    let (report, steps) = run.run(max_wall, calls, watch.as_mut())?;
+    Ok(print_service_outcome(&report, steps))
+}
+
+/// Prints how a distributed run ended; the exit code says the same.
+pub(crate) fn print_service_outcome(
+    report: &adaptask_run::distributed::ServiceReport,
+    steps: Option<u64>,
+) -> ExitCode {
+    let choices: Vec<String> = report
+        .status
+        .adaptable
+        .iter()
+        .filter_map(|a| a.choice.as_ref().map(|c| format!("{} → {c}", a.task)))
+        .collect();
+    let steps = steps.map_or(String::new(), |s| format!(" in {s} steps"));
+    let timing = format!(
+        "{:.1} s simulated{steps}, {:.2} s wall",
+        report.status.sim_time_s,
+        report.wall.as_secs_f64()
+    );
+    match &report.outcome {
+        Some(Outcome::Completed) => {
+            println!(
+                "mission completed: {timing}; chosen: {}",
+                choices.join(", ")
+            );
+            ExitCode::SUCCESS
+        }
+        Some(Outcome::Failed { reason }) => {
+            println!("mission failed: {reason} ({timing})");
+            ExitCode::FAILURE
+        }
+        None => {
+            println!("mission did not end ({timing})");
+            ExitCode::FAILURE
+        }
+    }
 }

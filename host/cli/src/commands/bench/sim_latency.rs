@@ -159,7 +159,7 @@ fn publish_step(link: &SimLink, step: u64, wait: Wait) -> anyhow::Result<()> {
 }
 
 /// Waits for the next world state: sleeps on the wake-up or polls once.
-fn pause(link: &RobotLink, wait: Wait, sleep: Duration) -> anyhow::Result<()> {
+fn pause(link: &mut RobotLink, wait: Wait, sleep: Duration) -> anyhow::Result<()> {
     match wait {
         Wait::Block => {
             link.wait_world(sleep)?;
@@ -182,7 +182,7 @@ fn ipc_peer(prefix: &str, wait: Wait) -> anyhow::Result<()> {
                 last_heard = Instant::now();
             }
             None if last_heard.elapsed() > WATCHDOG => bail!("no ping for {WATCHDOG:?}"),
-            None => pause(&ping, wait, Duration::from_millis(100))?,
+            None => pause(&mut ping, wait, Duration::from_millis(100))?,
         }
     }
 }
@@ -210,7 +210,7 @@ pub fn ipc_latency(
                 if receive_step(&mut pong)? == Some(0) {
                     break 'handshake;
                 }
-                pause(&pong, wait, Duration::from_millis(1))?;
+                pause(&mut pong, wait, Duration::from_millis(1))?;
                 std::thread::yield_now();
             }
             if started.elapsed() > WATCHDOG {
@@ -226,7 +226,7 @@ pub fn ipc_latency(
                 if t0.elapsed() > WATCHDOG {
                     bail!("lost ping {i}");
                 }
-                pause(&pong, wait, WATCHDOG)?;
+                pause(&mut pong, wait, WATCHDOG)?;
             }
             if i as usize > warmup {
                 rtts.push(t0.elapsed().as_nanos() as f64 / 2.0);

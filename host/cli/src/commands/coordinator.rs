@@ -1,0 +1,88 @@
+//! `adaptask coordinator`: the coordinator of a distributed mission as a
+//! service of its own: inventory, coalition, distribution, control, on a
+//! Zenoh router that robots, the simulator and operators connect to.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+use adaptask_run::distributed::{CoordinatorService, CoordinatorServiceConfig};
+use adaptask_run::watch::FolderWatch;
+use anyhow::Context as _;
+
+use super::network::ListenArgs;
+
+/// Arguments of `adaptask coordinator`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The mission folder.
+    pub mission: PathBuf,
+    /// The scenario: which robots are expected and the clinical records (a
+    /// file, or a name of the mission's `scenarios/`; default as `run`).
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Start without this alternative (deploy it later); repeatable.
+    #[arg(long = "without", value_name = "ALTERNATIVE")]
+    pub without: Vec<String>,
+    #[command(flatten)]
+    pub network: ListenArgs,
+    /// Evaluate every trigger at an adaptable task and report each answer.
+    #[arg(long)]
+    pub explain: bool,
+    /// Wall seconds without a heartbeat after which a robot counts as lost
+    /// (a backstop: a robot's presence ends within its lease).
+    #[arg(long, default_value_t = 5.0)]
+    pub heartbeat_timeout_s: f64,
+    /// Give up after this many wall seconds without an outcome.
+    #[arg(long, default_value_t = 3600.0)]
+    pub max_wall_s: f64,
+    /// Deploy alternatives and plugins added to the mission folder while it runs.
+    #[arg(long)]
+    pub watch: bool,
+    /// Where compiled plugins are cached (default: the user's cache directory).
+    #[arg(long)]
+    pub cache_dir: Option<PathBuf>,
+}
+
+/// Runs `adaptask coordinator` until the mission ends.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let mut config = adaptask_run::RunConfig::new(&args.mission);
+    config.scenario = args.scenario.clone();
+    config.without = args.without.clone();
+    config.explain = args.explain;
+    config.cache_dir = args
+        .cache_dir
+        .clone()
+        .or_else(super::run::default_cache_dir);
+    match super::folder::plugins_or_report(&args.mission) {
+        Ok(plugins) => config.plugins = Some(adaptask_run::PluginSet(plugins)),
+        Err(code) => return Ok(code),
+    }
+    let runtime = super::run::control_runtime()?;
+    let _entered = runtime.enter();
+    let mut service = CoordinatorService::start(&CoordinatorServiceConfig {
+        run: config,
+        session: args.network.session(),
+        heartbeat_timeout_s: args.heartbeat_timeout_s,
+    })?;
+    println!(
+        "coordinator of mission {} listening on {} (robots: {})",
+        service.mission(),
+        args.network.listen.join(", "),
+        service.robots().join(", ")
+    );
+    let endpoint = super::run::control(service.mission());
+    let calls = endpoint.as_ref().map(|(_, calls)| calls);
+    let mut watch = match args.watch {
+        true => Some(FolderWatch::start(&args.mission, service.coordinator())?),
+        false => None,
+    };
+    let report = service
+        .run(
+            Duration::from_secs_f64(args.max_wall_s.max(0.0)),
+            calls,
+            watch.as_mut(),
+        )
+        .context("the coordinator failed")?;
+    Ok(super::run::print_service_outcome(&report, None))
+}

@@ -1,0 +1,37 @@
+//! The Zenoh backends of the bus and of the simulation link, for missions
+//! whose participants run on hosts of their own.
+//!
+//! The coordinator's session is a Zenoh router; robots, the simulator and
+//! operators are its clients ([`config`] says why). Keys are
+//! `adaptask/<mission>/<participant>/…` ([`keys`]), with the sender in the
+//! key, so access control can pin each participant to its own keys.
+//!
+//! # Layout
+//!
+//! - [`config`] — [`SessionConfig`]: router or client, endpoints (plaintext
+//!   only on loopback unless `--insecure`), scouting, lease, TLS files.
+//! - [`keys`] — the key layout.
+//! - [`bus`] — [`ZenohBus`], the `Bus` over Zenoh (liveliness per endpoint,
+//!   a FIFO inbox, one reliable publisher per destination, sender checks).
+//! - [`link`] — [`ZenohSim`] / [`ZenohRobot`], the simulation link's
+//!   transports (world states in a ring, commands and events reliable).
+//! - [`presence`] — liveliness tokens and [`PresenceWatch`].
+//! - [`status`] — the coordinator's status and start signal, and
+//!   [`MissionWatch`] to follow them.
+//! - `error` — [`ZenohError`].
+
+pub mod bus;
+pub mod config;
+mod error;
+pub mod keys;
+pub mod link;
+pub mod presence;
+pub mod status;
+
+pub use bus::ZenohBus;
+pub use config::{DEFAULT_LEASE_MS, SessionConfig, SessionMode, TlsFiles};
+pub use error::ZenohError;
+pub use link::{ZenohRobot, ZenohSim};
+pub use presence::{Presence, PresenceWatch};
+pub use status::{MissionWatch, StatusPublisher};
+pub use zenoh::Session;
