@@ -8,17 +8,12 @@
 //! took. Each test has its own run directory (`XDG_RUNTIME_DIR`), so the
 //! control sockets of parallel tests never meet.
 
-use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
-use std::sync::mpsc::{Receiver, RecvTimeoutError};
-use std::time::{Duration, Instant};
+use std::process::{Command, Stdio};
 
-const WATCHDOG: Duration = Duration::from_secs(240);
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
+use common::running::{Running, adaptask};
+use common::{repo, text};
 
 fn mission() -> PathBuf {
     repo().join("missions/food-delivery")
@@ -26,104 +21,6 @@ fn mission() -> PathBuf {
 
 fn scenario(name: &str) -> PathBuf {
     mission().join("scenarios").join(name)
-}
-
-fn adaptask(runtime_dir: &Path) -> Command {
-    let mut command = Command::new(env!("CARGO_BIN_EXE_adaptask"));
-    command
-        .env("XDG_RUNTIME_DIR", runtime_dir)
-        .env("XDG_CACHE_HOME", runtime_dir.join("cache"))
-        .env_remove("RUST_LOG");
-    command
-}
-
-fn text(out: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    )
-}
-
-/// A child whose stdout lines arrive on a channel.
-struct Running {
-    child: Child,
-    lines: Receiver<String>,
-    seen: Vec<String>,
-}
-
-impl Running {
-    fn start(mut command: Command) -> Self {
-        let mut child = command
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .expect("adaptask starts");
-        let stdout = child.stdout.take().expect("stdout");
-        let (tx, lines) = std::sync::mpsc::channel();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-                if tx.send(line).is_err() {
-                    break;
-                }
-            }
-        });
-        Self {
-            child,
-            lines,
-            seen: Vec::new(),
-        }
-    }
-
-    /// Reads lines until one satisfies `wanted`; panics at the watchdog or at the end of output.
-    fn wait_for(&mut self, what: &str, wanted: impl Fn(&str) -> bool) -> String {
-        let deadline = Instant::now() + WATCHDOG;
-        loop {
-            let left = deadline.saturating_duration_since(Instant::now());
-            match self.lines.recv_timeout(left) {
-                Ok(line) => {
-                    self.seen.push(line.clone());
-                    if wanted(&line) {
-                        return line;
-                    }
-                }
-                Err(RecvTimeoutError::Timeout) => {
-                    let _ = self.child.kill();
-                    panic!(
-                        "watchdog: {what} never came; output:\n{}",
-                        self.seen.join("\n")
-                    )
-                }
-                Err(RecvTimeoutError::Disconnected) => {
-                    panic!(
-                        "the run ended before {what}; output:\n{}",
-                        self.seen.join("\n")
-                    )
-                }
-            }
-        }
-    }
-
-    /// Reads every remaining line and waits for the exit.
-    fn finish(mut self) -> (bool, String) {
-        let deadline = Instant::now() + WATCHDOG;
-        loop {
-            let left = deadline.saturating_duration_since(Instant::now());
-            match self.lines.recv_timeout(left) {
-                Ok(line) => self.seen.push(line),
-                Err(RecvTimeoutError::Disconnected) => break,
-                Err(RecvTimeoutError::Timeout) => {
-                    let _ = self.child.kill();
-                    panic!(
-                        "watchdog: the run did not end; output:\n{}",
-                        self.seen.join("\n")
-                    );
-                }
-            }
-        }
-        let status = self.child.wait().expect("the run exits");
-        (status.success(), self.seen.join("\n"))
-    }
 }
 
 #[test]

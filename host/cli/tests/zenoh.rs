@@ -1,0 +1,275 @@
+//! `adaptask run --zenoh` as a user runs it: the coordinator on a Zenoh
+//! router on loopback, the simulator and each robot as the services
+//! `adaptask simulator` / `adaptask robot` (processes of their own, no lock
+//! step): scenarios complete with their alternatives, a hot deploy is
+//! selected, a killed and a frozen robot are seen as gone by their
+//! liveliness, a second process claiming an admitted robot's id is refused,
+//! and any Zenoh client (Python's `eclipse-zenoh` from PyPI) follows the
+//! mission's status.
+//!
+//! Every wait is bounded by a watchdog; no test asserts how long anything took.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+mod common;
+use common::running::{Running, adaptask};
+use common::{repo, text};
+
+fn mission() -> PathBuf {
+    repo().join("missions/food-delivery")
+}
+
+/// `adaptask run --zenoh` of `scenario` at `speed` with `extra` arguments.
+fn zenoh_run(dir: &Path, scenario: &str, speed: &str, extra: &[&str]) -> Command {
+    let mut command = adaptask(dir);
+    command
+        .arg("run")
+        .arg(mission())
+        .args(["--zenoh", "--speed", speed, "--scenario", scenario])
+        .args(extra);
+    command
+}
+
+/// The pid in a `started the … process pid=N` line.
+fn pid_of(line: &str) -> u32 {
+    line.split("pid=")
+        .nth(1)
+        .and_then(|p| p.split_whitespace().next())
+        .and_then(|p| p.parse().ok())
+        .unwrap_or_else(|| panic!("no pid in `{line}`"))
+}
+
+fn signal(pid: u32, signal: &str) {
+    let sent = Command::new("kill")
+        .args([signal, &pid.to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(sent.success(), "kill {signal} {pid}");
+}
+
+#[test]
+fn scenarios_complete_with_their_alternatives_over_zenoh_services() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for (scenario, expected) in [
+        ("bedridden-alone", "bed_table_service"),
+        ("self-sufficient", "tray_handover"),
+        ("needs-help-alone", "assistant_places_meal"),
+    ] {
+        let out = zenoh_run(dir.path(), scenario, "20", &[])
+            .output()
+            .expect("adaptask run");
+        let text = text(&out);
+        assert!(out.status.success(), "{scenario}: {text}");
+        assert!(
+            text.contains("mission completed")
+                && text.contains(&format!("deliver_meal → {expected}")),
+            "{scenario}: {text}"
+        );
+        assert!(
+            text.contains("(coordinator, simulator and robots as services, over Zenoh)")
+                && text.contains("coordinator endpoint: tcp/127.0.0.1:"),
+            "{scenario}: {text}"
+        );
+        // Every service ended with the mission: each robot said so.
+        for robot in ["turtlebot1", "turtlebot2", "turtlebot3", "turtlebot4"] {
+            assert!(
+                text.contains(&format!("robot {robot} leaves mission food-delivery")),
+                "{scenario}: {robot} left: {text}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_hot_deploy_is_selected_over_zenoh() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let command = zenoh_run(
+        dir.path(),
+        "bedridden-alone",
+        "10",
+        &["--without", "bed_table_service"],
+    );
+    let mut run = Running::start(command);
+    run.wait_for("the coalition", |l| l.contains("coalition formed"));
+    let out = adaptask(dir.path())
+        .arg("deploy")
+        .arg(mission().join("alternatives/bed_table_service.yaml"))
+        .output()
+        .expect("adaptask deploy");
+    assert!(out.status.success(), "deploy: {}", text(&out));
+    let (ok, text) = run.finish();
+    assert!(ok, "{text}");
+    assert!(
+        text.contains("deliver_meal → bed_table_service"),
+        "the deployed alternative is chosen: {text}"
+    );
+}
+
+/// Starts a run, waits until turtlebot2 holds its plans, and returns the
+/// run and turtlebot2's pid.
+fn run_until_the_assistant_holds_its_plans(dir: &Path) -> (Running, u32) {
+    let mut run = Running::start(zenoh_run(dir, "needs-help-alone", "5", &[]));
+    let started = run.wait_for("the assistant robot's process", |l| {
+        l.contains("started the robot turtlebot2 process")
+    });
+    run.wait_for("the assistant robot being ready", |l| {
+        l.contains("turtlebot2: holds plan revision")
+    });
+    (run, pid_of(&started))
+}
+
+#[test]
+fn a_killed_robot_is_seen_gone_by_its_liveliness() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (run, pid) = run_until_the_assistant_holds_its_plans(dir.path());
+    signal(pid, "-KILL");
+    let (ok, text) = run.finish();
+    assert!(!ok, "the mission must fail: {text}");
+    let reason = text
+        .lines()
+        .find(|l| l.starts_with("mission failed:"))
+        .unwrap_or_default();
+    assert!(
+        reason.contains(
+            "robot `turtlebot2` lost: its Zenoh session ended (liveliness token withdrawn)"
+        ) && reason.contains("; turtlebot2 (lost, last report at "),
+        "the reason names the robot and how it was seen gone: {text}"
+    );
+}
+
+#[test]
+fn a_frozen_robot_is_lost_when_its_lease_ends() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (run, pid) = run_until_the_assistant_holds_its_plans(dir.path());
+    signal(pid, "-STOP");
+    let (ok, text) = run.finish();
+    // The run killed its children at the end; a stopped one needs SIGCONT
+    // only to die, which SIGKILL does not: nothing is left behind.
+    assert!(!ok, "the mission must fail: {text}");
+    assert!(
+        text.contains("mission failed: robot `turtlebot2` lost: its Zenoh session ended"),
+        "a frozen robot's link lease ends, not only its heartbeats: {text}"
+    );
+}
+
+#[test]
+fn a_second_process_with_an_admitted_robots_id_is_refused() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut run = Running::start(zenoh_run(dir.path(), "self-sufficient", "10", &[]));
+    let line = run.wait_for("the endpoint", |l| l.starts_with("coordinator endpoint: "));
+    let endpoint = line
+        .trim_start_matches("coordinator endpoint: ")
+        .to_string();
+    run.wait_for("turtlebot1 holding its plans", |l| {
+        l.contains("turtlebot1: holds plan revision")
+    });
+    let out = adaptask(dir.path())
+        .args(["robot", "--id", "turtlebot1", "--skills", "navigate"])
+        .args(["--connect", &endpoint, "--connect-timeout-s", "20"])
+        .output()
+        .expect("adaptask robot");
+    let refused = text(&out);
+    assert!(!out.status.success(), "{refused}");
+    assert!(
+        refused.contains("another robot with this id is already in mission `food-delivery`"),
+        "{refused}"
+    );
+    // The run goes on unharmed.
+    let (ok, text) = run.finish();
+    assert!(ok && text.contains("mission completed"), "{text}");
+}
+
+/// A Python with `eclipse-zenoh` from PyPI: `ADAPTASK_ZENOH_PYTHON`, else a
+/// virtual environment made once under the target directory.
+fn python_with_zenoh() -> Result<PathBuf, String> {
+    if let Some(python) = std::env::var_os("ADAPTASK_ZENOH_PYTHON") {
+        return Ok(PathBuf::from(python));
+    }
+    let venv = repo().join("target/test-eclipse-zenoh");
+    let python = venv.join("bin/python");
+    let probe = |python: &Path| {
+        Command::new(python)
+            .args(["-c", "import zenoh"])
+            .status()
+            .is_ok_and(|s| s.success())
+    };
+    if probe(&python) {
+        return Ok(python);
+    }
+    let made = Command::new("python3")
+        .args(["-m", "venv"])
+        .arg(&venv)
+        .status()
+        .map_err(|e| format!("python3 -m venv: {e}"))?;
+    if !made.success() {
+        return Err("python3 -m venv failed".into());
+    }
+    let pip = Command::new(venv.join("bin/pip"))
+        .args(["install", "--quiet", "--disable-pip-version-check"])
+        .arg("eclipse-zenoh==1.10.2")
+        .output()
+        .map_err(|e| format!("pip: {e}"))?;
+    if !pip.status.success() || !probe(&python) {
+        return Err(format!("pip install eclipse-zenoh==1.10.2: {}", text(&pip)));
+    }
+    Ok(python)
+}
+
+/// The Python client prints every status it receives, until one says the
+/// mission ended.
+const FOLLOW_STATUS: &str = r#"
+import json, sys, time, zenoh
+config = zenoh.Config()
+config.insert_json5("mode", '"client"')
+config.insert_json5("connect/endpoints", json.dumps([sys.argv[1]]))
+config.insert_json5("scouting/multicast/enabled", "false")
+with zenoh.open(config) as session:
+    subscriber = session.declare_subscriber("adaptask/food-delivery/status")
+    deadline = time.time() + 240
+    while time.time() < deadline:
+        sample = subscriber.try_recv()
+        if sample is None:
+            time.sleep(0.01)
+            continue
+        status = json.loads(sample.payload.to_string())
+        print(status["state"], json.dumps(status.get("coalition", {}), sort_keys=True), flush=True)
+        if status["state"] in ("completed", "failed"):
+            break
+"#;
+
+#[test]
+fn any_zenoh_client_follows_the_status_python_eclipse_zenoh() {
+    let python = match python_with_zenoh() {
+        Ok(python) => python,
+        Err(reason) => {
+            eprintln!("skipped: no Python with eclipse-zenoh: {reason}");
+            return;
+        }
+    };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut run = Running::start(zenoh_run(dir.path(), "self-sufficient", "10", &[]));
+    let line = run.wait_for("the endpoint", |l| l.starts_with("coordinator endpoint: "));
+    let endpoint = line
+        .trim_start_matches("coordinator endpoint: ")
+        .to_string();
+    let mut follow = Command::new(&python);
+    follow.args(["-c", FOLLOW_STATUS, &endpoint]);
+    let follower = Running::start(follow);
+    let (ok, text) = run.finish();
+    assert!(ok, "{text}");
+    let (followed, seen) = follower.finish();
+    assert!(followed, "the Python client: {seen}");
+    let states: Vec<&str> = seen
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    assert!(
+        states.contains(&"running") && states.last() == Some(&"completed"),
+        "the client saw the mission run and complete: {seen}"
+    );
+    assert!(
+        seen.contains(r#"{"assistant_robot": "turtlebot2", "carrier": "turtlebot1"}"#),
+        "the client saw the coalition: {seen}"
+    );
+}
