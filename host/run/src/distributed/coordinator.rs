@@ -7,9 +7,11 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use adaptask_coordinator::{ControlCalls, Coordinator, Outcome, Status};
+use adaptask_coordinator::control::{ControlCall, ControlReply};
+use adaptask_coordinator::{ControlCalls, Coordinator, DeployRequest, Outcome, Status};
 use adaptask_plugin_host::{HostConfig, PluginHost};
 use adaptask_protocol::{Address, Bus};
+use adaptask_zenoh::control::{ControlQueryable, RemoteRequest};
 use adaptask_zenoh::{Presence, PresenceWatch, SessionConfig, StatusPublisher, ZenohBus, keys};
 
 use crate::config::RunConfig;
@@ -33,6 +35,10 @@ pub struct CoordinatorServiceConfig {
     /// Wall seconds without a heartbeat after which a robot counts as lost
     /// (a backstop: presence sees a dead or cut-off robot within a lease).
     pub heartbeat_timeout_s: f64,
+    /// Who may deploy and retract over Zenoh: the operators named on the
+    /// coordinator, whose certificates access control checks. `None` (no
+    /// certificates): nobody; status is open to every participant.
+    pub operators: Option<Vec<String>>,
 }
 
 /// How a distributed run ended.
@@ -54,6 +60,8 @@ pub struct CoordinatorService {
     robots: Vec<String>,
     presence: PresenceWatch,
     status: StatusPublisher,
+    control: ControlQueryable,
+    operators: Option<Vec<String>>,
     clock_started: bool,
     started: Instant,
 }
@@ -101,6 +109,7 @@ impl CoordinatorService {
         })?;
         let presence = PresenceWatch::open(&session, &mission)?;
         let status = StatusPublisher::open(&session, &mission)?;
+        let control = ControlQueryable::open(&session, &mission)?;
         let coordinator = start_coordinator(
             &folder,
             &plugins,
@@ -118,6 +127,8 @@ impl CoordinatorService {
             robots,
             presence,
             status,
+            control,
+            operators: config.operators.clone(),
             clock_started: false,
             started: Instant::now(),
         })
@@ -181,7 +192,57 @@ impl CoordinatorService {
                 responder.reply(self.coordinator.answer(call));
             }
         }
+        self.answer_remote();
         Ok(())
+    }
+
+    /// Answers the operators' requests that came over Zenoh.
+    fn answer_remote(&mut self) {
+        while let Some(incoming) = self.control.try_next() {
+            let reply = match &incoming.request {
+                Err(reason) => ControlReply::Error {
+                    message: reason.clone(),
+                },
+                Ok(request) if request.changes() && !self.may_change(&incoming.operator) => {
+                    ControlReply::Error {
+                        message: match &self.operators {
+                            None => "deploy and retract over Zenoh need an operator certificate: run the coordinator with --certs and --operator NAME".to_string(),
+                            Some(_) => format!("`{}` is not an operator of this mission", incoming.operator),
+                        },
+                    }
+                }
+                Ok(request) => {
+                    let call = match request.clone() {
+                        RemoteRequest::Deploy {
+                            path,
+                            yaml,
+                            plugins,
+                        } => ControlCall::Deploy(DeployRequest {
+                            path: path.into(),
+                            yaml,
+                            plugins,
+                        }),
+                        RemoteRequest::Retract { alternative } => ControlCall::Retract(alternative),
+                        RemoteRequest::Status => ControlCall::Status,
+                    };
+                    tracing::info!(operator = %incoming.operator, "control request over Zenoh");
+                    self.coordinator.answer(call)
+                }
+            };
+            let json = serde_json::to_string(&reply).unwrap_or_else(|e| {
+                format!(r#"{{"reply":"error","message":"cannot write the reply: {e}"}}"#)
+            });
+            if let Err(e) = incoming.reply(json) {
+                tracing::warn!("cannot answer a control request: {e}");
+            }
+        }
+    }
+
+    /// Whether `operator` may deploy and retract.
+    fn may_change(&self, operator: &str) -> bool {
+        self.operators
+            .as_ref()
+            .is_some_and(|names| names.iter().any(|n| n == operator))
     }
 
     /// Ticks until the mission ends or `max_wall` passes, then stays up

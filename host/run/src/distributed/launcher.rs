@@ -69,6 +69,7 @@ impl ZenohRun {
             run: config.run.clone(),
             session,
             heartbeat_timeout_s: config.heartbeat_timeout_s,
+            operators: None,
         })?;
         let mut this = Self {
             service,
