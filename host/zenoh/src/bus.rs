@@ -355,10 +355,10 @@ impl Drop for ZenohEndpoint {
     fn drop(&mut self) {
         // Publishers (and their matching listeners) go before the session.
         self.publishers.clear();
-        if self.owned {
-            if let Err(e) = self.session.close().wait() {
-                tracing::debug!("closing the zenoh session of `{}`: {e}", self.me);
-            }
+        if self.owned
+            && let Err(e) = self.session.close().wait()
+        {
+            tracing::debug!("closing the zenoh session of `{}`: {e}", self.me);
         }
     }
 }

@@ -133,7 +133,7 @@ fn a_published_state_starts_from_default() {
 #[test]
 fn each_end_is_woken_by_every_tick_and_waits_on_its_own_flag() {
     let (sim, connector) = in_process_link();
-    let robots = connect(&connector, 2);
+    let mut robots = connect(&connector, 2);
     assert_eq!(sim.wake().expect("wake"), 2);
     assert!(robots[0].wait_world(Duration::ZERO).expect("wait"));
     assert!(
