@@ -4,13 +4,16 @@
 //!
 //! World states go out on `adaptask/<m>/simulator/world` as express puts
 //! that congestion may drop (each is superseded by the next step), and
-//! robots receive them through a ring of [`WORLD_RING`]: a slow robot skips
-//! to the newest. Events and commands are reliable and held back rather
-//! than dropped (bounded FIFOs). A command must come from the robot it
-//! commands (its key names the sender); one that does not is dropped.
+//! robots keep only the newest one not yet taken (a ring of one): a slow
+//! robot skips to the newest. A robot end also wakes when a bus message
+//! reaches the robot (`adaptask/<m>/*/to/<robot>`), so a robot waiting for
+//! the next world state handles a `Decide` or a sync at once. Events and
+//! commands are reliable and held back rather than dropped (bounded FIFOs).
+//! A command must come from the robot it commands (its key names the
+//! sender); one that does not is dropped.
 
 use std::collections::VecDeque;
-use std::sync::Mutex;
+use std::sync::{Arc, Condvar, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use adaptask_sim_ipc::bytes::{
@@ -20,7 +23,7 @@ use adaptask_sim_ipc::{
     LinkError, RobotCommand, RobotTransport, SimEvent, SimTransport, WorldState,
 };
 use zenoh::Wait as _;
-use zenoh::handlers::{FifoChannel, FifoChannelHandler, RingChannel, RingChannelHandler};
+use zenoh::handlers::{FifoChannel, FifoChannelHandler};
 use zenoh::pubsub::{Publisher, Subscriber};
 use zenoh::qos::{CongestionControl, Priority};
 use zenoh::sample::Sample;
@@ -28,8 +31,6 @@ use zenoh::sample::Sample;
 use crate::error::ZenohError;
 use crate::keys;
 
-/// World states a robot end holds before older ones are dropped.
-pub const WORLD_RING: usize = 2;
 /// Commands or events held before the sender is held back.
 pub const QUEUE: usize = 1024;
 
@@ -166,12 +167,36 @@ impl SimTransport for ZenohSim {
     }
 }
 
+/// What a robot end's callbacks hand over: the newest world state not yet
+/// taken, and whether a bus message arrived since the last wait.
+#[derive(Default)]
+struct Arrivals {
+    world: Option<Sample>,
+    message: bool,
+    /// World states replaced by a newer one before the robot took them.
+    skipped: u64,
+    /// `skipped` when last logged.
+    logged: u64,
+}
+
+#[derive(Default)]
+struct Mailbox {
+    arrivals: Mutex<Arrivals>,
+    changed: Condvar,
+}
+
+impl Mailbox {
+    fn lock(&self) -> std::sync::MutexGuard<'_, Arrivals> {
+        self.arrivals.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
 /// A robot host's end.
 pub struct ZenohRobot {
     robot: String,
-    world: Subscriber<RingChannelHandler<Sample>>,
-    /// A world sample taken by `wait_world`, handed out by the next receive.
-    pending: Option<Sample>,
+    mailbox: Arc<Mailbox>,
+    _world: Subscriber<()>,
+    _wake: Subscriber<()>,
     newest: Option<Box<WorldState>>,
     events: Subscriber<FifoChannelHandler<Sample>>,
     commands: Publisher<'static>,
@@ -187,11 +212,29 @@ impl ZenohRobot {
         robot: &str,
         timeout: Duration,
     ) -> Result<Self, ZenohError> {
+        let mailbox = Arc::new(Mailbox::default());
+        let on_world = Arc::clone(&mailbox);
         let world = session
             .declare_subscriber(keys::world(mission))
-            .with(RingChannel::new(WORLD_RING))
+            .callback(move |sample| {
+                let mut arrivals = on_world.lock();
+                if arrivals.world.replace(sample).is_some() {
+                    arrivals.skipped += 1;
+                }
+                drop(arrivals);
+                on_world.changed.notify_all();
+            })
             .wait()
             .map_err(|e| ZenohError::declare("world subscriber", e))?;
+        let on_message = Arc::clone(&mailbox);
+        let wake = session
+            .declare_subscriber(keys::inbox(mission, robot))
+            .callback(move |_sample| {
+                on_message.lock().message = true;
+                on_message.changed.notify_all();
+            })
+            .wait()
+            .map_err(|e| ZenohError::declare("bus wake-up subscriber", e))?;
         let events = session
             .declare_subscriber(keys::events(mission))
             .with(FifoChannel::new(QUEUE))
@@ -222,8 +265,9 @@ impl ZenohRobot {
         }
         Ok(Self {
             robot: robot.to_string(),
-            world,
-            pending: None,
+            mailbox,
+            _world: world,
+            _wake: wake,
             newest: None,
             events,
             commands,
@@ -245,28 +289,24 @@ impl ZenohRobot {
 
 impl RobotTransport for ZenohRobot {
     fn receive_world(&mut self, visit: &mut dyn FnMut(&WorldState)) -> Result<usize, LinkError> {
-        let mut count = 0;
-        let mut next = self.pending.take();
-        loop {
-            let sample = match next.take() {
-                Some(sample) => sample,
-                None => match self
-                    .world
-                    .try_recv()
-                    .map_err(|e| link_error("receive world state", e))?
-                {
-                    Some(sample) => sample,
-                    None => break,
-                },
-            };
-            if self.absorb(&sample) {
-                if let Some(state) = self.newest.as_deref() {
-                    visit(state);
-                }
-                count += 1;
+        let sample = {
+            let mut arrivals = self.mailbox.lock();
+            if arrivals.skipped >= arrivals.logged + 100 {
+                tracing::debug!(robot = %self.robot, skipped = arrivals.skipped, "world states skipped (a slow robot takes the newest)");
+                arrivals.logged = arrivals.skipped;
             }
+            arrivals.world.take()
+        };
+        let Some(sample) = sample else {
+            return Ok(0);
+        };
+        if !self.absorb(&sample) {
+            return Ok(0);
         }
-        Ok(count)
+        if let Some(state) = self.newest.as_deref() {
+            visit(state);
+        }
+        Ok(1)
     }
 
     fn newest(&self) -> Option<&WorldState> {
@@ -295,14 +335,24 @@ impl RobotTransport for ZenohRobot {
         Ok(1)
     }
 
+    /// Blocks until a world state or a bus message for this robot arrives
+    /// (or `timeout` passes); returns whether a world state is there.
     fn wait_world(&mut self, timeout: Duration) -> Result<bool, LinkError> {
-        if self.pending.is_some() {
-            return Ok(true);
+        let deadline = Instant::now() + timeout;
+        let mut arrivals = self.mailbox.lock();
+        while arrivals.world.is_none() && !arrivals.message {
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                break;
+            }
+            arrivals = self
+                .mailbox
+                .changed
+                .wait_timeout(arrivals, left)
+                .unwrap_or_else(PoisonError::into_inner)
+                .0;
         }
-        self.pending = self
-            .world
-            .recv_timeout(timeout)
-            .map_err(|e| link_error("wait for world state", e))?;
-        Ok(self.pending.is_some())
+        arrivals.message = false;
+        Ok(arrivals.world.is_some())
     }
 }
