@@ -55,6 +55,8 @@ enum Command {
     Simulator(commands::simulator::Args),
     /// One robot host, connected to the coordinator of a distributed mission.
     Robot(commands::robot::Args),
+    /// A mission's certificates: its CA (`init`) and each participant's (`issue`).
+    Certs(commands::certs::Args),
     /// Run a benchmark suite and print its figures.
     Bench(commands::bench::Args),
     /// The simulator process of `run --processes` (internal).
@@ -64,6 +66,11 @@ enum Command {
     #[command(hide = true)]
     RobotHost(commands::robot_host::Args),
 }
+
+/// Zenoh's QUIC link warns of every connection that it does not verify the
+/// coordinator's host name: participants trust the mission CA, not host names
+/// (docs/runtime.md, "Security"), so that warning is kept out of the log.
+const QUIET_ZENOH: &str = "zenoh_link_commons::quic::utils=error";
 
 /// The runtime's crates, whose info events are the live log of `adaptask run`.
 const RUN_LOG: &str = "warn,adaptask_robot=info,adaptask_coordinator=info,adaptask_run=info";
@@ -75,8 +82,9 @@ fn main() -> std::process::ExitCode {
     closed_pipe::end_quietly_on_closed_pipes();
     let cli = Cli::parse();
     let filter = |default: &str| {
-        tracing_subscriber::EnvFilter::try_from_default_env()
-            .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default))
+        tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
+            tracing_subscriber::EnvFilter::new(format!("{default},{QUIET_ZENOH}"))
+        })
     };
     if matches!(
         cli.command,
@@ -122,6 +130,7 @@ fn main() -> std::process::ExitCode {
         Command::Coordinator(args) => commands::coordinator::run(args),
         Command::Simulator(args) => commands::simulator::run(args),
         Command::Robot(args) => commands::robot::run(args),
+        Command::Certs(args) => commands::certs::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::SimHost(args) => commands::sim_host::run(args),
         Command::RobotHost(args) => commands::robot_host::run(args),

@@ -273,3 +273,53 @@ fn any_zenoh_client_follows_the_status_python_eclipse_zenoh() {
         "the client saw the coalition: {seen}"
     );
 }
+
+#[test]
+fn an_operator_reads_the_status_over_zenoh_but_cannot_deploy_without_a_certificate() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let command = zenoh_run(
+        dir.path(),
+        "bedridden-alone",
+        "10",
+        &["--without", "bed_table_service"],
+    );
+    let mut run = Running::start(command);
+    let line = run.wait_for("the endpoint", |l| l.starts_with("coordinator endpoint: "));
+    let endpoint = line
+        .trim_start_matches("coordinator endpoint: ")
+        .to_string();
+    run.wait_for("the coalition", |l| l.contains("coalition formed"));
+    // Another run directory: the local socket is out of reach, Zenoh is not.
+    let elsewhere = tempfile::tempdir().expect("temp dir");
+    let out = adaptask(elsewhere.path())
+        .args(["status", "--json", "--connect", &endpoint])
+        .output()
+        .expect("adaptask status");
+    assert!(out.status.success(), "status over Zenoh: {}", text(&out));
+    let status: serde_json::Value =
+        serde_json::from_slice(&out.stdout).expect("status --json is JSON");
+    assert_eq!(status["mission"], "food-delivery");
+    assert_eq!(status["coalition"]["carrier"], "turtlebot1");
+    let out = adaptask(elsewhere.path())
+        .arg("deploy")
+        .arg(mission().join("alternatives/bed_table_service.yaml"))
+        .args(["--connect", &endpoint])
+        .output()
+        .expect("adaptask deploy");
+    let refused = text(&out);
+    assert!(!out.status.success(), "{refused}");
+    assert!(
+        refused.contains("deploy and retract over Zenoh need an operator certificate"),
+        "{refused}"
+    );
+    let out = adaptask(elsewhere.path())
+        .args(["retract", "tray_handover", "--connect", &endpoint])
+        .output()
+        .expect("adaptask retract");
+    assert!(!out.status.success(), "{}", text(&out));
+    // Nothing changed: without bed_table_service the bedridden patient is
+    // served by the default alternative.
+    let (ok, text) = run.finish();
+    assert!(ok, "{text}");
+    assert!(!text.contains("deliver_meal → bed_table_service"), "{text}");
+}

@@ -139,7 +139,6 @@ impl Bus for ZenohBus {
                 .open()
                 .map_err(|e| BusError::Backend(e.to_string()))?,
         };
-        let owned = matches!(self.sessions, Sessions::PerEndpoint(_));
         let alive = keys::alive(&self.mission, me);
         let deadline = Instant::now() + self.grace;
         while token_known(&session, &alive)? {
@@ -168,7 +167,6 @@ impl Bus for ZenohBus {
             inbox,
             _token: token,
             session,
-            owned,
         }))
     }
 }
@@ -212,9 +210,10 @@ struct ZenohEndpoint {
     publishers: BTreeMap<Address, Outbox>,
     inbox: Subscriber<FifoChannelHandler<Sample>>,
     _token: LivelinessToken,
+    /// Last: fields drop in order, and the subscriber, token and publishers
+    /// must go before the session (an endpoint's own session closes when
+    /// this, its last handle, drops).
     session: zenoh::Session,
-    /// Whether the session is this endpoint's own (closed with it).
-    owned: bool,
 }
 
 impl ZenohEndpoint {
@@ -347,18 +346,6 @@ impl Endpoint for ZenohEndpoint {
             if let Some(message) = self.accept(&sample)? {
                 return Ok(Some(message));
             }
-        }
-    }
-}
-
-impl Drop for ZenohEndpoint {
-    fn drop(&mut self) {
-        // Publishers (and their matching listeners) go before the session.
-        self.publishers.clear();
-        if self.owned
-            && let Err(e) = self.session.close().wait()
-        {
-            tracing::debug!("closing the zenoh session of `{}`: {e}", self.me);
         }
     }
 }

@@ -59,6 +59,9 @@ pub struct SessionConfig {
     pub insecure: bool,
     /// How long a client keeps trying to reach the router at the start.
     pub connect_timeout: Duration,
+    /// The router's `access_control` section ([`crate::acl::mission_acl`]);
+    /// none: no access control.
+    pub acl: Option<serde_json::Value>,
 }
 
 impl SessionConfig {
@@ -73,6 +76,7 @@ impl SessionConfig {
             tls: None,
             insecure: false,
             connect_timeout: Duration::from_secs(60),
+            acl: None,
         }
     }
 
@@ -86,12 +90,32 @@ impl SessionConfig {
     }
 
     /// Checks the endpoints: `tcp/` (plaintext) only on loopback unless
-    /// `insecure`; `tls/` only with TLS files; nothing else.
+    /// `insecure`; `quic/` and `tls/` only with TLS files; nothing else.
     pub fn check(&self) -> Result<(), ZenohError> {
         if self.mode == SessionMode::Router && self.listen.is_empty() {
             return Err(ZenohError::Config(
                 "a router needs a --listen endpoint".into(),
             ));
+        }
+        if self.acl.is_some() && self.mode != SessionMode::Router {
+            return Err(ZenohError::Config(
+                "access control is the router's (the coordinator's)".into(),
+            ));
+        }
+        if self.acl.is_some() && self.tls.is_none() {
+            return Err(ZenohError::Config(
+                "access control names participants by their certificates: give --certs DIR".into(),
+            ));
+        }
+        if let (Some(_), Some(plain)) = (
+            &self.acl,
+            self.listen
+                .iter()
+                .find(|e| !e.starts_with("quic/") && !e.starts_with("tls/")),
+        ) {
+            return Err(ZenohError::Config(format!(
+                "endpoint `{plain}`: with access control (--certs) the router listens on quic/ (or tls/) only, where participants show their certificates (e.g. --listen quic/0.0.0.0:7447)"
+            )));
         }
         if self.mode == SessionMode::Client && self.connect.is_empty() && !self.scout {
             return Err(ZenohError::Config(
@@ -101,25 +125,25 @@ impl SessionConfig {
         for endpoint in self.listen.iter().chain(&self.connect) {
             let (protocol, address) = endpoint.split_once('/').ok_or_else(|| {
                 ZenohError::Config(format!(
-                    "endpoint `{endpoint}`: expected `tcp/HOST:PORT` or `tls/HOST:PORT`"
+                    "endpoint `{endpoint}`: expected `quic/HOST:PORT`, `tls/HOST:PORT` or `tcp/HOST:PORT`"
                 ))
             })?;
             match protocol {
                 "tcp" if !self.insecure && !is_loopback(address) => {
                     return Err(ZenohError::Config(format!(
-                        "endpoint `{endpoint}` is plaintext off loopback: use `tls/{address}` with --certs, or --insecure"
+                        "endpoint `{endpoint}` is plaintext off loopback: use `quic/{address}` with --certs, or --insecure"
                     )));
                 }
                 "tcp" => {}
-                "tls" if self.tls.is_none() => {
+                "quic" | "tls" if self.tls.is_none() => {
                     return Err(ZenohError::Config(format!(
                         "endpoint `{endpoint}` needs --certs DIR (the mission CA and this participant's certificate)"
                     )));
                 }
-                "tls" => {}
+                "quic" | "tls" => {}
                 other => {
                     return Err(ZenohError::Config(format!(
-                        "endpoint `{endpoint}`: protocol `{other}` is not supported (tcp or tls)"
+                        "endpoint `{endpoint}`: protocol `{other}` is not supported (quic, tls or tcp)"
                     )));
                 }
             }
@@ -192,6 +216,9 @@ impl SessionConfig {
                 "transport/link/tls/verify_name_on_connect",
                 "false".into(),
             )?;
+        }
+        if let Some(acl) = &self.acl {
+            set(&mut config, "access_control", acl.to_string())?;
         }
         Ok(config)
     }

@@ -10,18 +10,26 @@
 //!
 //! - [`config`] — [`SessionConfig`]: router or client, endpoints (plaintext
 //!   only on loopback unless `--insecure`), scouting, lease, TLS files.
+//! - [`certs`] — a mission's CA and its participants' certificates
+//!   (`adaptask certs`), and each participant's check of its own;
+//!   [`acl`] — the router's access control, generated from the mission.
 //! - [`keys`] — the key layout.
 //! - [`bus`] — [`ZenohBus`], the `Bus` over Zenoh (liveliness per endpoint,
 //!   a FIFO inbox, one reliable publisher per destination, sender checks).
 //! - [`link`] — [`ZenohSim`] / [`ZenohRobot`], the simulation link's
 //!   transports (world states in a ring, commands and events reliable).
+//! - [`control`] — deploy, retract and status as Zenoh queries from an
+//!   operator on another host.
 //! - [`presence`] — liveliness tokens and [`PresenceWatch`].
 //! - [`status`] — the coordinator's status and start signal, and
 //!   [`MissionWatch`] to follow them.
 //! - `error` — [`ZenohError`].
 
+pub mod acl;
 pub mod bus;
+pub mod certs;
 pub mod config;
+pub mod control;
 mod error;
 pub mod keys;
 pub mod link;

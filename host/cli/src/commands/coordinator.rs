@@ -26,6 +26,11 @@ pub struct Args {
     pub without: Vec<String>,
     #[command(flatten)]
     pub network: ListenArgs,
+    /// An operator who may deploy and retract over Zenoh (its certificate
+    /// names it, made with `adaptask certs issue DIR --name NAME
+    /// --operator`); repeatable; needs --certs.
+    #[arg(long = "operator", value_name = "NAME", requires = "certs")]
+    pub operators: Vec<String>,
     /// Evaluate every trigger at an adaptable task and report each answer.
     #[arg(long)]
     pub explain: bool,
@@ -44,6 +49,27 @@ pub struct Args {
     pub cache_dir: Option<PathBuf>,
 }
 
+/// With --certs, the router's access control: the robots of the mission's
+/// robots.yaml, the simulator and the `--operator`s, each pinned to its own
+/// keys; everyone else is denied. Returns the ACL and who it lets in.
+fn access_control(args: &Args) -> anyhow::Result<Option<(serde_json::Value, String)>> {
+    if args.network.certs.is_none() {
+        return Ok(None);
+    }
+    let folder = adaptask_mission::load(&args.mission).map_err(|errors| {
+        anyhow::anyhow!(
+            "the mission {} (for its access control): {errors}",
+            args.mission.display()
+        )
+    })?;
+    let robots: Vec<String> = folder.robots.iter().map(|r| r.id.clone()).collect();
+    let acl = adaptask_zenoh::acl::mission_acl(&folder.mission.name, &robots, &args.operators)?;
+    let mut who = robots.clone();
+    who.push(adaptask_zenoh::keys::SIMULATOR.to_string());
+    who.extend(args.operators.iter().map(|o| format!("{o} (operator)")));
+    Ok(Some((acl, who.join(", "))))
+}
+
 /// Runs `adaptask coordinator` until the mission ends.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut config = adaptask_run::RunConfig::new(&args.mission);
@@ -60,10 +86,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     let runtime = super::run::control_runtime()?;
     let _entered = runtime.enter();
+    let mut session = args.network.session()?;
+    let access = access_control(&args)?;
+    session.acl = access.as_ref().map(|(acl, _)| acl.clone());
     let mut service = CoordinatorService::start(&CoordinatorServiceConfig {
         run: config,
-        session: args.network.session(),
+        session,
         heartbeat_timeout_s: args.heartbeat_timeout_s,
+        operators: args.network.certs.is_some().then(|| args.operators.clone()),
     })?;
     println!(
         "coordinator of mission {} listening on {} (robots: {})",
@@ -71,6 +101,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         args.network.listen.join(", "),
         service.robots().join(", ")
     );
+    if let Some((_, who)) = &access {
+        println!("access control: only {who} get in, each as its certificate names it");
+    }
     let endpoint = super::run::control(service.mission());
     let calls = endpoint.as_ref().map(|(_, calls)| calls);
     let mut watch = match args.watch {

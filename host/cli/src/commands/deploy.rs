@@ -25,10 +25,17 @@ pub struct Args {
     /// Print the report as one JSON object.
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub operator: super::remote::OperatorArgs,
 }
 
 /// Runs `adaptask deploy`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if args.operator.remote() {
+        let request = super::remote::deploy_request(&args.alternative, &args.plugins)?;
+        let reply = args.operator.call(args.mission.as_deref(), &request)?;
+        return print_change(reply, args.json, &|text| text.to_string());
+    }
     let alternative = existing_absolute(&args.alternative)?;
     let plugins = args
         .plugins

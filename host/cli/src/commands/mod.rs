@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod bench;
+pub mod certs;
 pub mod check;
 pub mod coordinator;
 pub mod deploy;
@@ -12,6 +13,7 @@ pub mod network;
 pub mod plan;
 pub mod plugin;
 pub mod plugin_sdk;
+pub mod remote;
 pub mod retract;
 pub mod robot;
 pub mod robot_host;

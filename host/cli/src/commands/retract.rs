@@ -18,10 +18,19 @@ pub struct Args {
     /// Print the report as one JSON object.
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub operator: super::remote::OperatorArgs,
 }
 
 /// Runs `adaptask retract`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if args.operator.remote() {
+        let request = adaptask_zenoh::control::RemoteRequest::Retract {
+            alternative: args.alternative.clone(),
+        };
+        let reply = args.operator.call(args.mission.as_deref(), &request)?;
+        return super::deploy::print_change(reply, args.json, &|text| text.to_string());
+    }
     let socket = find_socket(args.mission.as_deref())?;
     let reply = call(
         &socket,

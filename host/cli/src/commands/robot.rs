@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use adaptask_robot::RobotConfig;
 use adaptask_run::distributed::{RobotServiceArgs, run_robot_service};
+use adaptask_zenoh::certs::Role;
 
 use super::network::ConnectArgs;
 
@@ -49,7 +50,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     robot.explain = args.explain;
     run_robot_service(RobotServiceArgs {
         robot,
-        session: args.network.session(),
+        session: args.network.session(&args.id, Role::Participant)?,
         mission: args.mission,
         cache_dir: args.cache.or_else(super::run::default_cache_dir),
         with_parent: args.with_parent,

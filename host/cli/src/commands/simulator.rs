@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use adaptask_run::distributed::{SimulatorServiceArgs, run_simulator_service};
+use adaptask_zenoh::certs::Role;
 
 use super::network::ConnectArgs;
 
@@ -44,7 +45,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     run_simulator_service(SimulatorServiceArgs {
         config,
         speed: args.speed,
-        session: args.network.session(),
+        session: args
+            .network
+            .session(adaptask_zenoh::keys::SIMULATOR, Role::Participant)?,
         with_parent: args.with_parent,
         trace: args.trace,
         svg: args.svg,

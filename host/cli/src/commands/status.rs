@@ -22,12 +22,24 @@ pub struct Args {
     /// The running mission (default: the only one running).
     #[arg(long, value_name = "NAME")]
     pub mission: Option<String>,
+    #[command(flatten)]
+    pub operator: super::remote::OperatorArgs,
 }
 
 /// Runs `adaptask status`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let socket = find_socket(args.mission.as_deref())?;
-    match call(&socket, &ControlRequest::Status)? {
+    let reply = if args.operator.remote() {
+        args.operator.call(
+            args.mission.as_deref(),
+            &adaptask_zenoh::control::RemoteRequest::Status,
+        )?
+    } else {
+        call(
+            &find_socket(args.mission.as_deref())?,
+            &ControlRequest::Status,
+        )?
+    };
+    match reply {
         ControlReply::Status(mut status) => {
             if args.all {
                 status.plugins = status.catalog.clone();

@@ -55,7 +55,6 @@ pub struct ServiceReport {
 /// The coordinator, its router and what it publishes.
 pub struct CoordinatorService {
     coordinator: Coordinator,
-    session: adaptask_zenoh::Session,
     mission: String,
     robots: Vec<String>,
     presence: PresenceWatch,
@@ -64,6 +63,8 @@ pub struct CoordinatorService {
     operators: Option<Vec<String>>,
     clock_started: bool,
     started: Instant,
+    /// Last: what was declared on it goes first (it closes with its last handle).
+    session: adaptask_zenoh::Session,
 }
 
 impl std::fmt::Debug for CoordinatorService {

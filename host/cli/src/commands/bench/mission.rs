@@ -1,16 +1,40 @@
 //! `adaptask bench mission`: the runtime's figures — the whole mission as
 //! fast as possible, an adaptable decision, a hot deploy until the robots are
-//! ready, and the restart of a robot process it replaces.
+//! ready, and the restart of a robot process it replaces; then the same
+//! decision and deploy over Zenoh, and how soon the router sees a robot
+//! process gone.
 //!
 //! Every figure runs the product's own path: the embedded lock-step run
-//! (in-process bus and link) or the multi-process run (iceoryx2), the real
-//! plugins, the AOT cache warmed once before measuring.
+//! (in-process bus and link), the multi-process run (iceoryx2) or
+//! `run --zenoh` ([`ZenohRun`]: the coordinator on a router on loopback,
+//! the simulator and each robot a client process of it), the real plugins,
+//! the AOT cache warmed once before measuring.
+//!
+//! The Zenoh figures (`zenoh_*`) are measured in a child process of this
+//! one (`--zenoh-figures`, hidden), whose robot and simulator processes
+//! write their live log to its standard output, which goes nowhere:
+//!
+//! - `zenoh_decision_round_trip_us` — as `decision_round_trip_ipc_us`: from
+//!   the coordinator marking `deliver_meal` decided until it knows the
+//!   carrier's choice. There is no lock step: the simulator runs at
+//!   `--zenoh-speed` (default 20) and a robot handles bus messages when it
+//!   ticks, on each world state (every 50 ms / speed, 2.5 ms at 20);
+//! - `zenoh_deploy_to_ready_ms` — as `deploy_to_ready_ms`;
+//! - `zenoh_loss_detect_killed_ms` — from SIGKILL to a robot process (one
+//!   the coalition does not need) until a `PresenceWatch` on the router's
+//!   session reports its departure, with a link lease of 1000 ms; the
+//!   signal is sent by `kill(1)` and the clock starts when that program is
+//!   running, before its signal, so the figure is an upper bound;
+//!   `zenoh_loss_detect_ms` is the same figure, by the name;
+//! - `zenoh_loss_detect_frozen_ms` — the same from SIGSTOP to another such
+//!   robot (killed afterwards): its lease runs out.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use adaptask_coordinator::DeployRequest;
-use adaptask_run::{EmbeddedRun, ProcessRun, ProcessesConfig, RunConfig};
+use adaptask_run::{EmbeddedRun, ProcessRun, ProcessesConfig, RunConfig, ZenohRun, ZenohRunConfig};
+use adaptask_zenoh::{Presence, PresenceWatch};
 use anyhow::{Context, bail};
 
 use super::Common;
@@ -28,12 +52,25 @@ pub struct Args {
     /// The food-delivery mission folder.
     #[arg(long, default_value = "missions/food-delivery")]
     pub mission: PathBuf,
+    /// Simulated seconds per wall second of the Zenoh runs (no lock step there).
+    #[arg(long, default_value_t = 20.0)]
+    pub zenoh_speed: f64,
+    /// Internal: measure only the Zenoh figures, writing them to this file as JSON lines.
+    #[arg(long, hide = true)]
+    pub zenoh_figures: Option<PathBuf>,
+    /// Internal: the AOT cache the Zenoh figures use (warmed by the parent).
+    #[arg(long, hide = true)]
+    pub cache: Option<PathBuf>,
 }
 
 const SCENARIO: &str = "bedridden-alone.yaml";
 const NEW_ALTERNATIVE: &str = "bed_table_service";
 /// Steps after which a measurement counts as stuck.
 const WATCHDOG_STEPS: u64 = 40_000;
+/// The Zenoh link lease of the loss figures, milliseconds.
+const LEASE_MS: u64 = 1000;
+/// How long a Zenoh measurement waits for anything before it fails.
+const ZENOH_WATCHDOG: Duration = Duration::from_secs(60);
 
 fn median(mut values: Vec<f64>) -> f64 {
     values.sort_by(f64::total_cmp);
@@ -224,16 +261,224 @@ fn processes(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fig
     ])
 }
 
+/// Over Zenoh (`run --zenoh` on loopback), one run per sample: a deploy of
+/// the new alternative until every robot it involves is ready, the
+/// decision's round trip, then two robots the coalition does not need seen
+/// gone by the router: one frozen (SIGSTOP), one killed (SIGKILL).
+fn zenoh(dir: &Path, cache: &Path, samples: usize, speed: f64) -> anyhow::Result<Vec<Figure>> {
+    let mut deploy_ms = Vec::new();
+    let mut round_trip_us = Vec::new();
+    let mut killed_ms = Vec::new();
+    let mut frozen_ms = Vec::new();
+    for _ in 0..samples {
+        let mut config = config(dir, cache);
+        config.without = vec![NEW_ALTERNATIVE.into()];
+        let mut run = ZenohRun::start(&ZenohRunConfig {
+            run: config,
+            speed,
+            executable: std::env::current_exe()?,
+            lease_ms: LEASE_MS,
+            heartbeat_timeout_s: 60.0,
+            trace: None,
+            svg: None,
+        })?;
+        zenoh_tick_until(&mut run, "every robot being ready", |run| {
+            coordinator(run).all_ready()
+        })?;
+        let started = Instant::now();
+        let report = coordinator(&mut run).deploy(deploy_request(dir)?)?;
+        let involved: Vec<String> = report.updated.iter().map(|u| u.robot.clone()).collect();
+        zenoh_tick_until(&mut run, "the deployed plans being ready", |run| {
+            involved
+                .iter()
+                .all(|robot| coordinator(run).is_ready(robot))
+        })?;
+        deploy_ms.push(started.elapsed().as_secs_f64() * 1e3);
+        let decision = |run: &mut ZenohRun| {
+            let (decided, choice) = coordinator(run).decision("deliver_meal");
+            (decided, choice.is_some())
+        };
+        zenoh_tick_until(&mut run, "the carrier deciding", |run| decision(run).0)?;
+        let started = Instant::now();
+        zenoh_tick_until(&mut run, "the carrier's choice", |run| decision(run).1)?;
+        round_trip_us.push(started.elapsed().as_secs_f64() * 1e6);
+        // Two robots outside the coalition: losing them does not end the mission.
+        let coalition: Vec<String> = coordinator(&mut run)
+            .status()
+            .coalition
+            .into_values()
+            .collect();
+        let spare: Vec<String> = run
+            .service()
+            .robots()
+            .iter()
+            .filter(|robot| !coalition.contains(robot))
+            .cloned()
+            .collect();
+        let [frozen, killed, ..] = spare.as_slice() else {
+            bail!("the scenario needs two robots outside the coalition, it has {spare:?}");
+        };
+        let service = run.service();
+        let watch = PresenceWatch::open(service.session(), service.mission())?;
+        frozen_ms.push(departure_after(&mut run, &watch, frozen, "-STOP")?);
+        killed_ms.push(departure_after(&mut run, &watch, killed, "-KILL")?);
+        if let Some(pid) = run.robot_pid(frozen) {
+            signal(pid, "-KILL")?;
+        }
+        run.stop();
+    }
+    let killed = median(killed_ms);
+    Ok(vec![
+        Figure::new("zenoh_decision_round_trip_us", median(round_trip_us), "us"),
+        Figure::new("zenoh_deploy_to_ready_ms", median(deploy_ms), "ms"),
+        Figure::new("zenoh_loss_detect_killed_ms", killed, "ms"),
+        Figure::new("zenoh_loss_detect_frozen_ms", median(frozen_ms), "ms"),
+        Figure::new("zenoh_loss_detect_ms", killed, "ms"),
+    ])
+}
+
+/// The coordinator of a Zenoh run.
+fn coordinator(run: &mut ZenohRun) -> &mut adaptask_coordinator::Coordinator {
+    run.service().coordinator()
+}
+
+/// Ticks the coordinator service until `done` holds (a watchdog of 60 s wall).
+fn zenoh_tick_until(
+    run: &mut ZenohRun,
+    what: &str,
+    mut done: impl FnMut(&mut ZenohRun) -> bool,
+) -> anyhow::Result<()> {
+    let deadline = Instant::now() + ZENOH_WATCHDOG;
+    while !done(run) {
+        if Instant::now() > deadline {
+            bail!("watchdog: {what} did not happen within {ZENOH_WATCHDOG:?}");
+        }
+        if let Some(outcome) = run.service().coordinator().outcome() {
+            bail!("the mission ended before {what}: {outcome}");
+        }
+        run.service().tick(None)?;
+    }
+    Ok(())
+}
+
+/// Sends `signal` to `pid` with `kill(1)`; returns when `kill` was running
+/// (spawned and exec'd: before its signal).
+fn signal(pid: u32, signal: &str) -> anyhow::Result<Instant> {
+    let mut kill = std::process::Command::new("kill")
+        .args([signal, &pid.to_string()])
+        .spawn()
+        .context("cannot run kill")?;
+    let at = Instant::now();
+    let status = kill.wait()?;
+    if !status.success() {
+        bail!("kill {signal} {pid}: {status}");
+    }
+    Ok(at)
+}
+
+/// Milliseconds from sending `sig` to `robot`'s process until `watch` (on
+/// the router's session) reports its departure; the coordinator service
+/// goes on ticking meanwhile, as it does in a mission.
+fn departure_after(
+    run: &mut ZenohRun,
+    watch: &PresenceWatch,
+    robot: &str,
+    sig: &str,
+) -> anyhow::Result<f64> {
+    let pid = run
+        .robot_pid(robot)
+        .with_context(|| format!("no process for robot `{robot}`"))?;
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        let (tx, rx) = std::sync::mpsc::channel();
+        let stop = &stop;
+        scope.spawn(move || {
+            let deadline = Instant::now() + ZENOH_WATCHDOG;
+            while Instant::now() < deadline && !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                if let Some(Presence::Left(name)) = watch.next(Duration::from_millis(100))
+                    && name == robot
+                {
+                    let _ = tx.send(Instant::now());
+                    return;
+                }
+            }
+        });
+        let measured = (|| {
+            let sent = signal(pid, sig)?;
+            loop {
+                match rx.try_recv() {
+                    Ok(at) => return Ok(at.duration_since(sent).as_secs_f64() * 1e3),
+                    Err(std::sync::mpsc::TryRecvError::Empty) => run.service().tick(None)?,
+                    Err(std::sync::mpsc::TryRecvError::Disconnected) => bail!(
+                        "the router did not see robot `{robot}` go within {ZENOH_WATCHDOG:?} of kill {sig}"
+                    ),
+                }
+            }
+        })();
+        stop.store(true, std::sync::atomic::Ordering::Relaxed);
+        measured
+    })
+}
+
+/// Runs [`zenoh`] in a child process (`--zenoh-figures`), so that the live
+/// log its robot and simulator processes print goes nowhere, and reads its figures.
+fn zenoh_in_child(args: &Args, cache: &Path, samples: usize) -> anyhow::Result<Vec<Figure>> {
+    let out = tempfile::NamedTempFile::new().context("cannot create a file for the figures")?;
+    let status = std::process::Command::new(std::env::current_exe()?)
+        .args(["bench", "mission", "--samples", &samples.to_string()])
+        .arg("--mission")
+        .arg(&args.mission)
+        .args(["--zenoh-speed", &args.zenoh_speed.to_string()])
+        .arg("--cache")
+        .arg(cache)
+        .arg("--zenoh-figures")
+        .arg(out.path())
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .status()
+        .context("cannot start the Zenoh measurement")?;
+    if !status.success() {
+        bail!("the Zenoh measurement failed ({status})");
+    }
+    let text = std::fs::read_to_string(out.path())?;
+    text.lines()
+        .map(|line| {
+            let figure: serde_json::Value = serde_json::from_str(line)?;
+            let name = figure["name"].as_str().context("a figure without a name")?;
+            let value = figure["value"].as_f64().unwrap_or(f64::NAN);
+            let unit = figure["unit"].as_str().unwrap_or_default();
+            Ok(Figure::new(name, value, unit))
+        })
+        .collect()
+}
+
 /// Runs the suite.
 pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
-    let cache = tempfile::tempdir().context("cannot create a cache directory")?;
     let samples = args.samples.max(1);
     let dir = args.mission.as_path();
+    if !(args.zenoh_speed > 0.0 && args.zenoh_speed.is_finite()) {
+        bail!("--zenoh-speed {}: give a positive number", args.zenoh_speed);
+    }
+    if let Some(out) = &args.zenoh_figures {
+        let cache = args
+            .cache
+            .as_deref()
+            .context("--zenoh-figures needs --cache")?;
+        let mut text = String::new();
+        for figure in zenoh(dir, cache, samples, args.zenoh_speed)? {
+            text.push_str(&serde_json::to_string(&figure)?);
+            text.push('\n');
+        }
+        std::fs::write(out, text).with_context(|| format!("cannot write {}", out.display()))?;
+        return Ok(Vec::new());
+    }
+    let cache = tempfile::tempdir().context("cannot create a cache directory")?;
     // Warm the AOT cache: one run compiles every plugin it uses.
     EmbeddedRun::new(&config(dir, cache.path()))?.run(WATCHDOG_STEPS)?;
     let mut figures = whole_mission(dir, cache.path(), samples)?;
     figures.push(decision_in_process(dir, cache.path(), samples)?);
     figures.push(round_trip_in_process(dir, cache.path(), samples)?);
     figures.extend(processes(dir, cache.path(), samples)?);
+    figures.extend(zenoh_in_child(&args, cache.path(), samples)?);
     Ok(figures)
 }

@@ -1,5 +1,6 @@
 //! `adaptask bench <suite>`: one module per suite, all printing through [`report`].
 
+pub mod bus;
 pub mod generate;
 pub mod mission;
 pub mod plugins;
@@ -35,8 +36,10 @@ enum Suite {
     Plugins(plugins::Args),
     /// Simulation step rate and IPC latency (blocking and spinning, against Unix sockets).
     Sim(sim::Args),
-    /// The runtime: whole mission, adaptable decision, hot deploy, robot restart.
+    /// The runtime: whole mission, adaptable decision, hot deploy, robot restart, over Zenoh too.
     Mission(mission::Args),
+    /// The Zenoh bus and simulation link against raw Zenoh, between two processes.
+    Bus(bus::Args),
 }
 
 /// Runs the chosen suite and prints its figures.
@@ -46,6 +49,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Suite::Plugins(a) => (a.common.clone(), plugins::run(a)?),
         Suite::Sim(a) => (a.common.clone(), sim::run(a)?),
         Suite::Mission(a) => (a.common.clone(), mission::run(a)?),
+        Suite::Bus(a) => (a.common.clone(), bus::run(a)?),
     };
     report::print(&figures, common.json)?;
     Ok(ExitCode::SUCCESS)
