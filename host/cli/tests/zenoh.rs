@@ -323,3 +323,166 @@ fn an_operator_reads_the_status_over_zenoh_but_cannot_deploy_without_a_certifica
     assert!(ok, "{text}");
     assert!(!text.contains("deliver_meal → bed_table_service"), "{text}");
 }
+
+/// The skills, battery and state flags of a food-delivery robot, as its robots.yaml lists them.
+fn robot_flags(id: &str) -> Vec<&'static str> {
+    match id {
+        "turtlebot1" => vec![
+            "--skills",
+            "navigate,wait_tray_loaded,wait_tray_empty,call_robot,read_clinical_record,perceive_humans",
+            "--battery",
+            "95",
+        ],
+        "turtlebot2" => vec![
+            "--skills",
+            "navigate,pick_from_tray,place_on_table,unfold_bed_table,read_clinical_record,perceive_humans",
+            "--battery",
+            "90",
+        ],
+        "turtlebot3" => vec![
+            "--skills",
+            "navigate,wait_tray_loaded,wait_tray_empty,call_robot,read_clinical_record,perceive_humans",
+            "--battery",
+            "12",
+        ],
+        _ => vec![
+            "--skills",
+            "navigate,pick_from_tray,place_on_table",
+            "--battery",
+            "100",
+            "--state",
+            "charging",
+        ],
+    }
+}
+
+/// The services of docs/runtime.md started by hand, one command each, over
+/// QUIC with the mission's certificates: a robot without a certificate and
+/// one with a certificate of another CA do not get in, the operator's
+/// deploy over Zenoh is selected, the mission completes.
+#[test]
+fn services_with_certificates_admit_only_the_mission_and_an_operators_deploy_is_selected() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let certs = dir.path().join("certs");
+    let stranger = dir.path().join("stranger");
+    let ok = |out: std::process::Output| {
+        assert!(out.status.success(), "{}", text(&out));
+    };
+    ok(adaptask(dir.path())
+        .args(["certs", "init"])
+        .arg(&certs)
+        .output()
+        .expect("certs init"));
+    for name in [
+        "coordinator",
+        "simulator",
+        "turtlebot1",
+        "turtlebot2",
+        "turtlebot3",
+        "turtlebot4",
+    ] {
+        ok(adaptask(dir.path())
+            .args(["certs", "issue"])
+            .arg(&certs)
+            .args(["--name", name])
+            .output()
+            .expect("certs issue"));
+    }
+    ok(adaptask(dir.path())
+        .args(["certs", "issue"])
+        .arg(&certs)
+        .args(["--name", "alice", "--operator"])
+        .output()
+        .expect("certs issue"));
+    ok(adaptask(dir.path())
+        .args(["certs", "init"])
+        .arg(&stranger)
+        .output()
+        .expect("certs init"));
+    ok(adaptask(dir.path())
+        .args(["certs", "issue"])
+        .arg(&stranger)
+        .args(["--name", "turtlebot1"])
+        .output()
+        .expect("certs issue"));
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .expect("a free port")
+        .port();
+    let endpoint = format!("quic/127.0.0.1:{port}");
+    let mut coordinator = adaptask(dir.path());
+    coordinator
+        .arg("coordinator")
+        .arg(mission())
+        .args(["--listen", &endpoint, "--certs"])
+        .arg(&certs)
+        .args(["--operator", "alice", "--scenario", "bedridden-alone"])
+        .args(["--without", "bed_table_service"]);
+    let mut run = Running::start(coordinator);
+    run.wait_for("the router", |l| l.contains("listening on"));
+    let mut simulator = adaptask(dir.path());
+    simulator
+        .arg("simulator")
+        .arg(mission())
+        .args(["--scenario", "bedridden-alone", "--speed", "10"])
+        .args(["--connect", &endpoint, "--certs"])
+        .arg(&certs);
+    let mut services = vec![Running::start(simulator)];
+    for id in ["turtlebot1", "turtlebot2", "turtlebot3", "turtlebot4"] {
+        let mut robot = adaptask(dir.path());
+        robot
+            .args(["robot", "--id", id])
+            .args(robot_flags(id))
+            .args(["--connect", &endpoint, "--certs"])
+            .arg(&certs);
+        services.push(Running::start(robot));
+    }
+    run.wait_for("the coalition", |l| l.contains("coalition formed"));
+    // No certificate: refused before it connects.
+    let out = adaptask(dir.path())
+        .args(["robot", "--id", "turtlebot1", "--skills", "navigate"])
+        .args(["--connect", &endpoint, "--connect-timeout-s", "5"])
+        .output()
+        .expect("adaptask robot");
+    assert!(!out.status.success(), "{}", text(&out));
+    assert!(text(&out).contains("needs --certs DIR"), "{}", text(&out));
+    // Another CA's certificate: the router's handshake refuses it.
+    let out = adaptask(dir.path())
+        .args(["robot", "--id", "turtlebot1", "--skills", "navigate"])
+        .args([
+            "--connect",
+            &endpoint,
+            "--connect-timeout-s",
+            "5",
+            "--certs",
+        ])
+        .arg(&stranger)
+        .output()
+        .expect("adaptask robot");
+    assert!(!out.status.success(), "{}", text(&out));
+    // The operator deploys from elsewhere (another run directory: not the local socket).
+    let elsewhere = tempfile::tempdir().expect("temp dir");
+    let out = adaptask(elsewhere.path())
+        .arg("deploy")
+        .arg(mission().join("alternatives/bed_table_service.yaml"))
+        .args(["--connect", &endpoint, "--name", "alice", "--certs"])
+        .arg(&certs)
+        .output()
+        .expect("adaptask deploy");
+    let deployed = text(&out);
+    assert!(
+        out.status.success() && deployed.contains("bed_table_service"),
+        "deploy ({:?}): {deployed}",
+        out.status
+    );
+    let (ok, text) = run.finish();
+    assert!(ok, "{text}");
+    assert!(
+        text.contains("mission completed") && text.contains("deliver_meal → bed_table_service"),
+        "the operator's alternative is chosen: {text}"
+    );
+    for service in services {
+        let (ok, seen) = service.finish();
+        assert!(ok, "a service failed: {seen}");
+    }
+}

@@ -34,9 +34,12 @@ pub struct Args {
     /// Evaluate every trigger at an adaptable task and report each answer.
     #[arg(long)]
     pub explain: bool,
-    /// Wall seconds without a heartbeat after which a robot counts as lost
-    /// (a backstop: a robot's presence ends within its lease).
-    #[arg(long, default_value_t = 5.0)]
+    /// Wall seconds without a heartbeat after which a robot counts as lost:
+    /// a backstop for a robot host that hangs while its process and link
+    /// live (a robot's presence ends within its lease; heartbeats are for
+    /// progress, and a robot compiling its plugins on a slow host is silent
+    /// for seconds).
+    #[arg(long, default_value_t = super::run::ZENOH_HEARTBEAT_TIMEOUT_S)]
     pub heartbeat_timeout_s: f64,
     /// Give up after this many wall seconds without an outcome.
     #[arg(long, default_value_t = 3600.0)]

@@ -80,9 +80,12 @@ pub struct Args {
     #[arg(long)]
     pub watch: bool,
     /// With --processes or --zenoh: wall seconds without a heartbeat after
-    /// which a robot process counts as lost.
-    #[arg(long, default_value_t = 5.0)]
-    pub heartbeat_timeout_s: f64,
+    /// which a robot process counts as lost (default 5 with --processes; 60
+    /// with --zenoh, where a robot's presence ends within its lease and
+    /// heartbeats are for progress: a robot compiling its plugins on a slow
+    /// host is silent for seconds).
+    #[arg(long, value_name = "SECONDS")]
+    pub heartbeat_timeout_s: Option<f64>,
     /// Probability that perception misses a person present in a room or
     /// reports an absent one (embedded run only; default 0: perfect sensing).
     #[arg(long, default_value_t = 0.0, conflicts_with_all = ["processes", "zenoh"])]
@@ -294,7 +297,7 @@ fn run_processes(
     let mut run = ProcessRun::start(&ProcessesConfig {
         run: config,
         executable: std::env::current_exe().context("cannot find the adaptask executable")?,
-        heartbeat_timeout_s: args.heartbeat_timeout_s,
+        heartbeat_timeout_s: args.heartbeat_timeout_s.unwrap_or(5.0),
         trace: args.trace.clone(),
         svg: args.svg.clone(),
         echo: true,
@@ -335,6 +338,10 @@ fn run_processes(
     })
 }
 
+/// The heartbeat backstop of the Zenoh services (presence sees a robot gone
+/// within its lease; a silence this long means a robot host that hangs).
+pub(crate) const ZENOH_HEARTBEAT_TIMEOUT_S: f64 = 60.0;
+
 fn run_zenoh(
     args: &Args,
     config: RunConfig,
@@ -347,7 +354,9 @@ fn run_zenoh(
         speed,
         executable: std::env::current_exe().context("cannot find the adaptask executable")?,
         lease_ms: args.lease_ms,
-        heartbeat_timeout_s: args.heartbeat_timeout_s,
+        heartbeat_timeout_s: args
+            .heartbeat_timeout_s
+            .unwrap_or(ZENOH_HEARTBEAT_TIMEOUT_S),
         trace: args.trace.clone(),
         svg: args.svg.clone(),
     })?;

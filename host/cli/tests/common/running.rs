@@ -103,3 +103,13 @@ impl Running {
         (status.success(), self.seen.join("\n"))
     }
 }
+
+impl Drop for Running {
+    /// A test that fails mid-run leaves no process behind.
+    fn drop(&mut self) {
+        if matches!(self.child.try_wait(), Ok(None)) {
+            let _ = self.child.kill();
+            let _ = self.child.wait();
+        }
+    }
+}
