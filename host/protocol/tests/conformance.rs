@@ -578,7 +578,9 @@ fn suite_send_then_close<B: Bus>(bus: &B) {
 }
 
 fn suite_large_message<B: Bus>(bus: &B) {
-    let big = offer(8 << 20);
+    // As large as a Python plugin component (18 MB): far beyond one
+    // transport fragment on every backend.
+    let big = offer(18 << 20);
     let mut r1 = open(bus, &robot("r1"));
     thread::scope(|scope| {
         scope.spawn(|| {
