@@ -738,14 +738,8 @@ fn an_operators_deploy_from_its_own_host_is_selected_and_strangers_stay_out() {
     );
 }
 
-#[test]
-fn a_robot_whose_link_is_cut_while_it_drives_is_reported_lost_within_its_lease() {
-    if !networks_possible() {
-        return;
-    }
-    let mut run = Run::start(Setup::scenario("needs-help-alone"));
-    run.wait("the coalition", |l| l.contains("coalition formed"));
-    // The carrier drives from the start: wait until the coordinator knows.
+/// Waits until the coordinator's status says turtlebot1 drives.
+fn wait_until_the_carrier_drives(run: &mut Run) {
     let deadline = Instant::now() + WATCHDOG;
     let driving = |status: &serde_json::Value| {
         status["robots"].as_array().is_some_and(|robots| {
@@ -758,13 +752,41 @@ fn a_robot_whose_link_is_cut_while_it_drives_is_reported_lost_within_its_lease()
         })
     };
     while !driving(&run.status()) {
-        assert!(
-            Instant::now() < deadline,
-            "watchdog: turtlebot1 never reported driving\n{}",
-            run.report()
-        );
+        if Instant::now() >= deadline {
+            run.fail("watchdog: turtlebot1 never reported driving");
+        }
         std::thread::sleep(Duration::from_millis(25));
     }
+}
+
+/// A link cut for less than the lease loses nothing: the transport holds
+/// what was sent meanwhile and delivers it when the link is back, and the
+/// mission completes with the same choice.
+#[test]
+fn a_robot_whose_link_comes_back_within_its_lease_resumes_with_nothing_lost() {
+    if !networks_possible() {
+        return;
+    }
+    let mut run = Run::start(Setup::scenario("needs-help-alone"));
+    run.wait("the coalition", |l| l.contains("coalition formed"));
+    wait_until_the_carrier_drives(&mut run);
+    let role = run.role_of("turtlebot1").to_string();
+    run.net.cut(&role);
+    std::thread::sleep(LEASE / 3);
+    run.net.restore(&role);
+    // Completed with its choice, and every participant ended well: nobody was lost.
+    say(&completed(run, "assistant_places_meal"));
+}
+
+#[test]
+fn a_robot_whose_link_is_cut_while_it_drives_is_reported_lost_within_its_lease() {
+    if !networks_possible() {
+        return;
+    }
+    let mut run = Run::start(Setup::scenario("needs-help-alone"));
+    run.wait("the coalition", |l| l.contains("coalition formed"));
+    // The carrier drives from the start: wait until the coordinator knows.
+    wait_until_the_carrier_drives(&mut run);
     let role = run.role_of("turtlebot1").to_string();
     let before = Instant::now();
     run.net.cut(&role);

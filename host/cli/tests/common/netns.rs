@@ -222,6 +222,13 @@ impl Network {
         ip(&["-n", netns, "link", "set", "dev", HOST_LINK, "down"])
             .unwrap_or_else(|e| panic!("cutting `{role}`'s link: {e}"));
     }
+
+    /// Brings back the link of `role` cut by [`Self::cut`].
+    pub fn restore(&self, role: &str) {
+        let netns = &self.host(role).netns;
+        ip(&["-n", netns, "link", "set", "dev", HOST_LINK, "up"])
+            .unwrap_or_else(|e| panic!("restoring `{role}`'s link: {e}"));
+    }
 }
 
 impl Drop for Network {
