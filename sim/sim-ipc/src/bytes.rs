@@ -200,6 +200,10 @@ fn read_world(bytes: &[u8], state: &mut WorldState) -> Result<(), BytesError> {
     let robots = r.count(MAX_ROBOTS, "robots")?;
     let humans = r.count(MAX_HUMANS, "people")?;
     let objects = r.count(MAX_OBJECTS, "objects")?;
+    // The counts first: a failed read resets exactly the entries it wrote.
+    state.robot_count = robots as u32;
+    state.human_count = humans as u32;
+    state.object_count = objects as u32;
     for slot in &mut state.robots[..robots] {
         let id = r.name()?;
         let mut v = [0.0; 7];
@@ -243,9 +247,6 @@ fn read_world(bytes: &[u8], state: &mut WorldState) -> Result<(), BytesError> {
     r.finish()?;
     state.step = step;
     state.dt = dt;
-    state.robot_count = robots as u32;
-    state.human_count = humans as u32;
-    state.object_count = objects as u32;
     Ok(())
 }
 
