@@ -416,7 +416,7 @@ mod tests {
             key: "coordinator.key".into(),
         });
         let err = config.zenoh_config().expect_err("a plaintext endpoint");
-        assert!(err.to_string().contains("tls/ only"), "{err}");
+        assert!(err.to_string().contains("quic/ (or tls/) only"), "{err}");
         config.listen = vec!["tls/127.0.0.1:0".into()];
         let zenoh = config.zenoh_config().expect("a valid zenoh config");
         let section = zenoh.get_json("access_control").expect("the section");
