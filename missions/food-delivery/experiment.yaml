@@ -133,6 +133,10 @@ robots:
   turtlebot2: anywhere
   turtlebot3: anywhere
   turtlebot4: anywhere
+  # The spare of scenario spare-robot-bedridden-alone is not in Table 1's
+  # cases; give it a start (`fixed`, `anywhere`) to have a spare in
+  # `experiment --faults`.
+  turtlebot5: absent
 
 objects:
   meal: in-kitchen

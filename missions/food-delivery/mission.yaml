@@ -9,6 +9,11 @@ limits:
   time_bound_s: 1800      # the whole mission must fit in 30 minutes
   min_battery_pct: 20     # no robot may end the mission below 20 % battery
 
+# A coalition robot silent for 5 s (its process died, its link is cut) is
+# lost: its role goes to a robot outside the coalition, from the first step
+# it had not confirmed done. If it comes back, the replacement keeps the role.
+on_robot_loss: { lost_after_s: 5, replace: true, reconcile: keep-replacement }
+
 roles:
   carrier:
     managed: true

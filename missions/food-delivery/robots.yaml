@@ -31,3 +31,11 @@ robots:
     battery: 100
     pose: { place: home }
     state: charging
+  - id: turtlebot5           # a spare assistant: scenario spare-robot-bedridden-alone brings it
+    model: waffle
+    max_speed: 0.26
+    skills: [navigate, pick_from_tray, place_on_table, unfold_bed_table,
+             read_clinical_record, perceive_humans]
+    battery: 100
+    pose: { x: -1.0, y: -0.6, theta: 1.57 }
+    state: ready

@@ -19,6 +19,7 @@ const EXPECTED: &[(&str, &str)] = &[
     ("bedridden-alone.yaml", "bed_table_service"),
     ("needs-help-with-visitor.yaml", "tray_handover"),
     ("bedridden-with-nurse.yaml", "tray_handover"),
+    ("spare-robot-bedridden-alone.yaml", "bed_table_service"),
 ];
 
 fn expected(scenario: &str) -> &'static str {

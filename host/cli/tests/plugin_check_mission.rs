@@ -33,12 +33,13 @@ fn smoke_calls(text: &str) -> Vec<&str> {
 
 /// Each scenario with whether each trigger holds in it, as the scenario's
 /// description says (bedridden-alone, needs-help-alone, self-care-or-company).
-const EXPECTED: [(&str, [bool; 3]); 5] = [
+const EXPECTED: [(&str, [bool; 3]); 6] = [
     ("bedridden-alone.yaml", [true, true, false]),
     ("bedridden-with-nurse.yaml", [false, false, true]),
     ("needs-help-alone.yaml", [false, true, false]),
     ("needs-help-with-visitor.yaml", [false, false, true]),
     ("self-sufficient.yaml", [false, false, true]),
+    ("spare-robot-bedridden-alone.yaml", [true, true, false]),
 ];
 
 /// Each trigger with the alternative whose trigger it is.

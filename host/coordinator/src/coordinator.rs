@@ -119,6 +119,8 @@ pub struct Coordinator {
     pub(crate) next_explain_s: f64,
     /// Plugins given with a deploy whose newest version it brought, by name.
     pub(crate) deployed_plugins: BTreeSet<String>,
+    /// Roles handed back to a robot that came back (`reconcile: keep-original`).
+    pub(crate) handovers: Vec<crate::replacement::Handover>,
     pub(crate) span: tracing::Span,
 }
 
@@ -184,6 +186,7 @@ impl Coordinator {
             explain_every_s: None,
             next_explain_s: 0.0,
             deployed_plugins: BTreeSet::new(),
+            handovers: Vec::new(),
             span,
         })
     }
@@ -287,6 +290,21 @@ impl Coordinator {
             Stage::Forming(_) => None,
             Stage::Running(running) => Some(running.plans()),
         }
+    }
+
+    /// The coalition with each role's winning estimate, once it is formed.
+    pub fn coalition(&self) -> Option<&adaptask_mission::Coalition> {
+        self.running().map(RunningMission::coalition)
+    }
+
+    /// Where robot `robot` stands, if it said hello.
+    pub fn phase(&self, robot: &str) -> Option<RobotPhase> {
+        self.inventory.get(robot).map(|r| r.phase)
+    }
+
+    /// The robot ids that play a role and have not finished it (assigned).
+    pub fn assigned_robots(&self) -> Vec<String> {
+        self.inventory.in_phase(RobotPhase::Assigned)
     }
 
     /// The plugin catalog (every version deployed so far).
@@ -443,8 +461,9 @@ impl Coordinator {
 
     /// The transport says robot `robot` is gone (its presence ended: the
     /// process died, or it was frozen or cut off for a whole lease). A
-    /// coalition robot that had not finished fails the mission, named with
-    /// its last report, as a lost heartbeat does; any other robot is only
+    /// coalition robot that had not finished is lost, as when its
+    /// heartbeats stop: replaced under the mission's `on_robot_loss`, else
+    /// the mission fails, naming its last report. Any other robot is only
     /// logged. `why` says how the transport knew.
     pub fn robot_left(&mut self, robot: &str, why: &str) {
         let span = self.span.clone();
@@ -456,14 +475,7 @@ impl Coordinator {
             self.info(Some(robot), format!("left the mission ({why})"));
             return;
         }
-        let states = self.activities_with_lost(Some(robot)).join("; ");
-        if let Some(record) = self.inventory.get_mut(robot) {
-            record.phase = RobotPhase::Failed;
-        }
-        self.fail(
-            format!("robot `{robot}` lost: {why}: {states}"),
-            Some(robot),
-        );
+        self.lose(robot, why);
     }
 
     /// The heartbeat watch and the time bound.
@@ -471,15 +483,15 @@ impl Coordinator {
         if self.outcome.is_some() || self.running().is_none() {
             return;
         }
-        if let Some((robot, silence)) = self.inventory.lost(self.now_s, self.heartbeat_timeout_s) {
-            let states = self.activities_with_lost(Some(&robot)).join("; ");
-            if let Some(record) = self.inventory.get_mut(&robot) {
-                record.phase = RobotPhase::Failed;
-            }
-            self.fail(
-                format!("robot `{robot}` lost: no heartbeat for {silence:.1} s: {states}"),
-                Some(&robot),
-            );
+        let running_s = self
+            .loss_policy()
+            .map_or(self.heartbeat_timeout_s, |p| p.lost_after_s);
+        if let Some((robot, silence)) = self.inventory.lost(
+            self.now_s,
+            running_s,
+            self.heartbeat_timeout_s.max(running_s),
+        ) {
+            self.lose(&robot, &format!("no heartbeat for {silence:.1} s"));
             return;
         }
         if let Some(bound) = self.folder().mission.limits.time_bound_s {

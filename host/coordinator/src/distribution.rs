@@ -256,6 +256,7 @@ pub(crate) fn assignment(
             plugins: needs.plugins,
             knowledge: knowledge.clone(),
             map: running.folder().map.clone(),
+            resume: None,
         })),
     })
 }

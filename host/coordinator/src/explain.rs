@@ -56,6 +56,7 @@ impl Coordinator {
             RobotPhase::Done => format!("{who} is done"),
             RobotPhase::Released => format!("{who} is released (not needed by the coalition)"),
             RobotPhase::Waiting => format!("{who} waits for the coalition to form"),
+            RobotPhase::Lost => format!("{who} was lost; its role went to another robot"),
             RobotPhase::Failed if !lost => format!("{who} {}", record.report.current),
             RobotPhase::Failed | RobotPhase::Assigned => {
                 format!("{who} {}", self.doing(record, activity, since))

@@ -143,6 +143,7 @@ impl Coordinator {
         match record.phase {
             RobotPhase::Waiting if matches!(self.stage, Stage::Running(_)) => self.release(&robot),
             RobotPhase::Waiting | RobotPhase::Done | RobotPhase::Failed => {}
+            RobotPhase::Lost => self.returned(&robot),
             RobotPhase::Released => self.release(&robot),
             RobotPhase::Assigned => self.resend_assignment(&robot),
         }
@@ -217,12 +218,18 @@ impl Coordinator {
         let Some(record) = self.inventory.get_mut(robot) else {
             return;
         };
+        if record.phase == RobotPhase::Lost {
+            // A lost robot that was replaced speaks again (it was frozen or cut off).
+            self.returned(robot);
+            return;
+        }
         let changed = record.report.current != report.current;
         let current = report.current.clone();
-        record.report = report;
+        record.report = report.clone();
         if changed {
             self.progress(Some(robot), current);
         }
+        self.hand_over(robot, &report);
     }
 
     fn on_fetch(&mut self, robot: &str, sha256: &str) {

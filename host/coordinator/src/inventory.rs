@@ -22,6 +22,8 @@ pub enum RobotPhase {
     Done,
     /// Reported a failure, or was lost (no heartbeat).
     Failed,
+    /// Was lost, and its role went to another robot (`on_robot_loss`).
+    Lost,
 }
 
 impl RobotPhase {
@@ -33,6 +35,7 @@ impl RobotPhase {
             RobotPhase::Released => "released",
             RobotPhase::Done => "done",
             RobotPhase::Failed => "failed",
+            RobotPhase::Lost => "lost",
         }
     }
 }
@@ -160,15 +163,24 @@ impl Inventory {
         }
     }
 
-    /// The first assigned robot (by id) silent for longer than `timeout_s`,
-    /// with how long it has been silent.
-    pub(crate) fn lost(&self, now_s: f64, timeout_s: f64) -> Option<(String, f64)> {
+    /// The first assigned robot (by id) silent for longer than its
+    /// timeout, with how long it has been silent: `running_s` once it holds
+    /// the latest revision of its plans, `setup_s` while it fetches and
+    /// loads them (loading plugins may hold a robot's heartbeats back).
+    pub(crate) fn lost(&self, now_s: f64, running_s: f64, setup_s: f64) -> Option<(String, f64)> {
         self.robots
             .iter()
             .filter(|(_, r)| r.phase == RobotPhase::Assigned)
-            .map(|(id, r)| (id, now_s - r.last_seen_s))
-            .find(|(_, silence)| *silence > timeout_s)
-            .map(|(id, silence)| (id.clone(), silence))
+            .map(|(id, r)| {
+                let timeout = if r.ready == Some(r.revision) {
+                    running_s
+                } else {
+                    setup_s
+                };
+                (id, now_s - r.last_seen_s, timeout)
+            })
+            .find(|(_, silence, timeout)| silence > timeout)
+            .map(|(id, silence, _)| (id.clone(), silence))
     }
 }
 

@@ -20,6 +20,8 @@
 //! - `distribution` — what each robot is sent: assignments and plan updates, and the plugins they need.
 //! - `explain` — why a run is stuck: each coalition robot's activity in a
 //!   clause (the time-bound and lost-robot failures, `run --explain`).
+//! - `replacement` — a lost robot (`on_robot_loss`): its role staffed again,
+//!   the coalition told, a robot that comes back reconciled.
 //! - [`deploy`] — hot deployment: [`DeployRequest`], [`DeployReport`], deploy and retract.
 //! - [`inventory`] — the robots that said hello and where each stands ([`RobotPhase`]).
 //! - [`catalog`] — [`PluginCatalog`]: component bytes by name and SHA-256, versioned.
@@ -40,6 +42,7 @@ mod forming;
 mod handle;
 pub mod inventory;
 pub mod log;
+mod replacement;
 pub mod status;
 mod used_plugins;
 

@@ -312,6 +312,7 @@ mod tests {
             wall: Duration::ZERO,
             workers: 1,
             timings: crate::table::Timings::default(),
+            faults: crate::faults::Faults::default(),
         }
     }
 

@@ -17,6 +17,7 @@ use adaptask_run::{EmbeddedRun, RunConfig, RunReport};
 
 use crate::cases::CaseSpec;
 use crate::error::ExperimentError;
+use crate::faults::{FaultPlan, FaultRecord, Faults, Injector};
 use crate::hot_deploy::{DeployRecord, deploy_request, deploy_when_under_way};
 use crate::observe::View;
 use crate::spec::ExperimentSpec;
@@ -45,6 +46,10 @@ pub struct ExperimentOptions {
     /// The plugins of every case (`None`: the shipped ones and the mission
     /// folder's, loaded once, building stale projects quietly).
     pub plugins: Option<adaptask_run::PluginSet>,
+    /// The faults injected (`--faults`; none by default).
+    pub faults: Faults,
+    /// The seed of the faults' moments and robots (the experiment's `--seed`).
+    pub fault_seed: u64,
 }
 
 /// Why a run did not succeed.
@@ -161,6 +166,8 @@ pub struct CaseResult {
     pub failure_kind: Option<FailureKind>,
     /// The hot deployment, if one was asked for and the run got that far.
     pub deploy: Option<DeployRecord>,
+    /// The fault planned for the case (`--faults`), and what became of it.
+    pub fault: Option<FaultRecord>,
     /// Simulated seconds.
     pub sim_time_s: f64,
     /// Wall time of the run's steps.
@@ -214,6 +221,9 @@ struct Setup<'a> {
     sensing_noise: f64,
     /// Steps after which a run is stopped.
     watchdog: u64,
+    /// The faults injected, and their seed.
+    faults: Faults,
+    fault_seed: u64,
 }
 
 /// The mission's alternatives, high priority first.
@@ -333,6 +343,8 @@ pub fn run_cases(
         plugins,
         sensing_noise: options.sensing_noise,
         watchdog: (max_sim_s / adaptask_sim::DEFAULT_DT).ceil() as u64,
+        faults: options.faults,
+        fault_seed: options.fault_seed,
     };
     let (cache_dir, _temp) = crate::workers::cache_dir(options.cache_dir.as_ref())?;
     let workers = crate::workers::count(options.workers, cases.len());
@@ -370,8 +382,11 @@ pub fn run_cases(
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(case) = cases.get(i) else { break };
+                    let fault = setup.faults.plan(setup.fault_seed, i);
                     let result = match &host {
-                        Ok(host) => run_case(mission_dir, case, cache_dir, host.clone(), setup),
+                        Ok(host) => {
+                            run_case(mission_dir, case, cache_dir, host.clone(), setup, fault)
+                        }
                         Err(e) => Err(ExperimentError::Run {
                             case: case.name.clone(),
                             reason: format!("cannot start the plugin host: {e}"),
@@ -423,6 +438,7 @@ pub fn run_cases(
         wall: started.elapsed(),
         workers,
         timings,
+        faults: options.faults,
     })
 }
 
@@ -432,6 +448,7 @@ fn run_case(
     cache_dir: &Path,
     host: Arc<PluginHost>,
     setup: &Setup<'_>,
+    fault: Option<FaultPlan>,
 ) -> Result<CaseResult, ExperimentError> {
     let loading = Instant::now();
     let mut config = RunConfig::new(mission_dir);
@@ -457,10 +474,14 @@ fn run_case(
     // those of that moment (people may have come or gone).
     let decisions = &setup.spec.decisions;
     let mut moments: Vec<Option<Vec<String>>> = vec![None; decisions.len()];
+    let mut injector = fault.map(Injector::new);
     while run.outcome().is_none() && run.steps() < setup.watchdog {
         run.step().map_err(error)?;
         if moments.iter().any(Option::is_none) {
             observe(&mut run, setup, &mut moments);
+        }
+        if let Some(injector) = &mut injector {
+            injector.step(&mut run);
         }
     }
     let report = run.run(setup.watchdog).map_err(error)?;
@@ -473,6 +494,7 @@ fn run_case(
     if setup.deploy.is_some() {
         with_deploy(&mut result, deploy);
     }
+    result.fault = injector.and_then(Injector::finish);
     Ok(result)
 }
 
@@ -605,6 +627,7 @@ pub fn tabulate(case: &CaseSpec, tasks: &[&str], report: &RunReport) -> CaseResu
         failure,
         failure_kind,
         deploy: None,
+        fault: None,
         sim_time_s: report.sim_time_s,
         wall: report.wall,
         setup: Duration::ZERO,
@@ -658,6 +681,7 @@ mod tests {
             failure: None,
             failure_kind: None,
             deploy: None,
+            fault: None,
             sim_time_s: 100.0,
             wall: Duration::ZERO,
             setup: Duration::ZERO,

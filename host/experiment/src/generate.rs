@@ -101,6 +101,9 @@ impl<'a> Generator<'a> {
             let Some(entry) = folder.robot(id) else {
                 continue;
             };
+            if matches!(start, RobotStart::Absent) {
+                continue;
+            }
             let model =
                 RobotModel::named(&entry.model).ok_or_else(|| ExperimentError::Mission {
                     dir: folder.dir.clone(),

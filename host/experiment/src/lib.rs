@@ -14,6 +14,7 @@
 //! - [`generate`] — [`generate()`](generate::generate), [`write_cases`]: N seeded cases, in memory, on every core.
 //! - `render` — a generated case as scenario-file text.
 //! - [`experiment`] — [`run_experiment`], [`CaseResult`]: the runs.
+//! - [`faults`] — [`Faults`](faults::Faults): `--faults robot-loss=P`, a robot's host lost at a seeded moment.
 //! - [`hot_deploy`] — `--hot-deploy`: the deploy request and its moment.
 //! - [`table`] — [`ExperimentTable`]: Table 1, the lines beyond the paper, the CSV, the time split.
 //! - [`sweep`] — [`run_noise_sweep`]: the cases at several sensing-noise levels.
@@ -33,6 +34,7 @@ pub mod chart;
 mod error;
 pub mod expect;
 pub mod experiment;
+pub mod faults;
 pub mod generate;
 pub mod hot_deploy;
 pub mod observe;

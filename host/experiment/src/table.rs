@@ -38,6 +38,8 @@ pub struct ExperimentTable {
     pub workers: usize,
     /// Where the time went.
     pub timings: Timings,
+    /// The faults injected (`--faults`).
+    pub faults: crate::faults::Faults,
 }
 
 /// Where an experiment's time went.
@@ -231,6 +233,9 @@ impl ExperimentTable {
                 d.attempted, d.accepted, d.selected
             );
         }
+        if self.faults.any() {
+            out.push_str(&self.render_faults());
+        }
         let p = self.priority();
         let _ = writeln!(
             out,
@@ -264,6 +269,55 @@ impl ExperimentTable {
         out
     }
 
+    /// The rows of Table 1 under faults: faults injected, recovered (a
+    /// robot took the lost robot's role), missions completed despite a
+    /// fault, and the failures of faulted cases by reason.
+    fn render_faults(&self) -> String {
+        let faulted: Vec<&CaseResult> = self
+            .cases
+            .iter()
+            .filter(|c| c.fault.as_ref().is_some_and(|f| f.injected()))
+            .collect();
+        let recovered = faulted
+            .iter()
+            .filter(|c| c.fault.as_ref().is_some_and(|f| f.replaced_by.is_some()))
+            .count();
+        let completed = faulted.iter().filter(|c| c.completed).count();
+        let planned = self.cases.iter().filter(|c| c.fault.is_some()).count();
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "faults (robot-loss P = {}): {planned} planned, {} injected ({} cases ended before the fault's moment)",
+            self.faults.robot_loss,
+            faulted.len(),
+            planned - faulted.len()
+        );
+        let share = |n: usize| 100.0 * n as f64 / faulted.len().max(1) as f64;
+        for (name, n) in [
+            ("  recovered (role taken over)", recovered),
+            ("  completed despite the fault", completed),
+        ] {
+            let _ = writeln!(
+                out,
+                "{name:<32} {n:>9} ({:.1} % of the faults injected)",
+                share(n)
+            );
+        }
+        let mut reasons: std::collections::BTreeMap<&str, usize> = Default::default();
+        for case in faulted.iter().filter(|c| !c.completed) {
+            *reasons
+                .entry(fault_failure_class(case.failure.as_deref().unwrap_or("")))
+                .or_default() += 1;
+        }
+        if !reasons.is_empty() {
+            let _ = writeln!(out, "failures of faulted cases, by reason:");
+            for (reason, n) in reasons {
+                let _ = writeln!(out, "  {reason:<52} {n:>5}");
+            }
+        }
+        out
+    }
+
     /// The header of the per-case CSV.
     pub fn csv_header(&self) -> String {
         let mut fields = vec!["case".to_string(), "sensing noise".to_string()];
@@ -276,9 +330,11 @@ impl ExperimentTable {
         fields.extend(headings("selected"));
         fields.extend(self.alternatives.iter().map(|a| format!("trigger {a}")));
         let mut out = fields.join(",");
-        out.push_str(
-            ",deployed at s,deploy,outcome,failure reason,failure,sim time s,wall time s\n",
-        );
+        out.push_str(",deployed at s,deploy,outcome,failure reason,failure,sim time s,wall time s");
+        if self.faults.any() {
+            out.push_str(",faults");
+        }
+        out.push('\n');
         out
     }
 
@@ -315,7 +371,7 @@ impl ExperimentTable {
                     },
                 ),
             };
-            let _ = writeln!(
+            let _ = write!(
                 out,
                 ",{at},{},{},{},{},{:.2},{:.3}",
                 quote(&deploy),
@@ -323,8 +379,17 @@ impl ExperimentTable {
                 c.failure_kind.map_or("", FailureKind::as_str),
                 quote(c.failure.as_deref().unwrap_or("")),
                 c.sim_time_s,
-                c.wall.as_secs_f64()
+                c.wall.as_secs_f64(),
             );
+            if self.faults.any() {
+                let fault = c
+                    .fault
+                    .as_ref()
+                    .map(ToString::to_string)
+                    .unwrap_or_default();
+                let _ = write!(out, ",{}", quote(&fault));
+            }
+            out.push('\n');
         }
         out
     }
@@ -332,6 +397,19 @@ impl ExperimentTable {
     /// The per-case CSV.
     pub fn csv(&self) -> String {
         self.csv_header() + &self.csv_rows()
+    }
+}
+
+/// The class of a faulted case's failure, naming the fault.
+fn fault_failure_class(failure: &str) -> &'static str {
+    if !failure.contains(" lost: ") {
+        "not the fault's (the case failed otherwise)"
+    } else if failure.contains(" held ") {
+        "the lost robot held what the mission needs"
+    } else if failure.contains("no robot can take role") {
+        "no robot could take the lost robot's role"
+    } else {
+        "robot lost (the mission does not replace robots)"
     }
 }
 

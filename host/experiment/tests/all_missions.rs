@@ -150,7 +150,10 @@ fn table_2_every_alternative_selected_as_expected_and_completed() {
     assert_eq!(
         by_alternative,
         [
-            ("bed_table_service", vec!["bedridden-alone.yaml"]),
+            (
+                "bed_table_service",
+                vec!["bedridden-alone.yaml", "spare-robot-bedridden-alone.yaml"]
+            ),
             ("assistant_places_meal", vec!["needs-help-alone.yaml"]),
             (
                 "tray_handover",

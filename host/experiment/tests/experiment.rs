@@ -157,6 +157,7 @@ fn the_shipped_scenarios_expect_what_the_runtime_tests_expect() {
             ("needs-help-alone.yaml", alt("assistant_places_meal")),
             ("needs-help-with-visitor.yaml", alt("tray_handover")),
             ("self-sufficient.yaml", alt("tray_handover")),
+            ("spare-robot-bedridden-alone.yaml", alt("bed_table_service")),
         ]
     );
     // Each agrees with the scenario's own `expect:`.

@@ -1,6 +1,6 @@
 //! The experiment's options beyond the paper, each on 8 seeded cases through
 //! the product runtime: `--alternatives`, `--hot-deploy`, `--sensing-noise`,
-//! the priority rule and the chart.
+//! the priority rule, the chart, and `--faults`.
 
 use std::path::{Path, PathBuf};
 
@@ -225,4 +225,72 @@ fn a_sensing_noise_outside_0_to_1_is_refused() {
     )
     .expect_err("refused");
     assert!(error.to_string().contains("not a probability"), "{error}");
+}
+
+#[test]
+fn robot_losses_are_injected_seeded_and_tabulated() {
+    use adaptask_experiment::faults::Faults;
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = write_cases(&mission(), 12, 5, dir.path()).expect("generated");
+    let faulted = ExperimentOptions {
+        faults: Faults::parse("robot-loss=1").expect("faults"),
+        fault_seed: 5,
+        ..options()
+    };
+    let table = run(&cases, &faulted);
+    let again = run(&cases, &faulted);
+    let records = |t: &ExperimentTable| -> Vec<Option<String>> {
+        t.cases
+            .iter()
+            .map(|c| c.fault.as_ref().map(ToString::to_string))
+            .collect()
+    };
+    assert_eq!(records(&table), records(&again), "the faults are seeded");
+    assert!(
+        table.cases.iter().all(|c| c.fault.is_some()),
+        "P = 1 plans a fault in every case"
+    );
+    let injected: Vec<_> = table
+        .cases
+        .iter()
+        .filter(|c| c.fault.as_ref().is_some_and(|f| f.injected()))
+        .collect();
+    assert!(
+        !injected.is_empty(),
+        "some fault came before its case ended"
+    );
+    for case in injected.iter().filter(|c| !c.completed) {
+        let failure = case.failure.as_deref().unwrap_or_default();
+        let robot = case
+            .fault
+            .as_ref()
+            .and_then(|f| f.robot.clone())
+            .unwrap_or_default();
+        assert!(
+            failure.contains(&format!("robot `{robot}` lost")),
+            "a faulted case's failure names the fault: {failure}"
+        );
+    }
+    for case in injected.iter().filter(|c| c.completed) {
+        assert!(
+            case.fault.as_ref().is_some_and(|f| f.replaced_by.is_some()),
+            "a faulted case that completed had the role taken over"
+        );
+    }
+    let text = table.render();
+    assert!(
+        text.contains("faults (robot-loss P = 1): 12 planned")
+            && text.contains("recovered (role taken over)")
+            && text.contains("completed despite the fault"),
+        "{text}"
+    );
+    assert!(table.csv_header().trim_end().ends_with(",faults"));
+    for bad in [
+        "robot-loss=2",
+        "robot-loss",
+        "meteor=0.1",
+        "coordinator-restart=0.2",
+    ] {
+        assert!(Faults::parse(bad).is_err(), "`{bad}` is refused");
+    }
 }

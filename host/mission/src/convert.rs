@@ -10,12 +10,12 @@ use crate::error::ErrorKind;
 use crate::load::{Errors, SourceFile, join};
 use crate::map::{Map, Place, Room, Route, Wall};
 use crate::model::{
-    Alternative, Cost, FieldLocs, Limits, Loc, Mission, Order, Pose, Robot, RobotState, Role,
-    Skill, Task, TaskKind, Trigger,
+    Alternative, Cost, FieldLocs, Limits, Loc, Mission, Order, Pose, Reconcile, Robot,
+    RobotLossPolicy, RobotState, Role, Skill, Task, TaskKind, Trigger,
 };
 use crate::raw::{
-    Key, Params, RawAlternative, RawCost, RawMap, RawMission, RawPose, RawRobot, RawRole,
-    RawSkills, RawTask, S,
+    Key, Params, RawAlternative, RawCost, RawMap, RawMission, RawPose, RawRobot, RawRobotLoss,
+    RawRole, RawSkills, RawTask, S,
 };
 
 pub(crate) fn convert_map(raw: RawMap, file: &SourceFile, errors: &mut Errors) -> Map {
@@ -368,12 +368,61 @@ pub(crate) fn convert_mission(raw: RawMission, file: &SourceFile, errors: &mut E
         limits.time_bound_s = l.time_bound_s.map(|t| *t);
         limits.min_battery_pct = l.min_battery_pct.map(|b| *b);
     }
+    let on_robot_loss = raw
+        .on_robot_loss
+        .as_ref()
+        .map(|block| convert_robot_loss(block, file, errors));
     Mission {
         name: raw.name.to_string(),
         description: raw.description.map(|d| d.to_string()),
         limits,
+        on_robot_loss,
         roles: convert_roles(raw.roles, file),
         root: convert_task(raw.root, file, errors),
+    }
+}
+
+/// `on_robot_loss:`: `lost_after_s` positive (present and finite, checked
+/// when parsed), `replace` true and `reconcile` keep-replacement by default.
+fn convert_robot_loss(
+    block: &RawRobotLoss,
+    file: &SourceFile,
+    errors: &mut Errors,
+) -> RobotLossPolicy {
+    let lost_after_s = &block.lost_after_s;
+    if !(**lost_after_s > 0.0 && lost_after_s.is_finite()) {
+        errors.push(
+            file.at(lost_after_s),
+            ErrorKind::Invalid {
+                message: format!(
+                    "`lost_after_s: {}` must be a positive number of seconds (how long a coalition robot may stay silent before it is lost)",
+                    **lost_after_s
+                ),
+            },
+        );
+    }
+    let reconcile = match &block.reconcile {
+        None => Reconcile::KeepReplacement,
+        Some(r) => match r.as_str() {
+            "keep-replacement" => Reconcile::KeepReplacement,
+            "keep-original" => Reconcile::KeepOriginal,
+            other => {
+                errors.push(
+                    file.at(r),
+                    ErrorKind::Invalid {
+                        message: format!(
+                            "unknown `reconcile: {other}`; use `keep-replacement` (the replacement keeps the role) or `keep-original` (the returning robot takes it back)"
+                        ),
+                    },
+                );
+                Reconcile::KeepReplacement
+            }
+        },
+    };
+    RobotLossPolicy {
+        lost_after_s: **lost_after_s,
+        replace: block.replace.as_ref().is_none_or(|r| **r),
+        reconcile,
     }
 }
 

@@ -140,20 +140,20 @@ fn logged(result: Result<PlanUpdate, IncrementalError>) -> Result<PlanUpdate, In
 /// A synthesized mission that is running and can take new alternatives.
 #[derive(Debug, Clone)]
 pub struct RunningMission {
-    folder: MissionFolder,
-    coalition: Coalition,
-    plans: Plans,
-    decided: BTreeSet<String>,
+    pub(crate) folder: MissionFolder,
+    pub(crate) coalition: Coalition,
+    pub(crate) plans: Plans,
+    pub(crate) decided: BTreeSet<String>,
     /// Adaptable task → its role, and the adaptable tasks in depth-first order.
-    adaptable_role: HashMap<String, String>,
-    adaptable_order: Vec<String>,
+    pub(crate) adaptable_role: HashMap<String, String>,
+    pub(crate) adaptable_order: Vec<String>,
     /// Adaptable task → position of its `adaptable` step in its robot's main plan.
-    adaptable_step: HashMap<String, usize>,
+    pub(crate) adaptable_step: HashMap<String, usize>,
     /// What each managed role needs, per alternative (for re-estimating on change).
-    demands: BTreeMap<String, Demand>,
+    pub(crate) demands: BTreeMap<String, Demand>,
     /// Adaptable task → role → the role's first navigation task after it in
     /// the main tree (the main tree never changes while the mission runs).
-    next_moves: HashMap<String, HashMap<String, crate::model::Task>>,
+    pub(crate) next_moves: HashMap<String, HashMap<String, crate::model::Task>>,
 }
 
 impl RunningMission {

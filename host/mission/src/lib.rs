@@ -17,6 +17,7 @@
 //! - [`synthesis`] — local-plan synthesis: projection, send/wait, joins, adaptation waits.
 //! - [`plan`] — the local plans (`Plans`, `Step`): the serializable synthesis result.
 //! - [`incremental`] — a running mission: add / update / remove alternatives, only changed plans returned.
+//! - [`replace`] — a lost robot's role staffed again from the robots outside the coalition; plans renamed.
 //! - [`check`] — plan checks: wait/send matching, acyclic synchronisation.
 //! - [`map`] — the environment descriptor (places, routes, walls, rooms).
 //! - [`world_data`] — map.yaml's data objects and actions, parsed and checked.
@@ -46,6 +47,7 @@ pub mod plan;
 pub mod plugins;
 mod prescan;
 mod raw;
+pub mod replace;
 mod routes;
 pub mod synthesis;
 mod validate;
@@ -59,10 +61,11 @@ pub use incremental::{IncrementalError, PlanUpdate, RunningMission};
 pub use load::{
     MAX_FLOW_DEPTH, MAX_TASK_DEPTH, MAX_YAML_DEPTH, load, load_alternative, parse_alternative,
 };
-pub use model::MissionFolder;
+pub use model::{MissionFolder, Reconcile, RobotLossPolicy};
 pub use plan::{Plans, RobotPlans, Step, StepKind};
 pub use plugins::{
     BUILTIN_PLUGINS, KnownPlugins, PluginFit, PluginLookup, PluginUse, check_plugins,
     is_builtin_plugin,
 };
+pub use replace::ReplaceError;
 pub use synthesis::synthesize;

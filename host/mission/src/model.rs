@@ -77,6 +77,10 @@ pub struct Mission {
     pub description: Option<String>,
     /// Time and battery limits every robot's share must respect.
     pub limits: Limits,
+    /// What to do when a coalition robot is lost (`on_robot_loss:`); `None`
+    /// (no block): a lost robot fails the mission.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub on_robot_loss: Option<RobotLossPolicy>,
     /// The roles of the mission, by name.
     pub roles: BTreeMap<String, Role>,
     /// The root of the task tree.
@@ -90,6 +94,28 @@ pub struct Limits {
     pub time_bound_s: Option<f64>,
     /// No robot may end its share of the mission below this battery percentage.
     pub min_battery_pct: Option<f64>,
+}
+
+/// What the coordinator does when a coalition robot is lost (`on_robot_loss:`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RobotLossPolicy {
+    /// A coalition robot silent this long is lost, seconds.
+    pub lost_after_s: f64,
+    /// Whether a lost robot's role is given to another robot (otherwise the mission fails).
+    pub replace: bool,
+    /// Which robot keeps the role when a lost robot comes back after it was replaced.
+    pub reconcile: Reconcile,
+}
+
+/// Which robot keeps a role when its lost robot comes back after it was
+/// replaced (`on_robot_loss.reconcile`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Reconcile {
+    /// The replacement keeps the role; the returning robot is released (the default).
+    KeepReplacement,
+    /// The returning robot takes its role back; the replacement is released.
+    KeepOriginal,
 }
 
 /// A role: played by a robot (managed) or by a human / fixed equipment (not managed).

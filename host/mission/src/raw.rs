@@ -50,6 +50,7 @@ pub(crate) struct RawMission {
     pub name: S,
     pub description: Option<S>,
     pub limits: Option<RawLimits>,
+    pub on_robot_loss: Option<RawRobotLoss>,
     pub roles: BTreeMap<Key, RawRole>,
     pub root: RawTask,
 }
@@ -62,6 +63,16 @@ pub(crate) struct RawLimits {
     pub time_bound_s: Option<Spanned<f64>>,
     #[serde(default, deserialize_with = "yaml::finite_spanned_opt")]
     pub min_battery_pct: Option<Spanned<f64>>,
+}
+
+/// `on_robot_loss:`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawRobotLoss {
+    #[serde(deserialize_with = "yaml::finite_spanned")]
+    pub lost_after_s: Spanned<f64>,
+    pub replace: Option<Spanned<bool>>,
+    pub reconcile: Option<S>,
 }
 
 /// An entry of `roles:`.

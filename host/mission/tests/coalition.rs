@@ -8,10 +8,13 @@ use adaptask_mission::{MissionFolder, form, load};
 
 fn food_delivery() -> MissionFolder {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
-    match load(dir) {
+    let mut folder = match load(dir) {
         Ok(folder) => folder,
         Err(errors) => panic!("food-delivery must load:\n{errors}"),
-    }
+    };
+    // The spare of scenario spare-robot-bedridden-alone is not part of these inventories.
+    folder.robots.retain(|r| r.id != "turtlebot5");
+    folder
 }
 
 fn carrier_skills(folder: &mut MissionFolder, robot: usize) {

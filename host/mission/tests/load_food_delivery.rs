@@ -36,7 +36,11 @@ fn food_delivery_loads() {
             .expect("present")
             .default
     );
-    assert_eq!(folder.robots.len(), 4);
+    assert_eq!(
+        folder.robots.len(),
+        5,
+        "four robots and the spare turtlebot5"
+    );
     assert_eq!(folder.robots[3].state, RobotState::Charging);
     assert!(matches!(folder.robots[1].pose, Pose::Coordinates { x, .. } if (x - 6.0).abs() < 1e-9));
     assert_eq!(folder.skills["navigate"].cost, Cost::Navigation);
@@ -72,7 +76,7 @@ fn food_delivery_loads() {
         loc.expect("deliver_meal exists")
     };
     assert!(deliver_loc.file.ends_with("mission.yaml"));
-    assert_eq!((deliver_loc.line, deliver_loc.col), (48, 13));
+    assert_eq!((deliver_loc.line, deliver_loc.col), (53, 13));
 
     // Human tasks end on a world event declared in map.yaml.
     assert_eq!(folder.map.events, ["meal-loaded", "meal-taken"]);

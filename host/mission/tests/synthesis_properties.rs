@@ -158,6 +158,7 @@ fn folder(before: &Shape, after: &Shape, alternative: &Shape) -> MissionFolder {
             name: "random".into(),
             description: None,
             limits: Limits::default(),
+            on_robot_loss: None,
             roles: roles.clone(),
             root,
         },

@@ -14,8 +14,10 @@ use crate::message::Message;
 /// The protocol version this build speaks (3 since the map carries its data
 /// objects and actions, 4 since actions carry their conditions and drawn
 /// durations, 5 since a heartbeat carries the robot's activity and a wait on
-/// a human task its `timeout_s`).
-pub const PROTOCOL_VERSION: u32 = 5;
+/// a human task its `timeout_s`, 6 since a heartbeat carries the robot's plan
+/// position and what it holds, an assignment may resume a lost robot's plan,
+/// and `Reassigned` tells the coalition a role's new robot).
+pub const PROTOCOL_VERSION: u32 = 6;
 
 /// The first two bytes of every encoded message.
 pub const MAGIC: [u8; 2] = *b"AT";
@@ -275,6 +277,7 @@ mod tests {
             ],
             knowledge: map(&[("p1.mobility", "needs-help")]),
             map: hospital(),
+            resume: None,
         };
         let c2r = vec![
             CoordinatorToRobot::Refused {
@@ -284,6 +287,7 @@ mod tests {
                 main: vec![],
                 alternatives: BTreeMap::new(),
                 map: Map::default(),
+                resume: None,
                 ..assignment.clone()
             }),
             CoordinatorToRobot::Assign(assignment),
@@ -352,6 +356,11 @@ mod tests {
                     pose: (3.0, 4.0, -1.0),
                     current: "task go_to_kitchen".into(),
                     activity: Activity::default(),
+                    position: crate::PlanPosition {
+                        main: 2,
+                        within: None,
+                    },
+                    holds: vec!["meal".into()],
                 },
             },
             RobotToCoordinator::FetchPlugin {
@@ -415,6 +424,7 @@ mod tests {
                         pose: (0.5, 0.25, 3.0),
                         current: String::new(),
                         activity,
+                        ..RobotReport::default()
                     },
                 }
             }))

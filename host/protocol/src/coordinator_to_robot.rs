@@ -73,6 +73,20 @@ pub struct Assignment {
     /// The environment: places (navigation targets) and rooms (perception).
     #[serde(with = "crate::wire::map")]
     pub map: Map,
+    /// Set when the robot takes over a lost robot's role: where to start.
+    pub resume: Option<Resume>,
+}
+
+/// A replacement's start: the lost robot's plans from the first step it did
+/// not confirm done, and what the lost robot knew.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Resume {
+    /// The robot it replaces.
+    pub replaces: String,
+    /// Where in the plans it starts (the lost robot's last confirmed position).
+    pub position: crate::robot_to_coordinator::PlanPosition,
+    /// Adaptable task → the alternative chosen there, every choice made so far.
+    pub choices: BTreeMap<String, String>,
 }
 
 /// The component bytes of a plugin, answering a fetch or offered on deploy.
@@ -121,6 +135,19 @@ pub enum CoordinatorToRobot {
     },
     /// Plugin bytes.
     PluginOffer(PluginOffer),
+    /// Robot `lost` was lost and `replacement` plays its role now: the
+    /// robot's sends to `lost` go to `replacement` from now on, and every
+    /// sync it already sent to `lost` is sent to `replacement` again.
+    Reassigned {
+        /// The role.
+        role: String,
+        /// The robot lost.
+        lost: String,
+        /// The robot that took its role.
+        replacement: String,
+        /// The coalition after the change.
+        coalition: BTreeMap<String, String>,
+    },
     /// Answer to `Deciding { task }`: the task is marked decided (no deploy
     /// can change its alternatives any more, and every update sent before
     /// this message has arrived): evaluate the triggers now.

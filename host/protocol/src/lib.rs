@@ -40,12 +40,14 @@ mod wire;
 pub use bus::{Bus, BusError, Endpoint};
 pub use codec::{CodecError, MAX_MESSAGE_BYTES, PROTOCOL_VERSION, decode, encode};
 pub use coordinator_to_robot::{
-    Assignment, CoordinatorToRobot, PlanRevision, PluginOffer, PluginRef, PluginWorld, TriggerRef,
+    Assignment, CoordinatorToRobot, PlanRevision, PluginOffer, PluginRef, PluginWorld, Resume,
+    TriggerRef,
 };
 pub use iceoryx::{IceoryxBus, StaleCleanup};
 pub use in_process::InProcessBus;
 pub use message::{Address, Message};
 pub use robot_to_coordinator::{
-    Activity, Doing, Hello, Motion, RobotReport, RobotToCoordinator, TriggerAnswer, TriggerOutcome,
+    Activity, AlternativePosition, Doing, Hello, Motion, PlanPosition, RobotReport,
+    RobotToCoordinator, TriggerAnswer, TriggerOutcome,
 };
 pub use robot_to_robot::{RobotToRobot, SyncKey, Tree};

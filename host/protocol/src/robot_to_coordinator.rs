@@ -57,6 +57,32 @@ pub struct RobotReport {
     pub current: String,
     /// What it does or waits for, since when (protocol version 5).
     pub activity: Activity,
+    /// How far it is in its plans: the steps it has taken (protocol version 6).
+    pub position: PlanPosition,
+    /// The objects of the world it holds, by name (protocol version 6).
+    pub holds: Vec<String>,
+}
+
+/// How far a robot is in its local plans: what a replacement resumes from.
+/// Every step before the position is done (a send was sent, a wait satisfied).
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct PlanPosition {
+    /// Steps of the main plan taken. While `within` is set, the step before
+    /// is the adaptable task or adaptation wait whose alternative runs.
+    pub main: u32,
+    /// The local adaptation plan being run, if any.
+    pub within: Option<AlternativePosition>,
+}
+
+/// Where a robot is in the local adaptation plan of a chosen alternative.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct AlternativePosition {
+    /// The adaptable task it was chosen at.
+    pub task: String,
+    /// The alternative.
+    pub alternative: String,
+    /// Steps of its local plan taken.
+    pub next: u32,
 }
 
 /// What a robot does now and since which simulation step: what the

@@ -130,6 +130,15 @@ fn heartbeat(robot: &str, step: u64) -> Message {
                 alternative: None,
                 since_step: step / 2,
             },
+            position: adaptask_protocol::PlanPosition {
+                main: 3,
+                within: Some(adaptask_protocol::AlternativePosition {
+                    task: "adapt".into(),
+                    alternative: "alt".into(),
+                    next: 1,
+                }),
+            },
+            holds: vec!["meal".into()],
         },
     })
 }
@@ -239,6 +248,7 @@ fn coordinator_messages() -> Vec<Message> {
             plugins: vec![plugin_ref("trigger-mobility", PluginWorld::Trigger)],
             knowledge: strings(&[("p1.mobility", "needs-help")]),
             map: Default::default(),
+            resume: None,
         }),
         CoordinatorToRobot::PlanUpdate {
             revision: 2,

@@ -10,8 +10,8 @@ use std::sync::Arc;
 use adaptask_plugin_host::{PluginHost, RegistrySkill, Services};
 use adaptask_protocol::{
     Activity, Address, Assignment, BusError, CoordinatorToRobot, Endpoint, Hello, Message,
-    PROTOCOL_VERSION, PlanRevision, RobotReport, RobotToCoordinator, RobotToRobot, SyncKey,
-    TriggerRef,
+    PROTOCOL_VERSION, PlanPosition, PlanRevision, RobotReport, RobotToCoordinator, RobotToRobot,
+    SyncKey, TriggerRef,
 };
 use adaptask_sim_ipc::{RobotLink, SimEvent};
 
@@ -85,6 +85,12 @@ pub struct RobotHost {
     sequencer: Sequencer,
     running: Option<(String, RegistrySkill)>,
     syncs: BTreeSet<SyncKey>,
+    /// Every sync this robot sent, to send again to a lost receiver's replacement.
+    sent: Vec<SyncKey>,
+    /// The plan position its last heartbeat reported (a change is reported at once).
+    reported: Option<PlanPosition>,
+    /// Where it stopped when it was released (its heartbeats report it).
+    released_at: Option<PlanPosition>,
     choices: BTreeMap<String, String>,
     environment: Vec<String>,
     deciding: Option<Deciding>,
@@ -135,6 +141,9 @@ impl RobotHost {
             sequencer: Sequencer::default(),
             running: None,
             syncs: BTreeSet::new(),
+            sent: Vec::new(),
+            reported: None,
+            released_at: None,
             choices: BTreeMap::new(),
             environment: Vec::new(),
             deciding: None,
@@ -218,10 +227,14 @@ impl RobotHost {
                     source,
                 })?;
         }
+        // A step taken is confirmed at once: a replacement starts after it.
+        let moved = matches!(self.phase, Phase::Running | Phase::Released)
+            && self.reported.as_ref() != Some(&self.position());
         if !matches!(self.phase, Phase::Connecting | Phase::Refused(_))
-            && self
-                .ticks
-                .is_multiple_of(self.config.heartbeat_every.max(1))
+            && (moved
+                || self
+                    .ticks
+                    .is_multiple_of(self.config.heartbeat_every.max(1)))
         {
             self.heartbeat()?;
         }
@@ -360,6 +373,12 @@ impl RobotHost {
                 self.coalition = coalition;
                 self.revision = revision;
             }
+            CoordinatorToRobot::Reassigned {
+                role,
+                lost,
+                replacement,
+                coalition,
+            } => self.reassigned(&role, &lost, &replacement, coalition)?,
             CoordinatorToRobot::PluginOffer(offer) => {
                 if let Err(reason) = self.plugins.accept(offer) {
                     self.fail(reason)?;
@@ -373,6 +392,7 @@ impl RobotHost {
             CoordinatorToRobot::Release { reason } => {
                 if !self.phase.is_final() {
                     tracing::info!("released: {reason}");
+                    self.released_at = Some(self.position());
                     self.stop_skill();
                     self.phase = Phase::Released;
                 }
@@ -409,7 +429,52 @@ impl RobotHost {
         self.view.set_map(a.map);
         self.plugins.need(&a.plugins);
         self.sequencer.assign(a.main, a.alternatives);
+        if let Some(resume) = a.resume {
+            tracing::info!(replaces = %resume.replaces, position = ?resume.position, "takes over a lost robot's plans");
+            self.choices.extend(resume.choices);
+            if !self.sequencer.resume(&resume.position) {
+                tracing::warn!(position = ?resume.position, "the lost robot's position does not fit the plans; starting them from the top");
+            }
+        }
+        self.reported = None;
+        self.released_at = None;
         self.phase = Phase::Running;
+    }
+
+    /// Robot `lost` was lost and `replacement` plays `role` now: steps that
+    /// named it name the replacement, and every sync sent to it is sent again.
+    fn reassigned(
+        &mut self,
+        role: &str,
+        lost: &str,
+        replacement: &str,
+        coalition: BTreeMap<String, String>,
+    ) -> Result<(), RobotError> {
+        tracing::info!(role, lost, replacement, "a role has a new robot");
+        self.coalition = coalition;
+        if replacement == self.config.id {
+            return Ok(());
+        }
+        self.sequencer.rename(lost, replacement);
+        let again: Vec<SyncKey> = self
+            .sent
+            .iter()
+            .filter(|k| k.receiver == lost)
+            .map(|k| SyncKey {
+                receiver: replacement.to_string(),
+                ..k.clone()
+            })
+            .collect();
+        for key in again {
+            self.sent.push(key.clone());
+            if !self.send(
+                &Address::robot(replacement.to_string()),
+                Message::RobotToRobot(RobotToRobot::Sync(key)),
+            )? {
+                tracing::warn!(to = %replacement, "could not send a sync again: nobody listens");
+            }
+        }
+        Ok(())
     }
 
     fn hello(&mut self) -> Result<(), RobotError> {
@@ -444,12 +509,23 @@ impl RobotHost {
                 Phase::Running => self.activity.report(self.view.motion()),
                 _ => Activity::default(),
             },
+            position: self.position(),
+            holds: self.view.holds(),
         };
+        self.reported = Some(report.position.clone());
         self.report(RobotToCoordinator::Heartbeat {
             robot: self.config.id.clone(),
             report,
         })?;
         Ok(())
+    }
+
+    /// How far it is in its plans: where it stopped, once released.
+    fn position(&self) -> PlanPosition {
+        match self.phase {
+            Phase::Released => self.released_at.clone().unwrap_or_default(),
+            _ => self.sequencer.position(self.running.is_some()),
+        }
     }
 
     fn fetch_plugins(&mut self) -> Result<(), RobotError> {

@@ -8,8 +8,9 @@
 
 use std::collections::BTreeMap;
 
+use adaptask_mission::replace::rename_steps;
 use adaptask_mission::{Step, StepKind};
-use adaptask_protocol::Tree;
+use adaptask_protocol::{AlternativePosition, PlanPosition, Tree};
 
 /// One plan being run.
 #[derive(Debug, Clone)]
@@ -168,6 +169,76 @@ impl Sequencer {
         self.current().is_none()
     }
 
+    /// How far the robot is: the steps taken in the main plan and in the
+    /// alternative being run. With `running` (the current task's skill has
+    /// not finished), that task is not counted as taken.
+    pub(crate) fn position(&self, running: bool) -> PlanPosition {
+        let taken = |frame: &Frame, top: bool| {
+            let next = if top && running {
+                frame.next.saturating_sub(1)
+            } else {
+                frame.next
+            };
+            u32::try_from(next).unwrap_or(u32::MAX)
+        };
+        let Some(main) = self.frames.first() else {
+            return PlanPosition::default();
+        };
+        let within = self.frames.get(1).map(|frame| AlternativePosition {
+            task: frame.within.clone().unwrap_or_default(),
+            alternative: match &frame.tree {
+                Tree::Alternative(name) => name.clone(),
+                Tree::Main => String::new(),
+            },
+            next: taken(frame, self.frames.len() == 2),
+        });
+        PlanPosition {
+            main: taken(main, self.frames.len() == 1),
+            within,
+        }
+    }
+
+    /// Starts the plans at `position` (a replacement taking over a lost
+    /// robot's role): the main plan's steps before it are taken, and the
+    /// alternative it names runs from its own position. `false` when the
+    /// position does not fit the plans (then the plans start from the top).
+    pub(crate) fn resume(&mut self, position: &PlanPosition) -> bool {
+        let Some(main) = self.frames.first_mut() else {
+            return false;
+        };
+        let at = position.main as usize;
+        if at > main.steps.len() {
+            return false;
+        }
+        main.next = at;
+        let Some(within) = &position.within else {
+            return true;
+        };
+        let Some(steps) = self.alternatives.get(&within.alternative) else {
+            main.next = 0;
+            return false;
+        };
+        let next = (within.next as usize).min(steps.len());
+        self.frames.push(Frame {
+            tree: Tree::Alternative(within.alternative.clone()),
+            steps: steps.clone(),
+            next,
+            within: Some(within.task.clone()),
+        });
+        true
+    }
+
+    /// Every step that names robot `lost` (a send's `to`, a wait's `from`)
+    /// names `replacement` instead, in every plan and frame.
+    pub(crate) fn rename(&mut self, lost: &str, replacement: &str) {
+        for frame in &mut self.frames {
+            rename_steps(&mut frame.steps, lost, replacement);
+        }
+        for steps in self.alternatives.values_mut() {
+            rename_steps(steps, lost, replacement);
+        }
+    }
+
     /// Drops every plan.
     pub(crate) fn clear(&mut self) {
         self.frames.clear();
@@ -253,6 +324,68 @@ mod tests {
         let (_, step) = s.current().expect("a step");
         assert_eq!(step.alternatives, ["b", "a"]);
         assert_eq!(step.default.as_deref(), Some("a"));
+    }
+
+    #[test]
+    fn a_position_taken_is_resumed_in_the_alternative() {
+        let mut s = Sequencer::default();
+        let alternatives =
+            BTreeMap::from([("alt".to_string(), vec![task("first"), task("second")])]);
+        let main = vec![
+            task("before"),
+            Step::new(StepKind::AdaptationWait, "adapt"),
+            task("after"),
+        ];
+        s.assign(main.clone(), alternatives.clone());
+        s.advance();
+        s.advance();
+        assert!(s.enter("alt", "adapt"));
+        s.advance(); // `first` started: running, not taken
+        let running = s.position(true);
+        assert_eq!(running.main, 2);
+        let within = running.within.clone().expect("in the alternative");
+        assert_eq!((within.alternative.as_str(), within.next), ("alt", 0));
+        assert_eq!(s.position(false).within.map(|w| w.next), Some(1));
+
+        let mut replacement = Sequencer::default();
+        replacement.assign(main, alternatives);
+        assert!(replacement.resume(&running));
+        assert_eq!(
+            replacement
+                .current()
+                .map(|(t, st)| (t.clone(), st.name.clone())),
+            Some((Tree::Alternative("alt".into()), "first".into()))
+        );
+        replacement.advance();
+        replacement.advance();
+        assert_eq!(
+            replacement.current().map(|(_, st)| st.name.clone()),
+            Some("after".into())
+        );
+        let beyond = PlanPosition {
+            main: 9,
+            within: None,
+        };
+        assert!(!replacement.resume(&beyond), "a position past the plan");
+    }
+
+    #[test]
+    fn renaming_reaches_every_frame_and_alternative() {
+        let mut s = Sequencer::default();
+        let mut send = Step::new(StepKind::Send, "mine");
+        send.to = Some("r2".into());
+        let mut wait = Step::new(StepKind::Wait, "theirs");
+        wait.from = Some("r2".into());
+        s.assign(
+            vec![send.clone()],
+            BTreeMap::from([("alt".to_string(), vec![wait])]),
+        );
+        s.rename("r2", "r5");
+        let (_, step) = s.current().expect("a step");
+        assert_eq!(step.to.as_deref(), Some("r5"));
+        assert!(s.enter("alt", "adapt"));
+        let (_, step) = s.current().expect("a step");
+        assert_eq!(step.from.as_deref(), Some("r5"));
     }
 
     #[test]

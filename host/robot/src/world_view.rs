@@ -103,6 +103,17 @@ impl WorldView {
             .map(|p| (p.x, p.y, p.theta))
     }
 
+    /// The objects this robot holds in the latest world state, by name.
+    pub(crate) fn holds(&self) -> Vec<String> {
+        let state = self.state.read().unwrap_or_else(PoisonError::into_inner);
+        state
+            .objects()
+            .iter()
+            .filter(|o| o.holder.as_str() == self.id)
+            .map(|o| o.name.as_str().to_string())
+            .collect()
+    }
+
     /// Matches the simulator's answers to this robot's commands; returns the
     /// names of the other events (people acting: `meal-loaded`, ...; a data
     /// action's world event by its own name, e.g. `sample-deposited`, whichever

@@ -40,6 +40,10 @@ pub struct EmbeddedRun {
     started: Instant,
     steps: u64,
     early: Option<EarlyDecision>,
+    /// What the robot hosts dropped by [`EmbeddedRun::drop_robot`] did, by id.
+    dropped: BTreeMap<String, Vec<Happening>>,
+    /// Robot hosts that do not tick now ([`EmbeddedRun::freeze_robot`]).
+    frozen: std::collections::BTreeSet<String>,
 }
 
 impl std::fmt::Debug for EmbeddedRun {
@@ -224,6 +228,8 @@ impl EmbeddedRun {
             started: Instant::now(),
             steps: 0,
             early,
+            dropped: BTreeMap::new(),
+            frozen: Default::default(),
         })
     }
 
@@ -231,7 +237,9 @@ impl EmbeddedRun {
     pub fn step(&mut self) -> Result<(), RunError> {
         self.server.tick(&mut self.world)?;
         for robot in &mut self.robots {
-            robot.tick()?;
+            if !self.frozen.contains(robot.id()) {
+                robot.tick()?;
+            }
         }
         self.coordinator
             .tick(self.world.time())
@@ -283,8 +291,16 @@ impl EmbeddedRun {
         let mut choices = BTreeMap::new();
         let mut happenings = BTreeMap::new();
         let mut calls = Vec::new();
-        for robot in &self.robots {
-            for h in robot.happenings() {
+        let dropped = self
+            .dropped
+            .iter()
+            .map(|(id, happened)| (id.as_str(), happened.as_slice()));
+        let hosts = self
+            .robots
+            .iter()
+            .map(|robot| (robot.id(), robot.happenings()));
+        for (id, happened) in dropped.chain(hosts) {
+            for h in happened {
                 if let Happening::Chose {
                     task,
                     alternative: Some(alternative),
@@ -294,7 +310,9 @@ impl EmbeddedRun {
                     choices.insert(task.clone(), alternative.clone());
                 }
             }
-            happenings.insert(robot.id().to_string(), robot.happenings().to_vec());
+            happenings.insert(id.to_string(), happened.to_vec());
+        }
+        for robot in &self.robots {
             calls.extend(
                 robot
                     .calls()
@@ -322,6 +340,41 @@ impl EmbeddedRun {
     /// The robot hosts, by id.
     pub fn robots(&self) -> &[RobotHost] {
         &self.robots
+    }
+
+    /// A robot's host is lost (its computer died): the host stops at once,
+    /// its bus endpoint and simulation link close, and its body stays in
+    /// the world where it stopped, inert. The coordinator learns it as it
+    /// would across processes, from the heartbeats that stop. `false` when
+    /// no robot host of that id runs.
+    pub fn drop_robot(&mut self, id: &str) -> bool {
+        let Some(at) = self.robots.iter().position(|r| r.id() == id) else {
+            return false;
+        };
+        let host = self.robots.remove(at);
+        tracing::debug!(robot = id, step = self.steps, "the robot's host is lost");
+        self.dropped
+            .insert(id.to_string(), host.happenings().to_vec());
+        self.world.disable_robot(id);
+        true
+    }
+
+    /// Freezes a robot's host (`true`: it stops ticking, as a process
+    /// stopped by SIGSTOP or cut off; its body stays inert in the world) or
+    /// thaws it (`false`: it goes on where it was, with what it knew).
+    /// `false` when no robot host of that id runs.
+    pub fn freeze_robot(&mut self, id: &str, frozen: bool) -> bool {
+        if !self.robots.iter().any(|r| r.id() == id) {
+            return false;
+        }
+        if frozen {
+            self.frozen.insert(id.to_string());
+            self.world.disable_robot(id);
+        } else {
+            self.frozen.remove(id);
+            self.world.enable_robot(id);
+        }
+        true
     }
 
     /// The simulated world.

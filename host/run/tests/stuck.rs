@@ -11,18 +11,8 @@ use std::path::{Path, PathBuf};
 
 use adaptask_run::{EmbeddedRun, RunConfig, RunReport};
 
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).expect("mkdir");
-    for entry in std::fs::read_dir(from).expect("read dir") {
-        let entry = entry.expect("entry");
-        let target = to.join(entry.file_name());
-        if entry.file_type().expect("type").is_dir() {
-            copy_dir(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), &target).expect("copy");
-        }
-    }
-}
+mod common;
+use common::copy_dir;
 
 /// Replaces `from` (which must be there) by `to` in `file`.
 fn edit(file: &Path, from: &str, to: &str) {

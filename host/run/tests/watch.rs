@@ -8,18 +8,8 @@ use adaptask_robot::Happening;
 use adaptask_run::watch::FolderWatch;
 use adaptask_run::{EmbeddedRun, RunConfig};
 
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).expect("mkdir");
-    for entry in std::fs::read_dir(from).expect("read dir") {
-        let entry = entry.expect("entry");
-        let target = to.join(entry.file_name());
-        if entry.file_type().expect("type").is_dir() {
-            copy_dir(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), &target).expect("copy");
-        }
-    }
-}
+mod common;
+use common::copy_dir;
 
 #[test]
 fn an_alternative_file_added_while_the_mission_runs_is_deployed_and_selected() {

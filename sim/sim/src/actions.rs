@@ -83,6 +83,13 @@ impl Actions {
             ..Self::default()
         }
     }
+
+    /// Drops robot `robot`'s action in progress without an answer (the
+    /// robot was disabled); returns its command's sequence number, if any.
+    pub(crate) fn drop_running(&mut self, robot: usize) -> Option<u64> {
+        let i = self.running.iter().position(|r| r.robot == robot)?;
+        Some(self.running.remove(i).seq)
+    }
 }
 
 /// Who acts.

@@ -29,6 +29,7 @@
 //! - `schedule` — people's timed moves (enter, walk, leave), checked with located errors.
 //! - `people` — people walking: schedules, a person getting up to come to a robot.
 //! - `make_way` — idle robots moving aside; a later robot stopping beside a held goal.
+//! - `disable` — robots whose host is lost: halted, inert obstacles the others plan around ([`World::disable_robot`]).
 //! - `trace` — the JSON-lines trace and reading commands back from it.
 //! - `replay` — re-running the commands of a trace.
 //! - `goals` — a per-robot goal script (used by `adaptask sim --goal`).
@@ -38,6 +39,7 @@
 
 mod actions;
 mod commands;
+mod disable;
 mod error;
 mod files;
 mod goals;

@@ -6,6 +6,9 @@
 //! world's own: no command sequence number, no event, the robot's navigation
 //! status unchanged, so a robot host still sees its robot idle.
 //!
+//! A disabled robot ([`World::disable_robot`]) never makes way; it is in
+//! the occupancy grid instead, and the others plan around it.
+//!
 //! A robot sent to a place that another robot already reached on its own
 //! command (same goal, standing on it) is given, instead, the nearest free
 //! spot beside it; it arrives there as usual (`arrived` with its own
@@ -128,10 +131,11 @@ fn claims(world: &World) -> Vec<Claim> {
     out
 }
 
-/// Whether robot `j` is idle: no goal or velocity of its own.
+/// Whether robot `j` is idle: no goal or velocity of its own, and not
+/// disabled (a disabled robot never makes way: others plan around it).
 fn idle(world: &World, j: usize) -> bool {
     let r = &world.robots[j];
-    r.plan.is_none() && !r.driven()
+    r.plan.is_none() && !r.driven() && !r.disabled
 }
 
 /// Whether idle robot `j` holds the goal of robot `i`: it reached the same
@@ -143,6 +147,7 @@ fn holds_goal_of(world: &World, j: usize, i: usize) -> bool {
     };
     let goal = [plan.goal.x, plan.goal.y];
     b.aside.is_none()
+        && !b.disabled
         && b.status == adaptask_sim_ipc::NavStatus::Arrived
         && nav::dist(b.goal, a.goal) < SAME_GOAL
         && nav::dist([b.x, b.y], goal) < a.model.radius + b.model.radius + IN_WAY

@@ -4,7 +4,9 @@
 //! occupancy grid of their own footprint (walls and the other people who
 //! stand still); they are kinematic rapier bodies, so they do not wait for
 //! robots: robots stop for them and idle robots make way
-//! ([`crate::make_way`]).
+//! ([`crate::make_way`]). A disabled robot does not make way: people plan
+//! around it like a wall, and one who was to enter where it stands enters
+//! beside it.
 
 use adaptask_sim_ipc::HumanPosture;
 use rapier2d::prelude::*;
@@ -101,7 +103,7 @@ pub(crate) fn start(physics: &mut PhysicsWorld, humans: &[HumanSpec]) -> Vec<Per
 }
 
 /// The occupancy grid a person plans on: walls, plus every other person who
-/// is present, still and not in bed, plus `extra` discs.
+/// is present, still and not in bed, plus the disabled robots, plus `extra` discs.
 fn person_grid(world: &mut World, who: usize, extra: &[Disc]) -> Grid {
     let others: Vec<Disc> = world
         .humans
@@ -114,6 +116,7 @@ fn person_grid(world: &mut World, who: usize, extra: &[Disc]) -> Grid {
             y: h.y,
             r: HUMAN_RADIUS,
         })
+        .chain(world.disabled_discs())
         .chain(extra.iter().copied())
         .collect();
     let mut grid = world.walls_grid(HUMAN_RADIUS).clone();
@@ -139,7 +142,9 @@ fn walk_to(world: &mut World, who: usize, to: [f64; 2], then: AfterWalk, extra: 
         path.push(spot);
         from = spot;
     }
-    let Some(rest) = grid.plan(from, to, nav::GOAL_TOLERANCE + HUMAN_RADIUS) else {
+    let tolerance =
+        world.tolerance_around_disabled(HUMAN_RADIUS, to, nav::GOAL_TOLERANCE + HUMAN_RADIUS);
+    let Some(rest) = grid.plan(from, to, tolerance) else {
         return false;
     };
     path.extend(rest);
@@ -230,16 +235,11 @@ fn start_due(world: &mut World, who: usize, now: f64) {
     }
     match entry.action {
         MoveAction::Enter => {
-            let h = &world.humans[who];
-            let (x, y) = (h.x, h.y);
-            // Wait until no robot stands where the person appears.
-            if world
-                .robots
-                .iter()
-                .any(|r| nav::dist([r.x, r.y], [x, y]) < r.model.radius + HUMAN_RADIUS)
-            {
+            let Some([x, y]) = entry_spot(world, who) else {
                 return;
-            }
+            };
+            let h = &mut world.humans[who];
+            (h.x, h.y) = (x, y);
             tracing::debug!(step = world.step, person = %h.id, "person enters");
             let body =
                 (h.posture != HumanPosture::InBed).then(|| insert_body(&mut world.physics, x, y));
@@ -259,6 +259,71 @@ fn start_due(world: &mut World, who: usize, now: f64) {
         }
     }
     world.people[who].next += 1;
+}
+
+/// Where person `who` enters now: where they are due to appear once no
+/// robot stands there; when only disabled robots do (they never make way),
+/// the free spot nearest to it that no robot stands on. None: wait.
+fn entry_spot(world: &mut World, who: usize) -> Option<[f64; 2]> {
+    let at = [world.humans[who].x, world.humans[who].y];
+    let on = |world: &World, p: [f64; 2]| {
+        world
+            .robots
+            .iter()
+            .filter(move |r| nav::dist([r.x, r.y], p) < r.model.radius + HUMAN_RADIUS)
+            .map(|r| r.disabled)
+            .collect::<Vec<bool>>()
+    };
+    let here = on(world, at);
+    if here.is_empty() {
+        return Some(at);
+    }
+    if here.iter().any(|disabled| !disabled) {
+        return None; // an ordinary robot makes way
+    }
+    let spot = person_grid(world, who, &[]).nearest_free_point(at[0], at[1], GET_UP_REACH)?;
+    if !on(world, spot).is_empty() {
+        return None;
+    }
+    tracing::debug!(step = world.step, person = %world.humans[who].id, from = ?at, to = ?spot, "a disabled robot stands where the person enters: beside it");
+    Some(spot)
+}
+
+/// Walking people whose remaining path passes `disc` (a robot just
+/// disabled) replan around it; one who finds no way stops where they are
+/// (or leaves, when leaving).
+pub(crate) fn reroute_around(world: &mut World, disc: Disc) {
+    for who in 0..world.people.len() {
+        let Some(walk) = world.people[who].walk.as_ref() else {
+            continue;
+        };
+        let at = [world.humans[who].x, world.humans[who].y];
+        let reach = disc.r + HUMAN_RADIUS + crate::grid::CLEARANCE;
+        if crate::disable::path_distance([disc.x, disc.y], at, &walk.plan) >= reach {
+            continue;
+        }
+        let (goal, then) = ([walk.plan.goal.x, walk.plan.goal.y], walk.then);
+        let tolerance =
+            world.tolerance_around_disabled(HUMAN_RADIUS, goal, nav::GOAL_TOLERANCE + HUMAN_RADIUS);
+        let path = person_grid(world, who, &[]).plan(at, goal, tolerance);
+        let step = world.step;
+        match (path, world.people[who].walk.as_mut()) {
+            (Some(path), Some(walk)) => {
+                tracing::debug!(step, person = %world.humans[who].id, "person replans around a disabled robot");
+                walk.plan.path = path;
+                walk.plan.index = 0;
+                walk.plan.best_remaining = f64::INFINITY;
+                walk.plan.stalled = 0;
+            }
+            _ => {
+                tracing::info!(step, person = %world.humans[who].id, "person finds no way around a disabled robot: stops");
+                world.people[who].walk = None;
+                if then == AfterWalk::Leave {
+                    leave(world, who);
+                }
+            }
+        }
+    }
 }
 
 fn step_walk(world: &mut World, who: usize) {

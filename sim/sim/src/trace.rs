@@ -1,6 +1,8 @@
 //! The run trace as JSON lines, and replaying the commands recorded in one.
 //!
 //! Lines: one `header`, then `command` lines (at the step they were applied),
+//! `disable` / `enable` lines (a robot whose host was lost or is back,
+//! `{"type": "disable", "step": .., "robot": ..}`, at the step it happened),
 //! `event` lines, and a `pose` line per robot every [`POSE_EVERY`] steps.
 
 use adaptask_sim_ipc::{CommandKind, RobotCommand, SimEvent};
@@ -51,6 +53,12 @@ impl Trace {
         self.line(line);
     }
 
+    /// Robot `robot` was disabled (`enabled` false) or enabled at `step`.
+    pub(crate) fn availability(&mut self, step: u64, robot: &str, enabled: bool) {
+        let kind = if enabled { "enable" } else { "disable" };
+        self.line(json!({"type": kind, "step": step, "robot": robot}));
+    }
+
     pub(crate) fn event(&mut self, e: &SimEvent) {
         let kind = e.event_kind().map(|k| k.as_str()).unwrap_or("invalid");
         let status = adaptask_sim_ipc::NavStatus::from_code(e.status)
@@ -84,8 +92,30 @@ pub struct RecordedCommand {
     pub command: RobotCommand,
 }
 
-/// The header's scenario name and seed, and every command of a trace, in order.
+/// What a trace line gave the world, replayed at its step.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Input {
+    /// A command applied.
+    Command(RobotCommand),
+    /// A robot disabled ([`crate::World::disable_robot`]).
+    Disable(String),
+    /// A robot enabled again.
+    Enable(String),
+}
+
+/// Every command of a trace, in order.
 pub fn read_commands(trace: &str) -> Result<Vec<RecordedCommand>, SimError> {
+    Ok(read_inputs(trace)?
+        .into_iter()
+        .filter_map(|(step, input)| match input {
+            Input::Command(command) => Some(RecordedCommand { step, command }),
+            Input::Disable(_) | Input::Enable(_) => None,
+        })
+        .collect())
+}
+
+/// Every command, disable and enable of a trace with its step, in order.
+pub(crate) fn read_inputs(trace: &str) -> Result<Vec<(u64, Input)>, SimError> {
     let mut out = Vec::new();
     for (number, line) in trace.lines().enumerate() {
         let line_no = number + 1;
@@ -95,14 +125,24 @@ pub fn read_commands(trace: &str) -> Result<Vec<RecordedCommand>, SimError> {
         };
         let value: serde_json::Value =
             serde_json::from_str(line).map_err(|e| err(format!("not JSON: {e}")))?;
-        if value["type"] != "command" {
-            continue;
-        }
         let text = |key: &str| {
             value[key]
                 .as_str()
                 .ok_or_else(|| err(format!("`{key}` missing")))
         };
+        let availability = match value["type"].as_str() {
+            Some("command") => None,
+            Some("disable") => Some(Input::Disable(text("robot")?.to_string())),
+            Some("enable") => Some(Input::Enable(text("robot")?.to_string())),
+            _ => continue,
+        };
+        if let Some(input) = availability {
+            let step = value["step"]
+                .as_u64()
+                .ok_or_else(|| err("`step` missing".into()))?;
+            out.push((step, input));
+            continue;
+        }
         let number = |key: &str| {
             value[key]
                 .as_f64()
@@ -128,7 +168,7 @@ pub fn read_commands(trace: &str) -> Result<Vec<RecordedCommand>, SimError> {
                 number("y")?,
             )
         };
-        out.push(RecordedCommand { step, command });
+        out.push((step, Input::Command(command)));
     }
     Ok(out)
 }

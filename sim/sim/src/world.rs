@@ -84,7 +84,7 @@ pub struct WorldSpec {
 pub(crate) struct Robot {
     pub(crate) id: String,
     pub(crate) model: RobotModel,
-    body: RigidBodyHandle,
+    pub(crate) body: RigidBodyHandle,
     pub(crate) x: f64,
     pub(crate) y: f64,
     pub(crate) theta: f64,
@@ -97,6 +97,8 @@ pub(crate) struct Robot {
     /// A move aside the world gives the robot while it is idle.
     pub(crate) aside: Option<Aside>,
     pub(crate) trajectory: Vec<[f64; 2]>,
+    /// Its host is lost: it stands still as an obstacle ([`World::disable_robot`]).
+    pub(crate) disabled: bool,
 }
 
 impl Robot {
@@ -199,6 +201,7 @@ impl World {
                 velocity: None,
                 aside: None,
                 trajectory: vec![[r.x, r.y]],
+                disabled: false,
             });
         }
         // The world's one seeded generator: the drawn durations of actions.
@@ -289,14 +292,17 @@ impl World {
         self.grid(radius).is_free(x, y)
     }
 
-    /// Plans a path for a robot of footprint `radius` (None = no path).
+    /// Plans a path for a robot of footprint `radius` (None = no path),
+    /// around the disabled robots; a goal under a disabled robot's footprint
+    /// ends at the free spot nearest to it.
     pub fn plan_path(
         &mut self,
         radius: f64,
         from: [f64; 2],
         to: [f64; 2],
     ) -> Option<Vec<[f64; 2]>> {
-        self.grid(radius).plan(from, to, nav::GOAL_TOLERANCE)
+        let tolerance = self.tolerance_around_disabled(radius, to, nav::GOAL_TOLERANCE);
+        self.grid(radius).plan(from, to, tolerance)
     }
 
     /// Every person of the world, present or not, where they are now.
@@ -333,8 +339,8 @@ impl World {
             .or_insert_with(|| Grid::build(map, radius, &[]))
     }
 
-    /// The occupancy grid for a footprint: the walls and every person who
-    /// is present, still and not in bed.
+    /// The occupancy grid for a footprint: the walls, every person who
+    /// is present, still and not in bed, and every disabled robot.
     pub(crate) fn grid(&mut self, radius: f64) -> Grid {
         let discs: Vec<Disc> = self
             .humans
@@ -346,6 +352,7 @@ impl World {
                 y: h.y,
                 r: HUMAN_RADIUS,
             })
+            .chain(self.disabled_discs())
             .collect();
         let mut grid = self.walls_grid(radius).clone();
         for d in discs {
@@ -385,8 +392,21 @@ impl World {
     /// Applies a command now (it is recorded in the trace at the current step).
     /// A [`CommandKind::StepDone`] acknowledgement changes nothing and is not
     /// recorded, so a lock-stepped run traces like a free one.
+    ///
+    /// A command to a disabled robot ([`World::disable_robot`]) is dropped
+    /// (not recorded either).
     pub fn apply(&mut self, command: &RobotCommand) {
         if command.command_kind() == Some(CommandKind::StepDone) {
+            return;
+        }
+        if self.is_disabled(command.robot.as_str()) {
+            tracing::debug!(
+                step = self.step,
+                robot = %command.robot,
+                kind = command.command_kind().map_or("invalid", CommandKind::as_str),
+                seq = command.seq,
+                "command dropped: the robot is disabled"
+            );
             return;
         }
         tracing::debug!(
@@ -498,13 +518,14 @@ impl World {
         }
     }
 
-    /// The robots and present people (not in bed) within 1.5 m of robot `index`.
+    /// The robots (but the disabled ones, which are in the grid like walls)
+    /// and present people (not in bed) within 1.5 m of robot `index`.
     fn neighbours(&self, index: usize) -> Vec<Neighbour> {
         let here = [self.robots[index].x, self.robots[index].y];
         self.robots
             .iter()
             .enumerate()
-            .filter(|(j, _)| *j != index)
+            .filter(|(j, r)| *j != index && !r.disabled)
             .map(|(_, r)| Neighbour {
                 at: [r.x, r.y],
                 radius: r.model.radius,
@@ -525,6 +546,11 @@ impl World {
 
     fn control_robots(&mut self) {
         for index in 0..self.robots.len() {
+            if self.robots[index].disabled {
+                self.robots[index].v = 0.0;
+                self.robots[index].w = 0.0;
+                continue;
+            }
             if let Some((v, w)) = self.robots[index].velocity {
                 self.robots[index].v = v;
                 self.robots[index].w = w;
@@ -619,7 +645,8 @@ impl World {
         }
     }
 
-    /// A path for footprint `radius` with `neighbours` as temporary obstacles.
+    /// A path for footprint `radius` with `neighbours` as temporary
+    /// obstacles (and the disabled robots, as in [`World::plan_path`]).
     pub(crate) fn path_around(
         &mut self,
         radius: f64,
@@ -627,6 +654,7 @@ impl World {
         goal: [f64; 2],
         neighbours: &[Neighbour],
     ) -> Option<Vec<[f64; 2]>> {
+        let tolerance = self.tolerance_around_disabled(radius, goal, nav::GOAL_TOLERANCE);
         let mut grid = self.grid(radius);
         for n in neighbours {
             grid.block_disc(
@@ -638,7 +666,7 @@ impl World {
                 radius,
             );
         }
-        grid.plan(from, goal, nav::GOAL_TOLERANCE)
+        grid.plan(from, goal, tolerance)
     }
 
     /// Writes the world state (the IPC payload) in place.

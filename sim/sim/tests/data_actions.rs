@@ -581,3 +581,41 @@ fn the_missions_kinds_of_people_and_name_limit_are_the_simulations() {
     assert!(adaptask_sim_ipc::Name::new(&"a".repeat(limit)).is_some());
     assert!(adaptask_sim_ipc::Name::new(&"a".repeat(limit + 1)).is_none());
 }
+
+/// A robot disabled (its host lost) keeps what it holds; its action in
+/// progress is dropped unanswered; enabled again, it acts as before.
+#[test]
+fn a_disabled_robot_keeps_what_it_holds_and_drops_its_action_in_progress() {
+    let folder = Folder::new("disabled", SCENARIO);
+    let mut world = folder.world();
+    ward_run(&mut world);
+    assert_eq!(object(&world, "sample", None).0, "in-drawer");
+    assert_eq!(object(&world, "sample", None).1, "r1");
+    world.apply(&RobotCommand::act(7, "r1", "close", "locked_drawer"));
+    let mut log = Vec::new();
+    run(&mut world, 10, &mut log);
+    assert!(world.disable_robot("r1"));
+    world.apply(&RobotCommand::act(8, "r1", "close", "locked_drawer"));
+    run(&mut world, 200, &mut log);
+    let answered: Vec<u64> = log.iter().filter(|e| e.3 == "r1").map(|e| e.2).collect();
+    assert!(answered.is_empty(), "answered while disabled: {answered:?}");
+    assert_eq!(
+        object(&world, "locked_drawer", Some("r1")).0,
+        "open",
+        "the dropped close did not happen"
+    );
+    let (state, holder, ..) = object(&world, "sample", None);
+    assert_eq!((state.as_str(), holder.as_str()), ("in-drawer", "r1"));
+    assert!(world.enable_robot("r1"));
+    world.apply(&RobotCommand::act(9, "r1", "close", "locked_drawer"));
+    run(&mut world, 60, &mut log);
+    let closed = log
+        .iter()
+        .find(|e| e.2 == 9)
+        .expect("the close is answered");
+    assert_eq!(
+        (closed.1, closed.4.as_str()),
+        (EventKind::ActionDone, "close")
+    );
+    assert_eq!(object(&world, "locked_drawer", Some("r1")).0, "closed");
+}

@@ -65,6 +65,12 @@ pub struct Args {
     /// absent one; a list (`0,0.05,0.1`) runs the cases at each level.
     #[arg(long, value_name = "P[,P…]", default_value = "0")]
     pub sensing_noise: String,
+    /// Inject faults, seeded by `--seed`: `robot-loss=P` loses one
+    /// coalition robot's host in a share P of the cases, at a random moment
+    /// (the mission's `on_robot_loss` decides what follows). Adds the fault
+    /// rows to the table and each case's fault to the CSV.
+    #[arg(long, value_name = "robot-loss=P", value_parser = parse_faults)]
+    pub faults: Option<adaptask_experiment::faults::Faults>,
     /// The per-case CSV.
     #[arg(long, default_value = "experiment.csv")]
     pub csv: PathBuf,
@@ -178,6 +184,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         hot_deploy: args.hot_deploy.clone(),
         sensing_noise: 0.0,
         plugins: Some(adaptask_run::PluginSet(plugins)),
+        faults: args.faults.unwrap_or_default(),
+        fault_seed: args.seed,
     };
     let spec = ExperimentSpec::load(&mission, &folder)?;
     let making = Instant::now();
@@ -254,4 +262,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     } else {
         ExitCode::FAILURE
     })
+}
+
+/// `--faults`' value.
+fn parse_faults(text: &str) -> Result<adaptask_experiment::faults::Faults, String> {
+    adaptask_experiment::faults::Faults::parse(text)
 }

@@ -34,6 +34,9 @@ pub fn repo(relative: &str) -> PathBuf {
 /// The food-delivery mission without the alternatives named.
 pub fn food_delivery(without: &[&str]) -> MissionFolder {
     let mut folder = load(repo("missions/food-delivery")).expect("food-delivery loads");
+    // These tests are about the heartbeat timeout and a lost robot failing
+    // the mission; replacing it (`on_robot_loss`) is tested in host/run.
+    folder.mission.on_robot_loss = None;
     folder
         .alternatives
         .retain(|a| !without.contains(&a.name.as_str()));
@@ -125,6 +128,7 @@ impl Peer {
                 pose: (0.0, 0.0, 0.0),
                 current: current.to_string(),
                 activity,
+                ..RobotReport::default()
             },
         });
     }

@@ -242,6 +242,9 @@ pub struct Spot {
 pub enum RobotStart {
     /// Its robots.yaml pose.
     Fixed,
+    /// Not in the generated cases (`absent`): e.g. a spare of robots.yaml
+    /// that only some scenarios bring.
+    Absent,
     /// Anywhere in these rooms (min, max), each chosen with its weight.
     Rooms(Vec<(Rect, f64)>),
 }

@@ -639,6 +639,7 @@ fn read_robots(cx: &mut Ctx<'_>, node: Option<&Node>) -> Vec<(String, RobotStart
                 Some(RobotStart::Rooms(all_rooms.clone()))
             }
             Node::Scalar(s) if s.as_str() == "fixed" => Some(RobotStart::Fixed),
+            Node::Scalar(s) if s.as_str() == "absent" => Some(RobotStart::Absent),
             Node::Mapping(_) => {
                 let Some(fields) = cx.r.mapping(value, &what, &["rooms"]) else {
                     continue;
@@ -652,7 +653,7 @@ fn read_robots(cx: &mut Ctx<'_>, node: Option<&Node>) -> Vec<(String, RobotStart
             _ => {
                 cx.r.problem(
                     At::of(value.span()),
-                    format!("{what} must be `anywhere`, `fixed` (its robots.yaml pose) or `{{ rooms: [...] }}`"),
+                    format!("{what} must be `anywhere`, `fixed` (its robots.yaml pose), `absent` (not in the cases) or `{{ rooms: [...] }}`"),
                 );
                 None
             }

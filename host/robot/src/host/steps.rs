@@ -115,9 +115,10 @@ impl RobotHost {
                 };
                 let sent = self.send(
                     &Address::robot(to),
-                    Message::RobotToRobot(RobotToRobot::Sync(key)),
+                    Message::RobotToRobot(RobotToRobot::Sync(key.clone())),
                 )?;
                 if sent {
+                    self.sent.push(key);
                     self.sequencer.advance();
                 }
                 Ok(sent)

@@ -17,7 +17,8 @@ use crate::error::RunError;
 pub const STARTUP_TIMEOUT: Duration = Duration::from_secs(60);
 /// How long it waits for a robot to acknowledge a step before it goes on
 /// without that robot (a process that died or hangs: the coordinator's
-/// heartbeat check fails the mission).
+/// heartbeat check fails the mission), whose robot is disabled meanwhile
+/// ([`adaptask_sim::World::disable_robot`]).
 pub const STEP_TIMEOUT: Duration = Duration::from_secs(2);
 
 /// What the simulator process is told.
@@ -63,12 +64,14 @@ pub fn run_sim_host(args: SimHostArgs) -> Result<(), RunError> {
     let started = Instant::now();
     while !stop.is_set() {
         // A robot left out (it stopped answering) is back once it acknowledges
-        // a recent step again: a restarted robot process.
+        // a recent step again: a restarted robot process. Its robot is enabled
+        // again (takes commands, makes way).
         let step = world.step_count();
         for robot in &args.robots {
             let recent = server.acked_step(robot).is_some_and(|s| s + 1 >= step);
             if recent && !alive.contains(robot) {
                 tracing::info!(robot = %robot, "the robot process answers again");
+                world.enable_robot(robot);
                 alive.push(robot.clone());
             }
         }
@@ -83,6 +86,11 @@ pub fn run_sim_host(args: SimHostArgs) -> Result<(), RunError> {
                 step,
                 "robot processes stopped answering; stepping without them"
             );
+            // Their robots stay where they stopped, obstacles the others
+            // plan around (they ignore commands and do not make way).
+            for robot in &missing {
+                world.disable_robot(robot);
+            }
             alive.retain(|r| !missing.contains(r));
         }
         if let Pace::Speed(speed) = args.config.pace {

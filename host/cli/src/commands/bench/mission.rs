@@ -1,6 +1,9 @@
 //! `adaptask bench mission`: the runtime's figures — the whole mission as
 //! fast as possible, an adaptable decision, a hot deploy until the robots are
-//! ready, and the restart of a robot process it replaces; then the same
+//! ready, and the restart of a robot process it replaces; a killed robot
+//! process's role taken over by a spare (`robot_loss_to_replacement_ms`:
+//! from the coordinator seeing it lost until the spare holds its plans,
+//! over iceoryx2 processes in `spare-robot-bedridden-alone`); then the same
 //! decision and deploy over Zenoh, and how soon the router sees a robot
 //! process gone.
 //!
@@ -261,6 +264,45 @@ fn processes(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fig
     ])
 }
 
+/// Over iceoryx2 with robot processes, in `spare-robot-bedridden-alone`: the
+/// assistant robot's process is killed while it waits for the choice; from
+/// the moment the coordinator sees it lost (its heartbeats stopped for the
+/// mission's `lost_after_s`) until the spare holds the lost robot's plans
+/// and their plugins (`Ready`).
+fn robot_loss(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Figure>> {
+    let mut replacement_ms = Vec::new();
+    for _ in 0..samples {
+        let mut config = config(dir, cache);
+        config.scenario = Some(dir.join("scenarios/spare-robot-bedridden-alone.yaml"));
+        let mut run = ProcessRun::start(&ProcessesConfig {
+            run: config,
+            executable: std::env::current_exe()?,
+            heartbeat_timeout_s: 60.0,
+            trace: None,
+            svg: None,
+            echo: false,
+        })?;
+        tick_until(&mut run, "every robot being ready", |run| {
+            run.coordinator().all_ready()
+        })?;
+        run.kill_robot("turtlebot2")?;
+        tick_until(&mut run, "the killed robot being seen lost", |run| {
+            run.coordinator().phase("turtlebot2") == Some(adaptask_coordinator::RobotPhase::Lost)
+        })?;
+        let seen = Instant::now();
+        tick_until(&mut run, "the spare holding the plans", |run| {
+            run.coordinator().is_ready("turtlebot5")
+        })?;
+        replacement_ms.push(seen.elapsed().as_secs_f64() * 1e3);
+        run.stop();
+    }
+    Ok(vec![Figure::new(
+        "robot_loss_to_replacement_ms",
+        median(replacement_ms),
+        "ms",
+    )])
+}
+
 /// Over Zenoh (`run --zenoh` on loopback), one run per sample: a deploy of
 /// the new alternative until every robot it involves is ready, the
 /// decision's round trip, then two robots the coalition does not need seen
@@ -479,6 +521,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     figures.push(decision_in_process(dir, cache.path(), samples)?);
     figures.push(round_trip_in_process(dir, cache.path(), samples)?);
     figures.extend(processes(dir, cache.path(), samples)?);
+    figures.extend(robot_loss(dir, cache.path(), samples)?);
     figures.extend(zenoh_in_child(&args, cache.path(), samples)?);
     Ok(figures)
 }
