@@ -109,21 +109,19 @@ impl Coordinator {
         };
         let mut folder = running.folder().clone();
         self.inventory.apply_to(&mut folder);
-        let unavailable: Vec<String> = self
-            .inventory
+        // Failed and lost robots never qualify; with `only`, no robot but those.
+        let unavailable: Vec<String> = folder
+            .robots
             .iter()
-            .filter(|(id, r)| {
-                matches!(r.phase, RobotPhase::Failed | RobotPhase::Lost)
-                    || (!only.is_empty() && !only.contains(id))
+            .map(|r| &r.id)
+            .filter(|id| {
+                (!only.is_empty() && !only.contains(id))
+                    || self
+                        .inventory
+                        .get(id)
+                        .is_some_and(|r| matches!(r.phase, RobotPhase::Failed | RobotPhase::Lost))
             })
-            .map(|(id, _)| id.clone())
-            .chain(
-                folder
-                    .robots
-                    .iter()
-                    .filter(|r| !only.is_empty() && !only.contains(&r.id))
-                    .map(|r| r.id.clone()),
-            )
+            .cloned()
             .collect();
         let decisions: BTreeMap<String, String> = self
             .decisions

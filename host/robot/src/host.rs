@@ -228,8 +228,17 @@ impl RobotHost {
                 })?;
         }
         // A step taken is confirmed at once: a replacement starts after it.
-        let moved = matches!(self.phase, Phase::Running | Phase::Released)
-            && self.reported.as_ref() != Some(&self.position());
+        let moved = match (&self.phase, &self.reported) {
+            (Phase::Running, Some(reported)) => {
+                !self.sequencer.is_at(reported, self.running.is_some())
+            }
+            (Phase::Released, Some(reported)) => match &self.released_at {
+                Some(at) => reported != at,
+                None => *reported != PlanPosition::default(),
+            },
+            (Phase::Running | Phase::Released, None) => true,
+            _ => false,
+        };
         if !matches!(self.phase, Phase::Connecting | Phase::Refused(_))
             && (moved
                 || self

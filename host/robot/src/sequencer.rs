@@ -25,6 +25,14 @@ pub(crate) struct Frame {
     pub(crate) within: Option<String>,
 }
 
+/// The alternative a frame runs (`""` for the main plan).
+fn alternative_of(frame: &Frame) -> &str {
+    match &frame.tree {
+        Tree::Alternative(name) => name,
+        Tree::Main => "",
+    }
+}
+
 /// The robot's plans and its position in them.
 #[derive(Debug, Default)]
 pub(crate) struct Sequencer {
@@ -173,29 +181,46 @@ impl Sequencer {
     /// alternative being run. With `running` (the current task's skill has
     /// not finished), that task is not counted as taken.
     pub(crate) fn position(&self, running: bool) -> PlanPosition {
-        let taken = |frame: &Frame, top: bool| {
-            let next = if top && running {
-                frame.next.saturating_sub(1)
-            } else {
-                frame.next
-            };
-            u32::try_from(next).unwrap_or(u32::MAX)
-        };
         let Some(main) = self.frames.first() else {
             return PlanPosition::default();
         };
-        let within = self.frames.get(1).map(|frame| AlternativePosition {
-            task: frame.within.clone().unwrap_or_default(),
-            alternative: match &frame.tree {
-                Tree::Alternative(name) => name.clone(),
-                Tree::Main => String::new(),
-            },
-            next: taken(frame, self.frames.len() == 2),
-        });
         PlanPosition {
-            main: taken(main, self.frames.len() == 1),
-            within,
+            main: self.taken(0, main, running),
+            within: self.frames.get(1).map(|frame| AlternativePosition {
+                task: frame.within.clone().unwrap_or_default(),
+                alternative: alternative_of(frame).to_string(),
+                next: self.taken(1, frame, running),
+            }),
         }
+    }
+
+    /// Whether [`Sequencer::position`] is `position`, without building it
+    /// (the robot asks on every tick).
+    pub(crate) fn is_at(&self, position: &PlanPosition, running: bool) -> bool {
+        let Some(main) = self.frames.first() else {
+            return *position == PlanPosition::default();
+        };
+        self.taken(0, main, running) == position.main
+            && match (self.frames.get(1), &position.within) {
+                (None, None) => true,
+                (Some(frame), Some(w)) => {
+                    self.taken(1, frame, running) == w.next
+                        && alternative_of(frame) == w.alternative
+                        && frame.within.as_deref().unwrap_or_default() == w.task
+                }
+                _ => false,
+            }
+    }
+
+    /// The steps taken in frame number `depth`: its next step, less the
+    /// running task's if it is the top frame.
+    fn taken(&self, depth: usize, frame: &Frame, running: bool) -> u32 {
+        let next = if running && depth + 1 == self.frames.len() {
+            frame.next.saturating_sub(1)
+        } else {
+            frame.next
+        };
+        u32::try_from(next).unwrap_or(u32::MAX)
     }
 
     /// Starts the plans at `position` (a replacement taking over a lost
@@ -342,6 +367,7 @@ mod tests {
         assert!(s.enter("alt", "adapt"));
         s.advance(); // `first` started: running, not taken
         let running = s.position(true);
+        assert!(s.is_at(&running, true) && !s.is_at(&running, false));
         assert_eq!(running.main, 2);
         let within = running.within.clone().expect("in the alternative");
         assert_eq!((within.alternative.as_str(), within.next), ("alt", 0));

@@ -201,6 +201,22 @@ fn tick_until(
     Ok(())
 }
 
+/// A multi-process run of `config`, ticked until every coalition robot holds its plans.
+fn start_ready(config: RunConfig) -> anyhow::Result<ProcessRun> {
+    let mut run = ProcessRun::start(&ProcessesConfig {
+        run: config,
+        executable: std::env::current_exe()?,
+        heartbeat_timeout_s: 60.0,
+        trace: None,
+        svg: None,
+        echo: false,
+    })?;
+    tick_until(&mut run, "every robot being ready", |run| {
+        run.coordinator().all_ready()
+    })?;
+    Ok(run)
+}
+
 /// Over iceoryx2 with robot processes: a deploy of a new alternative with a
 /// new trigger until every robot it involves is ready, and the restart of
 /// the assistant robot's process until it is ready again.
@@ -211,17 +227,7 @@ fn processes(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fig
     for _ in 0..samples {
         let mut config = config(dir, cache);
         config.without = vec![NEW_ALTERNATIVE.into()];
-        let mut run = ProcessRun::start(&ProcessesConfig {
-            run: config,
-            executable: std::env::current_exe()?,
-            heartbeat_timeout_s: 60.0,
-            trace: None,
-            svg: None,
-            echo: false,
-        })?;
-        tick_until(&mut run, "every robot being ready", |run| {
-            run.coordinator().all_ready()
-        })?;
+        let mut run = start_ready(config)?;
         // Deploy: until every robot the deploy involves holds its plan and plugins.
         let started = Instant::now();
         let report = run.coordinator().deploy(deploy_request(dir)?)?;
@@ -274,17 +280,7 @@ fn robot_loss(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fi
     for _ in 0..samples {
         let mut config = config(dir, cache);
         config.scenario = Some(dir.join("scenarios/spare-robot-bedridden-alone.yaml"));
-        let mut run = ProcessRun::start(&ProcessesConfig {
-            run: config,
-            executable: std::env::current_exe()?,
-            heartbeat_timeout_s: 60.0,
-            trace: None,
-            svg: None,
-            echo: false,
-        })?;
-        tick_until(&mut run, "every robot being ready", |run| {
-            run.coordinator().all_ready()
-        })?;
+        let mut run = start_ready(config)?;
         run.kill_robot("turtlebot2")?;
         tick_until(&mut run, "the killed robot being seen lost", |run| {
             run.coordinator().phase("turtlebot2") == Some(adaptask_coordinator::RobotPhase::Lost)
