@@ -165,8 +165,19 @@ impl SessionConfig {
                 .map_err(|e| ZenohError::Config(format!("{key} = {value}: {e}")))
         };
         set(&mut config, "mode", json(&mode))?;
-        set(&mut config, "listen/endpoints", json(&self.listen))?;
-        set(&mut config, "connect/endpoints", json(&self.connect))?;
+        let single_stream = |endpoints: &[String]| -> Vec<String> {
+            endpoints.iter().map(|e| single_stream_quic(e)).collect()
+        };
+        set(
+            &mut config,
+            "listen/endpoints",
+            json(&single_stream(&self.listen)),
+        )?;
+        set(
+            &mut config,
+            "connect/endpoints",
+            json(&single_stream(&self.connect)),
+        )?;
         set(
             &mut config,
             "scouting/multicast/enabled",
@@ -237,6 +248,33 @@ impl SessionConfig {
     }
 }
 
+/// `endpoint`, a QUIC one carried on a single stream (`multistream=0`)
+/// unless it says otherwise.
+///
+/// Decision: with one QUIC stream per priority (Zenoh's default), a put
+/// can overtake the declaration of the key expression it names, which goes
+/// out at the declarations' priority on another stream; the receiver then
+/// cannot resolve the key and drops the put (eclipse-zenoh/zenoh#980). A
+/// publisher's first put right after its declaration was lost that way
+/// about one time in two on this machine (tests/tls.rs). One stream keeps
+/// the order in which they were sent, as TCP does.
+fn single_stream_quic(endpoint: &str) -> String {
+    if !endpoint.starts_with("quic/") || endpoint.contains("multistream=") {
+        return endpoint.to_string();
+    }
+    let (locator, config) = match endpoint.split_once('#') {
+        Some((locator, config)) => (locator, Some(config)),
+        None => (endpoint, None),
+    };
+    let separator = if locator.contains('?') { ';' } else { '?' };
+    let mut out = format!("{locator}{separator}multistream=0");
+    if let Some(config) = config {
+        out.push('#');
+        out.push_str(config);
+    }
+    out
+}
+
 fn json(value: &impl serde::Serialize) -> String {
     serde_json::to_string(value).unwrap_or_default()
 }
@@ -266,6 +304,23 @@ pub fn free_loopback_port() -> Result<u16, ZenohError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn quic_endpoints_are_single_stream_unless_they_say_otherwise() {
+        assert_eq!(
+            single_stream_quic("quic/127.0.0.1:7447"),
+            "quic/127.0.0.1:7447?multistream=0"
+        );
+        assert_eq!(
+            single_stream_quic("quic/h:1?rel=1#iface=eth0"),
+            "quic/h:1?rel=1;multistream=0#iface=eth0"
+        );
+        assert_eq!(
+            single_stream_quic("quic/h:1?multistream=1"),
+            "quic/h:1?multistream=1"
+        );
+        assert_eq!(single_stream_quic("tcp/h:1"), "tcp/h:1");
+    }
 
     #[test]
     fn plaintext_only_on_loopback_unless_insecure() {
