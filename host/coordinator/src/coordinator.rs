@@ -121,6 +121,8 @@ pub struct Coordinator {
     pub(crate) deployed_plugins: BTreeSet<String>,
     /// Roles handed back to a robot that came back (`reconcile: keep-original`).
     pub(crate) handovers: Vec<crate::replacement::Handover>,
+    /// Where accepted changes, the coalition and decisions are kept (`--state`).
+    pub(crate) journal: Option<crate::journal::Journal>,
     pub(crate) span: tracing::Span,
 }
 
@@ -187,6 +189,7 @@ impl Coordinator {
             next_explain_s: 0.0,
             deployed_plugins: BTreeSet::new(),
             handovers: Vec::new(),
+            journal: None,
             span,
         })
     }

@@ -21,11 +21,12 @@ use adaptask_mission::{
 use adaptask_plugin_host::PluginKind as World;
 use serde::{Deserialize, Serialize};
 
-use crate::catalog::PluginCatalog;
+use crate::catalog::{PluginCatalog, sha256_hex};
 use crate::coordinator::{Coordinator, Stage};
 use crate::distribution::{TriggerChange, plan_updates, trigger_ref};
 use crate::error::DeployError;
 use crate::inventory::RobotPhase;
+use crate::journal::{JournalChange, JournaledPlugin};
 
 /// An alternative to deploy into the running mission, with plugins.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -340,12 +341,26 @@ impl Coordinator {
                 trigger: Some(trigger_ref(&alt)),
             });
         }
+        let record = JournalChange::Deploy {
+            path: name,
+            yaml: request.yaml,
+            plugins: request
+                .plugins
+                .iter()
+                .map(|(name, bytes)| JournaledPlugin {
+                    name: name.clone(),
+                    sha256: sha256_hex(bytes),
+                })
+                .collect(),
+        };
         let change = Change {
             alternative: alt.name.clone(),
             refines: alt.refines.clone(),
             action,
             plugins: needed,
             added,
+            record,
+            given: request.plugins,
         };
         self.commit(next, catalog, update, &triggers, change)
     }
@@ -368,6 +383,10 @@ impl Coordinator {
             action: DeployAction::Retracted,
             plugins: Vec::new(),
             added: BTreeSet::new(),
+            record: JournalChange::Retract {
+                alternative: old.name.clone(),
+            },
+            given: Vec::new(),
         };
         let catalog = self.catalog.clone();
         self.commit(next, catalog, update, &triggers, change)
@@ -459,6 +478,13 @@ impl Coordinator {
             .map(|r| (r.robot.clone(), r.role.clone()))
             .collect();
         let (order, default) = selection(next.folder(), &change.refines);
+        // Durable before anything changes: a deploy is answered only once
+        // it would survive a restart, and one that cannot be journaled is refused.
+        if let Some(journal) = self.journal.as_mut() {
+            journal
+                .record_change(&change.record, &change.given)
+                .map_err(DeployError::Journal)?;
+        }
         // Commit.
         self.stage = Stage::Running(Box::new(next));
         self.catalog = catalog;
@@ -515,4 +541,8 @@ struct Change {
     plugins: Vec<String>,
     /// Names whose newest version this change brought.
     added: BTreeSet<String>,
+    /// What the journal keeps of it.
+    record: JournalChange,
+    /// The plugins given with it (name, bytes).
+    given: Vec<(String, Vec<u8>)>,
 }

@@ -35,12 +35,21 @@ pub enum CoordinatorError {
     /// Receiving from the bus failed (decode errors are logged, not returned).
     #[error("the coordinator cannot receive: {0}")]
     Bus(#[from] BusError),
+    /// The journal cannot be opened, read or written.
+    #[error(transparent)]
+    Journal(#[from] crate::journal::JournalError),
+    /// The journal's changes cannot be applied to the mission: nothing was.
+    #[error("cannot resume: {0}")]
+    Resume(String),
 }
 
 /// Why a deploy or retract was refused. Nothing changed: no plan, no
 /// catalog entry, no message.
 #[derive(Debug, thiserror::Error)]
 pub enum DeployError {
+    /// The change could not be made durable, so it was not made.
+    #[error("not applied, since it could not be journaled: {0}")]
+    Journal(crate::journal::JournalError),
     /// The mission is not running: still forming its coalition, or ended.
     #[error("mission `{mission}` is {state}; alternatives can be deployed only while it runs")]
     NotRunning {

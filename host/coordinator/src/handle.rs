@@ -315,6 +315,14 @@ impl Coordinator {
                 self.info(Some(robot), text);
             }
         }
+        self.journal_decision(
+            &task,
+            &crate::journal::JournaledDecision {
+                robot: robot.to_string(),
+                alternative: alternative.clone(),
+                answers: answers.clone(),
+            },
+        );
         self.decisions.insert(
             task.clone(),
             Decision {

@@ -27,6 +27,8 @@
 //! - [`catalog`] — [`PluginCatalog`]: component bytes by name and SHA-256, versioned.
 //! - [`status`] — [`Status`] for `adaptask status` (Serialize, Display);
 //!   `used_plugins` — the plugins the mission uses, which it lists.
+//! - [`journal`] — [`Journal`]: the mission state on disk (redb), for `--resume`;
+//!   `resume` — a journal's deploys and retracts applied to a new coordinator.
 //! - [`log`] — [`LogLine`]: the live log of what happened.
 //! - [`error`] — [`CoordinatorError`], [`DeployError`].
 //! - [`control`] — the control endpoint: a private Unix socket, its server and client.
@@ -41,8 +43,10 @@ mod explain;
 mod forming;
 mod handle;
 pub mod inventory;
+pub mod journal;
 pub mod log;
 mod replacement;
+mod resume;
 pub mod status;
 mod used_plugins;
 
@@ -54,5 +58,6 @@ pub use coordinator::{Coordinator, CoordinatorConfig, Outcome};
 pub use deploy::{DeployAction, DeployReport, DeployRequest, PluginVersion, Recruit, RobotUpdate};
 pub use error::{CoordinatorError, DeployError};
 pub use inventory::RobotPhase;
+pub use journal::{Journal, JournalError, JournalOptions, JournalState};
 pub use log::{LogLevel, LogLine};
 pub use status::{AdaptableStatus, AnswerStatus, MissionState, RobotStatus, Status};

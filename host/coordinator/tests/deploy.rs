@@ -12,15 +12,7 @@ const BED_TABLE: &str = "missions/food-delivery/alternatives/bed_table_service.y
 const ASSISTANT: &str = "missions/food-delivery/alternatives/assistant_places_meal.yaml";
 
 fn request(path: &str, plugins: &[&str]) -> DeployRequest {
-    let path = repo(path);
-    DeployRequest {
-        yaml: std::fs::read_to_string(&path).expect("alternative file"),
-        path,
-        plugins: plugins
-            .iter()
-            .map(|name| (name.to_string(), component(name)))
-            .collect(),
-    }
+    common::deploy_request(path, plugins)
 }
 
 /// The food-delivery mission started without bed_table_service (and its

@@ -45,6 +45,9 @@ pub struct RunConfig {
     /// mission (`None`: the shipped plugins and the mission folder's own,
     /// loaded when the run is set up; [`crate::MissionPlugins::load`]).
     pub plugins: Option<PluginSet>,
+    /// Where the coordinator journals the mission state, and whether it
+    /// resumes from it (`--state DIR`, `--resume`; `None`: no journal).
+    pub journal: Option<adaptask_coordinator::JournalOptions>,
 }
 
 impl RunConfig {
@@ -62,6 +65,7 @@ impl RunConfig {
             sensing_noise: 0.0,
             decide_early: false,
             plugins: None,
+            journal: None,
         }
     }
 

@@ -11,7 +11,7 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use adaptask_coordinator::{Coordinator, CoordinatorConfig, Outcome};
+use adaptask_coordinator::{Coordinator, CoordinatorConfig, Journal, JournalOptions, Outcome};
 use adaptask_mission::MissionFolder;
 use adaptask_plugin_host::{HostConfig, PluginHost};
 use adaptask_protocol::{Address, Bus, InProcessBus};
@@ -134,8 +134,9 @@ pub fn start_coordinator(
     heartbeat_timeout_s: f64,
     endpoint: Box<dyn adaptask_protocol::Endpoint>,
     host: Arc<PluginHost>,
+    journal: Option<&JournalOptions>,
 ) -> Result<Coordinator, RunError> {
-    Coordinator::new(
+    let mut coordinator = Coordinator::new(
         CoordinatorConfig {
             catalog: plugins.catalog(),
             knowledge: clinical_records(world),
@@ -150,7 +151,17 @@ pub fn start_coordinator(
         endpoint,
         host,
     )
-    .map_err(|e| RunError::Coordinator(e.to_string()))
+    .map_err(|e| RunError::Coordinator(e.to_string()))?;
+    if let Some(options) = journal {
+        match Journal::open_with(options, &folder.mission.name) {
+            Ok(journal) => coordinator
+                .attach_journal(journal)
+                .map_err(|e| RunError::Coordinator(e.to_string()))?,
+            Err(e) if options.optional() => coordinator.warn_no_journal(&e),
+            Err(e) => return Err(RunError::Coordinator(e.to_string())),
+        }
+    }
+    Ok(coordinator)
 }
 
 /// The robot hosts' own configuration, from the mission's robot inventory.
@@ -203,6 +214,7 @@ impl EmbeddedRun {
             config.heartbeat_timeout_s,
             bus.open(&Address::Coordinator)?,
             host.clone(),
+            config.journal.as_ref(),
         )?;
         let mut robots = Vec::new();
         for id in &ids {

@@ -50,6 +50,8 @@ pub struct Args {
     /// Where compiled plugins are cached (default: the user's cache directory).
     #[arg(long)]
     pub cache_dir: Option<PathBuf>,
+    #[command(flatten)]
+    pub state: super::state::StateArgs,
 }
 
 /// With --certs, the router's access control: the robots of the mission's
@@ -79,6 +81,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     config.scenario = args.scenario.clone();
     config.without = args.without.clone();
     config.explain = args.explain;
+    config.journal = Some(args.state.options());
     config.cache_dir = args
         .cache_dir
         .clone()

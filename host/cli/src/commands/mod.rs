@@ -23,5 +23,6 @@ pub mod scenarios;
 pub mod sim;
 pub mod sim_host;
 pub mod simulator;
+pub mod state;
 pub mod status;
 pub mod wit;

@@ -96,6 +96,8 @@ pub struct Args {
     /// plans carry only the chosen alternative. Other tasks are left to the robots.
     #[arg(long, conflicts_with = "watch")]
     pub decide_early: bool,
+    #[command(flatten)]
+    pub state: super::state::StateArgs,
 }
 
 /// A positive, finite number of seconds.
@@ -143,6 +145,7 @@ fn config(args: &Args) -> RunConfig {
     config.sensing_noise = args.sensing_noise;
     config.decide_early = args.decide_early;
     config.cache_dir = args.cache_dir.clone().or_else(default_cache_dir);
+    config.journal = Some(args.state.options());
     config
 }
 

@@ -8,7 +8,7 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use adaptask_coordinator::{Coordinator, CoordinatorConfig, PluginCatalog};
+use adaptask_coordinator::{Coordinator, CoordinatorConfig, DeployRequest, PluginCatalog};
 use adaptask_mission::model::Pose;
 use adaptask_mission::{MissionFolder, load};
 use adaptask_plugin_artifacts::{Kind, PLUGINS};
@@ -56,6 +56,20 @@ pub fn catalog_without(without: &[&str]) -> PluginCatalog {
 }
 
 /// The bytes of a built component.
+/// A deploy of the alternative file at `path` (in the repository) with
+/// the built components of `plugins`.
+pub fn deploy_request(path: &str, plugins: &[&str]) -> DeployRequest {
+    let path = repo(path);
+    DeployRequest {
+        yaml: std::fs::read_to_string(&path).expect("alternative file"),
+        path,
+        plugins: plugins
+            .iter()
+            .map(|name| (name.to_string(), component(name)))
+            .collect(),
+    }
+}
+
 pub fn component(name: &str) -> Vec<u8> {
     adaptask_plugin_artifacts::by_name(name)
         .unwrap_or_else(|| panic!("no component {name}"))

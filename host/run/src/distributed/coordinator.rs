@@ -120,6 +120,7 @@ impl CoordinatorService {
             config.heartbeat_timeout_s,
             endpoint,
             host,
+            config.run.journal.as_ref(),
         )?;
         Ok(Self {
             coordinator,

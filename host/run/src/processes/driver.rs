@@ -145,6 +145,7 @@ impl ProcessRun {
             config.heartbeat_timeout_s,
             bus.open(&Address::Coordinator)?,
             host,
+            run.journal.as_ref(),
         )?;
         let mut this = Self {
             coordinator,

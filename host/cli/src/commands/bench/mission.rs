@@ -13,6 +13,12 @@
 //! the simulator and each robot a client process of it), the real plugins,
 //! the AOT cache warmed once before measuring.
 //!
+//! `journal_commit_us` is one deploy made durable in the coordinator's
+//! journal (`Journal::record_change`, the call a deploy waits for: the
+//! bed-table alternative with its two plugins, a redb commit with fsync),
+//! against a baseline of the same bytes written to a new file and
+//! `fsync`ed (`sync_all`), in the same directory, alternating.
+//!
 //! The Zenoh figures (`zenoh_*`) are measured in a child process of this
 //! one (`--zenoh-figures`, hidden), whose robot and simulator processes
 //! write their live log to its standard output, which goes nowhere:
@@ -299,6 +305,60 @@ fn robot_loss(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fi
     )])
 }
 
+/// One deploy made durable in the journal, against the same bytes written
+/// and fsynced to a file of their own.
+fn journal_commit(dir: &Path, samples: usize) -> anyhow::Result<Figure> {
+    use adaptask_coordinator::journal::{JournalChange, JournaledPlugin};
+    use adaptask_coordinator::{Journal, JournalOptions, sha256_hex};
+    use std::io::Write as _;
+    let request = deploy_request(dir)?;
+    let plugins: Vec<(String, Vec<u8>)> = ["trigger-bedridden-alone", "skill-unfold-bed-table"]
+        .iter()
+        .map(|name| super::plugins::component(name).map(|bytes| (name.to_string(), bytes)))
+        .collect::<anyhow::Result<_>>()?;
+    let change = JournalChange::Deploy {
+        path: request.path.display().to_string(),
+        yaml: request.yaml.clone(),
+        plugins: plugins
+            .iter()
+            .map(|(name, bytes)| JournaledPlugin {
+                name: name.clone(),
+                sha256: sha256_hex(bytes),
+            })
+            .collect(),
+    };
+    let state = tempfile::tempdir().context("cannot create a state directory")?;
+    let mut journal = Journal::open_with(
+        &JournalOptions {
+            dir: Some(state.path().to_path_buf()),
+            resume: false,
+        },
+        "bench",
+    )?;
+    let bytes: Vec<u8> = plugins
+        .iter()
+        .flat_map(|(_, b)| b.iter().copied())
+        .chain(request.yaml.bytes())
+        .collect();
+    let (mut commit_us, mut fsync_us) = (Vec::new(), Vec::new());
+    for i in 0..samples.max(5) * 4 {
+        let started = Instant::now();
+        journal.record_change(&change, &plugins)?;
+        commit_us.push(started.elapsed().as_secs_f64() * 1e6);
+        let started = Instant::now();
+        let mut file = std::fs::File::create(state.path().join(format!("baseline-{i}")))?;
+        file.write_all(&bytes)?;
+        file.sync_all()?;
+        fsync_us.push(started.elapsed().as_secs_f64() * 1e6);
+    }
+    Ok(Figure::with_baseline(
+        "journal_commit_us",
+        median(commit_us),
+        "us",
+        median(fsync_us),
+    ))
+}
+
 /// Over Zenoh (`run --zenoh` on loopback), one run per sample: a deploy of
 /// the new alternative until every robot it involves is ready, the
 /// decision's round trip, then two robots the coalition does not need seen
@@ -518,6 +578,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     figures.push(round_trip_in_process(dir, cache.path(), samples)?);
     figures.extend(processes(dir, cache.path(), samples)?);
     figures.extend(robot_loss(dir, cache.path(), samples)?);
+    figures.push(journal_commit(dir, samples)?);
     figures.extend(zenoh_in_child(&args, cache.path(), samples)?);
     Ok(figures)
 }

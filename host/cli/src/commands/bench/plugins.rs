@@ -69,7 +69,8 @@ pub(super) fn micros(start: Instant) -> f64 {
     start.elapsed().as_secs_f64() * 1e6
 }
 
-fn component(name: &str) -> anyhow::Result<Vec<u8>> {
+/// The built component of plugin `name`.
+pub(super) fn component(name: &str) -> anyhow::Result<Vec<u8>> {
     adaptask_plugin_artifacts::by_name(name)
         .with_context(|| format!("plugin `{name}` was not built"))?
         .bytes()
