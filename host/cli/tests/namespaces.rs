@@ -16,18 +16,20 @@
 mod common;
 #[path = "common/netns.rs"]
 mod netns;
+#[path = "common/process.rs"]
+mod process;
 #[path = "common/proxy.rs"]
 mod proxy;
 
-use std::io::{BufRead as _, BufReader, Read, Write as _};
+use std::io::{Read, Write as _};
 use std::net::{Ipv4Addr, SocketAddr, TcpListener};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, ExitStatus, Stdio};
+use std::process::{Command, Stdio};
 use std::sync::Arc;
-use std::sync::mpsc::{Receiver, RecvTimeoutError};
 use std::time::{Duration, Instant};
 
 use netns::Network;
+use process::Process;
 
 /// The longest any single wait may take.
 const WATCHDOG: Duration = Duration::from_secs(120);
@@ -122,135 +124,6 @@ fn networks_possible() -> bool {
         Err(reason) => {
             say(&format!("skipped: {reason}"));
             false
-        }
-    }
-}
-
-/// A participant's process: its stdout and stderr lines, stamped as they arrive.
-struct Process {
-    name: String,
-    child: Child,
-    lines: Receiver<(Instant, String)>,
-    /// The lines read so far and when each arrived.
-    seen: Vec<(Instant, String)>,
-}
-
-impl Process {
-    fn start(name: &str, mut command: Command) -> Self {
-        let mut child = command
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap_or_else(|e| panic!("{name}: cannot start: {e}"));
-        let (tx, lines) = std::sync::mpsc::channel();
-        let stdout: Box<dyn Read + Send> = Box::new(child.stdout.take().expect("stdout"));
-        let stderr: Box<dyn Read + Send> = Box::new(child.stderr.take().expect("stderr"));
-        for stream in [stdout, stderr] {
-            let tx = tx.clone();
-            std::thread::spawn(move || {
-                for line in BufReader::new(stream).lines().map_while(Result::ok) {
-                    if tx.send((Instant::now(), line)).is_err() {
-                        break;
-                    }
-                }
-            });
-        }
-        Self {
-            name: name.to_string(),
-            child,
-            lines,
-            seen: Vec::new(),
-        }
-    }
-
-    /// The next line satisfying `wanted` and when it arrived; `Err` says
-    /// why none came (the watchdog, or the end of the output).
-    fn wait_for(
-        &mut self,
-        what: &str,
-        wanted: impl Fn(&str) -> bool,
-    ) -> Result<(Instant, String), String> {
-        let deadline = Instant::now() + WATCHDOG;
-        loop {
-            let left = deadline.saturating_duration_since(Instant::now());
-            match self.lines.recv_timeout(left) {
-                Ok((at, line)) => {
-                    self.seen.push((at, line.clone()));
-                    if wanted(&line) {
-                        return Ok((at, line));
-                    }
-                }
-                Err(RecvTimeoutError::Timeout) => {
-                    return Err(format!(
-                        "watchdog: {what} never came from the {}",
-                        self.name
-                    ));
-                }
-                Err(RecvTimeoutError::Disconnected) => {
-                    return Err(format!("the {} ended before {what}", self.name));
-                }
-            }
-        }
-    }
-
-    /// Reads what is there without waiting.
-    fn drain(&mut self) {
-        while let Ok(line) = self.lines.try_recv() {
-            self.seen.push(line);
-        }
-    }
-
-    /// Reads to the end of the output and waits for the exit, until `deadline`.
-    fn finish(&mut self, deadline: Instant) -> Result<ExitStatus, String> {
-        loop {
-            let left = deadline.saturating_duration_since(Instant::now());
-            match self.lines.recv_timeout(left) {
-                Ok(line) => self.seen.push(line),
-                Err(RecvTimeoutError::Disconnected) => break,
-                Err(RecvTimeoutError::Timeout) => {
-                    return Err(format!("watchdog: the {} did not end", self.name));
-                }
-            }
-        }
-        self.child
-            .wait()
-            .map_err(|e| format!("waiting for the {}: {e}", self.name))
-    }
-
-    /// Its output so far, the last `lines` lines.
-    fn tail(&mut self, lines: usize) -> String {
-        self.drain();
-        let from = self.seen.len().saturating_sub(lines);
-        format!(
-            "--- {} ({} lines, the last {}):\n{}",
-            self.name,
-            self.seen.len(),
-            self.seen.len() - from,
-            self.text(from)
-        )
-    }
-
-    /// Its output from line `from` on.
-    fn text(&self, from: usize) -> String {
-        let lines: Vec<&str> = self.seen[from..].iter().map(|(_, l)| l.as_str()).collect();
-        lines.join("\n")
-    }
-
-    /// When the first line containing `needle` arrived.
-    fn arrival(&self, needle: &str) -> Option<Instant> {
-        self.seen
-            .iter()
-            .find(|(_, line)| line.contains(needle))
-            .map(|(at, _)| *at)
-    }
-}
-
-impl Drop for Process {
-    fn drop(&mut self) {
-        if matches!(self.child.try_wait(), Ok(None)) {
-            let _ = self.child.kill();
-            let _ = self.child.wait();
         }
     }
 }
@@ -435,7 +308,7 @@ impl Run {
 
     /// The coordinator's next line satisfying `wanted`; panics with the report.
     fn wait(&mut self, what: &str, wanted: impl Fn(&str) -> bool) -> (Instant, String) {
-        match self.coordinator.wait_for(what, wanted) {
+        match self.coordinator.wait_for(what, WATCHDOG, wanted) {
             Ok(found) => found,
             Err(e) => self.fail(&e),
         }
@@ -443,7 +316,7 @@ impl Run {
 
     /// The next line of `self.others[index]` satisfying `wanted`.
     fn wait_other(&mut self, index: usize, what: &str, wanted: impl Fn(&str) -> bool) {
-        if let Err(e) = self.others[index].wait_for(what, wanted) {
+        if let Err(e) = self.others[index].wait_for(what, WATCHDOG, wanted) {
             self.fail(&e);
         }
     }
