@@ -1,6 +1,7 @@
 //! `adaptask graph`: Graphviz DOT of a mission's iHTN, drawn like the paper's
 //! figures (render with `adaptask graph missions/food-delivery | dot -Tpng -o ihtn.png`),
-//! or with `--plans` of the robots' local plans.
+//! or with `--plans` of the robots' local plans; `--svg` draws it as SVG
+//! without Graphviz ([`super::graph_svg`]).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -15,9 +16,12 @@ pub struct Args {
     /// Draw the local plans (one cluster per robot) instead of the iHTN.
     #[arg(long)]
     pub plans: bool,
-    /// Write the DOT text to this file instead of stdout.
+    /// Write the drawing to this file instead of stdout.
     #[arg(long, short)]
     pub out: Option<PathBuf>,
+    /// Draw SVG (laid out by layout-rs, no Graphviz needed) instead of DOT.
+    #[arg(long)]
+    pub svg: bool,
 }
 
 /// Runs `adaptask graph`.
@@ -33,6 +37,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     } else {
         adaptask_mission::dot::ihtn(&folder)
     };
+    let text = if args.svg {
+        super::graph_svg::svg(&text)?
+    } else {
+        text
+    };
     match &args.out {
         Some(path) => std::fs::write(path, &text)
             .with_context(|| format!("cannot write {}", path.display()))?,
@@ -46,6 +55,10 @@ mod tests {
     use super::*;
 
     fn draw(plans: bool) -> String {
+        draw_as(plans, false)
+    }
+
+    fn draw_as(plans: bool, svg: bool) -> String {
         let dir =
             std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
         let out =
@@ -54,6 +67,7 @@ mod tests {
             dir,
             plans,
             out: Some(out.clone()),
+            svg,
         })
         .expect("draws");
         let text = std::fs::read_to_string(&out).expect("written");
@@ -72,11 +86,32 @@ mod tests {
     }
 
     #[test]
+    fn draws_the_ihtn_and_the_plans_as_svg() {
+        let ihtn = draw_as(false, true);
+        assert!(ihtn.contains("<svg"), "{ihtn}");
+        for label in [
+            "meal_delivery",
+            "deliver_meal",
+            "bed_table_service",
+            "m_delivery",
+        ] {
+            assert!(ihtn.contains(label), "the iHTN drawing names {label}");
+        }
+        let plans = draw_as(true, true);
+        assert!(plans.contains("<svg"), "{plans}");
+        assert!(
+            plans.contains("turtlebot2"),
+            "the plans drawing names the robots"
+        );
+    }
+
+    #[test]
     fn missing_folder_is_a_clear_error() {
         let err = run(Args {
             dir: "no/such/mission".into(),
             plans: false,
             out: None,
+            svg: false,
         })
         .expect_err("no folder");
         assert!(format!("{err:#}").contains("no/such/mission"), "{err:#}");

@@ -8,6 +8,7 @@ pub mod deploy;
 pub mod experiment;
 pub mod folder;
 pub mod graph;
+pub mod graph_svg;
 pub mod import;
 pub mod network;
 pub mod plan;
