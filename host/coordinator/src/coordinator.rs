@@ -123,6 +123,12 @@ pub struct Coordinator {
     pub(crate) handovers: Vec<crate::replacement::Handover>,
     /// Where accepted changes, the coalition and decisions are kept (`--state`).
     pub(crate) journal: Option<crate::journal::Journal>,
+    /// The coalition (role → robot) last written to the journal.
+    pub(crate) journaled_roles: BTreeMap<String, String>,
+    /// A coordinator resumed mid-mission waiting for its robots to rejoin.
+    pub(crate) rejoining: Option<crate::rejoin::Rejoining>,
+    /// Whether every coalition robot rejoined, once the wait ended.
+    pub(crate) reconciled: Option<bool>,
     pub(crate) span: tracing::Span,
 }
 
@@ -190,6 +196,9 @@ impl Coordinator {
             deployed_plugins: BTreeSet::new(),
             handovers: Vec::new(),
             journal: None,
+            journaled_roles: BTreeMap::new(),
+            rejoining: None,
+            reconciled: None,
             span,
         })
     }
@@ -213,8 +222,11 @@ impl Coordinator {
                 Err(other) => return Err(other.into()),
             }
         }
+        self.start_rejoining();
         self.try_form();
         self.watch();
+        self.journal_coalition();
+        self.rejoin_gone();
         self.explain_due();
         Ok(())
     }
@@ -368,12 +380,26 @@ impl Coordinator {
     /// (it is lost only by its heartbeat); any other failure to reach a
     /// coalition robot fails the mission.
     pub(crate) fn send(&mut self, robot: &str, message: CoordinatorToRobot) {
+        self.send_or_log(robot, message, true);
+    }
+
+    /// Sends `message` to `robot`, like [`Coordinator::send`], but a robot
+    /// that does not listen is only a debug event (a question to every
+    /// robot of `robots.yaml`, some of which may not run).
+    pub(crate) fn send_quietly(&mut self, robot: &str, message: CoordinatorToRobot) {
+        self.send_or_log(robot, message, false);
+    }
+
+    fn send_or_log(&mut self, robot: &str, message: CoordinatorToRobot, loud: bool) {
         let to = Address::robot(robot);
         match self
             .endpoint
             .send(&to, &Message::CoordinatorToRobot(message))
         {
             Ok(()) => {}
+            Err(BusError::NoReceiver(_)) if !loud => {
+                tracing::debug!(robot, "does not listen; message dropped");
+            }
             Err(BusError::NoReceiver(_)) => self.warn(
                 Some(robot),
                 "does not listen; message dropped (a robot that stays silent is lost by its heartbeat)".to_string(),

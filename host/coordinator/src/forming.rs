@@ -61,10 +61,9 @@ impl Coordinator {
         for warning in refused {
             self.warn(None, warning);
         }
-        let formed = running.plans().coalition.clone();
         self.stage = Stage::Running(Box::new(running));
         self.info(None, format!("coalition formed: {}", roles.join(", ")));
-        self.journal_coalition(&formed);
+        self.journal_coalition();
         for out in outgoing {
             let summary = out.summary().join(", ");
             let robot = out.robot.clone();

@@ -48,7 +48,7 @@ impl Coordinator {
                 return;
             }
         };
-        let robot = robot_of(&message).to_string();
+        let robot = message.robot().to_string();
         let span = self
             .inventory
             .get(&robot)
@@ -56,6 +56,10 @@ impl Coordinator {
         let _entered = span.enter();
         match message {
             RobotToCoordinator::Hello(hello) => self.on_hello(hello),
+            RobotToCoordinator::Rejoined(rejoin) => self.on_rejoined(*rejoin),
+            RobotToCoordinator::Heartbeat { .. } if !self.inventory.contains(&robot) => {
+                self.ask_rejoin(&robot);
+            }
             _ if !self.inventory.contains(&robot) => {
                 tracing::debug!(
                     robot,
@@ -101,33 +105,8 @@ impl Coordinator {
 
     fn on_hello(&mut self, hello: Hello) {
         let robot = hello.robot.clone();
-        if hello.protocol_version != PROTOCOL_VERSION {
-            let reason = format!(
-                "robot `{robot}` speaks protocol version {}, but this coordinator speaks version {PROTOCOL_VERSION}; run robots and coordinator of the same adaptask release",
-                hello.protocol_version
-            );
-            self.refuse(&robot, reason);
+        if !self.admit(&hello) {
             return;
-        }
-        if self.folder().robot(&robot).is_none() {
-            let reason = format!(
-                "robot `{robot}` is not in robots.yaml of mission `{}` (robots: {}); add it there to use it",
-                self.folder().mission.name,
-                robot_list(self.folder())
-            );
-            self.refuse(&robot, reason);
-            return;
-        }
-        let parent = self.span.clone();
-        if self.inventory.hello(&hello, self.now_s, &parent) {
-            let (x, y, _) = hello.pose;
-            self.info(
-                Some(&robot),
-                format!(
-                    "said hello ({}, battery {:.0} %, at ({x:.2}, {y:.2}))",
-                    hello.state, hello.battery
-                ),
-            );
         }
         if let Some(outcome) = self.outcome.clone() {
             let reason = match outcome {
@@ -147,6 +126,41 @@ impl Coordinator {
             RobotPhase::Released => self.release(&robot),
             RobotPhase::Assigned => self.resend_assignment(&robot),
         }
+    }
+
+    /// Refuses a hello of another protocol version or from a robot not in
+    /// `robots.yaml`; otherwise keeps it in the inventory. Whether it was kept.
+    pub(crate) fn admit(&mut self, hello: &Hello) -> bool {
+        let robot = hello.robot.clone();
+        if hello.protocol_version != PROTOCOL_VERSION {
+            let reason = format!(
+                "robot `{robot}` speaks protocol version {}, but this coordinator speaks version {PROTOCOL_VERSION}; run robots and coordinator of the same adaptask release",
+                hello.protocol_version
+            );
+            self.refuse(&robot, reason);
+            return false;
+        }
+        if self.folder().robot(&robot).is_none() {
+            let reason = format!(
+                "robot `{robot}` is not in robots.yaml of mission `{}` (robots: {}); add it there to use it",
+                self.folder().mission.name,
+                robot_list(self.folder())
+            );
+            self.refuse(&robot, reason);
+            return false;
+        }
+        let parent = self.span.clone();
+        if self.inventory.hello(hello, self.now_s, &parent) {
+            let (x, y, _) = hello.pose;
+            self.info(
+                Some(&robot),
+                format!(
+                    "said hello ({}, battery {:.0} %, at ({x:.2}, {y:.2}))",
+                    hello.state, hello.battery
+                ),
+            );
+        }
+        true
     }
 
     fn refuse(&mut self, robot: &str, reason: String) {
@@ -214,6 +228,7 @@ impl Coordinator {
 
     fn on_heartbeat(&mut self, robot: &str, report: RobotReport) {
         self.seen(robot);
+        self.ask_rejoin(robot);
         self.max_step = self.max_step.max(report.step);
         let Some(record) = self.inventory.get_mut(robot) else {
             return;
@@ -224,10 +239,18 @@ impl Coordinator {
             return;
         }
         let changed = record.report.current != report.current;
+        let moved = record.report.position != report.position;
         let current = report.current.clone();
         record.report = report.clone();
+        let confirmed = match (&record.role, record.ready) {
+            (Some(role), Some(ready)) if moved => Some((role.clone(), ready)),
+            _ => None,
+        };
         if changed {
             self.progress(Some(robot), current);
+        }
+        if let Some((role, revision)) = confirmed {
+            self.journal_position(robot, role, &report.position, revision);
         }
         self.hand_over(robot, &report);
     }
@@ -269,7 +292,7 @@ impl Coordinator {
         }
     }
 
-    fn on_deciding(&mut self, robot: &str, task: String) {
+    pub(crate) fn on_deciding(&mut self, robot: &str, task: String) {
         self.seen(robot);
         let Stage::Running(running) = &mut self.stage else {
             self.warn(
@@ -340,7 +363,7 @@ impl Coordinator {
         }
     }
 
-    fn on_done(&mut self, robot: &str) {
+    pub(crate) fn on_done(&mut self, robot: &str) {
         self.seen(robot);
         if let Some(record) = self.inventory.get_mut(robot) {
             if record.phase != RobotPhase::Assigned {
@@ -360,18 +383,5 @@ impl Coordinator {
         if all_done {
             self.complete();
         }
-    }
-}
-
-fn robot_of(message: &RobotToCoordinator) -> &str {
-    match message {
-        RobotToCoordinator::Hello(hello) => &hello.robot,
-        RobotToCoordinator::Heartbeat { robot, .. }
-        | RobotToCoordinator::FetchPlugin { robot, .. }
-        | RobotToCoordinator::Ready { robot, .. }
-        | RobotToCoordinator::Deciding { robot, .. }
-        | RobotToCoordinator::Decided { robot, .. }
-        | RobotToCoordinator::Done { robot }
-        | RobotToCoordinator::Failed { robot, .. } => robot,
     }
 }

@@ -119,6 +119,42 @@ impl Inventory {
         }
     }
 
+    /// A record for a coalition robot that a resumed coordinator expects
+    /// to rejoin: playing `role`, holding plans `revision`, last confirmed
+    /// at `position` (the journal's). Its heartbeat watch starts at `now_s`.
+    pub(crate) fn expect_rejoin(
+        &mut self,
+        robot: &adaptask_mission::model::Robot,
+        role: &str,
+        revision: PlanRevision,
+        position: adaptask_protocol::PlanPosition,
+        now_s: f64,
+        parent: &tracing::Span,
+    ) {
+        let span = tracing::info_span!(parent: parent, "robot", id = %robot.id);
+        self.robots.insert(
+            robot.id.clone(),
+            RobotRecord {
+                skills: robot.skills.clone(),
+                battery: robot.battery,
+                state: robot.state.to_string(),
+                report: RobotReport {
+                    current: "expected to rejoin".to_string(),
+                    position,
+                    ..RobotReport::default()
+                },
+                last_seen_s: now_s,
+                phase: RobotPhase::Assigned,
+                role: Some(role.to_string()),
+                revision,
+                ready: Some(revision),
+                ready_at_s: None,
+                plugins: Vec::new(),
+                span,
+            },
+        );
+    }
+
     pub(crate) fn get(&self, robot: &str) -> Option<&RobotRecord> {
         self.robots.get(robot)
     }

@@ -8,8 +8,12 @@
 //! - the mission's name (a journal resumes only its own mission);
 //! - every accepted deploy and retract, in order, with the plugins given
 //!   with a deploy by SHA-256, and those plugins' bytes;
-//! - the coalition once formed (role → robot);
-//! - every decision of an adaptable task with every trigger's answer.
+//! - the coalition once formed, and again whenever a role changes robot
+//!   (role → robot, with the bid that won);
+//! - every decision of an adaptable task with every trigger's answer;
+//! - each coalition robot's last confirmed plan position and the plan
+//!   revision it holds (committed without fsync: a crash may lose the
+//!   newest, never the store's consistency; robots report them again).
 //!
 //! A deploy or retract is committed with [`Durability::Immediate`] before
 //! it changes the running mission, so a deploy is answered only once it is
@@ -40,6 +44,7 @@ const CHANGES: TableDefinition<'static, u64, &[u8]> = TableDefinition::new("chan
 const PLUGINS: TableDefinition<'static, &str, &[u8]> = TableDefinition::new("plugins");
 const DECISIONS: TableDefinition<'static, &str, &[u8]> = TableDefinition::new("decisions");
 const STATE: TableDefinition<'static, &str, &[u8]> = TableDefinition::new("state");
+const POSITIONS: TableDefinition<'static, &str, &[u8]> = TableDefinition::new("positions");
 
 /// Where the journal is and whether to resume from it.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -50,6 +55,12 @@ pub struct JournalOptions {
     /// Rebuild the mission state from the journal there (`--resume`);
     /// otherwise a new journal replaces any old one.
     pub resume: bool,
+    /// With `resume`: the robots kept running while the coordinator was
+    /// away (a coordinator service restarted, or restarted in process), so
+    /// a mission whose coalition had formed goes on where they are: they
+    /// are asked to rejoin. Otherwise the mission starts again from its
+    /// start (its robots restarted with it).
+    pub reconcile: bool,
 }
 
 impl JournalOptions {
@@ -103,18 +114,31 @@ pub struct JournaledDecision {
 /// Plugins given with a deploy: (name, component bytes), in its order.
 pub type NamedPlugins = Vec<(String, Vec<u8>)>;
 
+/// How far a coalition robot had confirmed its plans.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct JournaledPosition {
+    /// Its role.
+    pub role: String,
+    /// The steps it had taken.
+    pub position: adaptask_protocol::PlanPosition,
+    /// The plan revision it held.
+    pub revision: u64,
+}
+
 /// Everything a journal holds, checked.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct JournalState {
     /// The mission it belongs to.
     pub mission: String,
     /// Accepted deploys and retracts, in order, each deploy with its
     /// plugins' bytes (name, bytes) in the order it gave them.
     pub changes: Vec<(JournalChange, NamedPlugins)>,
-    /// The coalition formed (role → robot), if it was.
-    pub coalition: Option<BTreeMap<String, String>>,
+    /// The coalition formed, as it last stood, if it was.
+    pub coalition: Option<adaptask_mission::Coalition>,
     /// Adaptable task → its decision.
     pub decisions: BTreeMap<String, JournaledDecision>,
+    /// Robot → how far it had confirmed its plans.
+    pub positions: BTreeMap<String, JournaledPosition>,
 }
 
 /// Why a journal cannot be opened, read or written.
@@ -170,7 +194,7 @@ pub enum JournalError {
 
 /// The journal of one mission, open for writing.
 pub struct Journal {
-    db: Database,
+    db: Store,
     path: PathBuf,
     next_change: u64,
     recovered: Option<JournalState>,
@@ -209,6 +233,34 @@ fn digest(key: &[u8], payload: &[u8]) -> [u8; 32] {
     hasher.update(key);
     hasher.update(payload);
     hasher.finalize().into()
+}
+
+/// The open redb database, closed under `catch_unwind`: redb writes its
+/// allocator state when it closes, and panics on some damaged files.
+struct Store(Option<Database>);
+
+impl Store {
+    fn get(&self) -> &Database {
+        self.0
+            .as_ref()
+            .expect("the database is open until the store drops")
+    }
+}
+
+impl Drop for Store {
+    fn drop(&mut self) {
+        let Some(db) = self.0.take() else {
+            return;
+        };
+        if std::thread::panicking() {
+            // A second panic while unwinding would abort the process.
+            std::mem::forget(db);
+            return;
+        }
+        if catch_unwind(AssertUnwindSafe(move || drop(db))).is_err() {
+            tracing::warn!("the journal could not be closed cleanly (it is damaged)");
+        }
+    }
 }
 
 /// Runs a redb call, turning a panic inside it into an error: a damaged
@@ -264,7 +316,7 @@ impl Journal {
             }
         };
         let mut journal = Self {
-            db,
+            db: Store(Some(db)),
             path,
             next_change: 0,
             recovered: None,
@@ -274,6 +326,7 @@ impl Journal {
             txn.delete_table(PLUGINS)?;
             txn.delete_table(DECISIONS)?;
             txn.delete_table(STATE)?;
+            txn.delete_table(POSITIONS)?;
             txn.delete_table(META)?;
             let mut meta = txn.open_table(META)?;
             for (key, value) in [("format", FORMAT), ("mission", mission)] {
@@ -285,6 +338,7 @@ impl Journal {
             txn.open_table(PLUGINS)?;
             txn.open_table(DECISIONS)?;
             txn.open_table(STATE)?;
+            txn.open_table(POSITIONS)?;
             Ok(())
         })?;
         Ok(journal)
@@ -303,7 +357,8 @@ impl Journal {
             reason,
         };
         let db = guarded(|| Database::open(path).map_err(|e| e.to_string())).map_err(corrupt)?;
-        let state = guarded(|| read_state(&db)).map_err(corrupt)?;
+        let db = Store(Some(db));
+        let state = guarded(|| read_state(db.get())).map_err(corrupt)?;
         if state.mission != mission {
             return Err(JournalError::OtherMission {
                 path: path.to_path_buf(),
@@ -359,12 +414,12 @@ impl Journal {
         Ok(())
     }
 
-    /// Records the coalition (role → robot), durably.
+    /// Records the coalition as it stands now, durably.
     pub fn record_coalition(
         &mut self,
-        roles: &BTreeMap<String, String>,
+        coalition: &adaptask_mission::Coalition,
     ) -> Result<(), JournalError> {
-        let value = serde_json::to_vec(roles).map_err(|e| self.write_error(e.to_string()))?;
+        let value = serde_json::to_vec(coalition).map_err(|e| self.write_error(e.to_string()))?;
         let value = seal(b"coalition", &value);
         self.commit(Durability::Immediate, |txn| {
             txn.open_table(STATE)?
@@ -387,12 +442,27 @@ impl Journal {
         })
     }
 
-    /// Forgets the previous run's coalition and decisions (a resumed
-    /// mission forms and decides again), durably.
+    /// Records how far `robot` has confirmed its plans, without fsync.
+    pub fn record_position(
+        &mut self,
+        robot: &str,
+        position: &JournaledPosition,
+    ) -> Result<(), JournalError> {
+        let value = serde_json::to_vec(position).map_err(|e| self.write_error(e.to_string()))?;
+        let value = seal(robot.as_bytes(), &value);
+        self.commit(Durability::None, |txn| {
+            txn.open_table(POSITIONS)?.insert(robot, value.as_slice())?;
+            Ok(())
+        })
+    }
+
+    /// Forgets the previous run's coalition, decisions and positions (a
+    /// resumed mission forms and decides again), durably.
     pub fn clear_run(&mut self) -> Result<(), JournalError> {
         self.commit(Durability::Immediate, |txn| {
             txn.open_table(STATE)?.remove("coalition")?;
             txn.open_table(DECISIONS)?.retain(|_, _| false)?;
+            txn.open_table(POSITIONS)?.retain(|_, _| false)?;
             Ok(())
         })
     }
@@ -411,7 +481,7 @@ impl Journal {
         fill: impl FnOnce(&redb::WriteTransaction) -> Result<(), redb::Error>,
     ) -> Result<(), JournalError> {
         let done = guarded(|| {
-            let mut txn = self.db.begin_write().map_err(|e| e.to_string())?;
+            let mut txn = self.db.get().begin_write().map_err(|e| e.to_string())?;
             txn.set_durability(durability).map_err(|e| e.to_string())?;
             fill(&txn).map_err(|e| e.to_string())?;
             txn.commit().map_err(|e| e.to_string())
@@ -502,10 +572,25 @@ fn read_state(db: &Database) -> Result<JournalState, String> {
             .map_err(|e| format!("the decision of `{task}` cannot be read: {e}"))?;
         decisions.insert(task, decision);
     }
+    let mut positions = BTreeMap::new();
+    for row in txn
+        .open_table(POSITIONS)
+        .map_err(table)?
+        .iter()
+        .map_err(|e| e.to_string())?
+    {
+        let (robot, value) = row.map_err(|e| e.to_string())?;
+        let robot = robot.value().to_string();
+        let what = format!("the position of `{robot}`");
+        let position = serde_json::from_slice(unseal(robot.as_bytes(), value.value(), &what)?)
+            .map_err(|e| format!("{what} cannot be read: {e}"))?;
+        positions.insert(robot, position);
+    }
     Ok(JournalState {
         mission,
         changes,
         coalition,
         decisions,
+        positions,
     })
 }

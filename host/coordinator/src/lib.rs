@@ -28,7 +28,8 @@
 //! - [`status`] — [`Status`] for `adaptask status` (Serialize, Display);
 //!   `used_plugins` — the plugins the mission uses, which it lists.
 //! - [`journal`] — [`Journal`]: the mission state on disk (redb), for `--resume`;
-//!   `resume` — a journal's deploys and retracts applied to a new coordinator.
+//!   `resume` — a journal's deploys and retracts applied to a new coordinator;
+//!   `rejoin` — robots that kept running rejoin a coordinator resumed mid-mission.
 //! - [`log`] — [`LogLine`]: the live log of what happened.
 //! - [`error`] — [`CoordinatorError`], [`DeployError`].
 //! - [`control`] — the control endpoint: a private Unix socket, its server and client.
@@ -45,6 +46,7 @@ mod handle;
 pub mod inventory;
 pub mod journal;
 pub mod log;
+mod rejoin;
 mod replacement;
 mod resume;
 pub mod status;

@@ -380,7 +380,7 @@ fn past_decided(
 }
 
 /// A position as text, for the log: the step it starts at, and where.
-fn describe(position: &PlanPosition, plans: &adaptask_mission::RobotPlans) -> String {
+pub(crate) fn describe(position: &PlanPosition, plans: &adaptask_mission::RobotPlans) -> String {
     let (steps, at, part) = match &position.within {
         Some(w) => (
             plans.alternatives.get(&w.alternative),

@@ -3,13 +3,16 @@
 //! is formed, all or nothing; from then on every accepted change, the
 //! coalition and every decision are recorded.
 //!
-//! Decision (issue 17, first part): a resumed coordinator starts the
-//! mission again from its start, with every alternative and plugin the
-//! journal's deploys brought and without those it retracted. Robots that
-//! are still running are not reconciled yet; the previous run's coalition
-//! and decisions are named in the log and cleared from the journal.
+//! Decision (issue 17): a resumed coordinator has every alternative and
+//! plugin the journal's deploys brought and none it retracted. When its
+//! robots restarted with it (`adaptask run --resume`) the mission starts
+//! again from its start: the previous run's coalition, decisions and robots'
+//! positions are named in the log and cleared from the journal. When they
+//! kept running (`JournalOptions::reconcile`: `adaptask coordinator
+//! --resume`, a restart in process) and the coalition had formed, the
+//! mission goes on where they are (`rejoin`).
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeSet;
 
 use adaptask_mission::parse_alternative;
 
@@ -21,7 +24,19 @@ impl Coordinator {
     /// Keeps the mission state in `journal` from now on, first applying
     /// what it recovered if it was opened to resume. Only before the
     /// coalition is formed; on an error nothing changed.
-    pub fn attach_journal(&mut self, mut journal: Journal) -> Result<(), CoordinatorError> {
+    pub fn attach_journal(&mut self, journal: Journal) -> Result<(), CoordinatorError> {
+        self.attach_journal_with(journal, false)
+    }
+
+    /// Like [`Coordinator::attach_journal`]; with `reconcile`, a journal
+    /// whose coalition had formed resumes the mission where its robots are,
+    /// asking them to rejoin (they kept running while the coordinator was
+    /// away).
+    pub fn attach_journal_with(
+        &mut self,
+        mut journal: Journal,
+        reconcile: bool,
+    ) -> Result<(), CoordinatorError> {
         let Stage::Forming(folder) = &self.stage else {
             return Err(CoordinatorError::Resume(
                 "a journal is attached before the coalition is formed".into(),
@@ -35,6 +50,31 @@ impl Coordinator {
                 .map_err(|reason| {
                     CoordinatorError::Resume(format!("{}: {reason}", journal.path().display()))
                 })?;
+            let summary = format!(
+                "resumed from {}: {} and {} applied",
+                journal.path().display(),
+                count(deploys, "deploy"),
+                count(retracts, "retract"),
+            );
+            if let Some(coalition) = state.coalition.clone().filter(|_| reconcile) {
+                self.catalog = catalog;
+                self.deployed_plugins.extend(brought);
+                self.resume_running(folder, coalition, &state);
+                let roles: Vec<String> = self
+                    .journaled_roles
+                    .iter()
+                    .map(|(role, robot)| format!("{role} → {robot}"))
+                    .collect();
+                self.info(
+                    None,
+                    format!(
+                        "{summary}; the mission goes on with {}: its robots are asked to rejoin",
+                        roles.join(", ")
+                    ),
+                );
+                self.journal = Some(journal);
+                return Ok(());
+            }
             journal.clear_run().map_err(CoordinatorError::Journal)?;
             self.stage = Stage::Forming(Box::new(folder));
             self.catalog = catalog;
@@ -42,10 +82,7 @@ impl Coordinator {
             self.info(
                 None,
                 format!(
-                    "resumed from {}: {} and {} applied; the mission starts again from its start{}",
-                    journal.path().display(),
-                    count(deploys, "deploy"),
-                    count(retracts, "retract"),
+                    "{summary}; the mission starts again from its start{}",
                     previous_run(&state)
                 ),
             );
@@ -64,14 +101,40 @@ impl Coordinator {
         );
     }
 
-    /// Records the coalition just formed (a failure is a warning: the
-    /// mission goes on, and a resume would form it again anyway).
-    pub(crate) fn journal_coalition(&mut self, roles: &BTreeMap<String, String>) {
+    /// Records the coalition when it formed or a role changed robot since
+    /// it was last recorded (a failure is a warning: the mission goes on).
+    pub(crate) fn journal_coalition(&mut self) {
+        let (Some(journal), Stage::Running(running)) = (self.journal.as_mut(), &self.stage) else {
+            return;
+        };
+        if running.plans().coalition == self.journaled_roles {
+            return;
+        }
+        self.journaled_roles = running.plans().coalition.clone();
+        if let Err(e) = journal.record_coalition(running.coalition()) {
+            self.warn(None, format!("the coalition is not journaled: {e}"));
+        }
+    }
+
+    /// Records how far `robot` (playing `role`, holding plans `revision`)
+    /// has confirmed its plans.
+    pub(crate) fn journal_position(
+        &mut self,
+        robot: &str,
+        role: String,
+        position: &adaptask_protocol::PlanPosition,
+        revision: u64,
+    ) {
         let Some(journal) = self.journal.as_mut() else {
             return;
         };
-        if let Err(e) = journal.record_coalition(roles) {
-            self.warn(None, format!("the coalition is not journaled: {e}"));
+        let record = crate::journal::JournaledPosition {
+            role,
+            position: position.clone(),
+            revision,
+        };
+        if let Err(e) = journal.record_position(robot, &record) {
+            self.warn(Some(robot), format!("its position is not journaled: {e}"));
         }
     }
 
@@ -147,6 +210,7 @@ fn previous_run(state: &JournalState) -> String {
     let mut parts = Vec::new();
     if let Some(coalition) = &state.coalition {
         let roles: Vec<String> = coalition
+            .roles()
             .iter()
             .map(|(role, robot)| format!("{role} → {robot}"))
             .collect();
@@ -166,6 +230,25 @@ fn previous_run(state: &JournalState) -> String {
             })
             .collect();
         parts.push(format!("decided {}", decided.join(", ")));
+    }
+    if !state.positions.is_empty() {
+        let stood: Vec<String> = state
+            .positions
+            .iter()
+            .map(|(robot, p)| {
+                let within = p
+                    .position
+                    .within
+                    .as_ref()
+                    .map(|w| format!(", {} of {}", w.next, w.alternative))
+                    .unwrap_or_default();
+                format!(
+                    "{robot} after {} main steps{within} (plans r{})",
+                    p.position.main, p.revision
+                )
+            })
+            .collect();
+        parts.push(format!("had confirmed {}", stood.join(", ")));
     }
     if parts.is_empty() {
         String::new()

@@ -9,7 +9,9 @@ mod common;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use adaptask_coordinator::journal::{JournalChange, JournaledDecision, JournaledPlugin};
+use adaptask_coordinator::journal::{
+    JournalChange, JournaledDecision, JournaledPlugin, JournaledPosition,
+};
 use adaptask_coordinator::{
     DeployError, Journal, JournalError, JournalOptions, JournalState, sha256_hex,
 };
@@ -24,6 +26,7 @@ fn options(dir: &Path, resume: bool) -> JournalOptions {
     JournalOptions {
         dir: Some(dir.to_path_buf()),
         resume,
+        reconcile: false,
     }
 }
 
@@ -52,7 +55,8 @@ fn decision() -> JournaledDecision {
     }
 }
 
-/// A journal with `n` deploys, a retract, a coalition and a decision;
+/// A journal with `n` deploys, a retract, a coalition, a decision and two
+/// positions of a robot;
 /// returns what each commit made the whole journal hold, in order.
 fn written(dir: &Path, n: u8) -> Vec<JournalState> {
     let mut journal = Journal::open_with(&options(dir, false), MISSION).expect("a new journal");
@@ -73,15 +77,40 @@ fn written(dir: &Path, n: u8) -> Vec<JournalState> {
     journal.record_change(&retract, &[]).expect("recorded");
     state.changes.push((retract, Vec::new()));
     states.push(state.clone());
-    let roles = BTreeMap::from([("carrier_robot".to_string(), "turtlebot1".to_string())]);
-    journal.record_coalition(&roles).expect("recorded");
-    state.coalition = Some(roles);
+    let coalition = adaptask_mission::Coalition {
+        assignments: BTreeMap::from([(
+            "carrier_robot".to_string(),
+            adaptask_mission::coalition::Assignment {
+                robot: "turtlebot1".into(),
+                estimate: adaptask_mission::estimate::Estimate {
+                    time_s: 41.5,
+                    energy_pct: 3.25,
+                    end_battery_pct: 96.75,
+                },
+                viable: 2,
+            },
+        )]),
+    };
+    journal.record_coalition(&coalition).expect("recorded");
+    state.coalition = Some(coalition);
     states.push(state.clone());
     journal
         .record_decision("deliver_meal", &decision())
         .expect("recorded");
     state.decisions.insert("deliver_meal".into(), decision());
-    states.push(state);
+    states.push(state.clone());
+    for main in [3, 4] {
+        let position = JournaledPosition {
+            role: "carrier".into(),
+            position: adaptask_protocol::PlanPosition { main, within: None },
+            revision: 2,
+        };
+        journal
+            .record_position("turtlebot1", &position)
+            .expect("recorded");
+        state.positions.insert("turtlebot1".into(), position);
+        states.push(state.clone());
+    }
     states
 }
 

@@ -166,8 +166,8 @@ pub struct CaseResult {
     pub failure_kind: Option<FailureKind>,
     /// The hot deployment, if one was asked for and the run got that far.
     pub deploy: Option<DeployRecord>,
-    /// The fault planned for the case (`--faults`), and what became of it.
-    pub fault: Option<FaultRecord>,
+    /// The faults planned for the case (`--faults`), and what became of each.
+    pub faults: Vec<FaultRecord>,
     /// Simulated seconds.
     pub sim_time_s: f64,
     /// Wall time of the run's steps.
@@ -382,10 +382,10 @@ pub fn run_cases(
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(case) = cases.get(i) else { break };
-                    let fault = setup.faults.plan(setup.fault_seed, i);
+                    let faults = setup.faults.plan(setup.fault_seed, i);
                     let result = match &host {
                         Ok(host) => {
-                            run_case(mission_dir, case, cache_dir, host.clone(), setup, fault)
+                            run_case(mission_dir, case, cache_dir, host.clone(), setup, faults)
                         }
                         Err(e) => Err(ExperimentError::Run {
                             case: case.name.clone(),
@@ -448,7 +448,7 @@ fn run_case(
     cache_dir: &Path,
     host: Arc<PluginHost>,
     setup: &Setup<'_>,
-    fault: Option<FaultPlan>,
+    faults: Vec<FaultPlan>,
 ) -> Result<CaseResult, ExperimentError> {
     let loading = Instant::now();
     let mut config = RunConfig::new(mission_dir);
@@ -463,6 +463,20 @@ fn run_case(
         case: case.name.clone(),
         reason: e.to_string(),
     };
+    // A coordinator restarted in the case resumes from a journal of its own.
+    let state = match faults.iter().any(FaultPlan::needs_journal) {
+        true => Some(tempfile::tempdir().map_err(|e| ExperimentError::Run {
+            case: case.name.clone(),
+            reason: format!("cannot create the journal's directory: {e}"),
+        })?),
+        false => None,
+    };
+    config.journal = state
+        .as_ref()
+        .map(|dir| adaptask_coordinator::JournalOptions {
+            dir: Some(dir.path().to_path_buf()),
+            ..Default::default()
+        });
     let mut run = EmbeddedRun::with_host(&config, Some(host)).map_err(error)?;
     let setup_time = loading.elapsed();
     let deploy = match &setup.deploy {
@@ -474,14 +488,14 @@ fn run_case(
     // those of that moment (people may have come or gone).
     let decisions = &setup.spec.decisions;
     let mut moments: Vec<Option<Vec<String>>> = vec![None; decisions.len()];
-    let mut injector = fault.map(Injector::new);
+    let mut injectors: Vec<Injector> = faults.into_iter().map(Injector::new).collect();
     while run.outcome().is_none() && run.steps() < setup.watchdog {
         run.step().map_err(error)?;
         if moments.iter().any(Option::is_none) {
             observe(&mut run, setup, &mut moments);
         }
-        if let Some(injector) = &mut injector {
-            injector.step(&mut run);
+        for injector in &mut injectors {
+            injector.step(&mut run).map_err(error)?;
         }
     }
     let report = run.run(setup.watchdog).map_err(error)?;
@@ -494,7 +508,7 @@ fn run_case(
     if setup.deploy.is_some() {
         with_deploy(&mut result, deploy);
     }
-    result.fault = injector.and_then(Injector::finish);
+    result.faults = injectors.into_iter().filter_map(Injector::finish).collect();
     Ok(result)
 }
 
@@ -627,7 +641,7 @@ pub fn tabulate(case: &CaseSpec, tasks: &[&str], report: &RunReport) -> CaseResu
         failure,
         failure_kind,
         deploy: None,
-        fault: None,
+        faults: Vec::new(),
         sim_time_s: report.sim_time_s,
         wall: report.wall,
         setup: Duration::ZERO,
@@ -681,7 +695,7 @@ mod tests {
             failure: None,
             failure_kind: None,
             deploy: None,
-            fault: None,
+            faults: Vec::new(),
             sim_time_s: 100.0,
             wall: Duration::ZERO,
             setup: Duration::ZERO,

@@ -1,12 +1,14 @@
-//! `experiment --faults robot-loss=P`: Table 1 under faults. Each case,
-//! with probability P (seeded by the experiment's seed and the case's
-//! index), loses one coalition robot's host at a random moment: a uniform
-//! fraction (5–95 %) of the coalition's estimated mission time, the robot
-//! drawn among those still playing a role then. The coordinator sees its
-//! heartbeats stop and applies the mission's `on_robot_loss` policy.
+//! `experiment --faults robot-loss=P,coordinator-restart=Q`: Table 1 under
+//! faults. Each kind is rolled for each case on its own (seeded by the
+//! experiment's seed and the case's index), and strikes at a random moment:
+//! a uniform fraction (5–95 %) of the coalition's estimated mission time.
 //!
-//! `coordinator-restart` is named by the interface but refused until the
-//! coordinator's journal exists (issue 17, item 2).
+//! - `robot-loss` loses one coalition robot's host, drawn among those still
+//!   playing a role then. The coordinator sees its heartbeats stop and
+//!   applies the mission's `on_robot_loss` policy.
+//! - `coordinator-restart` kills the coordinator in process and starts it
+//!   again from the case's journal (a state directory of its own); the
+//!   robots keep running and rejoin it.
 
 use std::fmt;
 
@@ -19,6 +21,27 @@ use rand_chacha::ChaCha8Rng;
 pub struct Faults {
     /// Probability that a case loses one robot's host.
     pub robot_loss: f64,
+    /// Probability that a case's coordinator is restarted.
+    pub coordinator_restart: f64,
+}
+
+/// A kind of fault.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum FaultKind {
+    /// A coalition robot's host is lost.
+    RobotLoss,
+    /// The coordinator dies and starts again from its journal.
+    CoordinatorRestart,
+}
+
+impl FaultKind {
+    /// As `--faults` names it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            FaultKind::RobotLoss => "robot-loss",
+            FaultKind::CoordinatorRestart => "coordinator-restart",
+        }
+    }
 }
 
 impl Faults {
@@ -39,14 +62,10 @@ impl Faults {
                 .ok_or_else(|| format!("`{part}`: the probability must be a number from 0 to 1"))?;
             match kind.trim() {
                 "robot-loss" => faults.robot_loss = p,
-                "coordinator-restart" => {
-                    return Err(format!(
-                        "`{part}`: coordinator restarts are not injected yet (they need the coordinator's journal); use robot-loss"
-                    ));
-                }
+                "coordinator-restart" => faults.coordinator_restart = p,
                 other => {
                     return Err(format!(
-                        "`{other}` is not a fault; the faults are robot-loss (and, later, coordinator-restart)"
+                        "`{other}` is not a fault; the faults are robot-loss and coordinator-restart"
                     ));
                 }
             }
@@ -56,61 +75,115 @@ impl Faults {
 
     /// Whether any fault is injected.
     pub fn any(&self) -> bool {
-        self.robot_loss > 0.0
+        self.robot_loss > 0.0 || self.coordinator_restart > 0.0
     }
 
-    /// The fault planned for case number `index` of an experiment of `seed`.
-    pub(crate) fn plan(&self, seed: u64, index: usize) -> Option<FaultPlan> {
-        let mut rng = ChaCha8Rng::seed_from_u64(
-            seed ^ (index as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ 0xfa17,
-        );
-        let roll: f64 = rng.random();
-        (roll < self.robot_loss).then(|| FaultPlan {
-            fraction: rng.random_range(0.05..0.95),
-            pick: rng.random(),
-        })
+    /// The faults planned for case number `index` of an experiment of
+    /// `seed`, each kind rolled on its own.
+    pub(crate) fn plan(&self, seed: u64, index: usize) -> Vec<FaultPlan> {
+        let rng = |salt: u64| {
+            ChaCha8Rng::seed_from_u64(
+                seed ^ (index as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ salt,
+            )
+        };
+        let mut planned = Vec::new();
+        for (kind, p, mut rng) in [
+            (FaultKind::RobotLoss, self.robot_loss, rng(0xfa17)),
+            (
+                FaultKind::CoordinatorRestart,
+                self.coordinator_restart,
+                rng(0xc0de),
+            ),
+        ] {
+            let roll: f64 = rng.random();
+            if roll < p {
+                planned.push(FaultPlan {
+                    kind,
+                    fraction: rng.random_range(0.05..0.95),
+                    pick: rng.random(),
+                });
+            }
+        }
+        planned
     }
 }
 
-/// A robot loss planned for one case, before its coalition is known.
+/// A fault planned for one case, before its coalition is known.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct FaultPlan {
+    kind: FaultKind,
     /// When: this fraction of the coalition's estimated mission time.
     fraction: f64,
-    /// Which robot: this fraction into the robots playing a role then.
+    /// Which robot (a robot loss): this fraction into the robots playing a role then.
     pick: f64,
 }
 
-/// What happened to one case's fault.
+impl FaultPlan {
+    /// Whether the case needs a journal (a coordinator restart resumes from it).
+    pub(crate) fn needs_journal(&self) -> bool {
+        self.kind == FaultKind::CoordinatorRestart
+    }
+}
+
+/// What happened to one planned fault of a case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FaultRecord {
-    /// Simulated seconds at which the robot's host was lost (or was due).
+    /// Its kind.
+    pub kind: FaultKind,
+    /// Simulated seconds at which it struck (or was due).
     pub at_s: f64,
-    /// The robot lost; `None` when the case ended before the moment.
+    /// Whether it struck (the case had not ended before its moment).
+    pub struck: bool,
+    /// A robot loss: the robot lost.
     pub robot: Option<String>,
-    /// The robot that took its role, if one did.
+    /// A robot loss: the robot that took its role, if one did.
     pub replaced_by: Option<String>,
+    /// A coordinator restart: every coalition robot rejoined the new one.
+    pub rejoined: bool,
 }
 
 impl FaultRecord {
     /// Whether the fault was injected (the case had not ended before it).
     pub fn injected(&self) -> bool {
-        self.robot.is_some()
+        self.struck
+    }
+
+    /// Whether the run recovered from it: the lost robot's role taken
+    /// over, or every robot rejoined the restarted coordinator.
+    pub fn recovered(&self) -> bool {
+        match self.kind {
+            FaultKind::RobotLoss => self.replaced_by.is_some(),
+            FaultKind::CoordinatorRestart => self.rejoined,
+        }
     }
 }
 
 impl fmt::Display for FaultRecord {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match (&self.robot, &self.replaced_by) {
-            (None, _) => write!(f, "robot-loss due at {:.1} s, not reached", self.at_s),
-            (Some(robot), None) => write!(f, "robot-loss {robot} at {:.1} s", self.at_s),
-            (Some(robot), Some(by)) => {
-                write!(
-                    f,
-                    "robot-loss {robot} at {:.1} s, replaced by {by}",
-                    self.at_s
-                )
+        let kind = self.kind.as_str();
+        if !self.struck {
+            return write!(f, "{kind} due at {:.1} s, not reached", self.at_s);
+        }
+        match (self.kind, &self.robot, &self.replaced_by) {
+            (FaultKind::CoordinatorRestart, _, _) => {
+                write!(f, "{kind} at {:.1} s", self.at_s)?;
+                if self.rejoined {
+                    f.write_str(", every robot rejoined")?;
+                }
+                Ok(())
             }
+            (FaultKind::RobotLoss, robot, None) => write!(
+                f,
+                "{kind} {} at {:.1} s",
+                robot.as_deref().unwrap_or("(none)"),
+                self.at_s
+            ),
+            (FaultKind::RobotLoss, robot, Some(by)) => write!(
+                f,
+                "{kind} {} at {:.1} s, replaced by {by}",
+                robot.as_deref().unwrap_or("(none)"),
+                self.at_s
+            ),
         }
     }
 }
@@ -135,9 +208,9 @@ impl Injector {
         }
     }
 
-    /// Once the coalition is formed, fixes the moment; at the moment, drops
-    /// the drawn robot's host; afterwards, notes who took its role.
-    pub(crate) fn step(&mut self, run: &mut EmbeddedRun) {
+    /// Once the coalition is formed, fixes the moment; at the moment,
+    /// strikes; afterwards, notes how the run recovered.
+    pub(crate) fn step(&mut self, run: &mut EmbeddedRun) -> Result<(), adaptask_run::RunError> {
         let now = run.world().time();
         if self.due_s.is_none() {
             let estimate = run.coordinator().coalition().map(|c| {
@@ -150,29 +223,26 @@ impl Injector {
         }
         match (&mut self.record, self.due_s) {
             (None, Some(due)) if now >= due => {
-                let robots = run.coordinator().assigned_robots();
-                let robot = (!robots.is_empty()).then(|| {
-                    let at =
-                        ((self.plan.pick * robots.len() as f64) as usize).min(robots.len() - 1);
-                    robots[at].clone()
-                });
-                self.role = robot.as_ref().and_then(|robot| {
-                    let plans = run.coordinator().plans()?;
-                    plans
-                        .robots
-                        .iter()
-                        .find(|r| r.robot == *robot)
-                        .map(|r| r.role.clone())
-                });
-                if let Some(robot) = &robot {
-                    run.drop_robot(robot);
-                }
-                self.record = Some(FaultRecord {
+                let mut record = FaultRecord {
+                    kind: self.plan.kind,
                     at_s: now,
-                    robot,
+                    struck: true,
+                    robot: None,
                     replaced_by: None,
-                });
+                    rejoined: false,
+                };
+                match self.plan.kind {
+                    FaultKind::RobotLoss => record.robot = self.lose_robot(run),
+                    FaultKind::CoordinatorRestart => run.restart_coordinator()?,
+                }
+                self.record = Some(record);
             }
+            (Some(record), _)
+                if record.kind == FaultKind::CoordinatorRestart && !record.rejoined =>
+            {
+                record.rejoined = run.coordinator().reconciled() == Some(true);
+            }
+            (Some(record), _) if record.kind == FaultKind::CoordinatorRestart => {}
             (Some(record), _) if record.replaced_by.is_none() => {
                 // Its role went to another robot once the coalition names one.
                 let now_playing = self
@@ -185,14 +255,41 @@ impl Injector {
             }
             _ => {}
         }
+        Ok(())
+    }
+
+    /// Drops the drawn coalition robot's host; returns it (`None`: no robot
+    /// plays a role any more).
+    fn lose_robot(&mut self, run: &mut EmbeddedRun) -> Option<String> {
+        let robots = run.coordinator().assigned_robots();
+        let robot = (!robots.is_empty()).then(|| {
+            let at = ((self.plan.pick * robots.len() as f64) as usize).min(robots.len() - 1);
+            robots[at].clone()
+        });
+        self.role = robot.as_ref().and_then(|robot| {
+            let plans = run.coordinator().plans()?;
+            plans
+                .robots
+                .iter()
+                .find(|r| r.robot == *robot)
+                .map(|r| r.role.clone())
+        });
+        if let Some(robot) = &robot {
+            run.drop_robot(robot);
+        }
+        robot
     }
 
     /// The fault's record once the case ended (`None`: the coalition never formed).
     pub(crate) fn finish(self) -> Option<FaultRecord> {
+        let kind = self.plan.kind;
         self.record.or(self.due_s.map(|at_s| FaultRecord {
+            kind,
             at_s,
+            struck: false,
             robot: None,
             replaced_by: None,
+            rejoined: false,
         }))
     }
 }

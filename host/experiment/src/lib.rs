@@ -14,7 +14,7 @@
 //! - [`generate`] — [`generate()`](generate::generate), [`write_cases`]: N seeded cases, in memory, on every core.
 //! - `render` — a generated case as scenario-file text.
 //! - [`experiment`] — [`run_experiment`], [`CaseResult`]: the runs.
-//! - [`faults`] — [`Faults`](faults::Faults): `--faults robot-loss=P`, a robot's host lost at a seeded moment.
+//! - [`faults`] — [`Faults`](faults::Faults): `--faults robot-loss=P,coordinator-restart=Q`, a robot's host lost or the coordinator restarted at a seeded moment.
 //! - [`hot_deploy`] — `--hot-deploy`: the deploy request and its moment.
 //! - [`table`] — [`ExperimentTable`]: Table 1, the lines beyond the paper, the CSV, the time split.
 //! - [`sweep`] — [`run_noise_sweep`]: the cases at several sensing-noise levels.

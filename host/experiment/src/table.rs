@@ -11,6 +11,7 @@ use adaptask_protocol::{TriggerAnswer, TriggerOutcome};
 
 use crate::cases::quote;
 use crate::experiment::{CaseOutcome, CaseResult, FailureKind};
+use crate::faults::{FaultKind, FaultRecord};
 use crate::spec::PaperFigures;
 
 /// The paper's Table 1 and the per-case results behind it.
@@ -269,40 +270,74 @@ impl ExperimentTable {
         out
     }
 
-    /// The rows of Table 1 under faults: faults injected, recovered (a
-    /// robot took the lost robot's role), missions completed despite a
+    /// The rows of Table 1 under faults: faults planned and injected by
+    /// kind, recovered (a robot took the lost robot's role; every robot
+    /// rejoined the restarted coordinator), missions completed despite a
     /// fault, and the failures of faulted cases by reason.
     fn render_faults(&self) -> String {
         let faulted: Vec<&CaseResult> = self
             .cases
             .iter()
-            .filter(|c| c.fault.as_ref().is_some_and(|f| f.injected()))
+            .filter(|c| c.faults.iter().any(FaultRecord::injected))
             .collect();
-        let recovered = faulted
-            .iter()
-            .filter(|c| c.fault.as_ref().is_some_and(|f| f.replaced_by.is_some()))
-            .count();
         let completed = faulted.iter().filter(|c| c.completed).count();
-        let planned = self.cases.iter().filter(|c| c.fault.is_some()).count();
         let mut out = String::new();
+        let mut kinds = Vec::new();
+        for (kind, p) in [
+            (FaultKind::RobotLoss, self.faults.robot_loss),
+            (
+                FaultKind::CoordinatorRestart,
+                self.faults.coordinator_restart,
+            ),
+        ] {
+            if p > 0.0 {
+                kinds.push((kind, format!("{} P = {p}", kind.as_str())));
+            }
+        }
+        let all = |kind: FaultKind| {
+            self.cases
+                .iter()
+                .flat_map(|c| c.faults.iter())
+                .filter(move |f| f.kind == kind)
+        };
+        let planned: usize = kinds.iter().map(|(k, _)| all(*k).count()).sum();
+        let injected: usize = kinds
+            .iter()
+            .map(|(k, _)| all(*k).filter(|f| f.injected()).count())
+            .sum();
+        let named: Vec<&str> = kinds.iter().map(|(_, n)| n.as_str()).collect();
         let _ = writeln!(
             out,
-            "faults (robot-loss P = {}): {planned} planned, {} injected ({} cases ended before the fault's moment)",
-            self.faults.robot_loss,
+            "faults ({}): {planned} planned, {injected} injected in {} cases ({} came after their case ended)",
+            named.join(", "),
             faulted.len(),
-            planned - faulted.len()
+            planned - injected
         );
-        let share = |n: usize| 100.0 * n as f64 / faulted.len().max(1) as f64;
-        for (name, n) in [
-            ("  recovered (role taken over)", recovered),
-            ("  completed despite the fault", completed),
-        ] {
+        for (kind, _) in &kinds {
+            let struck = all(*kind).filter(|f| f.injected()).count();
+            let recovered = all(*kind).filter(|f| f.recovered()).count();
+            let how = match kind {
+                FaultKind::RobotLoss => "recovered (role taken over)",
+                FaultKind::CoordinatorRestart => "recovered (every robot rejoined)",
+            };
             let _ = writeln!(
                 out,
-                "{name:<32} {n:>9} ({:.1} % of the faults injected)",
-                share(n)
+                "  {:<30} {struck:>9}",
+                format!("{} injected", kind.as_str())
+            );
+            let _ = writeln!(
+                out,
+                "  {how:<30} {recovered:>9} ({:.1} % of the {} injected)",
+                100.0 * recovered as f64 / struck.max(1) as f64,
+                kind.as_str()
             );
         }
+        let _ = writeln!(
+            out,
+            "  {:<30} {completed:>9} ({:.1} % of the faulted cases)",
+            "completed despite the fault",
+            100.0 * completed as f64 / faulted.len().max(1) as f64
+        );
         let mut reasons: std::collections::BTreeMap<&str, usize> = Default::default();
         for case in faulted.iter().filter(|c| !c.completed) {
             *reasons
@@ -382,12 +417,8 @@ impl ExperimentTable {
                 c.wall.as_secs_f64(),
             );
             if self.faults.any() {
-                let fault = c
-                    .fault
-                    .as_ref()
-                    .map(ToString::to_string)
-                    .unwrap_or_default();
-                let _ = write!(out, ",{}", quote(&fault));
+                let faults: Vec<String> = c.faults.iter().map(ToString::to_string).collect();
+                let _ = write!(out, ",{}", quote(&faults.join("; ")));
             }
             out.push('\n');
         }

@@ -239,21 +239,21 @@ fn robot_losses_are_injected_seeded_and_tabulated() {
     };
     let table = run(&cases, &faulted);
     let again = run(&cases, &faulted);
-    let records = |t: &ExperimentTable| -> Vec<Option<String>> {
+    let records = |t: &ExperimentTable| -> Vec<Vec<String>> {
         t.cases
             .iter()
-            .map(|c| c.fault.as_ref().map(ToString::to_string))
+            .map(|c| c.faults.iter().map(ToString::to_string).collect())
             .collect()
     };
     assert_eq!(records(&table), records(&again), "the faults are seeded");
     assert!(
-        table.cases.iter().all(|c| c.fault.is_some()),
+        table.cases.iter().all(|c| c.faults.len() == 1),
         "P = 1 plans a fault in every case"
     );
     let injected: Vec<_> = table
         .cases
         .iter()
-        .filter(|c| c.fault.as_ref().is_some_and(|f| f.injected()))
+        .filter(|c| c.faults.iter().any(|f| f.injected()))
         .collect();
     assert!(
         !injected.is_empty(),
@@ -261,11 +261,7 @@ fn robot_losses_are_injected_seeded_and_tabulated() {
     );
     for case in injected.iter().filter(|c| !c.completed) {
         let failure = case.failure.as_deref().unwrap_or_default();
-        let robot = case
-            .fault
-            .as_ref()
-            .and_then(|f| f.robot.clone())
-            .unwrap_or_default();
+        let robot = case.faults[0].robot.clone().unwrap_or_default();
         assert!(
             failure.contains(&format!("robot `{robot}` lost")),
             "a faulted case's failure names the fault: {failure}"
@@ -273,13 +269,14 @@ fn robot_losses_are_injected_seeded_and_tabulated() {
     }
     for case in injected.iter().filter(|c| c.completed) {
         assert!(
-            case.fault.as_ref().is_some_and(|f| f.replaced_by.is_some()),
+            case.faults[0].replaced_by.is_some(),
             "a faulted case that completed had the role taken over"
         );
     }
     let text = table.render();
     assert!(
         text.contains("faults (robot-loss P = 1): 12 planned")
+            && text.contains("robot-loss injected")
             && text.contains("recovered (role taken over)")
             && text.contains("completed despite the fault"),
         "{text}"
@@ -289,8 +286,61 @@ fn robot_losses_are_injected_seeded_and_tabulated() {
         "robot-loss=2",
         "robot-loss",
         "meteor=0.1",
-        "coordinator-restart=0.2",
+        "coordinator-restart=-0.2",
     ] {
         assert!(Faults::parse(bad).is_err(), "`{bad}` is refused");
     }
+}
+
+#[test]
+fn coordinator_restarts_are_injected_seeded_and_every_robot_rejoins() {
+    use adaptask_experiment::faults::{FaultKind, Faults};
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = write_cases(&mission(), 12, 7, dir.path()).expect("generated");
+    let faulted = ExperimentOptions {
+        faults: Faults::parse("coordinator-restart=1").expect("faults"),
+        fault_seed: 7,
+        ..options()
+    };
+    let table = run(&cases, &faulted);
+    let undisturbed = run(&cases, &options());
+    let injected: Vec<_> = table
+        .cases
+        .iter()
+        .filter(|c| c.faults.iter().any(|f| f.injected()))
+        .collect();
+    assert!(
+        !injected.is_empty(),
+        "some restart came before its case ended"
+    );
+    for case in &table.cases {
+        assert_eq!(case.faults.len(), 1, "P = 1 plans a restart in every case");
+        assert_eq!(case.faults[0].kind, FaultKind::CoordinatorRestart);
+        let same = undisturbed
+            .cases
+            .iter()
+            .find(|u| u.case.name == case.case.name)
+            .expect("the same case undisturbed");
+        assert_eq!(
+            (case.completed, &case.decisions),
+            (same.completed, &same.decisions),
+            "{}: a restart changes neither the outcome nor the choice ({})",
+            case.case.name,
+            case.faults[0]
+        );
+        if case.faults[0].injected() {
+            assert!(
+                case.faults[0].rejoined,
+                "{}: every robot rejoined ({})",
+                case.case.name, case.faults[0]
+            );
+        }
+    }
+    let text = table.render();
+    assert!(
+        text.contains("faults (coordinator-restart P = 1): 12 planned")
+            && text.contains("coordinator-restart injected")
+            && text.contains("recovered (every robot rejoined)"),
+        "{text}"
+    );
 }

@@ -25,7 +25,7 @@ use crate::model::{MissionFolder, Task, TaskKind};
 use crate::validate::{role_next_moves_after_adaptables, role_places_at_adaptables};
 
 /// The robot chosen for a role, and the bid that won.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct Assignment {
     /// The robot id.
     pub robot: String,
@@ -36,7 +36,7 @@ pub struct Assignment {
 }
 
 /// A formed coalition: managed role → robot (not-managed roles get none).
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, serde::Deserialize)]
 pub struct Coalition {
     /// By role name.
     pub assignments: BTreeMap<String, Assignment>,

@@ -17,7 +17,7 @@ use crate::routes::RouteLengths;
 use crate::validate::start_place;
 
 /// A robot's estimated share of the mission in a role.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct Estimate {
     /// Estimated time in seconds (main tasks + the longest alternative of each adaptable task + trigger evaluations).
     pub time_s: f64,

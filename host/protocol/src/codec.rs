@@ -16,8 +16,9 @@ use crate::message::Message;
 /// durations, 5 since a heartbeat carries the robot's activity and a wait on
 /// a human task its `timeout_s`, 6 since a heartbeat carries the robot's plan
 /// position and what it holds, an assignment may resume a lost robot's plan,
-/// and `Reassigned` tells the coalition a role's new robot).
-pub const PROTOCOL_VERSION: u32 = 6;
+/// and `Reassigned` tells the coalition a role's new robot, 7 since a
+/// resumed coordinator asks running robots to `Rejoin`).
+pub const PROTOCOL_VERSION: u32 = 7;
 
 /// The first two bytes of every encoded message.
 pub const MAGIC: [u8; 2] = *b"AT";

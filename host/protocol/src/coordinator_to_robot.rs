@@ -160,6 +160,14 @@ pub enum CoordinatorToRobot {
         /// Why (e.g. the alternative it was recruited for was not chosen).
         reason: String,
     },
+    /// A coordinator resumed from its journal asks the robot where it is
+    /// (protocol version 7): a robot running its plans answers
+    /// [`crate::RobotToCoordinator::Rejoined`] and goes on; a robot still
+    /// saying hello ignores it.
+    Rejoin {
+        /// The mission the coordinator runs.
+        mission: String,
+    },
     /// The mission ended (failed elsewhere, or cancelled): halt the running skill and stop.
     Cancel {
         /// Why.

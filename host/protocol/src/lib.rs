@@ -47,7 +47,7 @@ pub use iceoryx::{IceoryxBus, StaleCleanup};
 pub use in_process::InProcessBus;
 pub use message::{Address, Message};
 pub use robot_to_coordinator::{
-    Activity, AlternativePosition, Doing, Hello, Motion, PlanPosition, RobotReport,
+    Activity, AlternativePosition, Doing, Hello, Motion, PlanPosition, Rejoin, RobotReport,
     RobotToCoordinator, TriggerAnswer, TriggerOutcome,
 };
 pub use robot_to_robot::{RobotToRobot, SyncKey, Tree};

@@ -21,6 +21,31 @@ pub struct Hello {
     pub state: String,
 }
 
+/// A running robot's answer to [`crate::CoordinatorToRobot::Rejoin`]:
+/// everything a resumed coordinator needs to go on without re-sending
+/// what the robot already has or did (protocol version 7).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Rejoin {
+    /// Who it is, as in its hello.
+    pub hello: Hello,
+    /// The mission whose plans it holds (empty when it holds none).
+    pub mission: String,
+    /// Its role (`None`: released, it holds no plans).
+    pub role: Option<String>,
+    /// The plan revision it holds.
+    pub revision: PlanRevision,
+    /// Where it is in its plans.
+    pub report: RobotReport,
+    /// Adaptable task → the alternative chosen there, every choice it knows.
+    pub choices: std::collections::BTreeMap<String, String>,
+    /// The adaptable task it waits at for `Decide`, if any.
+    pub deciding: Option<String>,
+    /// Whether it ran its main plan to the end.
+    pub done: bool,
+    /// Why it stopped, if it failed or its mission was cancelled.
+    pub failed: Option<String>,
+}
+
 /// A trigger's answer at an adaptable task.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TriggerOutcome {
@@ -190,6 +215,8 @@ pub enum Motion {
 pub enum RobotToCoordinator {
     /// The first message of a robot (repeated until answered).
     Hello(Hello),
+    /// The answer to a resumed coordinator's `Rejoin`.
+    Rejoined(Box<Rejoin>),
     /// Liveness and progress, sent periodically.
     Heartbeat {
         /// Robot id.
@@ -249,6 +276,7 @@ impl RobotToCoordinator {
     pub fn robot(&self) -> &str {
         match self {
             RobotToCoordinator::Hello(hello) => &hello.robot,
+            RobotToCoordinator::Rejoined(rejoin) => &rejoin.hello.robot,
             RobotToCoordinator::Heartbeat { robot, .. }
             | RobotToCoordinator::FetchPlugin { robot, .. }
             | RobotToCoordinator::Ready { robot, .. }

@@ -406,6 +406,7 @@ impl RobotHost {
                     self.phase = Phase::Released;
                 }
             }
+            CoordinatorToRobot::Rejoin { mission } => self.rejoin(&mission)?,
             CoordinatorToRobot::Cancel { reason } => {
                 if !self.phase.is_final() {
                     if self.phase == Phase::Released {
@@ -486,27 +487,91 @@ impl RobotHost {
         Ok(())
     }
 
-    fn hello(&mut self) -> Result<(), RobotError> {
-        let hello = Hello {
+    fn hello_message(&self) -> Hello {
+        Hello {
             protocol_version: PROTOCOL_VERSION,
             robot: self.config.id.clone(),
             skills: self.config.skills.clone(),
             pose: self.view.pose().unwrap_or_default(),
             battery: self.config.battery,
             state: self.config.state.clone(),
-        };
+        }
+    }
+
+    fn hello(&mut self) -> Result<(), RobotError> {
+        let hello = self.hello_message();
         self.report(RobotToCoordinator::Hello(hello))?;
         Ok(())
     }
 
+    /// Answers a resumed coordinator's `Rejoin`: where the robot is, what
+    /// it holds and chose, and the adaptable task it waits at, if any.
+    fn rejoin(&mut self, mission: &str) -> Result<(), RobotError> {
+        let other_mission = !self.mission.is_empty() && mission != self.mission;
+        if matches!(self.phase, Phase::Connecting | Phase::Refused(_)) || other_mission {
+            return Ok(()); // its hello goes on, or it has no part in that mission
+        }
+        let role = match self.phase {
+            Phase::Released => None,
+            _ => self
+                .coalition
+                .iter()
+                .find(|(_, robot)| **robot == self.config.id)
+                .map(|(role, _)| role.clone()),
+        };
+        let failed = match &self.phase {
+            Phase::Failed(reason) => Some(reason.clone()),
+            Phase::Cancelled(reason) => Some(format!("cancelled: {reason}")),
+            _ => None,
+        };
+        let deciding = match &self.deciding {
+            Some(Deciding::Asked(task)) => Some(task.clone()),
+            _ => None,
+        };
+        tracing::info!(
+            revision = self.revision,
+            ?deciding,
+            "a resumed coordinator asked: rejoining"
+        );
+        let rejoin = adaptask_protocol::Rejoin {
+            hello: self.hello_message(),
+            mission: self.mission.clone(),
+            role,
+            revision: self.revision,
+            report: self.current_report(),
+            choices: self.choices.clone(),
+            deciding,
+            done: self.phase == Phase::Done,
+            failed,
+        };
+        self.report(RobotToCoordinator::Rejoined(Box::new(rejoin)))?;
+        Ok(())
+    }
+
     fn heartbeat(&mut self) -> Result<(), RobotError> {
-        let report = RobotReport {
+        let report = self.current_report();
+        self.reported = Some(report.position.clone());
+        self.report(RobotToCoordinator::Heartbeat {
+            robot: self.config.id.clone(),
+            report,
+        })?;
+        Ok(())
+    }
+
+    /// What a heartbeat reports now.
+    fn current_report(&mut self) -> RobotReport {
+        RobotReport {
             step: self.view.step(),
             pose: self.view.pose().unwrap_or_default(),
             current: match &self.phase {
-                Phase::Running => match &self.running {
-                    Some((task, _)) => format!("task {task} (running)"),
-                    None => self.sequencer.describe(),
+                Phase::Running => match (&self.running, &self.deciding) {
+                    (Some((task, _)), _) => format!("task {task} (running)"),
+                    // Its `Deciding` is not answered yet (the coordinator
+                    // may be away): it waits and says so.
+                    (None, Some(Deciding::Asked(task))) => {
+                        format!("adaptable {task}: waits for the coordinator's Decide")
+                    }
+                    (None, _) => self.sequencer.describe(),
                 },
                 Phase::Released => "released".into(),
                 Phase::Done => "done".into(),
@@ -520,13 +585,7 @@ impl RobotHost {
             },
             position: self.position(),
             holds: self.view.holds(),
-        };
-        self.reported = Some(report.position.clone());
-        self.report(RobotToCoordinator::Heartbeat {
-            robot: self.config.id.clone(),
-            report,
-        })?;
-        Ok(())
+        }
     }
 
     /// How far it is in its plans: where it stopped, once released.

@@ -34,7 +34,10 @@ pub struct EmbeddedRun {
     world: World,
     server: Server,
     robots: Vec<RobotHost>,
-    coordinator: Coordinator,
+    /// Always set, but while [`EmbeddedRun::restart_coordinator`] replaces it.
+    coordinator: Option<Coordinator>,
+    /// What a coordinator restarted in process is started from.
+    setup: CoordinatorSetup,
     host: Arc<PluginHost>,
     pace: Pace,
     started: Instant,
@@ -44,6 +47,16 @@ pub struct EmbeddedRun {
     dropped: BTreeMap<String, Vec<Happening>>,
     /// Robot hosts that do not tick now ([`EmbeddedRun::freeze_robot`]).
     frozen: std::collections::BTreeSet<String>,
+}
+
+/// What the run's coordinator was started from, to start it again.
+struct CoordinatorSetup {
+    bus: InProcessBus,
+    folder: MissionFolder,
+    plugins: Arc<MissionPlugins>,
+    robots: Vec<String>,
+    heartbeat_timeout_s: f64,
+    journal: Option<JournalOptions>,
 }
 
 impl std::fmt::Debug for EmbeddedRun {
@@ -155,7 +168,7 @@ pub fn start_coordinator(
     if let Some(options) = journal {
         match Journal::open_with(options, &folder.mission.name) {
             Ok(journal) => coordinator
-                .attach_journal(journal)
+                .attach_journal_with(journal, options.reconcile)
                 .map_err(|e| RunError::Coordinator(e.to_string()))?,
             Err(e) if options.optional() => coordinator.warn_no_journal(&e),
             Err(e) => return Err(RunError::Coordinator(e.to_string())),
@@ -234,7 +247,15 @@ impl EmbeddedRun {
             world,
             server: Server::new(sim_link),
             robots,
-            coordinator,
+            coordinator: Some(coordinator),
+            setup: CoordinatorSetup {
+                bus,
+                folder,
+                plugins,
+                robots: ids,
+                heartbeat_timeout_s: config.heartbeat_timeout_s,
+                journal: config.journal.clone(),
+            },
             host,
             pace: config.pace,
             started: Instant::now(),
@@ -253,8 +274,9 @@ impl EmbeddedRun {
                 robot.tick()?;
             }
         }
-        self.coordinator
-            .tick(self.world.time())
+        let now_s = self.world.time();
+        self.coordinator()
+            .tick(now_s)
             .map_err(|e| RunError::Coordinator(e.to_string()))?;
         self.steps += 1;
         crate::log_clock::set_sim_time(self.world.time());
@@ -269,11 +291,11 @@ impl EmbeddedRun {
 
     /// Steps until the mission ends or `watchdog_steps` steps have passed.
     pub fn run(&mut self, watchdog_steps: u64) -> Result<RunReport, RunError> {
-        while self.coordinator.outcome().is_none() && self.steps < watchdog_steps {
+        while self.outcome().is_none() && self.steps < watchdog_steps {
             self.step()?;
         }
-        if self.coordinator.outcome().is_none() {
-            self.coordinator.cancel(&format!(
+        if self.outcome().is_none() {
+            self.coordinator().cancel(&format!(
                 "the watchdog stopped the run after {watchdog_steps} steps"
             ));
         }
@@ -282,7 +304,7 @@ impl EmbeddedRun {
 
     /// How the mission ended, once it has.
     pub fn outcome(&self) -> Option<&Outcome> {
-        self.coordinator.outcome()
+        self.coordinator_ref().outcome()
     }
 
     /// Runs a few more steps so that the end reaches every robot, then reports.
@@ -295,7 +317,7 @@ impl EmbeddedRun {
 
     /// How the run stands: the outcome (if any), choices and happenings so far.
     pub fn report(&self) -> RunReport {
-        let (completed, failure) = match self.coordinator.outcome() {
+        let (completed, failure) = match self.outcome() {
             Some(Outcome::Completed) => (true, None),
             Some(Outcome::Failed { reason }) => (false, Some(reason.clone())),
             None => (false, None),
@@ -346,7 +368,49 @@ impl EmbeddedRun {
 
     /// The coordinator (deploy, retract, status).
     pub fn coordinator(&mut self) -> &mut Coordinator {
-        &mut self.coordinator
+        self.coordinator
+            .as_mut()
+            .expect("the run has a coordinator but while it restarts")
+    }
+
+    fn coordinator_ref(&self) -> &Coordinator {
+        self.coordinator
+            .as_ref()
+            .expect("the run has a coordinator but while it restarts")
+    }
+
+    /// The coordinator's process dies and starts again (a fault): the old
+    /// one stops at once, its bus endpoint and journal closed, with
+    /// nothing more said to anyone; the new one resumes from the run's
+    /// journal and the robots, which kept running, rejoin it. Needs the
+    /// run's journal (`RunConfig::journal`). The new coordinator's clock
+    /// goes on from the simulation's.
+    pub fn restart_coordinator(&mut self) -> Result<(), RunError> {
+        let Some(options) = self.setup.journal.clone() else {
+            return Err(RunError::Coordinator(
+                "the coordinator can restart only with a journal (--state DIR)".into(),
+            ));
+        };
+        drop(self.coordinator.take());
+        tracing::debug!(step = self.steps, "the coordinator restarts");
+        let setup = &self.setup;
+        let coordinator = start_coordinator(
+            &setup.folder,
+            &setup.plugins,
+            self.early.as_ref(),
+            &self.world,
+            &setup.robots,
+            setup.heartbeat_timeout_s,
+            setup.bus.open(&Address::Coordinator)?,
+            self.host.clone(),
+            Some(&JournalOptions {
+                resume: true,
+                reconcile: true,
+                ..options
+            }),
+        )?;
+        self.coordinator = Some(coordinator);
+        Ok(())
     }
 
     /// The robot hosts, by id.

@@ -81,7 +81,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     config.scenario = args.scenario.clone();
     config.without = args.without.clone();
     config.explain = args.explain;
-    config.journal = Some(args.state.options());
+    config.journal = Some(args.state.options(true));
     config.cache_dir = args
         .cache_dir
         .clone()

@@ -67,9 +67,11 @@ pub struct Args {
     pub sensing_noise: String,
     /// Inject faults, seeded by `--seed`: `robot-loss=P` loses one
     /// coalition robot's host in a share P of the cases, at a random moment
-    /// (the mission's `on_robot_loss` decides what follows). Adds the fault
-    /// rows to the table and each case's fault to the CSV.
-    #[arg(long, value_name = "robot-loss=P", value_parser = parse_faults)]
+    /// (the mission's `on_robot_loss` decides what follows);
+    /// `coordinator-restart=P` restarts the coordinator from its journal
+    /// mid-mission, the robots rejoining it. Both: `robot-loss=P,coordinator-restart=Q`.
+    /// Adds the fault rows to the table and each case's faults to the CSV.
+    #[arg(long, value_name = "robot-loss=P,coordinator-restart=P", value_parser = parse_faults)]
     pub faults: Option<adaptask_experiment::faults::Faults>,
     /// The per-case CSV.
     #[arg(long, default_value = "experiment.csv")]

@@ -145,7 +145,7 @@ fn config(args: &Args) -> RunConfig {
     config.sensing_noise = args.sensing_noise;
     config.decide_early = args.decide_early;
     config.cache_dir = args.cache_dir.clone().or_else(default_cache_dir);
-    config.journal = Some(args.state.options());
+    config.journal = Some(args.state.options(false));
     config
 }
 

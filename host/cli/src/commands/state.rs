@@ -13,19 +13,22 @@ pub struct StateArgs {
     /// run's directory, beside its control socket).
     #[arg(long, value_name = "DIR")]
     pub state: Option<PathBuf>,
-    /// Start from the journal: every deploy and retract it holds is applied
-    /// before the coalition is formed, and the mission starts again from
-    /// its start with them.
+    /// Start from the journal: every deploy and retract it holds is applied.
+    /// `adaptask run` then starts the mission again from its start (its
+    /// robots restarted with it); `adaptask coordinator` asks the robots
+    /// that kept running to rejoin and goes on where they are.
     #[arg(long)]
     pub resume: bool,
 }
 
 impl StateArgs {
-    /// The coordinator's journal options.
-    pub fn options(&self) -> JournalOptions {
+    /// The coordinator's journal options; `robots_kept`: the robots run
+    /// in processes of their own and outlive a coordinator's restart.
+    pub fn options(&self, robots_kept: bool) -> JournalOptions {
         JournalOptions {
             dir: self.state.clone(),
             resume: self.resume,
+            reconcile: self.resume && robots_kept,
         }
     }
 }

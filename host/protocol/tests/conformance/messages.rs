@@ -50,6 +50,32 @@ pub fn hello(robot: &str) -> Message {
     }))
 }
 
+/// A running robot's answer to a resumed coordinator.
+pub fn rejoined(robot: &str) -> Message {
+    let (
+        Message::RobotToCoordinator(RobotToCoordinator::Hello(hello)),
+        Message::RobotToCoordinator(RobotToCoordinator::Heartbeat { report, .. }),
+    ) = (self::hello(robot), heartbeat(robot, 9))
+    else {
+        unreachable!("hello and heartbeat build those variants")
+    };
+    Message::RobotToCoordinator(RobotToCoordinator::Rejoined(Box::new(
+        adaptask_protocol::Rejoin {
+            hello,
+            mission: "deliver_meal".into(),
+            role: Some("carrier".into()),
+            revision: 3,
+            report,
+            choices: [("deliver".to_string(), "help".to_string())]
+                .into_iter()
+                .collect(),
+            deciding: Some("deliver".into()),
+            done: false,
+            failed: None,
+        },
+    )))
+}
+
 pub fn cancel() -> Message {
     Message::CoordinatorToRobot(CoordinatorToRobot::Cancel {
         reason: "mission cancelled".into(),
@@ -170,6 +196,9 @@ pub fn coordinator_messages() -> Vec<Message> {
         CoordinatorToRobot::Release {
             reason: "not chosen".into(),
         },
+        CoordinatorToRobot::Rejoin {
+            mission: "deliver_meal".into(),
+        },
         CoordinatorToRobot::Cancel {
             reason: "r2 failed".into(),
         },
@@ -181,7 +210,7 @@ pub fn coordinator_messages() -> Vec<Message> {
 
 /// Every message kind, robot → coordinator.
 pub fn robot_messages() -> Vec<Message> {
-    let mut messages = vec![hello("r1"), heartbeat("r1", 7)];
+    let mut messages = vec![hello("r1"), heartbeat("r1", 7), rejoined("r1")];
     messages.extend(
         [
             RobotToCoordinator::FetchPlugin {

@@ -13,6 +13,9 @@
 //! the simulator and each robot a client process of it), the real plugins,
 //! the AOT cache warmed once before measuring.
 //!
+//! `coordinator_resume_ms` is a coordinator restarted in process while the
+//! carrier drives, until every robot rejoined it ([`coordinator_resume`]).
+//!
 //! `journal_commit_us` is one deploy made durable in the coordinator's
 //! journal (`Journal::record_change`, the call a deploy waits for: the
 //! bed-table alternative with its two plugins, a redb commit with fsync),
@@ -305,6 +308,73 @@ fn robot_loss(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Vec<Fi
     )])
 }
 
+/// `coordinator_resume_ms`, in the embedded lock-step run of the
+/// benchmark scenario with a journal: the coordinator is restarted in
+/// process while the carrier drives (200 steps after every robot holds its
+/// plans); from the restart (the old coordinator dropped, the new one
+/// opening the journal and rebuilding the mission) until every coalition
+/// robot rejoined it. Baseline, in the same run: from the same run's start
+/// (the coordinator created) until the coalition formed and every robot held
+/// its plans, the work a restart without the journal would redo.
+fn coordinator_resume(dir: &Path, cache: &Path, samples: usize) -> anyhow::Result<Figure> {
+    let (mut resume_ms, mut start_ms) = (Vec::new(), Vec::new());
+    for _ in 0..samples {
+        let state = tempfile::tempdir().context("cannot create a state directory")?;
+        let mut config = config(dir, cache);
+        config.journal = Some(adaptask_coordinator::JournalOptions {
+            dir: Some(state.path().to_path_buf()),
+            ..Default::default()
+        });
+        let started = Instant::now();
+        let mut run = EmbeddedRun::new(&config)?;
+        while !run.coordinator().all_ready() {
+            embedded_step(&mut run, "every robot holding its plans")?;
+        }
+        start_ms.push(started.elapsed().as_secs_f64() * 1e3);
+        for _ in 0..200 {
+            embedded_step(&mut run, "the carrier driving")?;
+        }
+        let restarted = Instant::now();
+        run.restart_coordinator()?;
+        loop {
+            embedded_step(&mut run, "every robot rejoining")?;
+            if let Some(all) = run.coordinator().reconciled() {
+                if !all {
+                    bail!("a robot did not rejoin the restarted coordinator");
+                }
+                break;
+            }
+        }
+        resume_ms.push(restarted.elapsed().as_secs_f64() * 1e3);
+        let report = run.run(WATCHDOG_STEPS)?;
+        if !report.completed {
+            bail!(
+                "the restarted mission did not complete: {:?}",
+                report.failure
+            );
+        }
+    }
+    Ok(Figure::with_baseline(
+        "coordinator_resume_ms",
+        median(resume_ms),
+        "ms",
+        median(start_ms),
+    ))
+}
+
+/// One embedded step; an error once the mission ended or the watchdog passed
+/// before `what`.
+fn embedded_step(run: &mut EmbeddedRun, what: &str) -> anyhow::Result<()> {
+    if run.outcome().is_some() || run.steps() > WATCHDOG_STEPS {
+        bail!(
+            "the benchmark mission ended before {what}: {:?}",
+            run.outcome()
+        );
+    }
+    run.step()?;
+    Ok(())
+}
+
 /// One deploy made durable in the journal, against the same bytes written
 /// and fsynced to a file of their own.
 fn journal_commit(dir: &Path, samples: usize) -> anyhow::Result<Figure> {
@@ -332,6 +402,7 @@ fn journal_commit(dir: &Path, samples: usize) -> anyhow::Result<Figure> {
         &JournalOptions {
             dir: Some(state.path().to_path_buf()),
             resume: false,
+            reconcile: false,
         },
         "bench",
     )?;
@@ -579,6 +650,7 @@ pub fn run(args: Args) -> anyhow::Result<Vec<Figure>> {
     figures.extend(processes(dir, cache.path(), samples)?);
     figures.extend(robot_loss(dir, cache.path(), samples)?);
     figures.push(journal_commit(dir, samples)?);
+    figures.push(coordinator_resume(dir, cache.path(), samples)?);
     figures.extend(zenoh_in_child(&args, cache.path(), samples)?);
     Ok(figures)
 }

@@ -1,0 +1,124 @@
+//! A coordinator that dies and starts again mid-mission, in the embedded
+//! (lock-step, deterministic) run: the robots keep running while it is
+//! away, the new coordinator resumes from the run's journal, the robots
+//! rejoin, and the mission completes with the choice an undisturbed run
+//! makes, with nothing assigned again.
+
+use adaptask_coordinator::{JournalOptions, LogLine};
+use adaptask_run::{EmbeddedRun, RunConfig};
+
+/// Steps after which a test gives up (a watchdog, not a time limit).
+const WATCHDOG: u64 = 60_000;
+
+fn config(scenario: &str, state: Option<&std::path::Path>) -> RunConfig {
+    let mission =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
+    let mut config = RunConfig::new(&mission);
+    config.scenario = Some(mission.join("scenarios").join(scenario));
+    config.journal = state.map(|dir| JournalOptions {
+        dir: Some(dir.to_path_buf()),
+        ..JournalOptions::default()
+    });
+    config
+}
+
+fn texts(lines: &[LogLine]) -> Vec<String> {
+    lines
+        .iter()
+        .map(|l| match &l.robot {
+            Some(robot) => format!("{robot}: {}", l.text),
+            None => l.text.clone(),
+        })
+        .collect()
+}
+
+/// Runs `scenario` restarting the coordinator once, `at` steps after the
+/// coalition formed; returns the report, the log after the restart and the
+/// coalition's robots.
+fn restarted_at(scenario: &str, at: u64) -> (adaptask_run::RunReport, Vec<String>, Vec<String>) {
+    let state = tempfile::tempdir().expect("a state directory");
+    let mut run = EmbeddedRun::new(&config(scenario, Some(state.path()))).expect("run");
+    while run.coordinator().coalition().is_none() {
+        assert!(
+            run.steps() < WATCHDOG,
+            "watchdog: the coalition never formed"
+        );
+        run.step().expect("step");
+    }
+    let coalition = run.coordinator().coalition().cloned();
+    let robots = coalition
+        .iter()
+        .flat_map(|c| c.roles().into_values())
+        .collect();
+    for _ in 0..at {
+        if run.outcome().is_some() {
+            break;
+        }
+        run.step().expect("step");
+    }
+    let before = run.coordinator().log();
+    assert!(
+        run.outcome().is_none(),
+        "the mission ended before the restart at {at}: {:?}",
+        texts(&before)
+    );
+    run.restart_coordinator().expect("the coordinator restarts");
+    let report = run.run(WATCHDOG).expect("run");
+    let after = texts(&run.coordinator().log());
+    assert_eq!(
+        run.coordinator().coalition().map(|c| c.roles()),
+        coalition.map(|c| c.roles()),
+        "the same coalition after the restart at {at}:\n{}",
+        after.join("\n")
+    );
+    (report, after, robots)
+}
+
+#[test]
+fn a_coordinator_restarted_at_any_moment_goes_on_where_the_robots_are() {
+    let scenario = "bedridden-alone.yaml";
+    let undisturbed = EmbeddedRun::new(&config(scenario, None))
+        .expect("run")
+        .run(WATCHDOG)
+        .expect("run");
+    assert!(undisturbed.completed, "{:?}", undisturbed.failure);
+    let steps = undisturbed.steps;
+    // Twelve moments from the coalition's forming to just before the end.
+    for k in 0..12 {
+        let at = 1 + k * steps / 13;
+        let (report, after, robots) = restarted_at(scenario, at);
+        let log = after.join("\n");
+        assert!(
+            report.completed,
+            "restarted {at} steps after forming: {:?}\n{log}",
+            report.failure
+        );
+        assert_eq!(
+            report.choices, undisturbed.choices,
+            "the same choices when restarted at {at}:\n{log}"
+        );
+        assert!(
+            log.contains("its robots are asked to rejoin") && log.contains("reconciled: "),
+            "restarted at {at}: the log says it resumed and reconciled:\n{log}"
+        );
+        for robot in &robots {
+            assert!(
+                log.contains(&format!("{robot}: rejoined as `")),
+                "{robot} rejoined after the restart at {at}:\n{log}"
+            );
+        }
+        assert!(
+            !log.contains("assigned: ") && !log.contains("assignment re-sent"),
+            "nothing is assigned again after the restart at {at}:\n{log}"
+        );
+    }
+}
+
+#[test]
+fn a_coordinator_without_a_journal_cannot_restart() {
+    let mut run = EmbeddedRun::new(&config("bedridden-alone.yaml", None)).expect("run");
+    let error = run.restart_coordinator().expect_err("refused").to_string();
+    assert!(error.contains("only with a journal"), "{error}");
+    let report = run.run(WATCHDOG).expect("the run goes on");
+    assert!(report.completed, "{:?}", report.failure);
+}
