@@ -77,6 +77,13 @@ impl Coordinator {
             let Some(robot) = running.folder().robot(&plans.robot) else {
                 continue;
             };
+            // What it was offered: a robot still fetching asks for these.
+            let needs = crate::distribution::needs(running.folder(), plans, &self.catalog)
+                .map(|needs| needs.plugins)
+                .unwrap_or_default();
+            for plugin in &needs {
+                self.offered.insert(plugin.sha256.clone(), plugin.clone());
+            }
             let journaled = state.positions.get(&plans.robot);
             let revision = journaled.map_or(1, |p| p.revision);
             let position = journaled.map(|p| p.position.clone()).unwrap_or_default();
@@ -88,6 +95,9 @@ impl Coordinator {
                 self.now_s,
                 &parent,
             );
+            if let Some(record) = self.inventory.get_mut(&plans.robot) {
+                record.plugins = needs;
+            }
             awaiting.insert(plans.robot.clone());
         }
         self.journaled_roles = running.plans().coalition.clone();
@@ -201,8 +211,9 @@ impl Coordinator {
             record.phase = RobotPhase::Assigned;
             record.role = Some(role.to_string());
             record.revision = record.revision.max(rejoin.revision);
-            record.ready = Some(rejoin.revision);
-            record.ready_at_s = Some(now_s);
+            // Still fetching plugins: its `Ready` comes when it holds them.
+            record.ready = rejoin.ready.then_some(rejoin.revision);
+            record.ready_at_s = rejoin.ready.then_some(now_s);
             record.report = rejoin.report.clone();
             record.last_seen_s = now_s;
         }

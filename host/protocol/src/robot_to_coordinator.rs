@@ -34,6 +34,9 @@ pub struct Rejoin {
     pub role: Option<String>,
     /// The plan revision it holds.
     pub revision: PlanRevision,
+    /// Whether it holds every plugin of that revision (it sent `Ready`
+    /// for it); if not, it is still fetching and sends `Ready` when done.
+    pub ready: bool,
     /// Where it is in its plans.
     pub report: RobotReport,
     /// Adaptable task → the alternative chosen there, every choice it knows.

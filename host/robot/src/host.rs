@@ -538,6 +538,7 @@ impl RobotHost {
             mission: self.mission.clone(),
             role,
             revision: self.revision,
+            ready: self.ready_sent == Some(self.revision),
             report: self.current_report(),
             choices: self.choices.clone(),
             deciding,

@@ -122,3 +122,74 @@ fn a_coordinator_without_a_journal_cannot_restart() {
     let report = run.run(WATCHDOG).expect("the run goes on");
     assert!(report.completed, "{:?}", report.failure);
 }
+
+/// Whether `robot` started task `task`.
+fn started(run: &EmbeddedRun, robot: &str, task: &str) -> bool {
+    run.robots().iter().any(|r| {
+        r.id() == robot
+            && r.happenings().iter().any(
+                |h| matches!(h, adaptask_robot::Happening::Started { task: t, .. } if t == task),
+            )
+    })
+}
+
+#[test]
+fn a_coordinator_restarted_after_a_replacement_keeps_the_replacement() {
+    // The assistant is lost while it drives; the spare takes its role;
+    // the coordinator restarts at moments from just after the replacement
+    // (the spare still fetching its plans) to well after it.
+    for after in [0, 1, 3, 10, 40, 200] {
+        let state = tempfile::tempdir().expect("a state directory");
+        let mut run = EmbeddedRun::new(&config(
+            "spare-robot-bedridden-alone.yaml",
+            Some(state.path()),
+        ))
+        .expect("run");
+        let step = |run: &mut EmbeddedRun, what: &str| {
+            assert!(run.steps() < WATCHDOG, "watchdog: never {what}");
+            assert!(run.outcome().is_none(), "ended before {what}");
+            run.step().expect("step");
+        };
+        while !started(&run, "turtlebot2", "navigate_to_room") {
+            step(&mut run, "the assistant drives");
+        }
+        for _ in 0..40 {
+            step(&mut run, "the assistant drives on");
+        }
+        assert!(run.drop_robot("turtlebot2"));
+        let replaced = |run: &mut EmbeddedRun| {
+            run.coordinator()
+                .plans()
+                .and_then(|p| p.coalition.get("assistant_robot").cloned())
+                == Some("turtlebot5".to_string())
+        };
+        while !replaced(&mut run) {
+            step(&mut run, "the spare takes the role");
+        }
+        for _ in 0..after {
+            step(&mut run, "the spare runs");
+        }
+        run.restart_coordinator().expect("restarts");
+        let report = run.run(WATCHDOG).expect("run");
+        let log = texts(&run.coordinator().log()).join("\n");
+        assert!(
+            report.completed,
+            "restarted {after} steps after the replacement: {:?}\n{log}",
+            report.failure
+        );
+        assert_eq!(
+            report.choices.get("deliver_meal").map(String::as_str),
+            Some("bed_table_service"),
+            "{log}"
+        );
+        assert_eq!(
+            run.coordinator().reconciled(),
+            Some(true),
+            "every coalition robot rejoined, {after} steps after the replacement:\n{log}"
+        );
+        assert!(
+            log.contains("turtlebot5: rejoined as `assistant_robot`"),
+            "{log}"
+        );
+    }
+}

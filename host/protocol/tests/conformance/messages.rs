@@ -65,6 +65,7 @@ pub fn rejoined(robot: &str) -> Message {
             mission: "deliver_meal".into(),
             role: Some("carrier".into()),
             revision: 3,
+            ready: true,
             report,
             choices: [("deliver".to_string(), "help".to_string())]
                 .into_iter()
