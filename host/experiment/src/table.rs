@@ -327,7 +327,7 @@ impl ExperimentTable {
             );
             let _ = writeln!(
                 out,
-                "  {how:<30} {recovered:>9} ({:.1} % of the {} injected)",
+                "  {how:<32} {recovered:>7} ({:.1} % of the {} injected)",
                 100.0 * recovered as f64 / struck.max(1) as f64,
                 kind.as_str()
             );
@@ -338,11 +338,9 @@ impl ExperimentTable {
             "completed despite the fault",
             100.0 * completed as f64 / faulted.len().max(1) as f64
         );
-        let mut reasons: std::collections::BTreeMap<&str, usize> = Default::default();
+        let mut reasons: std::collections::BTreeMap<String, usize> = Default::default();
         for case in faulted.iter().filter(|c| !c.completed) {
-            *reasons
-                .entry(fault_failure_class(case.failure.as_deref().unwrap_or("")))
-                .or_default() += 1;
+            *reasons.entry(fault_failure_class(case)).or_default() += 1;
         }
         if !reasons.is_empty() {
             let _ = writeln!(out, "failures of faulted cases, by reason:");
@@ -432,16 +430,32 @@ impl ExperimentTable {
 }
 
 /// The class of a faulted case's failure, naming the fault.
-fn fault_failure_class(failure: &str) -> &'static str {
-    if !failure.contains(" lost: ") {
-        "not the fault's (the case failed otherwise)"
-    } else if failure.contains(" held ") {
-        "the lost robot held what the mission needs"
-    } else if failure.contains("no robot can take role") {
-        "no robot could take the lost robot's role"
-    } else {
-        "robot lost (the mission does not replace robots)"
+fn fault_failure_class(case: &CaseResult) -> String {
+    let failure = case.failure.as_deref().unwrap_or("");
+    if failure.contains(" lost: ") {
+        return if failure.contains(" held ") {
+            "the lost robot held what the mission needs"
+        } else if failure.contains("no robot can take role") {
+            "no robot could take the lost robot's role"
+        } else {
+            "robot lost (the mission does not replace robots)"
+        }
+        .to_string();
     }
+    // A failure that does not say a robot was lost still followed a fault:
+    // say which, and the failure's kind.
+    let kind = case.failure_kind.map_or("other", FailureKind::as_str);
+    let struck: Vec<&FaultRecord> = case.faults.iter().filter(|f| f.injected()).collect();
+    let by_replacement = struck.iter().any(|f| {
+        f.replaced_by
+            .as_ref()
+            .is_some_and(|by| failure.contains(&format!("`{by}`")))
+    });
+    if by_replacement {
+        return format!("the replacement failed after taking over ({kind})");
+    }
+    let after: Vec<&str> = struck.iter().map(|f| f.kind.as_str()).collect();
+    format!("failed after a {} ({kind})", after.join(" and a "))
 }
 
 /// A trigger's answer with the trigger's own reason: `holds: <its reason>`.
