@@ -193,3 +193,44 @@ fn a_coordinator_restarted_after_a_replacement_keeps_the_replacement() {
         );
     }
 }
+
+#[test]
+fn a_deploy_answered_before_the_restart_is_still_selected_after_it() {
+    let state = tempfile::tempdir().expect("a state directory");
+    let mut config = config("bedridden-alone.yaml", Some(state.path()));
+    config.without = vec!["bed_table_service".to_string()];
+    let mut run = EmbeddedRun::new(&config).expect("run");
+    while !run.coordinator().all_ready() {
+        assert!(run.steps() < WATCHDOG, "watchdog: never ready");
+        run.step().expect("step");
+    }
+    let path = config
+        .mission_dir
+        .join("alternatives/bed_table_service.yaml");
+    let yaml = std::fs::read_to_string(&path).expect("the alternative");
+    run.coordinator()
+        .deploy(adaptask_coordinator::DeployRequest {
+            path,
+            yaml,
+            plugins: Vec::new(),
+        })
+        .expect("the deploy is answered");
+    // Killed between the deploy's answer and the decision.
+    for _ in 0..20 {
+        run.step().expect("step");
+    }
+    assert!(run.report().choices.is_empty(), "not decided yet");
+    run.restart_coordinator().expect("restarts");
+    let report = run.run(WATCHDOG).expect("run");
+    let log = texts(&run.coordinator().log()).join("\n");
+    assert!(report.completed, "{:?}\n{log}", report.failure);
+    assert!(
+        log.contains("1 deploy and 0 retracts applied"),
+        "the journaled deploy is applied:\n{log}"
+    );
+    assert_eq!(
+        report.choices.get("deliver_meal").map(String::as_str),
+        Some("bed_table_service"),
+        "the deployed alternative is selected:\n{log}"
+    );
+}
