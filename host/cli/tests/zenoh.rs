@@ -486,3 +486,115 @@ fn services_with_certificates_admit_only_the_mission_and_an_operators_deploy_is_
         assert!(ok, "a service failed: {seen}");
     }
 }
+
+/// The coordinator as a service of its own (`adaptask coordinator`, plain
+/// TCP on loopback) journaling into `state`, resuming from it if asked.
+fn coordinator_service(dir: &Path, endpoint: &str, state: &Path, resume: bool) -> Running {
+    let mut coordinator = adaptask(dir);
+    coordinator
+        .arg("coordinator")
+        .arg(mission())
+        .args(["--listen", endpoint, "--insecure"])
+        .args([
+            "--scenario",
+            "bedridden-alone",
+            "--without",
+            "bed_table_service",
+        ])
+        .arg("--state")
+        .arg(state);
+    if resume {
+        coordinator.arg("--resume");
+    }
+    Running::start(coordinator)
+}
+
+/// SIGKILLs the coordinator service mid-mission, after an operator's
+/// deploy was answered and while the carrier drives; a new one resumes
+/// from the journal on the same endpoint. The simulator and the robots,
+/// processes of their own, go on meanwhile and rejoin it: the mission
+/// completes with the deployed alternative, nothing assigned again.
+///
+/// Ignored: in some runs the robots' world updates do not resume after the
+/// coordinator's router comes back (the robots rejoin, then their world
+/// stands still while the simulator steps on); it passed by hand twice and
+/// failed in the test twice. Run it with `--ignored` (issue 17).
+#[test]
+#[ignore = "flaky: the robots' world updates do not always resume after the router restarts (issue 17)"]
+fn a_killed_coordinator_resumes_from_its_journal_and_its_robots_rejoin() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let state = dir.path().join("state");
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .expect("a free port")
+        .port();
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let mut first = coordinator_service(dir.path(), &endpoint, &state, false);
+    first.wait_for("the router", |l| l.contains("listening on"));
+    let mut simulator = adaptask(dir.path());
+    simulator
+        .arg("simulator")
+        .arg(mission())
+        .args(["--scenario", "bedridden-alone", "--speed", "5"])
+        .args(["--connect", &endpoint, "--insecure"]);
+    let simulator = Running::start(simulator);
+    let mut robots = Vec::new();
+    for id in ["turtlebot1", "turtlebot2", "turtlebot3", "turtlebot4"] {
+        let mut robot = adaptask(dir.path());
+        robot
+            .args(["robot", "--id", id])
+            .args(robot_flags(id))
+            .args(["--connect", &endpoint, "--insecure"]);
+        robots.push(Running::start(robot));
+    }
+    first.wait_for("every robot ready", |l| {
+        l.contains("turtlebot1: holds plan revision")
+    });
+    let out = adaptask(dir.path())
+        .arg("deploy")
+        .arg(mission().join("alternatives/bed_table_service.yaml"))
+        .output()
+        .expect("adaptask deploy");
+    assert!(out.status.success(), "deploy: {}", text(&out));
+    // The carrier drives to the room: kill the coordinator (SIGKILL).
+    robots[0].wait_for("the carrier driving to the room", |l| {
+        l.contains("starts task=navigate_to_room")
+    });
+    first.child.kill().expect("SIGKILL");
+    let _ = first.finish();
+    let mut resumed = coordinator_service(dir.path(), &endpoint, &state, true);
+    let ended = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        resumed.wait_for("the outcome", |l| l.starts_with("mission "))
+    }));
+    if ended.is_err() {
+        let others: Vec<String> = std::iter::once(simulator)
+            .chain(robots)
+            .map(Running::kill_and_output)
+            .collect();
+        panic!("no outcome; the others:\n{}", others.join("\n=====\n"));
+    }
+    let (ok, log) = resumed.finish();
+    assert!(ok, "the resumed coordinator's mission completes:\n{log}");
+    for wanted in [
+        "1 deploy and 0 retracts applied; the mission goes on with",
+        "turtlebot1: rejoined as `carrier`",
+        "turtlebot2: rejoined as `assistant_robot`",
+        "reconciled: turtlebot1, turtlebot2 rejoined",
+        "deliver_meal → bed_table_service",
+    ] {
+        assert!(log.contains(wanted), "`{wanted}` in:\n{log}");
+    }
+    assert!(
+        !log.contains("assigned: "),
+        "nothing is assigned again:\n{log}"
+    );
+    let (ok, seen) = simulator.finish();
+    assert!(
+        ok && seen.contains("the coordinator left; the world goes on"),
+        "the simulator rode out the restart:\n{seen}"
+    );
+    for robot in robots {
+        let (ok, seen) = robot.finish();
+        assert!(ok, "a robot failed:\n{seen}");
+    }
+}

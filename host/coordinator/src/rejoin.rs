@@ -161,6 +161,7 @@ impl Coordinator {
         if !self.admit(&rejoin.hello) {
             return;
         }
+        self.max_step = self.max_step.max(rejoin.report.step);
         let Stage::Running(running) = &self.stage else {
             // Not resumed mid-mission: the robot is known now, and waits.
             return;

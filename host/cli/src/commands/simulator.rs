@@ -32,6 +32,10 @@ pub struct Args {
     /// Draw the run (SVG) here at the end.
     #[arg(long)]
     pub svg: Option<PathBuf>,
+    /// Seconds the world goes on after the coordinator left, for it to come
+    /// back (`adaptask coordinator --resume`); then the simulator stops.
+    #[arg(long, value_name = "S", default_value_t = 10.0)]
+    pub coordinator_grace_s: f64,
     /// Stop when standard input closes (used by `run --zenoh`).
     #[arg(long, hide = true)]
     pub with_parent: bool,
@@ -51,6 +55,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         with_parent: args.with_parent,
         trace: args.trace,
         svg: args.svg,
+        coordinator_grace: std::time::Duration::try_from_secs_f64(args.coordinator_grace_s)
+            .map_err(|_| {
+                anyhow::anyhow!(
+                    "--coordinator-grace-s {}: give a number of seconds ≥ 0",
+                    args.coordinator_grace_s
+                )
+            })?,
     })?;
     Ok(ExitCode::SUCCESS)
 }

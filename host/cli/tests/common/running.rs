@@ -82,6 +82,16 @@ impl Running {
         }
     }
 
+    /// Stops the child (SIGKILL) and returns every line it printed.
+    pub fn kill_and_output(mut self) -> String {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        while let Ok(line) = self.lines.recv_timeout(Duration::from_secs(1)) {
+            self.seen.push(line);
+        }
+        self.seen.join("\n")
+    }
+
     /// Reads every remaining line and waits for the exit.
     pub fn finish(mut self) -> (bool, String) {
         let deadline = Instant::now() + WATCHDOG;

@@ -2,8 +2,11 @@
 //! coordinator's router, serves the world over Zenoh, starts its clock when
 //! the coordinator says the coalition holds its plans, and steps in real
 //! time (or `speed` times faster) with no lock step: robots act on the
-//! newest world state they hold. It stops when the mission ends, when the
-//! coordinator leaves, or when `stop` is set.
+//! newest world state they hold. It stops when the mission ends, when `stop`
+//! is set, or when the coordinator has been gone for `coordinator_grace`:
+//! a coordinator that restarts from its journal within it (`adaptask
+//! coordinator --resume`) finds the world still running, as the robots go
+//! on with their plans while it is away.
 
 use std::io::Write as _;
 use std::path::PathBuf;
@@ -33,6 +36,49 @@ pub struct SimulatorServiceArgs {
     pub trace: Option<PathBuf>,
     /// Draw the run here at the end.
     pub svg: Option<PathBuf>,
+    /// How long the world goes on after the coordinator left, for it to
+    /// come back (a restart); after that the simulator stops.
+    pub coordinator_grace: Duration,
+}
+
+/// Whether the coordinator is there, from its liveliness token.
+#[derive(Debug, Default)]
+struct CoordinatorPresence {
+    /// When it left, while it is away.
+    away_since: Option<Instant>,
+}
+
+impl CoordinatorPresence {
+    /// Takes the presence changes; says when the coordinator leaves and
+    /// comes back.
+    fn poll(&mut self, presence: &PresenceWatch, grace: Duration) {
+        for change in presence.poll() {
+            match change {
+                Presence::Left(name) if name == keys::COORDINATOR => {
+                    tracing::warn!(
+                        "the coordinator left; the world goes on for {:.0} s for it to come back",
+                        grace.as_secs_f64()
+                    );
+                    self.away_since = Some(Instant::now());
+                }
+                Presence::Arrived(name) if name == keys::COORDINATOR => {
+                    if let Some(since) = self.away_since.take() {
+                        tracing::info!(
+                            "the coordinator is back after {:.1} s",
+                            since.elapsed().as_secs_f64()
+                        );
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// Whether it has been away for longer than `grace`.
+    fn gone(&self, grace: Duration) -> bool {
+        self.away_since
+            .is_some_and(|since| since.elapsed() >= grace)
+    }
 }
 
 fn say(line: &str) -> Result<(), RunError> {
@@ -63,15 +109,12 @@ pub fn run_simulator_service(args: SimulatorServiceArgs) -> Result<(), RunError>
     let link = SimLink::remote(Box::new(ZenohSim::open(&session, &mission)?));
     let mut server = Server::new(link);
     tracing::info!("simulator of mission {mission} connected; waiting for the coordinator's start");
-    let coordinator_left = |presence: &PresenceWatch| {
-        presence
-            .poll()
-            .iter()
-            .any(|change| *change == Presence::Left(keys::COORDINATOR.to_string()))
-    };
+    let grace = args.coordinator_grace;
+    let mut coordinator = CoordinatorPresence::default();
     let mut ended = None;
     while !watch.started() {
-        if stopped() || coordinator_left(&presence) {
+        coordinator.poll(&presence, grace);
+        if stopped() || coordinator.gone(grace) {
             ended = Some("stopped before the start".to_string());
             break;
         }
@@ -92,8 +135,14 @@ pub fn run_simulator_service(args: SimulatorServiceArgs) -> Result<(), RunError>
             ended = Some(outcome);
         } else if stopped() {
             ended = Some("stopped".into());
-        } else if coordinator_left(&presence) {
-            ended = Some("the coordinator left".into());
+        } else {
+            coordinator.poll(&presence, grace);
+            if coordinator.gone(grace) {
+                ended = Some(format!(
+                    "the coordinator left and did not come back within {:.0} s",
+                    grace.as_secs_f64()
+                ));
+            }
         }
         let due = Duration::from_secs_f64(world.time() / args.speed);
         if let Some(wait) = due.checked_sub(started.elapsed()) {
