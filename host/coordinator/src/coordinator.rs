@@ -15,7 +15,6 @@ use adaptask_mission::{MissionFolder, Plans, RunningMission};
 use adaptask_plugin_host::PluginHost;
 use adaptask_protocol::{
     Address, BusError, CoordinatorToRobot, Endpoint, Message, PlanRevision, PluginRef,
-    TriggerAnswer,
 };
 use serde::{Deserialize, Serialize};
 
@@ -77,16 +76,8 @@ pub(crate) enum Stage {
     Running(Box<RunningMission>),
 }
 
-/// What the robot deciding an adaptable task reported.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Decision {
-    /// The robot that decided.
-    pub robot: String,
-    /// Its choice (`None`: no applicable alternative).
-    pub alternative: Option<String>,
-    /// Every trigger's answer, in selection order.
-    pub answers: Vec<TriggerAnswer>,
-}
+/// What the robot deciding an adaptable task reported (as journaled).
+pub(crate) type Decision = crate::journal::JournaledDecision;
 
 /// The coordinator of one run: inventory, coalition, distribution of plans
 /// and plugins, hot deployment, and the mission's outcome.

@@ -338,16 +338,8 @@ impl Coordinator {
                 self.info(Some(robot), text);
             }
         }
-        self.journal_decision(
+        self.record_decision(
             &task,
-            &crate::journal::JournaledDecision {
-                robot: robot.to_string(),
-                alternative: alternative.clone(),
-                answers: answers.clone(),
-            },
-        );
-        self.decisions.insert(
-            task.clone(),
             Decision {
                 robot: robot.to_string(),
                 alternative: alternative.clone(),

@@ -61,16 +61,7 @@ impl Coordinator {
             // A task decided twice (early and journaled) is decided once.
             let _ = running.mark_decided(task);
         }
-        for (task, decision) in &state.decisions {
-            self.decisions.insert(
-                task.clone(),
-                Decision {
-                    robot: decision.robot.clone(),
-                    alternative: decision.alternative.clone(),
-                    answers: decision.answers.clone(),
-                },
-            );
-        }
+        self.decisions.extend(state.decisions.clone());
         let parent = self.span.clone();
         let mut awaiting = BTreeSet::new();
         for plans in &running.plans().robots {
@@ -232,14 +223,8 @@ impl Coordinator {
             if let Stage::Running(running) = &mut self.stage {
                 let _ = running.mark_decided(&task);
             }
-            let decision = crate::journal::JournaledDecision {
-                robot: robot.to_string(),
-                alternative: Some(alternative.clone()),
-                answers: Vec::new(),
-            };
-            self.journal_decision(&task, &decision);
-            self.decisions.insert(
-                task.clone(),
+            self.record_decision(
+                &task,
                 Decision {
                     robot: robot.to_string(),
                     alternative: Some(alternative.clone()),

@@ -138,17 +138,17 @@ impl Coordinator {
         }
     }
 
-    /// Records the decision of `task`.
-    pub(crate) fn journal_decision(&mut self, task: &str, decision: &JournaledDecision) {
-        let Some(journal) = self.journal.as_mut() else {
-            return;
-        };
-        if let Err(e) = journal.record_decision(task, decision) {
+    /// Keeps the decision of `task`, journaled first (if there is a journal).
+    pub(crate) fn record_decision(&mut self, task: &str, decision: JournaledDecision) {
+        if let Some(journal) = self.journal.as_mut()
+            && let Err(e) = journal.record_decision(task, &decision)
+        {
             self.warn(
                 None,
                 format!("the decision of `{task}` is not journaled: {e}"),
             );
         }
+        self.decisions.insert(task.to_string(), decision);
     }
 }
 

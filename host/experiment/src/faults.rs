@@ -237,22 +237,22 @@ impl Injector {
                 }
                 self.record = Some(record);
             }
-            (Some(record), _)
-                if record.kind == FaultKind::CoordinatorRestart && !record.rejoined =>
-            {
-                record.rejoined = run.coordinator().reconciled() == Some(true);
-            }
-            (Some(record), _) if record.kind == FaultKind::CoordinatorRestart => {}
-            (Some(record), _) if record.replaced_by.is_none() => {
-                // Its role went to another robot once the coalition names one.
-                let now_playing = self
-                    .role
-                    .as_ref()
-                    .and_then(|role| run.coordinator().plans()?.coalition.get(role).cloned());
-                if now_playing.is_some() && now_playing != record.robot {
-                    record.replaced_by = now_playing;
+            (Some(record), _) => match record.kind {
+                FaultKind::CoordinatorRestart => {
+                    record.rejoined |= run.coordinator().reconciled() == Some(true);
                 }
-            }
+                // Its role went to another robot once the coalition names one.
+                FaultKind::RobotLoss if record.replaced_by.is_none() => {
+                    let now_playing = self
+                        .role
+                        .as_ref()
+                        .and_then(|role| run.coordinator().plans()?.coalition.get(role).cloned());
+                    if now_playing.is_some() && now_playing != record.robot {
+                        record.replaced_by = now_playing;
+                    }
+                }
+                FaultKind::RobotLoss => {}
+            },
             _ => {}
         }
         Ok(())

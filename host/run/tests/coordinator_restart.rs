@@ -7,6 +7,9 @@
 use adaptask_coordinator::{JournalOptions, LogLine};
 use adaptask_run::{EmbeddedRun, RunConfig};
 
+mod common;
+use common::started;
+
 /// Steps after which a test gives up (a watchdog, not a time limit).
 const WATCHDOG: u64 = 60_000;
 
@@ -121,16 +124,6 @@ fn a_coordinator_without_a_journal_cannot_restart() {
     assert!(error.contains("only with a journal"), "{error}");
     let report = run.run(WATCHDOG).expect("the run goes on");
     assert!(report.completed, "{:?}", report.failure);
-}
-
-/// Whether `robot` started task `task`.
-fn started(run: &EmbeddedRun, robot: &str, task: &str) -> bool {
-    run.robots().iter().any(|r| {
-        r.id() == robot
-            && r.happenings().iter().any(
-                |h| matches!(h, adaptask_robot::Happening::Started { task: t, .. } if t == task),
-            )
-    })
 }
 
 #[test]

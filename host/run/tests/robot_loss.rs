@@ -7,7 +7,7 @@ use adaptask_robot::Happening;
 use adaptask_run::{EmbeddedRun, RunConfig};
 
 mod common;
-use common::copy_dir;
+use common::{copy_dir, started};
 
 /// Steps after which a test gives up (a watchdog, not a time limit).
 const WATCHDOG: u64 = 60_000;
@@ -18,16 +18,6 @@ fn spare_run() -> EmbeddedRun {
     let mut config = RunConfig::new(&mission);
     config.scenario = Some(mission.join("scenarios/spare-robot-bedridden-alone.yaml"));
     EmbeddedRun::new(&config).expect("run")
-}
-
-/// Whether `robot` started task `task`.
-fn started(run: &EmbeddedRun, robot: &str, task: &str) -> bool {
-    run.robots().iter().any(|r| {
-        r.id() == robot
-            && r.happenings()
-                .iter()
-                .any(|h| matches!(h, Happening::Started { task: t, .. } if t == task))
-    })
 }
 
 fn step_until(run: &mut EmbeddedRun, what: &str, done: impl Fn(&EmbeddedRun) -> bool) {

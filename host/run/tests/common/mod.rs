@@ -1,6 +1,20 @@
 //! What the run tests share.
+#![allow(dead_code)]
 
 use std::path::Path;
+
+use adaptask_robot::Happening;
+use adaptask_run::EmbeddedRun;
+
+/// Whether `robot` started task `task`.
+pub fn started(run: &EmbeddedRun, robot: &str, task: &str) -> bool {
+    run.robots().iter().any(|r| {
+        r.id() == robot
+            && r.happenings()
+                .iter()
+                .any(|h| matches!(h, Happening::Started { task: t, .. } if t == task))
+    })
+}
 
 /// Copies the folder `from` (files and subfolders) to `to`.
 pub fn copy_dir(from: &Path, to: &Path) {
