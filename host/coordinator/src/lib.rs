@@ -31,6 +31,7 @@
 //!   `resume` — a journal's deploys and retracts applied to a new coordinator;
 //!   `rejoin` — robots that kept running rejoin a coordinator resumed mid-mission.
 //! - [`log`] — [`LogLine`]: the live log of what happened.
+//! - [`progress`] — [`TaskProgress`]: each task's state and robot, from the robots' plan positions.
 //! - [`error`] — [`CoordinatorError`], [`DeployError`].
 //! - [`control`] — the control endpoint: a private Unix socket, its server and client.
 
@@ -46,6 +47,7 @@ mod handle;
 pub mod inventory;
 pub mod journal;
 pub mod log;
+pub mod progress;
 mod rejoin;
 mod replacement;
 mod resume;
@@ -54,7 +56,8 @@ mod used_plugins;
 
 pub use catalog::{CatalogEntry, PluginCatalog, sha256_hex};
 pub use control::{
-    ControlCall, ControlCalls, ControlError, ControlReply, ControlRequest, ControlServer, Responder,
+    CallSubmitter, ControlCall, ControlCalls, ControlError, ControlReply, ControlRequest,
+    ControlServer, Responder,
 };
 pub use coordinator::{Coordinator, CoordinatorConfig, Outcome};
 pub use deploy::{DeployAction, DeployReport, DeployRequest, PluginVersion, Recruit, RobotUpdate};
@@ -62,4 +65,5 @@ pub use error::{CoordinatorError, DeployError};
 pub use inventory::RobotPhase;
 pub use journal::{Journal, JournalError, JournalOptions, JournalState};
 pub use log::{LogLevel, LogLine};
+pub use progress::{TaskProgress, TaskState};
 pub use status::{AdaptableStatus, AnswerStatus, MissionState, RobotStatus, Status};

@@ -15,6 +15,7 @@ use crate::catalog::CatalogEntry;
 use crate::coordinator::{Coordinator, Outcome, Stage};
 use crate::deploy::{display_selection, sha_prefix};
 use crate::inventory::RobotPhase;
+use crate::progress::TaskProgress;
 
 /// The mission's state.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -127,6 +128,10 @@ pub struct Status {
     pub robots: Vec<RobotStatus>,
     /// The adaptable tasks, in mission order.
     pub adaptable: Vec<AdaptableStatus>,
+    /// Every task of the plans with its state and robot
+    /// ([`Coordinator::task_progress`]).
+    #[serde(default)]
+    pub tasks: Vec<TaskProgress>,
     /// The newest version of every plugin the mission uses, by name: the
     /// skills its tasks and its alternatives' tasks run, its alternatives'
     /// triggers, and plugins deployed since the start
@@ -223,6 +228,7 @@ impl Coordinator {
             coalition,
             robots,
             adaptable,
+            tasks: self.task_progress(),
             plugins: self.used_catalog(),
             catalog: self.catalog.latest_all().cloned().collect(),
         }

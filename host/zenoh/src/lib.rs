@@ -23,6 +23,7 @@
 //! - [`presence`] — liveliness tokens and [`PresenceWatch`].
 //! - [`status`] — the coordinator's status and start signal, and
 //!   [`MissionWatch`] to follow them.
+//! - [`world_watch`] — [`WorldWatch`]: the newest world state, for a watcher (the dashboard).
 //! - `error` — [`ZenohError`].
 
 pub mod acl;
@@ -35,6 +36,7 @@ pub mod keys;
 pub mod link;
 pub mod presence;
 pub mod status;
+pub mod world_watch;
 
 pub use bus::ZenohBus;
 pub use config::{DEFAULT_LEASE_MS, SessionConfig, SessionMode, TlsFiles};
@@ -42,4 +44,5 @@ pub use error::ZenohError;
 pub use link::{ZenohRobot, ZenohSim};
 pub use presence::{Presence, PresenceWatch};
 pub use status::{MissionWatch, StatusPublisher};
+pub use world_watch::WorldWatch;
 pub use zenoh::Session;

@@ -52,6 +52,8 @@ pub struct Args {
     pub cache_dir: Option<PathBuf>,
     #[command(flatten)]
     pub state: super::state::StateArgs,
+    #[command(flatten)]
+    pub dashboard: super::dashboard::DashboardArgs,
 }
 
 /// With --certs, the router's access control: the robots of the mission's
@@ -111,17 +113,29 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         println!("access control: only {who} get in, each as its certificate names it");
     }
     let endpoint = super::run::control(service.mission());
-    let calls = endpoint.as_ref().map(|(_, calls)| calls);
+    let own_calls = (endpoint.is_none() && args.dashboard.dashboard.is_some())
+        .then(adaptask_coordinator::ControlCalls::standalone);
+    let calls = endpoint
+        .as_ref()
+        .map(|(_, calls)| calls)
+        .or(own_calls.as_ref());
+    let dashboard = args.dashboard.start(calls)?;
+    let mut dashboard = super::run::ServiceDashboard::new(dashboard, &mut service)?;
     let mut watch = match args.watch {
         true => Some(FolderWatch::start(&args.mission, service.coordinator())?),
         false => None,
     };
     let report = service
-        .run(
+        .run_observed(
             Duration::from_secs_f64(args.max_wall_s.max(0.0)),
             calls,
             watch.as_mut(),
+            &mut |c| dashboard.publish(c),
         )
         .context("the coordinator failed")?;
-    Ok(super::run::print_service_outcome(&report, None))
+    let (line, code) = super::run::service_outcome(&report, None);
+    println!("{line}");
+    drop(endpoint);
+    dashboard.end(service.coordinator(), &line, &runtime);
+    Ok(code)
 }

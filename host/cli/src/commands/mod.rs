@@ -4,6 +4,7 @@ pub mod bench;
 pub mod certs;
 pub mod check;
 pub mod coordinator;
+pub mod dashboard;
 pub mod deploy;
 pub mod experiment;
 pub mod folder;

@@ -8,6 +8,9 @@ use std::time::Duration;
 
 use adaptask_coordinator::control::rundir::run_dir;
 use adaptask_coordinator::{ControlCalls, ControlServer, Outcome};
+use adaptask_sim_ipc::WorldState;
+
+use super::dashboard::LiveDashboard;
 use adaptask_run::watch::FolderWatch;
 use adaptask_run::{EmbeddedRun, Pace, ProcessRun, ProcessesConfig, RunConfig, RunReport};
 use anyhow::Context;
@@ -98,6 +101,8 @@ pub struct Args {
     pub decide_early: bool,
     #[command(flatten)]
     pub state: super::state::StateArgs,
+    #[command(flatten)]
+    pub dashboard: super::dashboard::DashboardArgs,
 }
 
 /// A positive, finite number of seconds.
@@ -149,7 +154,8 @@ fn config(args: &Args) -> RunConfig {
     config
 }
 
-fn print_outcome(report: &RunReport) -> ExitCode {
+/// How an embedded run ended, as printed, and the exit code that says the same.
+fn outcome_line(report: &RunReport) -> (String, ExitCode) {
     let choices: Vec<String> = report
         .choices
         .iter()
@@ -163,25 +169,40 @@ fn print_outcome(report: &RunReport) -> ExitCode {
         report.realtime_factor()
     );
     match &report.failure {
-        None if report.completed => {
-            println!(
+        None if report.completed => (
+            format!(
                 "mission completed: {timing}{}",
                 if choices.is_empty() {
                     String::new()
                 } else {
                     format!("; chosen: {}", choices.join(", "))
                 }
-            );
-            ExitCode::SUCCESS
-        }
-        Some(reason) => {
-            println!("mission failed: {reason} ({timing})");
-            ExitCode::FAILURE
-        }
-        None => {
-            println!("mission did not end ({timing})");
-            ExitCode::FAILURE
-        }
+            ),
+            ExitCode::SUCCESS,
+        ),
+        Some(reason) => (
+            format!("mission failed: {reason} ({timing})"),
+            ExitCode::FAILURE,
+        ),
+        None => (format!("mission did not end ({timing})"), ExitCode::FAILURE),
+    }
+}
+
+/// How a run with an [`Outcome`] ended, as printed, and its exit code.
+fn outcome_of(outcome: Option<&Outcome>, timing: &str, choices: &[String]) -> (String, ExitCode) {
+    match outcome {
+        Some(Outcome::Completed) => (
+            format!(
+                "mission completed: {timing}; chosen: {}",
+                choices.join(", ")
+            ),
+            ExitCode::SUCCESS,
+        ),
+        Some(Outcome::Failed { reason }) => (
+            format!("mission failed: {reason} ({timing})"),
+            ExitCode::FAILURE,
+        ),
+        None => (format!("mission did not end ({timing})"), ExitCode::FAILURE),
     }
 }
 
@@ -241,13 +262,21 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let runtime = control_runtime()?;
     let _entered = runtime.enter();
     let endpoint = control(&folder.mission.name);
-    let calls = endpoint.as_ref().map(|(_, calls)| calls);
+    // Without a control endpoint the dashboard's deploys still reach the run.
+    let own_calls = (endpoint.is_none() && args.dashboard.dashboard.is_some())
+        .then(adaptask_coordinator::ControlCalls::standalone);
+    let calls = endpoint
+        .as_ref()
+        .map(|(_, calls)| calls)
+        .or(own_calls.as_ref());
+    let dashboard = args.dashboard.start(calls)?;
     if args.processes {
-        return run_processes(&args, config, max_sim_s, calls);
+        return run_processes(&args, config, max_sim_s, calls, dashboard, &runtime);
     }
     if args.zenoh {
-        return run_zenoh(&args, config, max_sim_s, calls);
+        return run_zenoh(&args, config, max_sim_s, calls, dashboard, &runtime);
     }
+    let mut dashboard = dashboard;
     let mut run = EmbeddedRun::new(&config)?;
     explain_activities(&args, run.coordinator())?;
     let mut watch = match args.watch {
@@ -255,6 +284,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         false => None,
     };
     let watchdog = (max_sim_s / run.world().dt()).ceil() as u64;
+    let mut world = Box::<WorldState>::default();
     while run.outcome().is_none() && run.steps() < watchdog {
         run.step()?;
         if let Some(calls) = calls {
@@ -264,6 +294,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         if let Some(watch) = watch.as_mut() {
             watch.apply(run.coordinator());
+        }
+        if let Some(dashboard) = dashboard.as_mut() {
+            let due = dashboard.due();
+            if due {
+                run.world().write_state(&mut world);
+            }
+            dashboard.publish(run.coordinator(), due.then_some(&*world));
         }
     }
     if run.outcome().is_none() {
@@ -284,7 +321,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .with_context(|| format!("cannot write {}", path.display()))?;
         println!("picture: {}", path.display());
     }
-    Ok(print_outcome(&report))
+    let (line, code) = outcome_line(&report);
+    println!("{line}");
+    drop(endpoint);
+    if let Some(dashboard) = dashboard {
+        run.world().write_state(&mut world);
+        dashboard.end(run.coordinator(), Some(&world), &line, &runtime);
+    }
+    Ok(code)
 }
 
 fn run_processes(
@@ -292,6 +336,8 @@ fn run_processes(
     config: RunConfig,
     max_sim_s: f64,
     calls: Option<&ControlCalls>,
+    mut dashboard: Option<LiveDashboard>,
+    runtime: &tokio::runtime::Runtime,
 ) -> anyhow::Result<ExitCode> {
     let max_wall = match config.pace {
         Pace::Speed(x) => max_sim_s / x.max(1e-6) + 60.0,
@@ -310,35 +356,43 @@ fn run_processes(
         true => Some(FolderWatch::start(&args.mission, run.coordinator())?),
         false => None,
     };
-    let report = run.run(Duration::from_secs_f64(max_wall), calls, watch.as_mut())?;
-    let choices: Vec<String> = report
+    // The dashboard watches the world over the run's shared memory.
+    let mut world = match dashboard.is_some() {
+        true => Some(run.world_link()?),
+        false => None,
+    };
+    let mut observe = |coordinator: &mut adaptask_coordinator::Coordinator| {
+        if let Some(dashboard) = dashboard.as_mut() {
+            let state = world
+                .as_mut()
+                .filter(|_| dashboard.due())
+                .and_then(|link| link.latest_world().ok().flatten());
+            dashboard.publish(coordinator, state);
+        }
+    };
+    let report = run.run_observed(
+        Duration::from_secs_f64(max_wall),
+        calls,
+        watch.as_mut(),
+        &mut observe,
+    )?;
+    let choices = report
         .choices()
         .iter()
         .map(|(task, alt)| format!("{task} → {alt}"))
-        .collect();
+        .collect::<Vec<_>>();
     let timing = format!(
         "{:.1} s simulated in {} steps, {:.2} s wall",
         report.status.sim_time_s,
         report.steps.map_or("?".to_string(), |s| s.to_string()),
         report.wall.as_secs_f64()
     );
-    Ok(match &report.outcome {
-        Some(Outcome::Completed) => {
-            println!(
-                "mission completed: {timing}; chosen: {}",
-                choices.join(", ")
-            );
-            ExitCode::SUCCESS
-        }
-        Some(Outcome::Failed { reason }) => {
-            println!("mission failed: {reason} ({timing})");
-            ExitCode::FAILURE
-        }
-        None => {
-            println!("mission did not end ({timing})");
-            ExitCode::FAILURE
-        }
-    })
+    let (line, code) = outcome_of(report.outcome.as_ref(), &timing, &choices);
+    println!("{line}");
+    if let Some(dashboard) = dashboard {
+        dashboard.end(run.coordinator(), None, &line, runtime);
+    }
+    Ok(code)
 }
 
 /// The heartbeat backstop of the Zenoh services (presence sees a robot gone
@@ -350,6 +404,8 @@ fn run_zenoh(
     config: RunConfig,
     max_sim_s: f64,
     calls: Option<&ControlCalls>,
+    dashboard: Option<LiveDashboard>,
+    runtime: &tokio::runtime::Runtime,
 ) -> anyhow::Result<ExitCode> {
     let speed = args.speed.unwrap_or(1.0);
     let mut run = adaptask_run::ZenohRun::start(&adaptask_run::ZenohRunConfig {
@@ -373,15 +429,65 @@ fn run_zenoh(
         false => None,
     };
     let max_wall = Duration::from_secs_f64(max_sim_s / speed.max(1e-6) + 60.0);
-    let (report, steps) = run.run(max_wall, calls, watch.as_mut())?;
-    Ok(print_service_outcome(&report, steps))
+    let mut dashboard = ServiceDashboard::new(dashboard, run.service())?;
+    let (report, steps) = run.run_observed(max_wall, calls, watch.as_mut(), &mut |c| {
+        dashboard.publish(c)
+    })?;
+    let (line, code) = service_outcome(&report, steps);
+    println!("{line}");
+    dashboard.end(run.service().coordinator(), &line, runtime);
+    Ok(code)
 }
 
-/// Prints how a distributed run ended; the exit code says the same.
-pub(crate) fn print_service_outcome(
+/// A dashboard fed by a coordinator service, which watches the world over Zenoh.
+pub(crate) struct ServiceDashboard {
+    live: Option<(LiveDashboard, adaptask_zenoh::WorldWatch)>,
+}
+
+impl ServiceDashboard {
+    /// Watches the world of `service`'s mission when there is a dashboard.
+    pub(crate) fn new(
+        dashboard: Option<LiveDashboard>,
+        service: &mut adaptask_run::distributed::CoordinatorService,
+    ) -> anyhow::Result<ServiceDashboard> {
+        Ok(ServiceDashboard {
+            live: match dashboard {
+                Some(dashboard) => Some((dashboard, service.world_watch()?)),
+                None => None,
+            },
+        })
+    }
+
+    /// Feeds one tick.
+    pub(crate) fn publish(&mut self, coordinator: &mut adaptask_coordinator::Coordinator) {
+        if let Some((dashboard, world)) = self.live.as_mut() {
+            let state = if dashboard.due() {
+                world.newest()
+            } else {
+                None
+            };
+            dashboard.publish(coordinator, state);
+        }
+    }
+
+    /// Shows the outcome, and keeps the page up unless `--dashboard-exit`.
+    pub(crate) fn end(
+        self,
+        coordinator: &mut adaptask_coordinator::Coordinator,
+        outcome: &str,
+        runtime: &tokio::runtime::Runtime,
+    ) {
+        if let Some((dashboard, mut world)) = self.live {
+            dashboard.end(coordinator, world.newest(), outcome, runtime);
+        }
+    }
+}
+
+/// How a distributed run ended, as printed, and the exit code that says the same.
+pub(crate) fn service_outcome(
     report: &adaptask_run::distributed::ServiceReport,
     steps: Option<u64>,
-) -> ExitCode {
+) -> (String, ExitCode) {
     let choices: Vec<String> = report
         .status
         .adaptable
@@ -394,21 +500,5 @@ pub(crate) fn print_service_outcome(
         report.status.sim_time_s,
         report.wall.as_secs_f64()
     );
-    match &report.outcome {
-        Some(Outcome::Completed) => {
-            println!(
-                "mission completed: {timing}; chosen: {}",
-                choices.join(", ")
-            );
-            ExitCode::SUCCESS
-        }
-        Some(Outcome::Failed { reason }) => {
-            println!("mission failed: {reason} ({timing})");
-            ExitCode::FAILURE
-        }
-        None => {
-            println!("mission did not end ({timing})");
-            ExitCode::FAILURE
-        }
-    }
+    outcome_of(report.outcome.as_ref(), &timing, &choices)
 }

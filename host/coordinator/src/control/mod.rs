@@ -25,7 +25,7 @@ use std::path::PathBuf;
 use serde::{Deserialize, Serialize};
 
 pub use client::{CALL_TIMEOUT, call, call_with_timeout, find_socket, find_socket_in};
-pub use server::{ControlCalls, ControlServer, Responder};
+pub use server::{CallSubmitter, ControlCalls, ControlServer, Responder};
 
 use crate::coordinator::Coordinator;
 use crate::deploy::{DeployReport, DeployRequest};

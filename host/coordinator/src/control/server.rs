@@ -39,6 +39,25 @@ pub struct ControlServer {
 #[derive(Debug)]
 pub struct ControlCalls {
     rx: mpsc::Receiver<Pending>,
+    tx: mpsc::Sender<Pending>,
+}
+
+/// Hands the driver calls from elsewhere than the socket (the dashboard's
+/// HTTP API): they are answered in turn with the socket's.
+#[derive(Debug, Clone)]
+pub struct CallSubmitter {
+    tx: mpsc::Sender<Pending>,
+}
+
+impl CallSubmitter {
+    /// Queues `call`; the receiver gets the reply, or an error if the
+    /// driver went away without answering.
+    pub fn submit(&self, call: ControlCall) -> oneshot::Receiver<ControlReply> {
+        let (tx, rx) = oneshot::channel();
+        // A driver that went away drops the responder: the receiver says so.
+        let _ = self.tx.send((call, Responder { tx }));
+        rx
+    }
 }
 
 /// Where the reply to one call goes.
@@ -55,6 +74,20 @@ impl Responder {
 }
 
 impl ControlCalls {
+    /// Calls with no socket behind them, for a run whose control endpoint
+    /// could not start: only [`ControlCalls::submitter`]s feed them.
+    pub fn standalone() -> ControlCalls {
+        let (tx, rx) = mpsc::channel();
+        ControlCalls { rx, tx }
+    }
+
+    /// A handle that queues calls to be answered with these.
+    pub fn submitter(&self) -> CallSubmitter {
+        CallSubmitter {
+            tx: self.tx.clone(),
+        }
+    }
+
     /// The next pending call, if any, without blocking.
     pub fn try_next(&self) -> Option<Pending> {
         self.rx.try_recv().ok()
@@ -110,7 +143,7 @@ impl ControlServer {
         }
         let uid = current_uid()?;
         let (tx, rx) = mpsc::channel();
-        let task = runtime.spawn(accept(listener, tx, uid));
+        let task = runtime.spawn(accept(listener, tx.clone(), uid));
         tracing::info!(socket = %socket.display(), "control endpoint listening");
         Ok((
             ControlServer {
@@ -118,7 +151,7 @@ impl ControlServer {
                 socket,
                 task,
             },
-            ControlCalls { rx },
+            ControlCalls { rx, tx },
         ))
     }
 

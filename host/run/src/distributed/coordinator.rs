@@ -253,13 +253,26 @@ impl CoordinatorService {
         &mut self,
         max_wall: Duration,
         control: Option<&ControlCalls>,
+        watch: Option<&mut crate::watch::FolderWatch>,
+    ) -> Result<ServiceReport, RunError> {
+        self.run_observed(max_wall, control, watch, &mut |_| {})
+    }
+
+    /// [`CoordinatorService::run`], handing the coordinator to `observe`
+    /// after every tick (the dashboard publishes its frames there).
+    pub fn run_observed(
+        &mut self,
+        max_wall: Duration,
+        control: Option<&ControlCalls>,
         mut watch: Option<&mut crate::watch::FolderWatch>,
+        observe: &mut dyn FnMut(&mut Coordinator),
     ) -> Result<ServiceReport, RunError> {
         while self.coordinator.outcome().is_none() && self.started.elapsed() < max_wall {
             self.tick(control)?;
             if let Some(watch) = watch.as_deref_mut() {
                 watch.apply(&mut self.coordinator);
             }
+            observe(&mut self.coordinator);
         }
         if self.coordinator.outcome().is_none() {
             self.coordinator.cancel(&format!(
@@ -277,6 +290,14 @@ impl CoordinatorService {
             self.tick(None)?;
         }
         Ok(report)
+    }
+
+    /// A watcher of the world states the mission's simulator publishes.
+    pub fn world_watch(&self) -> Result<adaptask_zenoh::WorldWatch, RunError> {
+        Ok(adaptask_zenoh::WorldWatch::open(
+            &self.session,
+            &self.mission,
+        )?)
     }
 
     /// Whether any participant besides the coordinator holds a token.

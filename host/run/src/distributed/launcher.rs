@@ -195,7 +195,20 @@ impl ZenohRun {
         control: Option<&ControlCalls>,
         watch: Option<&mut crate::watch::FolderWatch>,
     ) -> Result<(ServiceReport, Option<u64>), RunError> {
-        let report = self.service.run(max_wall, control, watch)?;
+        self.run_observed(max_wall, control, watch, &mut |_| {})
+    }
+
+    /// [`ZenohRun::run`], handing the coordinator to `observe` after every tick.
+    pub fn run_observed(
+        &mut self,
+        max_wall: Duration,
+        control: Option<&ControlCalls>,
+        watch: Option<&mut crate::watch::FolderWatch>,
+        observe: &mut dyn FnMut(&mut adaptask_coordinator::Coordinator),
+    ) -> Result<(ServiceReport, Option<u64>), RunError> {
+        let report = self
+            .service
+            .run_observed(max_wall, control, watch, observe)?;
         self.stop();
         let steps = self.steps.load(Ordering::Relaxed);
         Ok((report, (steps != u64::MAX).then_some(steps)))

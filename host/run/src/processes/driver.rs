@@ -84,6 +84,8 @@ pub struct ProcessRun {
     echo: bool,
     /// Whether the simulator was told to start its clock.
     sim_started: bool,
+    /// The prefix of the run's iceoryx2 services.
+    prefix: String,
 }
 
 impl std::fmt::Debug for ProcessRun {
@@ -155,6 +157,7 @@ impl ProcessRun {
             exits: Arc::new(Mutex::new(Vec::new())),
             echo: config.echo,
             sim_started: false,
+            prefix: prefix.clone(),
         };
         let scenario = run.scenario_path()?;
         let mut sim = Command::new(&config.executable);
@@ -350,18 +353,39 @@ impl ProcessRun {
         }
     }
 
+    /// An end of the simulation link that only watches: it receives every
+    /// world state the simulator publishes over shared memory and sends
+    /// nothing (the simulator does not wait for it).
+    pub fn world_link(&self) -> Result<adaptask_sim_ipc::RobotLink, RunError> {
+        adaptask_sim_ipc::RobotLink::ipc(&adaptask_sim_ipc::ServiceNames::new(&self.prefix))
+            .map_err(|e| RunError::Process(format!("cannot watch the world: {e}")))
+    }
+
     /// Ticks until the mission ends or `max_wall` passes, then stops every process.
     pub fn run(
         &mut self,
         max_wall: Duration,
         control: Option<&ControlCalls>,
+        watch: Option<&mut crate::watch::FolderWatch>,
+    ) -> Result<ProcessReport, RunError> {
+        self.run_observed(max_wall, control, watch, &mut |_| {})
+    }
+
+    /// [`ProcessRun::run`], handing the coordinator to `observe` after every
+    /// tick (the dashboard publishes its frames there).
+    pub fn run_observed(
+        &mut self,
+        max_wall: Duration,
+        control: Option<&ControlCalls>,
         mut watch: Option<&mut crate::watch::FolderWatch>,
+        observe: &mut dyn FnMut(&mut Coordinator),
     ) -> Result<ProcessReport, RunError> {
         while self.coordinator.outcome().is_none() && self.started.elapsed() < max_wall {
             self.tick(control)?;
             if let Some(watch) = watch.as_deref_mut() {
                 watch.apply(&mut self.coordinator);
             }
+            observe(&mut self.coordinator);
         }
         if self.coordinator.outcome().is_none() {
             self.coordinator.cancel(&format!(
