@@ -35,7 +35,8 @@
 //! - `goals` — a per-robot goal script (used by `adaptask sim --goal`).
 //! - `serve` — [`Server`]: a world behind a [`adaptask_sim_ipc::SimLink`], free-running or lock-stepped ([`Server::wait_step_done`]).
 //! - `perception` — own pose, humans in a room / radius, object states, navigation status.
-//! - `svg` — drawing a run.
+//! - `snapshot` — [`Snapshot`]: the world at one step, as recordings keep it and pictures draw it; [`Trajectories`] from snapshots.
+//! - `svg` — drawing a run: [`svg::draw`] of a [`svg::Drawing`] (map, trajectories, final snapshot), [`svg::render`] of a world.
 
 mod actions;
 mod commands;
@@ -58,6 +59,7 @@ mod scenario_data;
 mod schedule;
 mod serve;
 mod setup;
+mod snapshot;
 mod start;
 pub mod svg;
 mod trace;
@@ -80,6 +82,7 @@ pub use scenario::{
 pub use schedule::{MoveAction, MoveSpec, ScheduledMove, TargetSpec, settled_humans};
 pub use serve::Server;
 pub use setup::{load_world, world_spec, world_spec_in};
+pub use snapshot::{ObjectSnapshot, PersonSnapshot, RobotSnapshot, Snapshot, Trajectories};
 pub use start::{check_starts, scenario_files};
 pub use trace::{RecordedCommand, read_commands};
 pub use world::{

@@ -1,19 +1,26 @@
-//! Drawing a world as SVG: rooms, walls, routes, places, people, objects,
-//! and each robot's trajectory with its start and final pose.
+//! Drawing a run as SVG: rooms, walls, routes, places, people, objects,
+//! and each robot's trajectory with its start and final pose. [`draw`]
+//! draws a [`Drawing`] — a map, trajectories and a final [`Snapshot`] —
+//! which a [`World`] gives ([`render`]) and so does a recording
+//! (`adaptask replay`).
 
 use std::fmt::Write;
 
+use adaptask_mission::map::Map;
 use adaptask_sim_ipc::HumanKind;
 
 use crate::grid::map_bounds;
+use crate::snapshot::Snapshot;
 use crate::world::{HUMAN_RADIUS, World};
 
 /// Pixels per metre.
 const SCALE: f64 = 60.0;
-const ROBOT_COLOURS: [&str; 6] = [
+/// The robots' colours, in robot order (a seventh robot takes the first again).
+pub const ROBOT_COLOURS: [&str; 6] = [
     "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
 ];
-const ROOM_COLOURS: [&str; 5] = ["#fdf6e3", "#eef5fb", "#f1f8ee", "#fbeef3", "#f3f0fa"];
+/// The rooms' colours, in room order.
+pub const ROOM_COLOURS: [&str; 5] = ["#fdf6e3", "#eef5fb", "#f1f8ee", "#fbeef3", "#f3f0fa"];
 
 struct Frame {
     min: [f64; 2],
@@ -38,9 +45,59 @@ fn escape(text: &str) -> String {
         .replace('>', "&gt;")
 }
 
+/// What a picture of a run shows.
+#[derive(Debug, Clone, Copy)]
+pub struct Drawing<'a> {
+    /// The map: rooms, walls, routes, places.
+    pub map: &'a Map,
+    /// Each robot's trajectory (id, points), in the order the robots are coloured.
+    pub trajectories: &'a [(String, Vec<[f64; 2]>)],
+    /// The world at the end: robots' poses, people, objects, the step.
+    pub end: &'a Snapshot,
+}
+
 /// Renders the world's map, people, objects and robot trajectories.
 pub fn render(world: &World, title: &str) -> String {
-    let map = world.map();
+    let trajectories: Vec<(String, Vec<[f64; 2]>)> = world
+        .trajectories()
+        .into_iter()
+        .map(|(id, points)| (id.to_string(), points))
+        .collect();
+    let end = world.snapshot();
+    draw(
+        &Drawing {
+            map: world.map(),
+            trajectories: &trajectories,
+            end: &end,
+        },
+        title,
+    )
+}
+
+/// The colour of a person of `kind` (a kind name; an unknown one is grey).
+pub fn person_colour(kind: &str) -> &'static str {
+    match HumanKind::parse(kind) {
+        Some(HumanKind::Inpatient) => "#e377c2",
+        Some(HumanKind::Visitor) => "#17becf",
+        Some(HumanKind::Nurse) => "#bcbd22",
+        Some(HumanKind::KitchenAssistant) => "#ff9896",
+        Some(HumanKind::Resident) => "#e377c2",
+        Some(
+            HumanKind::Technician
+            | HumanKind::Caregiver
+            | HumanKind::Receptionist
+            | HumanKind::EntranceManager
+            | HumanKind::HealthcareOperator
+            | HumanKind::Pharmacist,
+        ) => "#9edae5",
+        None => "#bbbbbb",
+    }
+}
+
+/// Renders a drawing: its map, people, objects and robot trajectories.
+pub fn draw(drawing: &Drawing<'_>, title: &str) -> String {
+    let map = drawing.map;
+    let end = drawing.end;
     let (min, max) = map_bounds(map);
     let f = Frame { min, max };
     // Room on the right for the labels of robots near the east wall.
@@ -102,22 +159,10 @@ pub fn render(world: &World, title: &str) -> String {
             escape(name)
         );
     }
-    draw_objects(world, &f, &mut s);
-    for h in &world.humans {
-        let colour = match h.kind {
-            HumanKind::Inpatient => "#e377c2",
-            HumanKind::Visitor => "#17becf",
-            HumanKind::Nurse => "#bcbd22",
-            HumanKind::KitchenAssistant => "#ff9896",
-            HumanKind::Resident => "#e377c2",
-            HumanKind::Technician
-            | HumanKind::Caregiver
-            | HumanKind::Receptionist
-            | HumanKind::EntranceManager
-            | HumanKind::HealthcareOperator
-            | HumanKind::Pharmacist => "#9edae5",
-        };
-        let label = if h.kind == HumanKind::Inpatient {
+    draw_objects(end, &f, &mut s);
+    for h in &end.people {
+        let colour = person_colour(&h.kind);
+        let label = if h.kind == HumanKind::Inpatient.as_str() {
             format!("{} ({}, {})", h.id, h.status, h.posture)
         } else {
             h.id.clone()
@@ -133,7 +178,7 @@ pub fn render(world: &World, title: &str) -> String {
             escape(&label)
         );
     }
-    for (i, (id, points)) in world.trajectories().into_iter().enumerate() {
+    for (i, (id, points)) in drawing.trajectories.iter().enumerate() {
         let colour = ROBOT_COLOURS[i % ROBOT_COLOURS.len()];
         let path: Vec<String> = points
             .iter()
@@ -152,9 +197,9 @@ pub fn render(world: &World, title: &str) -> String {
                 f.y(first[1])
             );
         }
-        let index = world.robot_index(id).unwrap_or(0);
-        if let Some((x, y, theta)) = world.pose(index) {
-            let r = world.robots[index].model.radius * SCALE;
+        if let Some(robot) = end.robots.iter().find(|r| r.id == *id) {
+            let (x, y, theta) = (robot.x, robot.y, robot.theta);
+            let r = robot.radius_m * SCALE;
             let _ = writeln!(
                 s,
                 r##"<circle cx="{:.1}" cy="{:.1}" r="{r:.1}" fill="{colour}" stroke="#111"/><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#111" stroke-width="2"/><text x="{:.1}" y="{:.1}" font-size="12" font-weight="bold" fill="{colour}">{} ({})</text>"##,
@@ -167,7 +212,7 @@ pub fn render(world: &World, title: &str) -> String {
                 f.x(x) + r + 4.0,
                 f.y(y) + r + 14.0,
                 escape(id),
-                world.robots[index].status
+                robot.nav
             );
         }
     }
@@ -176,17 +221,17 @@ pub fn render(world: &World, title: &str) -> String {
         r##"<text x="8" y="{:.1}" font-size="13" fill="#222">{} — step {} ({:.1} s)</text>"##,
         height - 10.0,
         escape(title),
-        world.step_count(),
-        world.time(),
+        end.step,
+        end.time_s,
     );
     s.push_str("</svg>\n");
     s
 }
 
 /// The objects: a small square where each instance is, with its name and state.
-fn draw_objects(world: &World, f: &Frame, s: &mut String) {
-    for (i, (name, state, _)) in world.data_objects().into_iter().enumerate() {
-        let [x, y] = world.object_position(i);
+fn draw_objects(end: &Snapshot, f: &Frame, s: &mut String) {
+    for o in &end.objects {
+        let (x, y) = (o.x, o.y);
         let _ = writeln!(
             s,
             r##"<rect x="{:.1}" y="{:.1}" width="9" height="9" fill="#8fd18f" stroke="#2f6b2f"/><text x="{:.1}" y="{:.1}" font-size="9" fill="#2f6b2f">{} ({})</text>"##,
@@ -194,8 +239,8 @@ fn draw_objects(world: &World, f: &Frame, s: &mut String) {
             f.y(y) - 4.5,
             f.x(x) + 7.0,
             f.y(y) - 7.0,
-            escape(name),
-            escape(state)
+            escape(&o.name),
+            escape(&o.state)
         );
     }
 }

@@ -30,7 +30,7 @@ pub const WALL_HALF_THICKNESS: f64 = 0.03;
 /// How far a wall's collider reaches past each end of its segment, metres.
 pub const WALL_OVERHANG: f64 = 0.02;
 /// Trajectory samples are kept every this many steps.
-const TRAJECTORY_EVERY: u64 = 10;
+pub(crate) const TRAJECTORY_EVERY: u64 = 10;
 
 /// A robot to put into the world.
 #[derive(Debug, Clone, PartialEq)]
