@@ -342,6 +342,12 @@ impl Coordinator {
         )
     }
 
+    /// Every adaptable task decided so far, by name, with what was decided
+    /// (the robot, its choice and every trigger's answer).
+    pub fn decisions(&self) -> &BTreeMap<String, crate::journal::JournaledDecision> {
+        &self.decisions
+    }
+
     /// Whether robot `robot` holds the latest revision of the plans sent to it.
     pub fn is_ready(&self, robot: &str) -> bool {
         self.inventory

@@ -8,7 +8,7 @@ use std::fmt;
 
 use adaptask_mission::model::TaskKind;
 use adaptask_mission::synthesis::selection;
-use adaptask_protocol::TriggerOutcome;
+use adaptask_protocol::{TriggerAnswer, TriggerOutcome};
 use serde::{Deserialize, Serialize};
 
 use crate::catalog::CatalogEntry;
@@ -86,6 +86,21 @@ pub struct AnswerStatus {
     /// The trigger's reason for its verdict (empty when it erred or was not evaluated).
     #[serde(default)]
     pub reason: String,
+}
+
+impl From<&TriggerAnswer> for AnswerStatus {
+    fn from(a: &TriggerAnswer) -> Self {
+        AnswerStatus {
+            alternative: a.alternative.clone(),
+            outcome: match &a.outcome {
+                TriggerOutcome::Holds => "holds".to_string(),
+                TriggerOutcome::DoesNotHold => "does not hold".to_string(),
+                TriggerOutcome::Error(e) => format!("error: {e}"),
+                TriggerOutcome::NotEvaluated => "not evaluated".to_string(),
+            },
+            reason: a.reason.clone(),
+        }
+    }
 }
 
 /// One adaptable task and its alternatives.
@@ -191,21 +206,7 @@ impl Coordinator {
                 decided: self.deciding.contains_key(&t.name) || decision.is_some(),
                 choice: decision.and_then(|d| d.alternative.clone()),
                 answers: decision
-                    .map(|d| {
-                        d.answers
-                            .iter()
-                            .map(|a| AnswerStatus {
-                                alternative: a.alternative.clone(),
-                                outcome: match &a.outcome {
-                                    TriggerOutcome::Holds => "holds".to_string(),
-                                    TriggerOutcome::DoesNotHold => "does not hold".to_string(),
-                                    TriggerOutcome::Error(e) => format!("error: {e}"),
-                                    TriggerOutcome::NotEvaluated => "not evaluated".to_string(),
-                                },
-                                reason: a.reason.clone(),
-                            })
-                            .collect()
-                    })
+                    .map(|d| d.answers.iter().map(AnswerStatus::from).collect())
                     .unwrap_or_default(),
             });
         });

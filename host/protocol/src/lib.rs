@@ -19,6 +19,7 @@
 //!   own serde forms skip empty fields), used by the fields of
 //!   [`coordinator_to_robot`] that carry plans and the map.
 //! - [`bus`] — the [`Bus`] / [`Endpoint`] traits and [`BusError`].
+//! - [`tap`] — [`Tap`]: copies of the messages sent through the endpoints it wraps (recordings).
 //! - [`in_process`] — the in-process backend (one process, no shared memory).
 //! - [`iceoryx`] — the iceoryx2 backend (many processes, one host): services,
 //!   fragments, backpressure and stale-resource cleanup.
@@ -35,6 +36,7 @@ pub mod in_process;
 pub mod message;
 pub mod robot_to_coordinator;
 pub mod robot_to_robot;
+pub mod tap;
 mod wire;
 
 pub use bus::{Bus, BusError, Endpoint};
@@ -51,3 +53,4 @@ pub use robot_to_coordinator::{
     RobotToCoordinator, TriggerAnswer, TriggerOutcome,
 };
 pub use robot_to_robot::{RobotToRobot, SyncKey, Tree};
+pub use tap::{Tap, Tapped};

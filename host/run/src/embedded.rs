@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 use adaptask_coordinator::{Coordinator, CoordinatorConfig, Journal, JournalOptions, Outcome};
 use adaptask_mission::MissionFolder;
 use adaptask_plugin_host::{HostConfig, PluginHost};
-use adaptask_protocol::{Address, Bus, InProcessBus};
+use adaptask_protocol::{Address, Bus, InProcessBus, Tap};
 use adaptask_robot::{Happening, RobotConfig, RobotHost, SensingNoise};
 use adaptask_sim::{Server, World, world_spec};
 use adaptask_sim_ipc::in_process_link;
@@ -23,6 +23,7 @@ use crate::config::{Pace, RunConfig};
 use crate::decide_early::EarlyDecision;
 use crate::error::RunError;
 use crate::knowledge::clinical_records;
+use crate::observe::StepObserver;
 use crate::plugins::{MissionPlugins, run_plugins};
 use crate::report::RunReport;
 
@@ -47,11 +48,15 @@ pub struct EmbeddedRun {
     dropped: BTreeMap<String, Vec<Happening>>,
     /// Robot hosts that do not tick now ([`EmbeddedRun::freeze_robot`]).
     frozen: std::collections::BTreeSet<String>,
+    /// What watches the run ([`EmbeddedRun::observe`]).
+    observers: Vec<Box<dyn StepObserver>>,
 }
 
 /// What the run's coordinator was started from, to start it again.
 struct CoordinatorSetup {
     bus: InProcessBus,
+    /// Every endpoint of the run is opened through it; on while observed.
+    tap: Tap,
     folder: MissionFolder,
     plugins: Arc<MissionPlugins>,
     robots: Vec<String>,
@@ -216,6 +221,7 @@ impl EmbeddedRun {
             .map_err(|errors| RunError::Mission(errors.to_string()))?;
         let (folder, early) = crate::decide_early::apply(config, folder, &plugins, &world, &host)?;
         let bus = InProcessBus::new();
+        let tap = Tap::new();
         let (sim_link, connector) = in_process_link();
         let ids = scenario_robots(&folder, &world);
         let coordinator = start_coordinator(
@@ -225,7 +231,7 @@ impl EmbeddedRun {
             &world,
             &ids,
             config.heartbeat_timeout_s,
-            bus.open(&Address::Coordinator)?,
+            tap.wrap(bus.open(&Address::Coordinator)?),
             host.clone(),
             config.journal.as_ref(),
         )?;
@@ -237,7 +243,7 @@ impl EmbeddedRun {
             robot.sensing = sensing;
             robots.push(RobotHost::new(
                 robot,
-                bus.open(&Address::robot(id.clone()))?,
+                tap.wrap(bus.open(&Address::robot(id.clone()))?),
                 connector.connect(),
                 host.clone(),
             ));
@@ -250,6 +256,7 @@ impl EmbeddedRun {
             coordinator: Some(coordinator),
             setup: CoordinatorSetup {
                 bus,
+                tap,
                 folder,
                 plugins,
                 robots: ids,
@@ -263,6 +270,7 @@ impl EmbeddedRun {
             early,
             dropped: BTreeMap::new(),
             frozen: Default::default(),
+            observers: Vec::new(),
         })
     }
 
@@ -280,6 +288,7 @@ impl EmbeddedRun {
             .map_err(|e| RunError::Coordinator(e.to_string()))?;
         self.steps += 1;
         crate::log_clock::set_sim_time(self.world.time());
+        self.notify_observers()?;
         if let Pace::Speed(speed) = self.pace {
             let due = Duration::from_secs_f64(self.world.time() / speed.max(1e-6));
             if let Some(wait) = due.checked_sub(self.started.elapsed()) {
@@ -287,6 +296,44 @@ impl EmbeddedRun {
             }
         }
         Ok(())
+    }
+
+    /// From the next step on, `observer` is given the run after every step
+    /// and the bus messages sent during it ([`StepObserver::stepped`]),
+    /// until [`EmbeddedRun::end_observing`].
+    pub fn observe(&mut self, observer: Box<dyn StepObserver>) {
+        self.setup.tap.set_on(true);
+        self.observers.push(observer);
+    }
+
+    /// Ends every observer ([`StepObserver::end`]), in the order they were
+    /// added; the first error is returned after all were ended.
+    pub fn end_observing(&mut self) -> Result<(), RunError> {
+        self.setup.tap.set_on(false);
+        self.setup.tap.take();
+        let mut first = Ok(());
+        for mut observer in std::mem::take(&mut self.observers) {
+            if let Err(e) = observer.end(self) {
+                first = first.and(Err(RunError::Observer(e)));
+            }
+        }
+        first
+    }
+
+    /// Gives the observers the step just taken.
+    fn notify_observers(&mut self) -> Result<(), RunError> {
+        if self.observers.is_empty() {
+            return Ok(());
+        }
+        let sent = self.setup.tap.take();
+        let mut observers = std::mem::take(&mut self.observers);
+        let result = observers
+            .iter_mut()
+            .try_for_each(|observer| observer.stepped(self, &sent));
+        // Observers added by an observer come after the ones there were.
+        observers.append(&mut self.observers);
+        self.observers = observers;
+        result.map_err(RunError::Observer)
     }
 
     /// Steps until the mission ends or `watchdog_steps` steps have passed.
@@ -401,7 +448,7 @@ impl EmbeddedRun {
             &self.world,
             &setup.robots,
             setup.heartbeat_timeout_s,
-            setup.bus.open(&Address::Coordinator)?,
+            setup.tap.wrap(setup.bus.open(&Address::Coordinator)?),
             self.host.clone(),
             Some(&JournalOptions {
                 resume: true,

@@ -47,6 +47,9 @@ pub enum RunError {
     /// A process of a multi-process run failed.
     #[error("{0}")]
     Process(String),
+    /// An observer of the run ([`crate::StepObserver`], e.g. a recorder) failed.
+    #[error("{0}")]
+    Observer(String),
     /// A Zenoh session or one of its parts failed.
     #[error("{0}")]
     Network(adaptask_zenoh::ZenohError),

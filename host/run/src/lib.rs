@@ -13,6 +13,7 @@
 //!   clinical record ([`classify`]), deciding those at synthesis time.
 //! - `knowledge` — the clinical records every robot is sent.
 //! - `embedded` — [`EmbeddedRun`]: everything in this process, in lock step.
+//! - `observe` — [`StepObserver`]: watching an embedded run step by step (recorders).
 //! - `report` — [`RunReport`]: how a run ended, what happened.
 //! - [`watch`] — [`watch::FolderWatch`]: `run --watch`, deploys from the mission folder.
 //! - [`log_clock`] — the simulated time the live log is stamped with.
@@ -28,6 +29,7 @@ mod embedded;
 mod error;
 mod knowledge;
 pub mod log_clock;
+mod observe;
 mod plugins;
 pub mod processes;
 mod report;
@@ -42,6 +44,7 @@ pub use embedded::{
 };
 pub use error::RunError;
 pub use knowledge::clinical_records;
+pub use observe::StepObserver;
 pub use plugins::{MissionPlugins, PluginSet, run_plugins};
 pub use processes::{ProcessReport, ProcessRun, ProcessesConfig};
 pub use report::RunReport;
