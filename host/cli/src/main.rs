@@ -49,6 +49,8 @@ enum Command {
     Wit(commands::wit::Args),
     /// Run the hospital simulation and draw it.
     Sim(commands::sim::Args),
+    /// Read an MCAP recording of a run (`run --trace run.mcap`) and redraw the run from it.
+    Replay(commands::replay::Args),
     /// The coordinator of a mission whose robots run on hosts of their own (Zenoh router).
     Coordinator(commands::coordinator::Args),
     /// The simulated hospital of a distributed mission, connected to its coordinator.
@@ -127,6 +129,7 @@ fn main() -> std::process::ExitCode {
         Command::Plugin(args) => commands::plugin::run(args),
         Command::Wit(args) => commands::wit::run(args),
         Command::Sim(args) => commands::sim::run(args),
+        Command::Replay(args) => commands::replay::run(args),
         Command::Coordinator(args) => commands::coordinator::run(args),
         Command::Simulator(args) => commands::simulator::run(args),
         Command::Robot(args) => commands::robot::run(args),

@@ -15,6 +15,7 @@ pub mod plan;
 pub mod plugin;
 pub mod plugin_sdk;
 pub mod remote;
+pub mod replay;
 pub mod retract;
 pub mod robot;
 pub mod robot_host;

@@ -60,7 +60,9 @@ pub struct Args {
         requires = "explain"
     )]
     pub explain_every: f64,
-    /// Write the simulation trace (JSON lines) here.
+    /// Write the simulation trace (JSON lines) here; a path ending in
+    /// `.mcap` gets an MCAP recording instead (world, bus messages, log,
+    /// decisions; opens in Foxglove, `adaptask replay`), embedded run only.
     #[arg(long)]
     pub trace: Option<PathBuf>,
     /// Draw the run (SVG) here.
@@ -215,6 +217,14 @@ pub(crate) fn control(mission: &str) -> Option<(ControlServer, ControlCalls)> {
 
 /// Runs `adaptask run`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if let Some(path) = args.trace.as_ref().filter(|p| adaptask_trace::is_mcap(p))
+        && (args.processes || args.zenoh)
+    {
+        anyhow::bail!(
+            "--trace {}: only the embedded run writes MCAP recordings; with --processes or --zenoh give a JSON-lines trace (e.g. run.jsonl)",
+            path.display()
+        );
+    }
     let mut config = config(&args);
     // The mission folder's own plugins, built first if need be (with a progress line each).
     match super::folder::plugins_or_report(&args.mission) {
@@ -249,6 +259,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         return run_zenoh(&args, config, max_sim_s, calls);
     }
     let mut run = EmbeddedRun::new(&config)?;
+    let mcap = args.trace.as_ref().filter(|p| adaptask_trace::is_mcap(p));
+    if let Some(path) = mcap {
+        let title = format!("{} — {}", folder.mission.name, scenario_label(&config)?);
+        adaptask_trace::record(&mut run, path, &title)?;
+    }
     explain_activities(&args, run.coordinator())?;
     let mut watch = match args.watch {
         true => Some(FolderWatch::start(&args.mission, run.coordinator())?),
@@ -271,9 +286,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .cancel(&format!("no outcome after {max_sim_s} simulated seconds"));
     }
     let report = run.finish()?;
+    if mcap.is_some() {
+        run.end_observing()?;
+    }
     if let Some(path) = &args.trace {
-        std::fs::write(path, run.world().trace_text())
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        if mcap.is_none() {
+            std::fs::write(path, run.world().trace_text())
+                .with_context(|| format!("cannot write {}", path.display()))?;
+        }
         println!("trace: {}", path.display());
     }
     if let Some(path) = &args.svg {
@@ -285,6 +305,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         println!("picture: {}", path.display());
     }
     Ok(print_outcome(&report))
+}
+
+/// The scenario's file name, as the run's pictures and recordings are titled.
+fn scenario_label(config: &RunConfig) -> anyhow::Result<String> {
+    let scenario = config.scenario_path()?;
+    Ok(scenario
+        .file_name()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .into_owned())
 }
 
 fn run_processes(

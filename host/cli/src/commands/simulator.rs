@@ -43,6 +43,12 @@ pub struct Args {
 
 /// Runs `adaptask simulator` until the mission ends.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if let Some(path) = args.trace.as_ref().filter(|p| adaptask_trace::is_mcap(p)) {
+        anyhow::bail!(
+            "--trace {}: the simulator writes a JSON-lines trace (e.g. run.jsonl); MCAP recordings come from the embedded `adaptask run`",
+            path.display()
+        );
+    }
     let mut config = adaptask_run::RunConfig::new(&args.mission);
     config.scenario = Some(args.scenario);
     config.seed = args.seed;
