@@ -282,6 +282,14 @@ impl Coordinator {
         self.log.take()
     }
 
+    /// The live log's lines numbered `seq` and after (numbered from 0, the
+    /// newest [`crate::log::LOG_CAPACITY`] kept), and the number after the
+    /// last: for a reader of its own, such as the dashboard; it does not
+    /// change what [`Coordinator::log`] hands out.
+    pub fn log_from(&self, seq: u64) -> (Vec<LogLine>, u64) {
+        self.log.from(seq)
+    }
+
     /// The mission folder with every alternative deployed so far.
     pub fn folder(&self) -> &MissionFolder {
         match &self.stage {
@@ -340,6 +348,12 @@ impl Coordinator {
             self.deciding.contains_key(task) || decision.is_some(),
             decision.and_then(|d| d.alternative.as_deref()),
         )
+    }
+
+    /// Every adaptable task decided so far, by name, with what was decided
+    /// (the robot, its choice and every trigger's answer).
+    pub fn decisions(&self) -> &BTreeMap<String, crate::journal::JournaledDecision> {
+        &self.decisions
     }
 
     /// Whether robot `robot` holds the latest revision of the plans sent to it.

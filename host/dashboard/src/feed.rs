@@ -81,6 +81,8 @@ pub struct Publisher {
     outcome_shown: bool,
     /// The newest world state's view (kept when a tick brings none).
     world: Option<WorldView>,
+    /// The number of the next coordinator log line to take.
+    log_cursor: u64,
 }
 
 #[derive(Serialize)]
@@ -101,6 +103,7 @@ impl Publisher {
             frames: 0,
             outcome_shown: false,
             world: None,
+            log_cursor: 0,
         }
     }
 
@@ -115,7 +118,7 @@ impl Publisher {
     /// a frame of its status and of the newest world state (`world`, or
     /// the last one given when `None`; none for a driver without a world).
     pub fn publish(&mut self, coordinator: &mut Coordinator, world: Option<&WorldState>) {
-        let lines = coordinator.log();
+        let lines = self.take_log(coordinator);
         let ended = coordinator.outcome().is_some();
         if !lines.is_empty() {
             self.log(lines);
@@ -134,7 +137,7 @@ impl Publisher {
         world: Option<&WorldState>,
         outcome: &str,
     ) {
-        let lines = coordinator.log();
+        let lines = self.take_log(coordinator);
         self.log(lines);
         self.frame(coordinator, world, Some(outcome));
     }
@@ -142,6 +145,14 @@ impl Publisher {
     /// How many frames were published.
     pub fn frames(&self) -> u64 {
         self.frames
+    }
+
+    /// The coordinator's log lines since the last call (the coordinator's
+    /// own [`Coordinator::log`] is left to others, e.g. a recording).
+    fn take_log(&mut self, coordinator: &Coordinator) -> Vec<LogLine> {
+        let (lines, next) = coordinator.log_from(self.log_cursor);
+        self.log_cursor = next;
+        lines
     }
 
     fn log(&mut self, lines: Vec<LogLine>) {
