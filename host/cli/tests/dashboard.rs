@@ -369,3 +369,81 @@ fn a_page_without_the_token_views_but_cannot_deploy_and_the_api_refuses_without_
     assert!(reply.contains("no_such_alternative"), "{reply}");
     running.kill_and_output();
 }
+
+/// Reads `GET /api/stream` until an event satisfies `wanted`; returns its data.
+fn stream_until(addr: &str, wanted: impl Fn(&serde_json::Value) -> bool) -> serde_json::Value {
+    use std::io::BufRead as _;
+    let mut stream = TcpStream::connect(addr).expect("connects");
+    stream
+        .set_read_timeout(Some(WATCHDOG))
+        .expect("a read watchdog");
+    write!(stream, "GET /api/stream HTTP/1.1\r\nHost: {addr}\r\n\r\n")
+        .expect("asks for the stream");
+    for line in std::io::BufReader::new(stream).lines() {
+        let line = line.expect("the stream goes on (watchdog)");
+        let Some(data) = line.strip_prefix("data: ") else {
+            continue;
+        };
+        let event: serde_json::Value = serde_json::from_str(data).expect("an event is JSON");
+        if wanted(&event) {
+            return event;
+        }
+    }
+    panic!("the stream ended before the wanted event");
+}
+
+#[test]
+fn the_dashboard_of_a_processes_run_shows_the_world_from_shared_memory() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut command = adaptask(dir.path());
+    command
+        .arg("run")
+        .arg(repo().join("missions/food-delivery"))
+        .args([
+            "--scenario",
+            "bedridden-alone",
+            "--processes",
+            "--speed",
+            "4",
+        ])
+        .args(["--dashboard", "127.0.0.1:0", "--dashboard-exit"]);
+    let mut running = Running::start(command);
+    let line = running.wait_for("the dashboard's URL", |l| {
+        l.starts_with("dashboard: http://")
+    });
+    let url = line.split_whitespace().nth(1).expect("a URL");
+    let addr = url
+        .trim_start_matches("http://")
+        .split('/')
+        .next()
+        .expect("an address")
+        .to_string();
+    // The robots move in the simulator process; the dashboard sees them over iceoryx2.
+    let moving = |event: &serde_json::Value| {
+        let world = &event["frame"]["world"];
+        world["robots"].as_array().is_some_and(|r| r.len() == 4)
+            && world["step"].as_u64().is_some_and(|s| s > 40)
+            && world["robots"]
+                .as_array()
+                .is_some_and(|r| r.iter().any(|robot| robot["nav"] == "moving"))
+    };
+    let event = stream_until(&addr, moving);
+    let frame = &event["frame"];
+    assert_eq!(frame["status"]["mission"], "food-delivery");
+    assert!(
+        frame["world"]["humans"]
+            .as_array()
+            .is_some_and(|h| !h.is_empty()),
+        "people are shown: {}",
+        frame["world"]
+    );
+    assert!(
+        frame["status"]["tasks"]
+            .as_array()
+            .is_some_and(|t| t.iter().any(|task| task["state"] == "running")),
+        "the tasks carry their states: {}",
+        frame["status"]["tasks"]
+    );
+    let (success, output) = running.finish();
+    assert!(success, "the run completes: {output}");
+}

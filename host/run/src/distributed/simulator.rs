@@ -50,8 +50,9 @@ struct CoordinatorPresence {
 
 impl CoordinatorPresence {
     /// Takes the presence changes; says when the coordinator leaves and
-    /// comes back.
-    fn poll(&mut self, presence: &PresenceWatch, grace: Duration) {
+    /// comes back, and returns whether it came back.
+    fn poll(&mut self, presence: &PresenceWatch, grace: Duration) -> bool {
+        let mut back = false;
         for change in presence.poll() {
             match change {
                 Presence::Left(name) if name == keys::COORDINATOR => {
@@ -67,11 +68,13 @@ impl CoordinatorPresence {
                             "the coordinator is back after {:.1} s",
                             since.elapsed().as_secs_f64()
                         );
+                        back = true;
                     }
                 }
                 _ => {}
             }
         }
+        back
     }
 
     /// Whether it has been away for longer than `grace`.
@@ -136,7 +139,13 @@ pub fn run_simulator_service(args: SimulatorServiceArgs) -> Result<(), RunError>
         } else if stopped() {
             ended = Some("stopped".into());
         } else {
-            coordinator.poll(&presence, grace);
+            if coordinator.poll(&presence, grace) {
+                // The restarted router learns the world's publishers anew:
+                // declared again, they are routed to the robots' subscribers
+                // as at the start (those of the first router's time may not be).
+                let link = SimLink::remote(Box::new(ZenohSim::open(&session, &mission)?));
+                drop(server.replace_link(link)?);
+            }
             if coordinator.gone(grace) {
                 ended = Some(format!(
                     "the coordinator left and did not come back within {:.0} s",
