@@ -48,15 +48,6 @@ impl Server {
         &self.link
     }
 
-    /// Serves over `link` from now on, after taking the commands waiting on
-    /// the old link (kept for the next tick); returns the old link. A
-    /// distributed simulator declares its ports again this way when its
-    /// router comes back.
-    pub fn replace_link(&mut self, link: SimLink) -> Result<SimLink, SimError> {
-        self.receive()?;
-        Ok(std::mem::replace(&mut self.link, link))
-    }
-
     /// One tick: commands in (those held by [`Self::wait_step_done`] first,
     /// then the newly received, in arrival order), step, world state and
     /// events out, wake-up.

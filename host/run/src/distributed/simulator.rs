@@ -50,9 +50,8 @@ struct CoordinatorPresence {
 
 impl CoordinatorPresence {
     /// Takes the presence changes; says when the coordinator leaves and
-    /// comes back, and returns whether it came back.
-    fn poll(&mut self, presence: &PresenceWatch, grace: Duration) -> bool {
-        let mut back = false;
+    /// comes back.
+    fn poll(&mut self, presence: &PresenceWatch, grace: Duration) {
         for change in presence.poll() {
             match change {
                 Presence::Left(name) if name == keys::COORDINATOR => {
@@ -68,13 +67,11 @@ impl CoordinatorPresence {
                             "the coordinator is back after {:.1} s",
                             since.elapsed().as_secs_f64()
                         );
-                        back = true;
                     }
                 }
                 _ => {}
             }
         }
-        back
     }
 
     /// Whether it has been away for longer than `grace`.
@@ -139,13 +136,7 @@ pub fn run_simulator_service(args: SimulatorServiceArgs) -> Result<(), RunError>
         } else if stopped() {
             ended = Some("stopped".into());
         } else {
-            if coordinator.poll(&presence, grace) {
-                // The restarted router learns the world's publishers anew:
-                // declared again, they are routed to the robots' subscribers
-                // as at the start (those of the first router's time may not be).
-                let link = SimLink::remote(Box::new(ZenohSim::open(&session, &mission)?));
-                drop(server.replace_link(link)?);
-            }
+            coordinator.poll(&presence, grace);
             if coordinator.gone(grace) {
                 ended = Some(format!(
                     "the coordinator left and did not come back within {:.0} s",
