@@ -487,6 +487,17 @@ fn services_with_certificates_admit_only_the_mission_and_an_operators_deploy_is_
     }
 }
 
+/// `adaptask status --json` of the coordinator whose control socket is in
+/// run directory `dir`.
+fn status_json(dir: &Path) -> serde_json::Value {
+    let out = adaptask(dir)
+        .args(["status", "--json"])
+        .output()
+        .expect("adaptask status");
+    assert!(out.status.success(), "status: {}", text(&out));
+    serde_json::from_slice(&out.stdout).expect("status --json is JSON")
+}
+
 /// The coordinator as a service of its own (`adaptask coordinator`, plain
 /// TCP on loopback) journaling into `state`, resuming from it if asked.
 fn coordinator_service(dir: &Path, endpoint: &str, state: &Path, resume: bool) -> Running {
@@ -513,14 +524,13 @@ fn coordinator_service(dir: &Path, endpoint: &str, state: &Path, resume: bool) -
 /// deploy was answered and while the carrier drives; a new one resumes
 /// from the journal on the same endpoint. The simulator and the robots,
 /// processes of their own, go on meanwhile and rejoin it: the mission
-/// completes with the deployed alternative, nothing assigned again.
+/// completes with the deployed alternative, nothing assigned again, and
+/// `status` shows the same deploys and coalition as before the kill.
 ///
-/// Ignored: in some runs the robots' world updates do not resume after the
-/// coordinator's router comes back (the robots rejoin, then their world
-/// stands still while the simulator steps on); it passed by hand twice and
-/// failed in the test twice. Run it with `--ignored` (issue 17).
+/// The kill comes as the carrier starts to drive, so its navigation command
+/// dies with the router: the robot sends an unanswered command again and
+/// the simulator applies it once (this was why the test used to fail).
 #[test]
-#[ignore = "flaky: the robots' world updates do not always resume after the router restarts (issue 17)"]
 fn a_killed_coordinator_resumes_from_its_journal_and_its_robots_rejoin() {
     let dir = tempfile::tempdir().expect("temp dir");
     let state = dir.path().join("state");
@@ -556,6 +566,7 @@ fn a_killed_coordinator_resumes_from_its_journal_and_its_robots_rejoin() {
         .output()
         .expect("adaptask deploy");
     assert!(out.status.success(), "deploy: {}", text(&out));
+    let before = status_json(dir.path());
     // The carrier drives to the room: kill the coordinator (SIGKILL).
     robots[0].wait_for("the carrier driving to the room", |l| {
         l.contains("starts task=navigate_to_room")
@@ -564,7 +575,28 @@ fn a_killed_coordinator_resumes_from_its_journal_and_its_robots_rejoin() {
     let _ = first.finish();
     let mut resumed = coordinator_service(dir.path(), &endpoint, &state, true);
     let ended = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        resumed.wait_for("the outcome", |l| l.starts_with("mission "))
+        let line = resumed.wait_for("the robots rejoining", |l| l.contains("reconciled: "));
+        // Still running: the same deploys and coalition as before the kill.
+        let after = status_json(dir.path());
+        for field in ["coalition", "adaptable", "plugins"] {
+            let pick = |status: &serde_json::Value| {
+                let mut value = status[field].clone();
+                // What was decided since is not what is compared.
+                for task in value.as_array_mut().into_iter().flatten() {
+                    for volatile in ["decided", "choice", "answers"] {
+                        task.as_object_mut().map(|t| t.remove(volatile));
+                    }
+                }
+                value
+            };
+            assert_eq!(
+                pick(&after),
+                pick(&before),
+                "`{field}` of `status --json` after the resume"
+            );
+        }
+        resumed.wait_for("the outcome", |l| l.starts_with("mission "));
+        line
     }));
     if ended.is_err() {
         let others: Vec<String> = std::iter::once(simulator)
@@ -575,11 +607,15 @@ fn a_killed_coordinator_resumes_from_its_journal_and_its_robots_rejoin() {
     }
     let (ok, log) = resumed.finish();
     assert!(ok, "the resumed coordinator's mission completes:\n{log}");
+    let reconciled = ended.expect("checked above");
+    assert!(
+        reconciled.contains("turtlebot1") && reconciled.contains("turtlebot2"),
+        "both coalition robots rejoined: {reconciled}"
+    );
     for wanted in [
         "1 deploy and 0 retracts applied; the mission goes on with",
         "turtlebot1: rejoined as `carrier`",
         "turtlebot2: rejoined as `assistant_robot`",
-        "reconciled: turtlebot1, turtlebot2 rejoined",
         "deliver_meal → bed_table_service",
     ] {
         assert!(log.contains(wanted), "`{wanted}` in:\n{log}");

@@ -480,9 +480,17 @@ impl Coordinator {
         let (order, default) = selection(next.folder(), &change.refines);
         // Durable before anything changes: a deploy is answered only once
         // it would survive a restart, and one that cannot be journaled is refused.
+        // The revision `dispatch` gives each update, journaled with the change.
+        let revisions: BTreeMap<String, u64> = outgoing
+            .iter()
+            .filter_map(|out| {
+                let record = self.inventory.get(&out.robot)?;
+                Some((out.robot.clone(), record.revision + 1))
+            })
+            .collect();
         if let Some(journal) = self.journal.as_mut() {
             journal
-                .record_change(&change.record, &change.given)
+                .record_change_sent(&change.record, &change.given, &revisions)
                 .map_err(DeployError::Journal)?;
         }
         // Commit.

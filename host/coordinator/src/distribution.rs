@@ -241,6 +241,13 @@ pub(crate) fn assignment(
     knowledge: &BTreeMap<String, String>,
 ) -> Result<Outgoing, MissingPlugin> {
     let needs = needs(running.folder(), plans, catalog)?;
+    let folder = running.folder();
+    let energy_per_s = folder
+        .robot(&plans.robot)
+        .into_iter()
+        .flat_map(|robot| &robot.skills)
+        .filter_map(|skill| Some((skill.clone(), folder.skills.get(skill)?.energy_per_s)))
+        .collect();
     Ok(Outgoing {
         robot: plans.robot.clone(),
         plugins: needs.plugins.clone(),
@@ -257,6 +264,8 @@ pub(crate) fn assignment(
             knowledge: knowledge.clone(),
             map: running.folder().map.clone(),
             resume: None,
+            energy_per_s,
+            min_battery_pct: folder.mission.limits.min_battery_pct,
         })),
     })
 }
@@ -340,4 +349,58 @@ pub(crate) fn plan_updates(
         });
     }
     Ok(out)
+}
+
+/// A plan update that carries all of one coalition robot's plans as they
+/// stand (main plan, every alternative's plan, every selection, trigger,
+/// skill, plugin and the coalition), and removes the alternatives in
+/// `retracted` that are gone: for a robot that missed an update, whatever
+/// it holds. The robot keeps the steps it has taken.
+pub(crate) fn refresh(
+    running: &RunningMission,
+    plans: &RobotPlans,
+    catalog: &PluginCatalog,
+    retracted: &BTreeSet<String>,
+) -> Result<Outgoing, MissingPlugin> {
+    let needs = needs(running.folder(), plans, catalog)?;
+    let mut alternatives: BTreeMap<String, Option<Vec<Step>>> = plans
+        .alternatives
+        .iter()
+        .map(|(name, steps)| (name.clone(), Some(steps.clone())))
+        .collect();
+    let mut triggers: BTreeMap<String, Option<TriggerRef>> = needs
+        .triggers
+        .into_iter()
+        .map(|(name, trigger)| (name, Some(trigger)))
+        .collect();
+    for gone in retracted {
+        alternatives.entry(gone.clone()).or_insert(None);
+        triggers.entry(gone.clone()).or_insert(None);
+    }
+    let selections = plans
+        .alternatives
+        .values()
+        .chain(std::iter::once(&plans.main))
+        .flatten()
+        .filter(|step| step.kind == StepKind::Adaptable)
+        .map(|step| {
+            (
+                step.name.clone(),
+                (step.alternatives.clone(), step.default.clone()),
+            )
+        })
+        .collect();
+    Ok(Outgoing {
+        robot: plans.robot.clone(),
+        plugins: needs.plugins.clone(),
+        body: Body::Update(Box::new(UpdateBody {
+            alternatives,
+            main: Some(plans.main.clone()),
+            selections,
+            triggers,
+            skills: needs.skills,
+            plugins: needs.plugins,
+            coalition: running.plans().coalition.clone(),
+        })),
+    })
 }

@@ -93,6 +93,37 @@ impl Coordinator {
                 self.warn(Some(&robot), format!("failed: {reason}"));
                 self.fail(format!("robot `{robot}`: {reason}"), Some(&robot));
             }
+            RobotToCoordinator::Unable {
+                reason, battery, ..
+            } => self.on_unable(&robot, &reason, battery),
+        }
+    }
+
+    /// A robot cannot go on (its battery fell below the minimum): a
+    /// coalition robot still playing its role is lost, and stays idle with
+    /// its battery as it said (so that it qualifies for no role it cannot
+    /// finish); any other robot is only noted.
+    fn on_unable(&mut self, robot: &str, reason: &str, battery: f64) {
+        self.seen(robot);
+        let Some(record) = self.inventory.get_mut(robot) else {
+            return;
+        };
+        record.battery = battery;
+        let playing = record.phase == RobotPhase::Assigned;
+        if !playing || self.outcome.is_some() {
+            self.info(Some(robot), format!("unable: {reason}"));
+            return;
+        }
+        self.lose(
+            robot,
+            &format!("it reported that it cannot go on: {reason}"),
+        );
+        if let Some(record) = self.inventory.get_mut(robot)
+            && record.phase == RobotPhase::Lost
+        {
+            // It is not coming back: it heartbeats on, idle, where it stopped.
+            record.phase = RobotPhase::Released;
+            record.report.current = format!("unable: {reason}");
         }
     }
 

@@ -7,7 +7,9 @@
 //!
 //! - the mission's name (a journal resumes only its own mission);
 //! - every accepted deploy and retract, in order, with the plugins given
-//!   with a deploy by SHA-256, and those plugins' bytes;
+//!   with a deploy by SHA-256, and those plugins' bytes, and (in the same
+//!   commit) the plan revision each robot it updates is sent, so that a
+//!   resumed coordinator can tell a robot that never got its update;
 //! - the coalition once formed, and again whenever a role changes robot
 //!   (role → robot, with the bid that won);
 //! - every decision of an adaptable task with every trigger's answer;
@@ -45,6 +47,8 @@ const PLUGINS: TableDefinition<'static, &str, &[u8]> = TableDefinition::new("plu
 const DECISIONS: TableDefinition<'static, &str, &[u8]> = TableDefinition::new("decisions");
 const STATE: TableDefinition<'static, &str, &[u8]> = TableDefinition::new("state");
 const POSITIONS: TableDefinition<'static, &str, &[u8]> = TableDefinition::new("positions");
+/// The `state` key of the revisions journaled changes sent ([`JournalState::sent`]).
+const SENT_KEY: &str = "sent";
 
 /// Where the journal is and whether to resume from it.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -139,6 +143,8 @@ pub struct JournalState {
     pub decisions: BTreeMap<String, JournaledDecision>,
     /// Robot → how far it had confirmed its plans.
     pub positions: BTreeMap<String, JournaledPosition>,
+    /// Robot → the newest plan revision a journaled change sent it.
+    pub sent: BTreeMap<String, u64>,
 }
 
 /// Why a journal cannot be opened, read or written.
@@ -197,6 +203,8 @@ pub struct Journal {
     db: Store,
     path: PathBuf,
     next_change: u64,
+    /// Robot → the newest plan revision a journaled change sent it.
+    sent: BTreeMap<String, u64>,
     recovered: Option<JournalState>,
 }
 
@@ -319,6 +327,7 @@ impl Journal {
             db: Store(Some(db)),
             path,
             next_change: 0,
+            sent: BTreeMap::new(),
             recovered: None,
         };
         journal.commit(Durability::Immediate, |txn| {
@@ -370,6 +379,7 @@ impl Journal {
             db,
             path: path.to_path_buf(),
             next_change: state.changes.len() as u64,
+            sent: state.sent.clone(),
             recovered: Some(state),
         })
     }
@@ -397,9 +407,28 @@ impl Journal {
         change: &JournalChange,
         plugins: &[(String, Vec<u8>)],
     ) -> Result<(), JournalError> {
+        self.record_change_sent(change, plugins, &BTreeMap::new())
+    }
+
+    /// [`Self::record_change`], with the plan revision (`robot` → revision)
+    /// the change is about to send each robot it updates, in the same
+    /// commit: after a crash, a robot that rejoins below it missed the update.
+    pub fn record_change_sent(
+        &mut self,
+        change: &JournalChange,
+        plugins: &[(String, Vec<u8>)],
+        revisions: &BTreeMap<String, u64>,
+    ) -> Result<(), JournalError> {
         let seq = self.next_change;
         let record = serde_json::to_vec(change).map_err(|e| self.write_error(e.to_string()))?;
         let record = seal(&seq.to_be_bytes(), &record);
+        let mut sent = self.sent.clone();
+        for (robot, revision) in revisions {
+            let newest = sent.entry(robot.clone()).or_default();
+            *newest = (*newest).max(*revision);
+        }
+        let sent_value = serde_json::to_vec(&sent).map_err(|e| self.write_error(e.to_string()))?;
+        let sent_value = seal(SENT_KEY.as_bytes(), &sent_value);
         self.commit(Durability::Immediate, |txn| {
             let mut stored = txn.open_table(PLUGINS)?;
             for (_, bytes) in plugins {
@@ -408,9 +437,14 @@ impl Journal {
             }
             drop(stored);
             txn.open_table(CHANGES)?.insert(seq, record.as_slice())?;
+            if !revisions.is_empty() {
+                txn.open_table(STATE)?
+                    .insert(SENT_KEY, sent_value.as_slice())?;
+            }
             Ok(())
         })?;
         self.next_change += 1;
+        self.sent = sent;
         Ok(())
     }
 
@@ -461,10 +495,13 @@ impl Journal {
     pub fn clear_run(&mut self) -> Result<(), JournalError> {
         self.commit(Durability::Immediate, |txn| {
             txn.open_table(STATE)?.remove("coalition")?;
+            txn.open_table(STATE)?.remove(SENT_KEY)?;
             txn.open_table(DECISIONS)?.retain(|_, _| false)?;
             txn.open_table(POSITIONS)?.retain(|_, _| false)?;
             Ok(())
-        })
+        })?;
+        self.sent.clear();
+        Ok(())
     }
 
     fn write_error(&self, reason: String) -> JournalError {
@@ -558,6 +595,15 @@ fn read_state(db: &Database) -> Result<JournalState, String> {
         ),
         None => None,
     };
+    let sent = match state.get(SENT_KEY).map_err(|e| e.to_string())? {
+        Some(value) => serde_json::from_slice(unseal(
+            SENT_KEY.as_bytes(),
+            value.value(),
+            "the revisions sent",
+        )?)
+        .map_err(|e| format!("the revisions sent cannot be read: {e}"))?,
+        None => BTreeMap::new(),
+    };
     let mut decisions = BTreeMap::new();
     for row in txn
         .open_table(DECISIONS)
@@ -592,5 +638,6 @@ fn read_state(db: &Database) -> Result<JournalState, String> {
         coalition,
         decisions,
         positions,
+        sent,
     })
 }

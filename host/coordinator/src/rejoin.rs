@@ -18,8 +18,12 @@
 //!   whose heartbeats stop, from its journaled position.
 //! - A robot that answers with a role the coalition gave another robot is
 //!   released; a robot without a role is idle and may be recruited.
+//! - A robot that rejoins below the plan revision a journaled deploy or
+//!   retract sent it (the coordinator died before the update reached it)
+//!   is sent all of its plans as they stand ([`crate::distribution::refresh`]):
+//!   a deploy answered before the crash is never lost.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 use adaptask_mission::{Coalition, MissionFolder, RunningMission};
 use adaptask_protocol::{CoordinatorToRobot, Rejoin};
@@ -40,6 +44,10 @@ pub(crate) struct Rejoining {
     asked_s: std::collections::BTreeMap<String, f64>,
     /// Coalition robots that rejoined, in order.
     rejoined: Vec<String>,
+    /// Robot → the newest plan revision a journaled change sent it.
+    sent: BTreeMap<String, u64>,
+    /// Alternatives a journaled retract removed that are not back.
+    retracted: BTreeSet<String>,
 }
 
 /// How often a robot is asked again while its heartbeats arrive without
@@ -93,8 +101,20 @@ impl Coordinator {
         }
         self.journaled_roles = running.plans().coalition.clone();
         self.stage = Stage::Running(Box::new(running));
+        let retracted = state
+            .changes
+            .iter()
+            .filter_map(|(change, _)| match change {
+                crate::journal::JournalChange::Retract { alternative } => Some(alternative),
+                crate::journal::JournalChange::Deploy { .. } => None,
+            })
+            .filter(|name| running_folder_lacks(&self.stage, name))
+            .cloned()
+            .collect();
         self.rejoining = Some(Rejoining {
             awaiting,
+            sent: state.sent.clone(),
+            retracted,
             ..Rejoining::default()
         });
     }
@@ -236,6 +256,18 @@ impl Coordinator {
                 format!("`{task}`: chose `{alternative}` while the coordinator was away"),
             );
         }
+        let missed = self
+            .rejoining
+            .as_ref()
+            .and_then(|r| r.sent.get(robot))
+            .copied()
+            .filter(|sent| rejoin.revision < *sent);
+        if let Some(sent) = missed
+            && rejoin.failed.is_none()
+            && !rejoin.done
+        {
+            self.send_plans_again(robot, rejoin.revision, sent);
+        }
         if let Some(reason) = rejoin.failed {
             if let Some(record) = self.inventory.get_mut(robot) {
                 record.phase = RobotPhase::Failed;
@@ -245,6 +277,40 @@ impl Coordinator {
             self.on_done(robot);
         } else if let Some(task) = rejoin.deciding {
             self.on_deciding(robot, task);
+        }
+    }
+
+    /// `robot` rejoined at plan revision `holds`, below the revision `sent`
+    /// a journaled change sent it: it is sent all of its plans as they stand.
+    fn send_plans_again(&mut self, robot: &str, holds: u64, sent: u64) {
+        let retracted = self
+            .rejoining
+            .as_ref()
+            .map(|r| r.retracted.clone())
+            .unwrap_or_default();
+        let Stage::Running(running) = &self.stage else {
+            return;
+        };
+        let Some(plans) = running.plans().robot(robot) else {
+            return;
+        };
+        match crate::distribution::refresh(running, plans, &self.catalog, &retracted) {
+            Ok(out) => {
+                let revision = self.dispatch(out);
+                self.info(
+                    Some(robot),
+                    format!(
+                        "holds plan revision {holds}, not revision {sent} that a journaled change sent it before the restart: sent its plans as they stand (revision {revision})"
+                    ),
+                );
+            }
+            Err(missing) => self.fail(
+                format!(
+                    "robot `{robot}` missed an update and plugin `{}` it needs is not in the catalog",
+                    missing.plugin
+                ),
+                None,
+            ),
         }
     }
 
@@ -298,5 +364,13 @@ impl Coordinator {
     /// or done first). `None` before, or when it did not resume so.
     pub fn reconciled(&self) -> Option<bool> {
         self.reconciled
+    }
+}
+
+/// Whether the running mission in `stage` has no alternative `name`.
+fn running_folder_lacks(stage: &Stage, name: &str) -> bool {
+    match stage {
+        Stage::Running(running) => running.folder().alternative(name).is_none(),
+        _ => true,
     }
 }

@@ -55,8 +55,8 @@ fn decision() -> JournaledDecision {
     }
 }
 
-/// A journal with `n` deploys, a retract, a coalition, a decision and two
-/// positions of a robot;
+/// A journal with `n` deploys, a retract (with the revision it sends a
+/// robot), a coalition, a decision and two positions of a robot;
 /// returns what each commit made the whole journal hold, in order.
 fn written(dir: &Path, n: u8) -> Vec<JournalState> {
     let mut journal = Journal::open_with(&options(dir, false), MISSION).expect("a new journal");
@@ -74,8 +74,13 @@ fn written(dir: &Path, n: u8) -> Vec<JournalState> {
     let retract = JournalChange::Retract {
         alternative: "a0".into(),
     };
-    journal.record_change(&retract, &[]).expect("recorded");
+    // The retract sends turtlebot1 its plan revision 3, in the same commit.
+    let sent = BTreeMap::from([("turtlebot1".to_string(), 3)]);
+    journal
+        .record_change_sent(&retract, &[], &sent)
+        .expect("recorded");
     state.changes.push((retract, Vec::new()));
+    state.sent = sent;
     states.push(state.clone());
     let coalition = adaptask_mission::Coalition {
         assignments: BTreeMap::from([(

@@ -17,8 +17,10 @@ use crate::message::Message;
 /// a human task its `timeout_s`, 6 since a heartbeat carries the robot's plan
 /// position and what it holds, an assignment may resume a lost robot's plan,
 /// and `Reassigned` tells the coalition a role's new robot, 7 since a
-/// resumed coordinator asks running robots to `Rejoin`).
-pub const PROTOCOL_VERSION: u32 = 7;
+/// resumed coordinator asks running robots to `Rejoin`, 8 since an
+/// assignment carries the skills' energy rates and the minimum battery, and
+/// a robot below it reports `Unable`).
+pub const PROTOCOL_VERSION: u32 = 8;
 
 /// The first two bytes of every encoded message.
 pub const MAGIC: [u8; 2] = *b"AT";
@@ -279,6 +281,8 @@ mod tests {
             knowledge: map(&[("p1.mobility", "needs-help")]),
             map: hospital(),
             resume: None,
+            energy_per_s: [("navigate".to_string(), 0.02)].into_iter().collect(),
+            min_battery_pct: Some(20.0),
         };
         let c2r = vec![
             CoordinatorToRobot::Refused {
@@ -413,6 +417,11 @@ mod tests {
             RobotToCoordinator::Failed {
                 robot: "r1".into(),
                 reason: "no path to kitchen".into(),
+            },
+            RobotToCoordinator::Unable {
+                robot: "r1".into(),
+                reason: "battery 19.9 % is below the mission's 20 % minimum".into(),
+                battery: 19.9,
             },
         ];
         let r2c: Vec<RobotToCoordinator> = r2c

@@ -75,6 +75,13 @@ pub struct Assignment {
     pub map: Map,
     /// Set when the robot takes over a lost robot's role: where to start.
     pub resume: Option<Resume>,
+    /// Skill → the battery it draws while it runs, percent per second
+    /// (`skills.yaml` `energy_per_s`, the model of the coalition's estimates),
+    /// for the robot's own skills (protocol version 8).
+    pub energy_per_s: BTreeMap<String, f64>,
+    /// The mission's minimum battery, percent: below it the robot stops and
+    /// reports [`RobotToCoordinator::Unable`](crate::RobotToCoordinator::Unable).
+    pub min_battery_pct: Option<f64>,
 }
 
 /// A replacement's start: the lost robot's plans from the first step it did

@@ -62,6 +62,24 @@ impl InProcessBus {
     pub fn open_addresses(&self) -> Vec<Address> {
         lock_registry(&self.registry).keys().cloned().collect()
     }
+
+    /// Drops, from every inbox, the messages sent but not yet received that
+    /// `lost` matches; returns how many. A fault: a process that dies loses
+    /// what its transport had not delivered yet (a killed coordinator's
+    /// router takes its queues with it).
+    pub fn drop_queued(&self, lost: impl Fn(&Message) -> bool) -> usize {
+        let inboxes: Vec<Arc<Inbox>> = lock_registry(&self.registry).values().cloned().collect();
+        let mut dropped = 0;
+        for inbox in inboxes {
+            let mut state = inbox.lock();
+            let before = state.queue.len();
+            state
+                .queue
+                .retain(|bytes| codec::decode(bytes).map_or(true, |message| !lost(&message)));
+            dropped += before - state.queue.len();
+        }
+        dropped
+    }
 }
 
 impl fmt::Debug for InProcessBus {
@@ -229,6 +247,21 @@ mod tests {
         let mut tx = bus.open(&Address::robot("r1")).expect("open");
         tx.send(&Address::Coordinator, &done("r1")).expect("send");
         assert_eq!(rx.try_receive().expect("receive"), Some(done("r1")));
+    }
+
+    #[test]
+    fn dropped_queued_messages_never_arrive_and_the_others_keep_their_order() {
+        let bus = InProcessBus::new();
+        let mut rx = bus.open(&Address::Coordinator).expect("open");
+        let mut tx = bus.open(&Address::robot("r1")).expect("open");
+        for robot in ["r1", "r2", "r3", "r2"] {
+            tx.send(&Address::Coordinator, &done(robot)).expect("send");
+        }
+        let dropped = bus.drop_queued(|m| m == &done("r2"));
+        assert_eq!(dropped, 2);
+        assert_eq!(rx.try_receive().expect("receive"), Some(done("r1")));
+        assert_eq!(rx.try_receive().expect("receive"), Some(done("r3")));
+        assert_eq!(rx.try_receive().expect("receive"), None);
     }
 
     #[test]

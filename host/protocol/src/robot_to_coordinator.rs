@@ -272,6 +272,18 @@ pub enum RobotToCoordinator {
         /// Why.
         reason: String,
     },
+    /// The robot cannot go on with its plans (its battery fell below the
+    /// mission's minimum): it stopped where it is and is idle. The
+    /// coordinator loses it as a robot whose heartbeats stop, and
+    /// `on_robot_loss` applies (protocol version 8).
+    Unable {
+        /// Robot id.
+        robot: String,
+        /// Why, e.g. `battery 19.9 % is below the mission's 20 % minimum`.
+        reason: String,
+        /// Its battery now, percent.
+        battery: f64,
+    },
 }
 
 impl RobotToCoordinator {
@@ -286,7 +298,8 @@ impl RobotToCoordinator {
             | RobotToCoordinator::Deciding { robot, .. }
             | RobotToCoordinator::Decided { robot, .. }
             | RobotToCoordinator::Done { robot }
-            | RobotToCoordinator::Failed { robot, .. } => robot,
+            | RobotToCoordinator::Failed { robot, .. }
+            | RobotToCoordinator::Unable { robot, .. } => robot,
         }
     }
 }

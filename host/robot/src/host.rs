@@ -84,6 +84,9 @@ pub struct RobotHost {
     trigger_handles: Triggers,
     sequencer: Sequencer,
     running: Option<(String, RegistrySkill)>,
+    /// The skill of the running task, which draws the battery.
+    drawing: Option<String>,
+    battery: crate::battery::Battery,
     syncs: BTreeSet<SyncKey>,
     /// Every sync this robot sent, to send again to a lost receiver's replacement.
     sent: Vec<SyncKey>,
@@ -140,6 +143,8 @@ impl RobotHost {
             trigger_handles,
             sequencer: Sequencer::default(),
             running: None,
+            drawing: None,
+            battery: crate::battery::Battery::new(config.battery),
             syncs: BTreeSet::new(),
             sent: Vec::new(),
             reported: None,
@@ -214,6 +219,9 @@ impl RobotHost {
             && self.ticks.is_multiple_of(self.config.hello_every.max(1))
         {
             self.hello()?;
+        }
+        if self.phase == Phase::Running {
+            self.draw_battery()?;
         }
         if self.phase == Phase::Running {
             self.fetch_plugins()?;
@@ -437,6 +445,7 @@ impl RobotHost {
         self.trigger_handles.clear();
         self.knowledge.reset(a.knowledge);
         self.view.set_map(a.map);
+        self.battery.set_mission(a.energy_per_s, a.min_battery_pct);
         self.plugins.need(&a.plugins);
         self.sequencer.assign(a.main, a.alternatives);
         if let Some(resume) = a.resume {
@@ -630,6 +639,32 @@ impl RobotHost {
     }
 
     /// Ends the robot's mission with `reason`, reported to the coordinator.
+    /// The battery its running skill drew since the last tick; below the
+    /// mission's minimum the robot stops where it is, idle, and reports
+    /// that it cannot go on.
+    fn draw_battery(&mut self) -> Result<(), RobotError> {
+        let skill = self.running.as_ref().and(self.drawing.as_deref());
+        let Some(reason) = self.battery.draw(self.view.step(), self.view.dt(), skill) else {
+            return Ok(());
+        };
+        tracing::warn!("unable to go on: {reason}");
+        self.released_at = Some(self.position());
+        self.stop_skill();
+        self.activity.clear(self.view.step());
+        self.phase = Phase::Released;
+        self.report(RobotToCoordinator::Unable {
+            robot: self.config.id.clone(),
+            reason,
+            battery: self.battery.level(),
+        })?;
+        Ok(())
+    }
+
+    /// Its battery now, percent.
+    pub fn battery(&self) -> f64 {
+        self.battery.level()
+    }
+
     fn fail(&mut self, reason: String) -> Result<(), RobotError> {
         tracing::error!("fails: {reason}");
         self.stop_skill();

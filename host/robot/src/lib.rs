@@ -17,6 +17,7 @@
 //! - [`perceived`] — the simulator's perception answers as plugin-host types
 //!   (people, objects), shared with `adaptask plugin check --mission`.
 //! - `knowledge` — the robot's knowledge base.
+//! - `battery` — the charge its skills draw, and its fall below the mission's minimum.
 //! - `plugins` — the robot's plugin registry: fetch by SHA-256, verify, deploy.
 //! - `decision` — trigger evaluation at an adaptable task.
 //! - [`sensing`] — [`SensingNoise`]: seeded, stateless errors in perceiving people.
@@ -29,6 +30,7 @@
 //! - [`happening`] — [`Happening`]: what the robot did, in order.
 
 mod activity;
+mod battery;
 pub mod config;
 mod decision;
 mod error;

@@ -7,6 +7,12 @@
 //! command's sequence number, so a navigation or action is `Moving` /
 //! `InProgress` until the simulator has answered that very command — never
 //! a stale answer to an earlier one.
+//!
+//! A navigation or action not answered within [`RESEND_S`] of simulated
+//! time is sent again, with its sequence number, and again every
+//! [`RESEND_S`]: across hosts a command or its answer can be lost (a Zenoh
+//! router that restarts drops what it held). The simulator applies a
+//! command once and answers a repeat with the answer it gave.
 
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Mutex, PoisonError, RwLock};
@@ -31,6 +37,17 @@ enum Track<S> {
     Answered(S),
 }
 
+/// Simulated seconds after which an unanswered navigation or action is sent again.
+pub(crate) const RESEND_S: f64 = 2.0;
+
+/// A navigation or action sent, kept to send again while it is unanswered.
+#[derive(Debug, Clone, Copy)]
+struct Unanswered {
+    command: RobotCommand,
+    /// The world step when it was last sent.
+    sent_step: u64,
+}
+
 /// The world as one robot sees it, and its commands.
 #[derive(Debug)]
 pub(crate) struct WorldView {
@@ -41,6 +58,8 @@ pub(crate) struct WorldView {
     seq: AtomicU64,
     navigation: Mutex<Track<NavigationStatus>>,
     action: Mutex<Track<ActionStatus>>,
+    /// The navigation and the action awaiting their answers, to send again.
+    unanswered: Mutex<[Option<Unanswered>; 2]>,
     /// Where the last navigation command goes, what the last action does.
     goal: Mutex<(Motion, Motion)>,
     calls: Mutex<Vec<(String, String)>>,
@@ -63,6 +82,7 @@ impl WorldView {
             seq: AtomicU64::new(1_000),
             navigation: Mutex::new(Track::Idle),
             action: Mutex::new(Track::Idle),
+            unanswered: Mutex::new([None, None]),
             goal: Mutex::new((Motion::None, Motion::None)),
             calls: Mutex::new(Vec::new()),
             sensing,
@@ -80,6 +100,51 @@ impl WorldView {
             .write()
             .unwrap_or_else(PoisonError::into_inner)
             .copy_from(world);
+        self.send_unanswered_again(world.step, world.dt);
+    }
+
+    /// Sends the navigation and the action again that have waited
+    /// [`RESEND_S`] for their answers since they were last sent.
+    fn send_unanswered_again(&self, step: u64, dt: f64) {
+        if dt <= 0.0 {
+            return;
+        }
+        let every = (RESEND_S / dt).ceil().max(1.0) as u64;
+        let pending = [
+            match *lock(&self.navigation) {
+                Track::Pending(seq) => Some(seq),
+                _ => None,
+            },
+            match *lock(&self.action) {
+                Track::Pending(seq) => Some(seq),
+                _ => None,
+            },
+        ];
+        let mut unanswered = lock(&self.unanswered);
+        for (slot, pending) in unanswered.iter_mut().zip(pending) {
+            match slot {
+                Some(sent) if Some(sent.command.seq) == pending => {
+                    if step >= sent.sent_step + every {
+                        tracing::debug!(
+                            seq = sent.command.seq,
+                            "no answer from the simulator: the command is sent again"
+                        );
+                        sent.sent_step = step;
+                        lock(&self.outbox).push(sent.command);
+                    }
+                }
+                _ => *slot = None,
+            }
+        }
+    }
+
+    /// Keeps `command` (just sent) to send again while unanswered; slot 0 is
+    /// the navigation, 1 the action.
+    fn await_answer(&self, slot: usize, command: RobotCommand) {
+        lock(&self.unanswered)[slot] = Some(Unanswered {
+            command,
+            sent_step: self.step(),
+        });
     }
 
     /// The step of the latest world state.
@@ -187,6 +252,7 @@ impl WorldView {
     fn navigate(&self, kind: CommandKind, target: &str, x: f64, y: f64) -> CommandOutcome {
         let seq = self.command(kind, target, x, y);
         *lock(&self.navigation) = Track::Pending(seq);
+        self.await_answer(0, RobotCommand::new(seq, &self.id, kind, target, x, y));
         lock(&self.goal).0 = match kind {
             CommandKind::GoToPlace => Motion::DrivesTo {
                 place: target.to_string(),
@@ -354,7 +420,9 @@ impl MotionService for WorldView {
         // The simulator checks the action against the map's `actions:` and
         // answers ActionDone / ActionFailed (with its reason) to this seq.
         let seq = self.seq.fetch_add(1, Ordering::Relaxed);
-        lock(&self.outbox).push(RobotCommand::act(seq, &self.id, action, object));
+        let command = RobotCommand::act(seq, &self.id, action, object);
+        lock(&self.outbox).push(command);
+        self.await_answer(1, command);
         lock(&self.goal).1 = Motion::Acts {
             action: action.to_string(),
             object: object.to_string(),

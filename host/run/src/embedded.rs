@@ -460,6 +460,19 @@ impl EmbeddedRun {
         Ok(())
     }
 
+    /// [`Self::restart_coordinator`], and what the old coordinator had sent
+    /// that no robot had received yet is lost with it (its router died
+    /// with the queues): the harsher crash, for a deploy answered and
+    /// journaled whose plan updates never reached the robots.
+    pub fn crash_coordinator(&mut self) -> Result<usize, RunError> {
+        let lost = self
+            .setup
+            .bus
+            .drop_queued(|m| matches!(m, adaptask_protocol::Message::CoordinatorToRobot(_)));
+        self.restart_coordinator()?;
+        Ok(lost)
+    }
+
     /// The robot hosts, by id.
     pub fn robots(&self) -> &[RobotHost] {
         &self.robots

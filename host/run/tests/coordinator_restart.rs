@@ -187,10 +187,13 @@ fn a_coordinator_restarted_after_a_replacement_keeps_the_replacement() {
     }
 }
 
-#[test]
-fn a_deploy_answered_before_the_restart_is_still_selected_after_it() {
-    let state = tempfile::tempdir().expect("a state directory");
-    let mut config = config("bedridden-alone.yaml", Some(state.path()));
+/// bedridden-alone without bed_table_service, journaled in `state`, run
+/// until every robot holds its plans; then bed_table_service is deployed
+/// and answered.
+fn deployed_when_ready(
+    state: &std::path::Path,
+) -> (EmbeddedRun, adaptask_coordinator::DeployReport) {
+    let mut config = config("bedridden-alone.yaml", Some(state));
     config.without = vec!["bed_table_service".to_string()];
     let mut run = EmbeddedRun::new(&config).expect("run");
     while !run.coordinator().all_ready() {
@@ -201,13 +204,21 @@ fn a_deploy_answered_before_the_restart_is_still_selected_after_it() {
         .mission_dir
         .join("alternatives/bed_table_service.yaml");
     let yaml = std::fs::read_to_string(&path).expect("the alternative");
-    run.coordinator()
+    let report = run
+        .coordinator()
         .deploy(adaptask_coordinator::DeployRequest {
             path,
             yaml,
             plugins: Vec::new(),
         })
         .expect("the deploy is answered");
+    (run, report)
+}
+
+#[test]
+fn a_deploy_answered_before_the_restart_is_still_selected_after_it() {
+    let state = tempfile::tempdir().expect("a state directory");
+    let (mut run, _) = deployed_when_ready(state.path());
     // Killed between the deploy's answer and the decision.
     for _ in 0..20 {
         run.step().expect("step");
@@ -225,5 +236,35 @@ fn a_deploy_answered_before_the_restart_is_still_selected_after_it() {
         report.choices.get("deliver_meal").map(String::as_str),
         Some("bed_table_service"),
         "the deployed alternative is selected:\n{log}"
+    );
+}
+
+#[test]
+fn a_deploy_whose_plan_updates_died_with_the_coordinator_reaches_the_robots_after_the_restart() {
+    let state = tempfile::tempdir().expect("a state directory");
+    let (mut run, report) = deployed_when_ready(state.path());
+    let updated: Vec<String> = report.updated.iter().map(|u| u.robot.clone()).collect();
+    assert!(!updated.is_empty(), "the deploy updates robots");
+    // Killed right after the answer: its plan updates and plugin offers
+    // never leave.
+    let lost = run.crash_coordinator().expect("restarts");
+    assert!(lost >= updated.len(), "{lost} messages lost");
+    let report = run.run(WATCHDOG).expect("run");
+    let log = texts(&run.coordinator().log()).join("\n");
+    assert!(report.completed, "{:?}\n{log}", report.failure);
+    for robot in &updated {
+        assert!(
+            log.contains(&format!("{robot}: holds plan revision 1, not revision 2")),
+            "{robot} is sent its plans again:\n{log}"
+        );
+    }
+    assert_eq!(
+        report.choices.get("deliver_meal").map(String::as_str),
+        Some("bed_table_service"),
+        "the deployed alternative is selected:\n{log}"
+    );
+    assert!(
+        !log.contains("assigned: "),
+        "nothing is assigned again:\n{log}"
     );
 }

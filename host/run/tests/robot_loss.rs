@@ -235,3 +235,87 @@ fn with_keep_original_the_robot_that_comes_back_takes_its_role_again() {
         );
     }
 }
+
+#[test]
+fn a_robot_whose_battery_falls_below_the_minimum_says_so_and_the_spare_takes_over() {
+    // A copy of the mission whose skills.yaml underrates the assistant's
+    // skills (navigation one second whatever the route, picking, placing
+    // and unfolding 0.1 s): the estimates draw too little, the robots draw
+    // what their skills really take.
+    let source =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mission = dir.path().join("food-delivery");
+    copy_dir(&source, &mission);
+    let replace_in = |file: &str, from: &str, to: &str| {
+        let path = mission.join(file);
+        let text = std::fs::read_to_string(&path).expect("a mission file");
+        let changed = text.replacen(from, to, 1);
+        assert_ne!(text, changed, "`{from}` is in {file}");
+        std::fs::write(&path, changed).expect("write");
+    };
+    replace_in("skills.yaml", "cost: navigation", "cost: { constant_s: 1 }");
+    for seconds in [15, 25, 20] {
+        replace_in(
+            "skills.yaml",
+            &format!("cost: {{ constant_s: {seconds} }}"),
+            "cost: { constant_s: 0.1 }",
+        );
+    }
+    let config = || {
+        let mut config = RunConfig::new(&mission);
+        config.scenario = Some(mission.join("scenarios/spare-robot-bedridden-alone.yaml"));
+        config
+    };
+    // What the assistant's estimate draws.
+    let mut first = EmbeddedRun::new(&config()).expect("run");
+    let coalition = loop {
+        if let Some(coalition) = first.coordinator().coalition().cloned() {
+            break coalition;
+        }
+        assert!(first.steps() < WATCHDOG, "watchdog: never formed");
+        first.step().expect("step");
+    };
+    let assistant = &coalition.assignments["assistant_robot"];
+    assert_eq!(assistant.robot, "turtlebot2");
+    // turtlebot2 starts with just enough for its estimate: it is chosen,
+    // and its first real drive takes it below the minimum.
+    let low = format!(
+        "battery: {:.2}",
+        20.0 + assistant.estimate.energy_pct + 0.05
+    );
+    replace_in("robots.yaml", "battery: 90", &low);
+    let mut run = EmbeddedRun::new(&config()).expect("run");
+    let report = run.run(WATCHDOG).expect("run");
+    let battery = run
+        .robots()
+        .iter()
+        .find(|r| r.id() == "turtlebot2")
+        .map(|r| r.battery())
+        .expect("turtlebot2's host");
+    let log: Vec<String> = run
+        .coordinator()
+        .log()
+        .iter()
+        .map(|l| format!("{}: {}", l.robot.as_deref().unwrap_or("-"), l.text))
+        .collect();
+    let log = log.join("\n");
+    assert!(
+        log.contains("coalition formed: assistant_robot → turtlebot2"),
+        "turtlebot2 qualifies by its estimate:\n{log}"
+    );
+    assert!(
+        log.contains("turtlebot2: lost: it reported that it cannot go on: battery")
+            && log.contains("below the mission's 20 % minimum; finding a replacement"),
+        "turtlebot2 ({battery} % at the end, estimate {:?}) says it cannot go on:\n{log}",
+        assistant.estimate
+    );
+    assert!(report.completed, "{:?}\n{log}", report.failure);
+    assert_eq!(phase_of(&mut run, "turtlebot5"), RobotPhase::Done, "{log}");
+    assert_eq!(
+        phase_of(&mut run, "turtlebot2"),
+        RobotPhase::Released,
+        "it stays idle where it stopped:\n{log}"
+    );
+    assert!(battery < 20.0, "{battery}");
+}

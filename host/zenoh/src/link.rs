@@ -49,6 +49,8 @@ pub struct ZenohSim {
     /// Commands taken while waiting, handed out by the next receive.
     held: Mutex<VecDeque<RobotCommand>>,
     buffer: Mutex<Vec<u8>>,
+    /// How many robots matched the world publisher at the last put (logged when it changes).
+    world_matching: std::sync::atomic::AtomicUsize,
 }
 
 impl ZenohSim {
@@ -77,6 +79,7 @@ impl ZenohSim {
             commands,
             held: Mutex::new(VecDeque::new()),
             buffer: Mutex::new(Vec::with_capacity(16 << 10)),
+            world_matching: std::sync::atomic::AtomicUsize::new(0),
         })
     }
 
@@ -121,7 +124,21 @@ impl SimTransport for ZenohSim {
             .put(buffer.clone())
             .wait()
             .map_err(|e| link_error("put world state", e))?;
-        Self::matching(&self.world)
+        let matching = Self::matching(&self.world)?;
+        let before = self
+            .world_matching
+            .swap(matching, std::sync::atomic::Ordering::Relaxed);
+        if (before > 0) != (matching > 0) {
+            tracing::info!(
+                "world states {}",
+                if matching > 0 {
+                    "reach the robots' subscriptions"
+                } else {
+                    "reach no robot's subscription"
+                }
+            );
+        }
+        Ok(matching)
     }
 
     fn publish_event(&self, event: &SimEvent) -> Result<usize, LinkError> {
@@ -200,7 +217,12 @@ pub struct ZenohRobot {
     newest: Option<Box<WorldState>>,
     events: Subscriber<FifoChannelHandler<Sample>>,
     commands: Publisher<'static>,
+    /// When the last world state was taken, and whether its absence since was reported.
+    last_world: (Instant, bool),
 }
+
+/// A robot whose world states stop this long says so.
+const WORLD_STALL: Duration = Duration::from_secs(2);
 
 impl ZenohRobot {
     /// Declares robot `robot`'s subscribers and command publisher, then waits
@@ -271,6 +293,7 @@ impl ZenohRobot {
             newest: None,
             events,
             commands,
+            last_world: (Instant::now(), false),
         })
     }
 
@@ -298,8 +321,25 @@ impl RobotTransport for ZenohRobot {
             arrivals.world.take()
         };
         let Some(sample) = sample else {
+            let (since, reported) = self.last_world;
+            if !reported && self.newest.is_some() && since.elapsed() >= WORLD_STALL {
+                tracing::warn!(
+                    robot = %self.robot,
+                    "no world state from the simulator for {:.1} s",
+                    since.elapsed().as_secs_f64()
+                );
+                self.last_world.1 = true;
+            }
             return Ok(0);
         };
+        let (since, reported) = std::mem::replace(&mut self.last_world, (Instant::now(), false));
+        if reported {
+            tracing::info!(
+                robot = %self.robot,
+                "world states again after {:.1} s",
+                since.elapsed().as_secs_f64()
+            );
+        }
         if !self.absorb(&sample) {
             return Ok(0);
         }

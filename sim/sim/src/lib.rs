@@ -23,6 +23,7 @@
 //! - `grid` — occupancy grid from the walls (inflated by the footprint) and A*.
 //! - `nav` — local control along a path: arrival, yielding, stall detection.
 //! - `commands` — navigation / velocity / stop / act commands.
+//! - `repeats` — a command sent again is applied once and answered again.
 //! - `objects` — the data objects of map.yaml: instances (per robot or shared), holders, positions.
 //! - `actions` — the data actions: robots' `act` commands, the conditions, the robot at hand.
 //! - `people_actions` — people's data actions by themselves: timers, who acts, `approach`.
@@ -53,6 +54,7 @@ mod people;
 mod people_actions;
 pub mod perception;
 mod placement;
+mod repeats;
 mod replay;
 mod scenario;
 mod scenario_data;

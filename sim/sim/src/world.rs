@@ -126,6 +126,8 @@ pub struct World {
     pub(crate) actions: crate::actions::Actions,
     /// Facts of the scenario's records (see [`World::set_knowledge`]).
     knowledge: BTreeMap<String, String>,
+    /// The commands applied once, and their answers (a repeat is answered again).
+    repeats: crate::repeats::Repeats,
 }
 
 impl std::fmt::Debug for World {
@@ -229,6 +231,7 @@ impl World {
             objects,
             actions,
             knowledge: BTreeMap::new(),
+            repeats: crate::repeats::Repeats::default(),
         })
     }
 
@@ -381,6 +384,7 @@ impl World {
         if let Some(trace) = self.trace.as_mut() {
             trace.event(&event);
         }
+        self.repeats.answered(&event);
         self.events.push(event);
     }
 
@@ -407,6 +411,20 @@ impl World {
                 seq = command.seq,
                 "command dropped: the robot is disabled"
             );
+            return;
+        }
+        if let Some(answers) = self.repeats.repeat(command) {
+            // Sent again (no answer reached the robot): applied once, answered again.
+            tracing::debug!(
+                step = self.step,
+                robot = %command.robot,
+                seq = command.seq,
+                answers = answers.len(),
+                "command repeated"
+            );
+            let step = self.step;
+            self.events
+                .extend(answers.into_iter().map(|event| SimEvent { step, ..event }));
             return;
         }
         tracing::debug!(

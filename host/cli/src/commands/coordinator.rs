@@ -113,14 +113,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         println!("access control: only {who} get in, each as its certificate names it");
     }
     let endpoint = super::run::control(service.mission());
-    let own_calls = (endpoint.is_none() && args.dashboard.dashboard.is_some())
-        .then(adaptask_coordinator::ControlCalls::standalone);
-    let calls = endpoint
-        .as_ref()
-        .map(|(_, calls)| calls)
-        .or(own_calls.as_ref());
+    let own_calls = args.dashboard.own_calls(endpoint.is_some());
+    let calls = super::dashboard::control_calls(endpoint.as_ref(), own_calls.as_ref());
     let dashboard = args.dashboard.start(calls)?;
-    let mut dashboard = super::run::ServiceDashboard::new(dashboard, &mut service)?;
+    let mut dashboard = super::dashboard::ServiceDashboard::new(dashboard, &mut service)?;
     let mut watch = match args.watch {
         true => Some(FolderWatch::start(&args.mission, service.coordinator())?),
         false => None,

@@ -1,6 +1,7 @@
 //! `--dashboard [ADDR]` and `--dashboard-exit` of `adaptask run` and
 //! `adaptask coordinator`: start the live dashboard, feed it every tick,
-//! and keep it up after the outcome until Ctrl-C.
+//! and keep it up after the outcome until Ctrl-C; [`ServiceDashboard`]
+//! feeds it from a coordinator service, watching the world over Zenoh.
 
 use std::net::SocketAddr;
 
@@ -29,7 +30,22 @@ pub struct LiveDashboard {
     exit: bool,
 }
 
+/// The control calls the run answers: the control endpoint's, else the
+/// run's own (`own`, for a dashboard without one).
+pub fn control_calls<'a, E>(
+    endpoint: Option<&'a (E, ControlCalls)>,
+    own: Option<&'a ControlCalls>,
+) -> Option<&'a ControlCalls> {
+    endpoint.map(|(_, calls)| calls).or(own)
+}
+
 impl DashboardArgs {
+    /// Control calls of the run's own, when there is a dashboard but no
+    /// control endpoint (`has_endpoint`): its deploys still reach the run.
+    pub fn own_calls(&self, has_endpoint: bool) -> Option<ControlCalls> {
+        (!has_endpoint && self.dashboard.is_some()).then(ControlCalls::standalone)
+    }
+
     /// Starts the dashboard if asked for, its deploys answered with `calls`,
     /// and prints its URL (with the token) and the token.
     pub fn start(&self, calls: Option<&ControlCalls>) -> anyhow::Result<Option<LiveDashboard>> {
@@ -85,6 +101,50 @@ impl LiveDashboard {
         println!("the dashboard stays up with the outcome; Ctrl-C ends it");
         if let Err(e) = runtime.block_on(tokio::signal::ctrl_c()) {
             println!("warning: cannot wait for Ctrl-C ({e}); the dashboard ends now");
+        }
+    }
+}
+
+/// A dashboard fed by a coordinator service, which watches the world over Zenoh.
+pub(crate) struct ServiceDashboard {
+    live: Option<(LiveDashboard, adaptask_zenoh::WorldWatch)>,
+}
+
+impl ServiceDashboard {
+    /// Watches the world of `service`'s mission when there is a dashboard.
+    pub(crate) fn new(
+        dashboard: Option<LiveDashboard>,
+        service: &mut adaptask_run::distributed::CoordinatorService,
+    ) -> anyhow::Result<ServiceDashboard> {
+        Ok(ServiceDashboard {
+            live: match dashboard {
+                Some(dashboard) => Some((dashboard, service.world_watch()?)),
+                None => None,
+            },
+        })
+    }
+
+    /// Feeds one tick.
+    pub(crate) fn publish(&mut self, coordinator: &mut adaptask_coordinator::Coordinator) {
+        if let Some((dashboard, world)) = self.live.as_mut() {
+            let state = if dashboard.due() {
+                world.newest()
+            } else {
+                None
+            };
+            dashboard.publish(coordinator, state);
+        }
+    }
+
+    /// Shows the outcome, and keeps the page up unless `--dashboard-exit`.
+    pub(crate) fn end(
+        self,
+        coordinator: &mut adaptask_coordinator::Coordinator,
+        outcome: &str,
+        runtime: &tokio::runtime::Runtime,
+    ) {
+        if let Some((dashboard, mut world)) = self.live {
+            dashboard.end(coordinator, world.newest(), outcome, runtime);
         }
     }
 }

@@ -272,13 +272,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let runtime = control_runtime()?;
     let _entered = runtime.enter();
     let endpoint = control(&folder.mission.name);
-    // Without a control endpoint the dashboard's deploys still reach the run.
-    let own_calls = (endpoint.is_none() && args.dashboard.dashboard.is_some())
-        .then(adaptask_coordinator::ControlCalls::standalone);
-    let calls = endpoint
-        .as_ref()
-        .map(|(_, calls)| calls)
-        .or(own_calls.as_ref());
+    let own_calls = args.dashboard.own_calls(endpoint.is_some());
+    let calls = super::dashboard::control_calls(endpoint.as_ref(), own_calls.as_ref());
     let dashboard = args.dashboard.start(calls)?;
     if args.processes {
         return run_processes(&args, config, max_sim_s, calls, dashboard, &runtime);
@@ -334,9 +329,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         println!("trace: {}", path.display());
     }
     if let Some(path) = &args.svg {
-        let scenario = config.scenario_path()?;
-        let name = scenario.file_name().unwrap_or_default().to_string_lossy();
-        let title = format!("{} — {name}", folder.mission.name);
+        let title = format!("{} — {}", folder.mission.name, scenario_label(&config)?);
         std::fs::write(path, adaptask_sim::svg::render(run.world(), &title))
             .with_context(|| format!("cannot write {}", path.display()))?;
         println!("picture: {}", path.display());
@@ -459,7 +452,7 @@ fn run_zenoh(
         false => None,
     };
     let max_wall = Duration::from_secs_f64(max_sim_s / speed.max(1e-6) + 60.0);
-    let mut dashboard = ServiceDashboard::new(dashboard, run.service())?;
+    let mut dashboard = super::dashboard::ServiceDashboard::new(dashboard, run.service())?;
     let (report, steps) = run.run_observed(max_wall, calls, watch.as_mut(), &mut |c| {
         dashboard.publish(c)
     })?;
@@ -467,50 +460,6 @@ fn run_zenoh(
     println!("{line}");
     dashboard.end(run.service().coordinator(), &line, runtime);
     Ok(code)
-}
-
-/// A dashboard fed by a coordinator service, which watches the world over Zenoh.
-pub(crate) struct ServiceDashboard {
-    live: Option<(LiveDashboard, adaptask_zenoh::WorldWatch)>,
-}
-
-impl ServiceDashboard {
-    /// Watches the world of `service`'s mission when there is a dashboard.
-    pub(crate) fn new(
-        dashboard: Option<LiveDashboard>,
-        service: &mut adaptask_run::distributed::CoordinatorService,
-    ) -> anyhow::Result<ServiceDashboard> {
-        Ok(ServiceDashboard {
-            live: match dashboard {
-                Some(dashboard) => Some((dashboard, service.world_watch()?)),
-                None => None,
-            },
-        })
-    }
-
-    /// Feeds one tick.
-    pub(crate) fn publish(&mut self, coordinator: &mut adaptask_coordinator::Coordinator) {
-        if let Some((dashboard, world)) = self.live.as_mut() {
-            let state = if dashboard.due() {
-                world.newest()
-            } else {
-                None
-            };
-            dashboard.publish(coordinator, state);
-        }
-    }
-
-    /// Shows the outcome, and keeps the page up unless `--dashboard-exit`.
-    pub(crate) fn end(
-        self,
-        coordinator: &mut adaptask_coordinator::Coordinator,
-        outcome: &str,
-        runtime: &tokio::runtime::Runtime,
-    ) {
-        if let Some((dashboard, mut world)) = self.live {
-            dashboard.end(coordinator, world.newest(), outcome, runtime);
-        }
-    }
 }
 
 /// How a distributed run ended, as printed, and the exit code that says the same.

@@ -172,6 +172,8 @@ pub fn coordinator_messages() -> Vec<Message> {
             knowledge: strings(&[("p1.mobility", "needs-help")]),
             map: Default::default(),
             resume: None,
+            energy_per_s: [("navigate".to_string(), 0.02)].into_iter().collect(),
+            min_battery_pct: Some(20.0),
         }),
         CoordinatorToRobot::PlanUpdate {
             revision: 2,
@@ -257,6 +259,11 @@ pub fn robot_messages() -> Vec<Message> {
             RobotToCoordinator::Failed {
                 robot: "r1".into(),
                 reason: "blocked".into(),
+            },
+            RobotToCoordinator::Unable {
+                robot: "r1".into(),
+                reason: "battery 19.9 % is below the mission's 20 % minimum".into(),
+                battery: 19.9,
             },
         ]
         .into_iter()

@@ -282,6 +282,7 @@ impl RobotHost {
                     alternative,
                     self.view.step(),
                 );
+                self.drawing = step.skill.clone();
                 self.running = Some((step.name.clone(), skill));
                 Ok(false)
             }

@@ -236,3 +236,30 @@ fn the_motion_is_the_command_awaiting_its_answer() {
     v.halt();
     assert_eq!(v.motion(), Moves::None, "stopped");
 }
+
+#[test]
+fn an_unanswered_command_is_sent_again_with_its_number_until_answered() {
+    let v = view("carrier-1");
+    assert_eq!(v.act("open", "locked_drawer"), CommandOutcome::Accepted);
+    let act = v.take_commands()[0];
+    let every = (super::RESEND_S / 0.05).ceil() as u64;
+    let at = |step: u64| WorldState { step, ..world() };
+    // World step 40 when sent: not again before 40 + every.
+    v.receive(&at(40 + every - 1));
+    assert!(v.take_commands().is_empty(), "too early to send again");
+    v.receive(&at(40 + every));
+    assert_eq!(
+        v.take_commands(),
+        vec![act],
+        "the same command, same number"
+    );
+    v.receive(&at(40 + every + 1));
+    assert!(
+        v.take_commands().is_empty(),
+        "again only after another wait"
+    );
+    v.absorb(&[event(EventKind::ActionDone, act.seq, "carrier-1", "")]);
+    v.receive(&at(40 + 3 * every));
+    assert!(v.take_commands().is_empty(), "answered: never again");
+    assert_eq!(v.action(), ActionStatus::Done);
+}
