@@ -413,7 +413,9 @@ impl World {
             );
             return;
         }
-        if let Some(answers) = self.repeats.repeat(command) {
+        let known = self.robot_index(command.robot.as_str()).is_some();
+        // Only the world's robots are remembered (an unknown one is rejected).
+        if let Some(answers) = known.then(|| self.repeats.repeat(command)).flatten() {
             // Sent again (no answer reached the robot): applied once, answered again.
             tracing::debug!(
                 step = self.step,
