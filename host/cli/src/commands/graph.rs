@@ -61,8 +61,10 @@ mod tests {
     fn draw_as(plans: bool, svg: bool) -> String {
         let dir =
             std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/food-delivery");
-        let out =
-            std::env::temp_dir().join(format!("adaptask-graph-{plans}-{}.dot", std::process::id()));
+        let out = std::env::temp_dir().join(format!(
+            "adaptask-graph-{plans}-{svg}-{}.dot",
+            std::process::id()
+        ));
         run(Args {
             dir,
             plans,
